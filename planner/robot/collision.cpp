@@ -1,0 +1,104 @@
+#include "planner/robot/collision.hpp"
+
+#include <limits>
+
+#include "planner/geometry/fcl_distance.hpp"
+
+namespace knotspan {
+
+Capsule world_shape(const RobotModel& model, const FrameState& fs, int i) {
+  const CollisionShape& s = model.shapes[i];
+  Capsule c;
+  c.a = fs.point(s.body, s.p1);
+  c.b = fs.point(s.body, s.p2);
+  c.radius = s.radius;
+  return c;
+}
+
+void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out) {
+  for (std::size_t i = 0; i < model.shapes.size(); ++i) out[i] = world_shape(model, fs, static_cast<int>(i));
+}
+
+double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend) {
+  if (backend == DistanceBackend::kFcl) {
+    switch (o.kind) {
+      case ObstacleKind::kBox: return fcl_distance(c, o.box).distance;
+      case ObstacleKind::kSphere: return fcl_distance(c, o.sphere).distance;
+      case ObstacleKind::kCapsule: return fcl_distance(c, o.capsule).distance;
+    }
+  }
+  switch (o.kind) {
+    case ObstacleKind::kBox: return distance_value(c, o.box);
+    case ObstacleKind::kSphere: return distance_value(c, o.sphere);
+    case ObstacleKind::kCapsule: return distance_value(c, o.capsule);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
+  switch (o.kind) {
+    case ObstacleKind::kBox: return distance(c, o.box);
+    case ObstacleKind::kSphere: return distance(c, o.sphere);
+    case ObstacleKind::kCapsule: break;
+  }
+  return distance(c, o.capsule);
+}
+
+NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
+  NearestObstacle best{std::numeric_limits<double>::infinity(), -1};
+  const int n = static_cast<int>(scene.obstacles.size());
+  if (n == 0) return best;
+  const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
+  const double reach = 0.5 * (c.b - c.a).norm() + c.radius;
+  std::array<double, 64> bound_small;
+  std::vector<double> bound_large;
+  double* bound = bound_small.data();
+  if (n > 64) {
+    bound_large.resize(n);
+    bound = bound_large.data();
+  }
+  int first = 0;
+  for (int k = 0; k < n; ++k) {
+    const Obstacle& o = scene.obstacles[k];
+    bound[k] = (o.bound_center - centre).norm() - o.bound_radius - reach;
+    if (bound[k] < bound[first]) first = k;
+  }
+  // Start from the most promising obstacle so that the bound prunes as much as possible.
+  best = {obstacle_distance(c, scene.obstacles[first], backend), first};
+  for (int k = 0; k < n; ++k) {
+    if (k == first || bound[k] >= best.distance) continue;
+    double d = obstacle_distance(c, scene.obstacles[k], backend);
+    if (d < best.distance) best = {d, k};
+  }
+  return best;
+}
+
+SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes) {
+  SelfDistance best;
+  best.distance = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < model.self_pairs.size(); ++k) {
+    const auto& [i, j] = model.self_pairs[k];
+    double d = distance_value(shapes[i], shapes[j]);
+    if (d < best.distance) best = {d, static_cast<int>(k)};
+  }
+  return best;
+}
+
+ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q, DistanceBackend backend) {
+  FrameState fs;
+  forward_kinematics(model, q, fs);
+  ShapeArray shapes;
+  world_shapes(model, fs, shapes);
+  ClearanceReport r;
+  r.self = self_distance(model, shapes);
+  for (std::size_t e = 0; e < model.external_shapes.size(); ++e) {
+    r.external[e] = nearest_obstacle(shapes[model.external_shapes[e]], scene, backend);
+    if (r.external[e].distance < r.min_external) {
+      r.min_external = r.external[e].distance;
+      r.min_external_index = static_cast<int>(e);
+    }
+  }
+  return r;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,48 @@
+#pragma once
+// Robot clearance queries: world capsules from FK, worst self-collision distance over the SRDF-enabled pairs,
+// and per-shape distance to the nearest obstacle with a bounding-sphere broad phase.
+#include <array>
+
+#include "planner/geometry/distance.hpp"
+#include "planner/robot/kinematics.hpp"
+#include "planner/scene/scene.hpp"
+
+namespace knotspan {
+
+using ShapeArray = std::array<Capsule, kMaxShapes>;
+
+enum class DistanceBackend { kFast, kFcl };
+
+struct NearestObstacle {
+  double distance = 0.0;
+  int obstacle = -1;
+};
+
+void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out);
+Capsule world_shape(const RobotModel& model, const FrameState& fs, int shape);
+
+// Signed distance between a capsule and one obstacle (exact; witnesses when `result` is wanted).
+double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend = DistanceBackend::kFast);
+DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o);
+
+// Nearest obstacle to one capsule. Obstacles whose bounding sphere is already further than the best distance
+// found are skipped (the bound is a true lower bound, so the answer is exact).
+NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend = DistanceBackend::kFast);
+
+struct SelfDistance {
+  double distance = 1e9;
+  int pair = -1;  // index into model.self_pairs
+};
+SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes);
+
+// Everything at one configuration, for reports and boundary checks.
+struct ClearanceReport {
+  SelfDistance self;
+  std::array<NearestObstacle, kMaxShapes> external{};  // indexed like model.external_shapes
+  double min_external = 1e9;
+  int min_external_index = -1;  // into model.external_shapes
+};
+ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q,
+                          DistanceBackend backend = DistanceBackend::kFast);
+
+}  // namespace knotspan

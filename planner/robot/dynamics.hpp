@@ -1,0 +1,13 @@
+#pragma once
+// Inverse dynamics by the recursive Newton-Euler algorithm, in body frames, with gravity.
+#include "planner/robot/robot_model.hpp"
+
+namespace knotspan {
+
+// tau = M(q) qdd + C(q, qd) qd + g(q). All arrays have model.dof() entries. Allocation-free.
+void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau);
+
+// Gravity torques g(q) (qd = qdd = 0).
+void gravity_torques(const RobotModel& model, const double* q, double* tau);
+
+}  // namespace knotspan

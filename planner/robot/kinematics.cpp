@@ -1,0 +1,57 @@
+#include "planner/robot/kinematics.hpp"
+
+#include <cmath>
+
+namespace knotspan {
+
+Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& k, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), v = 1.0 - c;
+  Eigen::Matrix3d r;
+  r << c + k.x() * k.x() * v, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,  //
+      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,    //
+      k.z() * k.x() * v - k.y() * s, k.z() * k.y() * v + k.x() * s, c + k.z() * k.z() * v;
+  return r;
+}
+
+void forward_kinematics(const RobotModel& model, const double* q, FrameState& out) {
+  out.dof = model.dof();
+  out.base_R = model.base_pose.linear();
+  out.base_p = model.base_pose.translation();
+  const Eigen::Matrix3d* Rp = &out.base_R;
+  const Eigen::Vector3d* pp = &out.base_p;
+  for (int i = 0; i < out.dof; ++i) {
+    const Body& b = model.bodies[i];
+    const Eigen::Matrix3d joint_frame = (*Rp) * b.origin_rotation;
+    out.p[i] = (*Rp) * b.origin_translation + *pp;
+    out.axis_world[i] = joint_frame * b.axis;
+    out.R[i] = joint_frame * axis_rotation(b.axis, q[i]);
+    Rp = &out.R[i];
+    pp = &out.p[i];
+  }
+}
+
+Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link) {
+  const LinkFrame& lf = model.links[link];
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.linear() = fs.rotation(lf.body);
+  body.translation() = fs.origin(lf.body);
+  return body * lf.in_body;
+}
+
+void point_jacobian(const RobotModel& model, const FrameState& fs, int body, const Eigen::Vector3d& x, PointJacobian& J) {
+  J.setZero(3, model.dof());
+  for (int i = 0; i <= body; ++i) J.col(i) = fs.axis_world[i].cross(x - fs.p[i]);
+}
+
+Eigen::Vector3d tcp_position(const RobotModel& model, const FrameState& fs) {
+  return fs.point(model.tcp_body, model.tcp_in_body);
+}
+
+Eigen::Vector3d tcp_velocity(const RobotModel& model, const FrameState& fs, const double* qd) {
+  const Eigen::Vector3d x = tcp_position(model, fs);
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  for (int i = 0; i <= model.tcp_body; ++i) v += fs.axis_world[i].cross(x - fs.p[i]) * qd[i];
+  return v;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,41 @@
+#pragma once
+// Forward kinematics and the geometric point Jacobian over fixed-size storage (no heap in the hot path).
+#include <Eigen/Core>
+#include <array>
+
+#include "planner/robot/robot_model.hpp"
+
+namespace knotspan {
+
+// World poses of the base frame and of every body frame at one configuration.
+struct FrameState {
+  int dof = 0;
+  Eigen::Matrix3d base_R;
+  Eigen::Vector3d base_p;
+  std::array<Eigen::Matrix3d, kMaxJoints> R;  // body frame orientation in the world
+  std::array<Eigen::Vector3d, kMaxJoints> p;  // body frame origin in the world
+  std::array<Eigen::Vector3d, kMaxJoints> axis_world;
+
+  const Eigen::Matrix3d& rotation(int body) const { return body < 0 ? base_R : R[body]; }
+  const Eigen::Vector3d& origin(int body) const { return body < 0 ? base_p : p[body]; }
+  Eigen::Vector3d point(int body, const Eigen::Vector3d& local) const { return rotation(body) * local + origin(body); }
+};
+
+using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
+
+// Rotation by angle about a unit axis (Rodrigues), cheaper than AngleAxis for the hot loop.
+Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& unit_axis, double angle);
+
+void forward_kinematics(const RobotModel& model, const double* q, FrameState& out);
+
+Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link);
+
+// Linear-velocity Jacobian of a world point rigidly attached to `body`.
+void point_jacobian(const RobotModel& model, const FrameState& fs, int body, const Eigen::Vector3d& point_world,
+                    PointJacobian& J);
+
+Eigen::Vector3d tcp_position(const RobotModel& model, const FrameState& fs);
+// TCP velocity J(q) qd.
+Eigen::Vector3d tcp_velocity(const RobotModel& model, const FrameState& fs, const double* qd);
+
+}  // namespace knotspan

@@ -1,0 +1,287 @@
+// RobotModel::load: URDF (urdfdom) + side file (YAML) + SRDF (tinyxml2) -> one immutable serial-chain model.
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "planner/robot/robot_model.hpp"
+#include "planner/util/errors.hpp"
+#include "planner/util/yaml_reader.hpp"
+
+namespace knotspan {
+namespace fs = std::filesystem;
+
+namespace {
+
+Eigen::Isometry3d to_iso(const urdf::Pose& p) {
+  double x, y, z, w;
+  p.rotation.getQuaternion(x, y, z, w);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  return t;
+}
+
+std::string resolve(const std::string& relative_to_file, const std::string& path) {
+  if (path.empty() || fs::path(path).is_absolute()) return path;
+  return (fs::path(relative_to_file).parent_path() / path).lexically_normal().string();
+}
+
+void require_readable(const std::string& file, const std::string& what) {
+  std::ifstream in(file);
+  if (!in) throw_input_error(file, "", "cannot open " + what + " for reading");
+}
+
+std::string default_side_path(const std::string& urdf) {
+  fs::path p(urdf);
+  return (p.parent_path() / (p.stem().string() + ".collision.yaml")).string();
+}
+
+void read_srdf(const std::string& file, RobotModel& model) {
+  require_readable(file, "SRDF");
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw_input_error(file, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
+  const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw_input_error(file, "", "no <robot> element");
+  int index = 0;
+  for (const auto* e = robot->FirstChildElement("disable_collisions"); e; e = e->NextSiblingElement("disable_collisions")) {
+    std::string field = "disable_collisions[" + std::to_string(index++) + "] (line " + std::to_string(e->GetLineNum()) + ")";
+    const char* a = e->Attribute("link1");
+    const char* b = e->Attribute("link2");
+    if (!a || !b) throw_input_error(file, field, "needs attributes link1 and link2");
+    for (const char* l : {a, b})
+      if (model.link_index(l) < 0) throw_input_error(file, field, std::string("unknown link '") + l + "'");
+    model.disabled_link_pairs.emplace_back(a, b);
+  }
+}
+
+void read_shapes(const YamlField& side, RobotModel& model) {
+  std::set<std::string> names;
+  auto add = [&](const YamlField& f, bool sphere) {
+    CollisionShape s;
+    s.name = f["name"].as_string();
+    if (!names.insert(s.name).second) f["name"].fail("duplicate collision shape name '" + s.name + "'");
+    s.link_name = f["link"].as_string();
+    s.link = model.link_index(s.link_name);
+    if (s.link < 0) f["link"].fail("unknown link '" + s.link_name + "'");
+    const LinkFrame& lf = model.links[s.link];
+    s.body = lf.body;
+    if (sphere) {
+      s.p1 = s.p2 = lf.in_body * f["center"].as_vec3();
+    } else {
+      s.p1 = lf.in_body * f["p1"].as_vec3();
+      s.p2 = lf.in_body * f["p2"].as_vec3();
+    }
+    s.radius = f["radius"].as_number();
+    if (s.radius < 0.0) f["radius"].fail("must not be negative");
+    s.self_only = f.has("self_only") ? f["self_only"].as_bool() : false;
+    s.is_sphere = sphere;
+    model.shapes.push_back(s);
+  };
+  if (side.has("capsules"))
+    for (std::size_t i = 0; i < side["capsules"].size(); ++i) add(side["capsules"].at(i), false);
+  if (side.has("spheres"))
+    for (std::size_t i = 0; i < side["spheres"].size(); ++i) add(side["spheres"].at(i), true);
+  if (model.shapes.empty()) side.fail("no collision shapes (capsules or spheres)");
+  if (model.shapes.size() > static_cast<std::size_t>(kMaxShapes))
+    side.fail("more than " + std::to_string(kMaxShapes) + " collision shapes");
+}
+
+void build_pairs(RobotModel& model) {
+  auto disabled = [&](const std::string& a, const std::string& b) {
+    for (const auto& [x, y] : model.disabled_link_pairs)
+      if ((x == a && y == b) || (x == b && y == a)) return true;
+    return false;
+  };
+  for (int i = 0; i < static_cast<int>(model.shapes.size()); ++i) {
+    const CollisionShape& a = model.shapes[i];
+    if (!a.self_only) model.external_shapes.push_back(i);
+    for (int j = i + 1; j < static_cast<int>(model.shapes.size()); ++j) {
+      const CollisionShape& b = model.shapes[j];
+      // Shapes on one rigid body keep their distance whatever q is.
+      if (a.body == b.body || a.link_name == b.link_name) continue;
+      if (disabled(a.link_name, b.link_name)) continue;
+      model.self_pairs.emplace_back(i, j);
+    }
+  }
+}
+
+}  // namespace
+
+RobotModel RobotModel::load(const RobotFiles& given) {
+  RobotModel model;
+  model.files = given;
+  const std::string& urdf_file = given.urdf;
+  require_readable(urdf_file, "URDF");
+  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_file);
+  if (!urdf) throw_input_error(urdf_file, "", "malformed URDF (urdfdom could not parse it)");
+  model.name = urdf->getName();
+
+  model.files.side = given.side.empty() ? default_side_path(urdf_file) : given.side;
+  YamlField side = YamlField::load_file(model.files.side);
+  model.files.srdf = !given.srdf.empty() ? given.srdf
+                     : side.has("srdf")  ? resolve(model.files.side, side["srdf"].as_string())
+                                         : "";
+
+  model.base_link = side.has("base_link") ? side["base_link"].as_string() : urdf->getRoot()->name;
+  model.tip_link = side["tip_link"].as_string();
+  if (!urdf->getLink(model.base_link)) side["base_link"].fail("unknown link '" + model.base_link + "'");
+  if (!urdf->getLink(model.tip_link)) side["tip_link"].fail("unknown link '" + model.tip_link + "'");
+
+  // The chain: walk from the tip up to the base.
+  std::vector<urdf::JointConstSharedPtr> chain;
+  for (auto link = urdf->getLink(model.tip_link); link->name != model.base_link;) {
+    auto joint = link->parent_joint;
+    if (!joint) side["tip_link"].fail("link '" + model.tip_link + "' is not below base link '" + model.base_link + "'");
+    chain.insert(chain.begin(), joint);
+    link = urdf->getLink(joint->parent_link_name);
+  }
+  std::set<std::string> chain_joints;
+  for (const auto& j : chain) chain_joints.insert(j->name);
+
+  // Every link below the base: which body carries it, and where. Depth-first from the base.
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    int body;
+    Eigen::Isometry3d in_body;
+  };
+  std::vector<Pending> stack{{urdf->getLink(model.base_link), -1, Eigen::Isometry3d::Identity()}};
+  std::map<std::string, int> joint_body;
+  // Bodies must follow chain order, so create them first.
+  for (const auto& j : chain) {
+    if (j->type == urdf::Joint::FIXED) continue;
+    if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS)
+      throw_input_error(urdf_file, "joint '" + j->name + "'", "type not supported (revolute, continuous or fixed only)");
+    if (model.dof() >= kMaxJoints)
+      throw_input_error(urdf_file, "joint '" + j->name + "'", "chain has more than " + std::to_string(kMaxJoints) + " moving joints");
+    Body b;
+    b.joint_name = j->name;
+    b.link_name = j->child_link_name;
+    Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+    if (!(axis.norm() > 1e-9)) throw_input_error(urdf_file, "joint '" + j->name + "'.axis", "zero axis");
+    b.axis = axis.normalized();
+    if (j->type == urdf::Joint::REVOLUTE) {
+      if (!j->limits) throw_input_error(urdf_file, "joint '" + j->name + "'", "revolute joint without <limit>");
+      b.limits.lower = j->limits->lower;
+      b.limits.upper = j->limits->upper;
+      if (!(b.limits.lower < b.limits.upper))
+        throw_input_error(urdf_file, "joint '" + j->name + "'.limit", "lower must be below upper");
+    } else {
+      b.limits.lower = -std::numeric_limits<double>::infinity();
+      b.limits.upper = std::numeric_limits<double>::infinity();
+    }
+    if (!j->limits || !(j->limits->velocity > 0.0) || !(j->limits->effort > 0.0))
+      throw_input_error(urdf_file, "joint '" + j->name + "'.limit", "velocity and effort limits must be positive");
+    b.limits.velocity = j->limits->velocity;
+    b.limits.effort = j->limits->effort;
+    joint_body[j->name] = model.dof();
+    model.bodies.push_back(b);
+  }
+  if (model.dof() == 0) throw_input_error(urdf_file, "", "no moving joint between '" + model.base_link + "' and '" + model.tip_link + "'");
+
+  while (!stack.empty()) {
+    Pending p = stack.back();
+    stack.pop_back();
+    model.links.push_back({p.link->name, p.body, p.in_body});
+    for (const auto& joint : p.link->child_joints) {
+      auto child = urdf->getLink(joint->child_link_name);
+      Eigen::Isometry3d origin = p.in_body * to_iso(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        stack.push_back({child, p.body, origin});
+      } else if (chain_joints.count(joint->name)) {
+        Body& b = model.bodies[joint_body[joint->name]];
+        b.origin_rotation = origin.linear();
+        b.origin_translation = origin.translation();
+        stack.push_back({child, joint_body[joint->name], Eigen::Isometry3d::Identity()});
+      } else {
+        throw_input_error(urdf_file, "joint '" + joint->name + "'",
+                          "moving joint off the '" + model.base_link + "' -> '" + model.tip_link + "' chain (serial chains only)");
+      }
+    }
+  }
+
+  // Lump every link's inertia into its body (parallel-axis theorem), in the body frame.
+  for (const LinkFrame& lf : model.links) {
+    auto link = urdf->getLink(lf.name);
+    if (lf.body < 0 || !link->inertial || link->inertial->mass <= 0.0) continue;
+    const auto& in = *link->inertial;
+    Eigen::Isometry3d pose = lf.in_body * to_iso(in.origin);
+    Eigen::Matrix3d local;
+    local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    Eigen::Matrix3d rotated = pose.linear() * local * pose.linear().transpose();
+    Body& b = model.bodies[lf.body];
+    double m_new = b.mass + in.mass;
+    Eigen::Vector3d com_new = (b.mass * b.com + in.mass * pose.translation()) / m_new;
+    auto shift = [](double m, const Eigen::Vector3d& d) {
+      return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    };
+    b.inertia_com = b.inertia_com + shift(b.mass, b.com - com_new) + rotated + shift(in.mass, pose.translation() - com_new);
+    b.mass = m_new;
+    b.com = com_new;
+  }
+
+  // Acceleration limits: per joint name, or 'default'.
+  YamlField acc = side["acceleration_limits"];
+  for (Body& b : model.bodies) {
+    std::string key = acc.has(b.joint_name) ? b.joint_name : "default";
+    if (!acc.has(key)) acc.fail("no limit for joint '" + b.joint_name + "' and no 'default'");
+    b.limits.acceleration = acc[key].as_number();
+    if (!(b.limits.acceleration > 0.0)) acc[key].fail("must be positive");
+  }
+  for (const std::string& k : acc.keys())
+    if (k != "default" && model.joint_index(k) < 0) acc[k].fail("unknown joint '" + k + "'");
+
+  YamlField tcp = side["tcp"];
+  std::string tcp_link = tcp["link"].as_string();
+  model.tcp_link = model.link_index(tcp_link);
+  if (model.tcp_link < 0) tcp["link"].fail("unknown link '" + tcp_link + "'");
+  model.tcp_point = tcp.has("point") ? tcp["point"].as_vec3() : Eigen::Vector3d::Zero();
+  model.tcp_body = model.links[model.tcp_link].body;
+  model.tcp_in_body = model.links[model.tcp_link].in_body * model.tcp_point;
+  model.tcp_speed_limit = tcp["speed_limit"].as_number();
+  if (!(model.tcp_speed_limit > 0.0)) tcp["speed_limit"].fail("must be positive");
+
+  read_shapes(side, model);
+  if (!model.files.srdf.empty()) read_srdf(model.files.srdf, model);
+  build_pairs(model);
+  return model;
+}
+
+int RobotModel::link_index(const std::string& n) const {
+  for (std::size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::joint_index(const std::string& n) const {
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    if (bodies[i].joint_name == n) return static_cast<int>(i);
+  return -1;
+}
+
+#define KNOTSPAN_LIMIT_VECTOR(fn, expr)       \
+  JointVector RobotModel::fn() const {        \
+    JointVector v(dof());                     \
+    for (int i = 0; i < dof(); ++i) v[i] = expr; \
+    return v;                                 \
+  }
+KNOTSPAN_LIMIT_VECTOR(lower, bodies[i].limits.lower)
+KNOTSPAN_LIMIT_VECTOR(upper, bodies[i].limits.upper)
+KNOTSPAN_LIMIT_VECTOR(velocity_limit, bodies[i].limits.velocity)
+KNOTSPAN_LIMIT_VECTOR(acceleration_limit, bodies[i].limits.acceleration)
+KNOTSPAN_LIMIT_VECTOR(effort_limit, bodies[i].limits.effort)
+#undef KNOTSPAN_LIMIT_VECTOR
+
+std::vector<std::string> RobotModel::joint_names() const {
+  std::vector<std::string> n;
+  for (const Body& b : bodies) n.push_back(b.joint_name);
+  return n;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,90 @@
+#pragma once
+// The immutable robot: a serial chain of revolute joints read from URDF + side file + SRDF.
+// Nothing here is UR5e-specific; every number comes from the three files.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace knotspan {
+
+// Compile-time bound on the chain length so that per-sample kinematics live in fixed-size storage.
+constexpr int kMaxJoints = 8;
+using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
+constexpr int kMaxShapes = 16;  // collision shapes per robot, for fixed-size per-sample storage
+
+struct JointLimits {
+  double lower = 0.0, upper = 0.0;  // rad
+  double velocity = 0.0;            // rad/s
+  double acceleration = 0.0;        // rad/s^2 (side file)
+  double effort = 0.0;              // N m
+};
+
+// One moving body: the child link of a joint, with every link welded to it lumped in.
+struct Body {
+  std::string joint_name;
+  std::string link_name;
+  Eigen::Matrix3d origin_rotation = Eigen::Matrix3d::Identity();  // parent body frame -> joint frame
+  Eigen::Vector3d origin_translation = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint (= child body) frame
+  double mass = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();                  // in the body frame
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();          // about the com, body frame axes
+  JointLimits limits;
+};
+
+// Any URDF link: attached rigidly to a body (-1 = the chain's base link frame).
+struct LinkFrame {
+  std::string name;
+  int body = -1;
+  Eigen::Isometry3d in_body = Eigen::Isometry3d::Identity();
+};
+
+// A collision primitive: segment p1-p2 swept by radius, fixed to a body (a sphere has p1 == p2).
+struct CollisionShape {
+  std::string name;
+  std::string link_name;
+  int link = -1;
+  int body = -1;
+  Eigen::Vector3d p1 = Eigen::Vector3d::Zero(), p2 = Eigen::Vector3d::Zero();  // in the body frame
+  double radius = 0.0;
+  bool self_only = false;  // checked against the robot itself, not the scene
+  bool is_sphere = false;
+};
+
+struct RobotFiles {
+  std::string urdf, side, srdf;  // side and srdf empty: <urdf stem>.collision.yaml, srdf from the side file
+};
+
+class RobotModel {
+ public:
+  // Throws InputError naming the file and field for any bad input.
+  static RobotModel load(const RobotFiles& files);
+  static RobotModel load(const std::string& urdf_path) { return load(RobotFiles{urdf_path, "", ""}); }
+
+  int dof() const { return static_cast<int>(bodies.size()); }
+  int link_index(const std::string& name) const;  // -1 if absent
+  int joint_index(const std::string& name) const;
+  JointVector lower() const, upper() const, velocity_limit() const, acceleration_limit() const, effort_limit() const;
+  std::vector<std::string> joint_names() const;
+
+  std::string name;
+  RobotFiles files;  // as resolved
+  std::string base_link, tip_link;
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // world <- base link; set from the scene
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);      // world frame
+  std::vector<Body> bodies;
+  std::vector<LinkFrame> links;
+  int tcp_link = -1;
+  Eigen::Vector3d tcp_point = Eigen::Vector3d::Zero();  // in the tcp link frame
+  int tcp_body = -1;
+  Eigen::Vector3d tcp_in_body = Eigen::Vector3d::Zero();
+  double tcp_speed_limit = 0.0;
+  std::vector<CollisionShape> shapes;
+  std::vector<int> external_shapes;                   // indices of shapes checked against the scene
+  std::vector<std::pair<int, int>> self_pairs;        // shape index pairs checked against each other
+  std::vector<std::pair<std::string, std::string>> disabled_link_pairs;  // from the SRDF
+};
+
+}  // namespace knotspan

@@ -1,0 +1,101 @@
+#include "planner/scene/scene.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "planner/util/errors.hpp"
+#include "planner/util/yaml_reader.hpp"
+
+namespace knotspan {
+
+const char* kind_name(ObstacleKind k) {
+  switch (k) {
+    case ObstacleKind::kBox: return "box";
+    case ObstacleKind::kSphere: return "sphere";
+    case ObstacleKind::kCapsule: return "capsule";
+  }
+  return "?";
+}
+
+void update_bound(Obstacle& o) {
+  switch (o.kind) {
+    case ObstacleKind::kBox:
+      o.bound_center = o.box.center;
+      o.bound_radius = o.box.half_extents.norm();
+      break;
+    case ObstacleKind::kSphere:
+      o.bound_center = o.sphere.center;
+      o.bound_radius = o.sphere.radius;
+      break;
+    case ObstacleKind::kCapsule:
+      o.bound_center = 0.5 * (o.capsule.a + o.capsule.b);
+      o.bound_radius = 0.5 * (o.capsule.b - o.capsule.a).norm() + o.capsule.radius;
+      break;
+  }
+}
+
+int Scene::obstacle_index(const std::string& n) const {
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (obstacles[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+double non_negative(const YamlField& f) {
+  double v = f.as_number();
+  if (v < 0.0) f.fail("must not be negative (got " + std::to_string(v) + ")");
+  return v;
+}
+}  // namespace
+
+Scene Scene::load(const std::string& file) {
+  YamlField root = YamlField::load_file(file);
+  Scene scene;
+  scene.file = file;
+  scene.name = root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
+  if (root.has("robot")) {
+    YamlField robot = root["robot"];
+    if (robot.has("urdf")) {
+      std::filesystem::path p(robot["urdf"].as_string());
+      scene.robot_urdf = p.is_absolute() ? p.string() : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+    }
+    if (robot.has("base")) {
+      YamlField base = robot["base"];
+      scene.base_pose.translation() = base["position"].as_vec3();
+      if (base.has("rotation")) scene.base_pose.linear() = base["rotation"].as_rotation();
+    }
+  }
+  YamlField list = root["obstacles"];
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    YamlField f = list.at(i);
+    Obstacle o;
+    o.name = f["name"].as_string();
+    if (!names.insert(o.name).second) f["name"].fail("duplicate obstacle name '" + o.name + "'");
+    std::string type = f["type"].as_string();
+    if (type == "box") {
+      o.kind = ObstacleKind::kBox;
+      o.box.center = f["center"].as_vec3();
+      o.box.half_extents = f["half_extents"].as_vec3();
+      for (int k = 0; k < 3; ++k)
+        if (o.box.half_extents[k] < 0.0) f["half_extents"].fail("must not be negative");
+      o.box.rotation = f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
+    } else if (type == "sphere") {
+      o.kind = ObstacleKind::kSphere;
+      o.sphere.center = f["center"].as_vec3();
+      o.sphere.radius = non_negative(f["radius"]);
+    } else if (type == "capsule") {
+      o.kind = ObstacleKind::kCapsule;
+      o.capsule.a = f["p1"].as_vec3();
+      o.capsule.b = f["p2"].as_vec3();
+      o.capsule.radius = non_negative(f["radius"]);
+    } else {
+      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere or capsule)");
+    }
+    update_bound(o);
+    scene.obstacles.push_back(o);
+  }
+  return scene;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,41 @@
+#pragma once
+// The environment: named obstacles in the world and where the robot's base stands.
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "planner/geometry/shapes.hpp"
+
+namespace knotspan {
+
+enum class ObstacleKind { kBox, kSphere, kCapsule };
+
+struct Obstacle {
+  std::string name;
+  ObstacleKind kind = ObstacleKind::kBox;
+  Box box;
+  Sphere sphere;
+  Capsule capsule;
+  // Bounding sphere for the broad phase.
+  Eigen::Vector3d bound_center = Eigen::Vector3d::Zero();
+  double bound_radius = 0.0;
+};
+
+struct Scene {
+  std::string name;
+  std::string file;       // where it was loaded from
+  std::string robot_urdf; // resolved path of the robot the scene names (may be empty)
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
+  std::vector<Obstacle> obstacles;
+
+  // Throws InputError naming the file and field.
+  static Scene load(const std::string& file);
+  int obstacle_index(const std::string& name) const;
+};
+
+// Fills the bounding sphere of an obstacle from its shape.
+void update_bound(Obstacle& o);
+
+const char* kind_name(ObstacleKind k);
+
+}  // namespace knotspan

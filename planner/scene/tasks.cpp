@@ -1,0 +1,115 @@
+#include "planner/scene/tasks.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "planner/util/errors.hpp"
+#include "planner/util/yaml_reader.hpp"
+
+namespace knotspan {
+
+BoundaryState BoundaryState::at_rest(const JointVector& q) {
+  BoundaryState s;
+  s.q = q;
+  s.qd = JointVector::Zero(q.size());
+  s.qdd = JointVector::Zero(q.size());
+  return s;
+}
+
+namespace {
+
+JointVector read_vector(const YamlField& f, const std::vector<int>& order, int dof) {
+  std::vector<double> v = f.as_numbers();
+  if (static_cast<int>(v.size()) != dof)
+    f.fail("expected " + std::to_string(dof) + " joint values, got " + std::to_string(v.size()));
+  JointVector out(dof);
+  for (int i = 0; i < dof; ++i) out[order[i]] = v[i];
+  return out;
+}
+
+BoundaryState read_state(const YamlField& f, const std::vector<int>& order, int dof) {
+  if (f.is_sequence()) return BoundaryState::at_rest(read_vector(f, order, dof));
+  BoundaryState s = BoundaryState::at_rest(read_vector(f["q"], order, dof));
+  if (f.has("qd")) s.qd = read_vector(f["qd"], order, dof);
+  if (f.has("qdd")) s.qdd = read_vector(f["qdd"], order, dof);
+  return s;
+}
+
+}  // namespace
+
+void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file, const std::string& what) {
+  for (int i = 0; i < robot.dof(); ++i) {
+    const JointLimits& l = robot.bodies[i].limits;
+    const std::string& j = robot.bodies[i].joint_name;
+    auto bad = [&](const char* part, double v, const std::string& why) {
+      std::ostringstream os;
+      os << part << " of " << j << " = " << v << " " << why;
+      throw_input_error(file, what, os.str());
+    };
+    if (!std::isfinite(s.q[i])) bad("position", s.q[i], "is not finite");
+    if (!std::isfinite(s.qd[i])) bad("velocity", s.qd[i], "is not finite");
+    if (!std::isfinite(s.qdd[i])) bad("acceleration", s.qdd[i], "is not finite");
+    if (s.q[i] < l.lower || s.q[i] > l.upper)
+      bad("position", s.q[i], "is outside [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) + "]");
+    if (std::abs(s.qd[i]) > l.velocity) bad("velocity", s.qd[i], "exceeds the limit " + std::to_string(l.velocity));
+    if (std::abs(s.qdd[i]) > l.acceleration)
+      bad("acceleration", s.qdd[i], "exceeds the limit " + std::to_string(l.acceleration));
+  }
+}
+
+TaskSet TaskSet::load(const std::string& file, const RobotModel& robot) {
+  YamlField root = YamlField::load_file(file);
+  TaskSet set;
+  set.file = file;
+  const int dof = robot.dof();
+  YamlField jf = root["joints"];
+  std::vector<int> order;
+  for (std::size_t i = 0; i < jf.size(); ++i) {
+    std::string n = jf.at(i).as_string();
+    int idx = robot.joint_index(n);
+    if (idx < 0) jf.at(i).fail("joint '" + n + "' is not a joint of robot '" + robot.name + "'");
+    set.joints.push_back(n);
+    order.push_back(idx);
+  }
+  if (static_cast<int>(order.size()) != dof)
+    jf.fail("lists " + std::to_string(order.size()) + " joints, the robot has " + std::to_string(dof));
+  std::map<std::string, BoundaryState> states;
+  if (root.has("states")) {
+    YamlField sf = root["states"];
+    for (const std::string& k : sf.keys()) states[k] = read_state(sf[k], order, dof);
+  }
+  YamlField tf = root["tasks"];
+  for (std::size_t i = 0; i < tf.size(); ++i) {
+    YamlField t = tf.at(i);
+    Task task;
+    task.name = t.has("name") ? t["name"].as_string() : "task" + std::to_string(i);
+    for (const char* end : {"start", "goal"}) {
+      YamlField e = t[end];
+      BoundaryState s;
+      std::string label;
+      if (e.is_scalar()) {
+        label = e.as_string();
+        auto it = states.find(label);
+        if (it == states.end()) e.fail("unknown state '" + label + "'");
+        s = it->second;
+      } else {
+        s = read_state(e, order, dof);
+        label = task.name + "." + end;
+      }
+      check_state(robot, s, file, e.path());
+      if (std::string(end) == "start") {
+        task.start = s;
+        task.start_name = label;
+      } else {
+        task.goal = s;
+        task.goal_name = label;
+      }
+    }
+    set.tasks.push_back(task);
+  }
+  if (set.tasks.empty()) tf.fail("no tasks");
+  return set;
+}
+
+}  // namespace knotspan

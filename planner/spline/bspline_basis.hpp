@@ -1,0 +1,30 @@
+#pragma once
+// Clamped uniform B-spline basis on u in [0, 1]: knots, span lookup, and the p+1 non-zero basis functions with
+// their first and second u-derivatives at any u.
+#include <vector>
+
+namespace knotspan {
+
+class BSplineBasis {
+ public:
+  // degree >= 3 (so that acceleration is continuous); num_control >= degree + 1.
+  BSplineBasis(int degree, int num_control);
+
+  int degree() const { return p_; }
+  int num_control() const { return K_; }
+  int num_spans() const { return K_ - p_; }
+  const std::vector<double>& knots() const { return knots_; }
+
+  // Index of the knot span holding u (u = 1 belongs to the last span). Clamps u to [0, 1].
+  int span(double u) const;
+
+  // Non-zero basis values at u: control points first .. first + degree. Each output holds degree + 1 values;
+  // d1/d2 may be null. Derivatives are with respect to u.
+  int evaluate(double u, double* d0, double* d1, double* d2) const;
+
+ private:
+  int p_, K_;
+  std::vector<double> knots_;
+};
+
+}  // namespace knotspan

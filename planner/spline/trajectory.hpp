@@ -1,0 +1,31 @@
+#pragma once
+// A joint-space trajectory q(t) = sum_k c_k B_k(t / T), and the boundary control points that pin q, qd, qdd at
+// both ends.
+#include <Eigen/Core>
+
+#include "planner/scene/tasks.hpp"
+#include "planner/spline/bspline_basis.hpp"
+
+namespace knotspan {
+
+struct SplineTrajectory {
+  BSplineBasis basis{5, 16};
+  double duration = 1.0;     // T, seconds
+  Eigen::MatrixXd control;   // num_control x dof
+
+  int dof() const { return static_cast<int>(control.cols()); }
+  // State at time t in [0, T] (clamped). Any output may be null.
+  void evaluate(double t, double* q, double* qd, double* qdd) const;
+};
+
+// The first three and last three control points of every joint, as functions of T: rows 0..2 are c_0..c_2,
+// rows 3..5 are c_{K-3}..c_{K-1}. Their T-derivatives are non-zero when a boundary velocity or
+// acceleration is non-zero (q'(u) = T qd(t), q''(u) = T^2 qdd(t)).
+struct BoundaryControl {
+  Eigen::MatrixXd value;  // 6 x dof
+  Eigen::MatrixXd d_dT;   // 6 x dof
+};
+BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& start, const BoundaryState& goal,
+                                 double T);
+
+}  // namespace knotspan

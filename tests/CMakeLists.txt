@@ -1,0 +1,28 @@
+# One GoogleTest executable per test folder; every folder's test_*.cpp files go into it.
+include(GoogleTest)
+set(KNOTSPAN_SOURCE_DIR_DEF KNOTSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(knotspan_test_folder folder)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT _srcs)
+    return()
+  endif()
+  set(_exe test_${folder})
+  add_executable(${_exe} ${_srcs} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+  target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${_exe} PRIVATE ${KNOTSPAN_SOURCE_DIR_DEF}
+    KNOTSPAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_link_libraries(${_exe} PRIVATE knotspan_planner GTest::gtest_main fcl ${ARGN})
+  gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+knotspan_test_folder(geometry)
+knotspan_test_folder(robot mujoco::mujoco)
+knotspan_test_folder(scene)
+knotspan_test_folder(spline)
+knotspan_test_folder(problem)
+knotspan_test_folder(solve)
+if(TARGET knotspan_sim)
+  knotspan_test_folder(sim knotspan_sim)
+endif()
+knotspan_test_folder(cli)
