@@ -1,0 +1,51 @@
+#pragma once
+// The constraint function the solver sees: values g(z) <= 0 and, on request, the Jacobian dg/dz.
+// One implementation per gradient strategy of the paper (plus `analytic`), all over the same problem.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "planner/problem/evaluation.hpp"
+
+namespace knotspan {
+
+enum class Method { kBaseline, kSpdup1, kSpdup2, kSpdup3 };
+
+Method parse_method(const std::string& name);  // throws InputError naming the value
+const char* method_name(Method m);
+std::vector<Method> all_methods();
+
+struct ConstraintTimers {
+  double constraint_s = 0.0;  // computing values
+  double gradient_s = 0.0;    // computing the Jacobian
+  long evaluations = 0;       // calls from the solver (N_eval)
+};
+
+class ConstraintFunction {
+ public:
+  virtual ~ConstraintFunction() = default;
+  virtual int num_rows() const = 0;
+  // values: num_rows(); jacobian: num_rows() x N_z row-major, or null for values only.
+  virtual void evaluate(const double* z, double* values, double* jacobian) = 0;
+  // For a row of the solver's vector: which sample and which row within the sample it stands for at the last
+  // evaluation (used to report the worst constraint).
+  virtual void locate(int row, int& sample, int& row_in_sample) const = 0;
+  const Evaluation& last() const { return eval_; }
+  ConstraintTimers timers;
+
+ protected:
+  ConstraintFunction(const TrajectoryProblem& problem, const LimitSet& limits) : problem_(problem), limits_(limits) {
+    eval_.resize(problem);
+  }
+  const TrajectoryProblem& problem_;
+  const LimitSet& limits_;
+  Evaluation eval_;
+};
+
+std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& problem,
+                                                             const LimitSet& limits);
+
+// Forward-difference step of every finite difference (z entries are radians and seconds of order 1).
+constexpr double kFiniteDifferenceStep = 1e-7;
+
+}  // namespace knotspan

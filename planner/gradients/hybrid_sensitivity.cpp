@@ -1,0 +1,116 @@
+#include "planner/gradients/hybrid_sensitivity.hpp"
+
+#include <cmath>
+
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/robot/dynamics.hpp"
+
+namespace knotspan {
+
+namespace {
+inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
+}  // namespace
+
+void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
+                        const SampleValues& v, const Families& need, RowSensitivity& out) {
+  const RowLayout& L = problem.layout();
+  const int n = L.dof, R = L.rows();
+  const SampleContext& ctx = problem.context();
+  const RobotModel& robot = problem.robot();
+  out.dq.setZero(R, n);
+  out.dqd.setZero(R, n);
+  out.dqdd.setZero(R, n);
+  // Closed form for the decoupled rows (eqs. 14-16).
+  for (int j = 0; j < n; ++j) {
+    out.dq(L.q(j), j) = 2.0 * sign(s.q[j] - 0.5 * (lim.q_lower[j] + lim.q_upper[j])) / (lim.q_upper[j] - lim.q_lower[j]);
+    if (!std::isfinite(lim.q_lower[j]) || !std::isfinite(lim.q_upper[j])) out.dq(L.q(j), j) = 0.0;
+    out.dqd(L.qd(j), j) = sign(s.qd[j]) / lim.qd_max[j];
+    out.dqdd(L.qdd(j), j) = sign(s.qdd[j]) / lim.qdd_max[j];
+  }
+  if (!need.any()) return;
+
+  // dg/dy of the coupled rows: the differences are taken on the physical values y, which are smooth.
+  std::array<double, kMaxJoints> dg_dtau;
+  for (int i = 0; i < n; ++i) dg_dtau[i] = sign(v.tau[i]) / lim.tau_max[i];
+  const double dg_dtcp = 2.0 * sign(v.tcp_speed - 0.5 * lim.tcp_max) / lim.tcp_max;
+  const double h = kFiniteDifferenceStep, inv_h = 1.0 / h;
+
+  SampleState p = s;
+  SampleValues w;
+  std::array<double, kMaxJoints> tau;
+  const Families q_fam = need;
+  for (int j = 0; j < n; ++j) {
+    // q_j: every coupled family.
+    p.q[j] = s.q[j] + h;
+    evaluate_values_near(ctx, p, v, q_fam, w);
+    p.q[j] = s.q[j];
+    if (need.torque)
+      for (int i = 0; i < n; ++i) out.dq(L.tau(i), j) = dg_dtau[i] * (w.tau[i] - v.tau[i]) * inv_h;
+    if (need.tcp) out.dq(L.tcp(), j) = dg_dtcp * (w.tcp_speed - v.tcp_speed) * inv_h;
+    if (need.self && v.self.pair >= 0) out.dq(L.self(), j) = -(w.self.distance - v.self.distance) * inv_h;
+    if (need.external)
+      for (int e = 0; e < L.n_external; ++e)
+        if (v.external[e].obstacle >= 0)
+          out.dq(L.external(e), j) = -(w.external[e].distance - v.external[e].distance) * inv_h;
+    // qd_j: torque (Coriolis) and TCP speed; FK is unchanged so it is reused.
+    if (need.torque || need.tcp) {
+      p.qd[j] = s.qd[j] + h;
+      if (need.torque) {
+        rnea(robot, p.q.data(), p.qd.data(), p.qdd.data(), tau.data());
+        for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
+      }
+      if (need.tcp) {
+        const double speed = tcp_velocity(robot, v.fs, p.qd.data()).norm();
+        out.dqd(L.tcp(), j) = dg_dtcp * (speed - v.tcp_speed) * inv_h;
+      }
+      p.qd[j] = s.qd[j];
+    }
+    // qdd_j: torque only.
+    if (need.torque) {
+      p.qdd[j] = s.qdd[j] + h;
+      rnea(robot, p.q.data(), p.qd.data(), p.qdd.data(), tau.data());
+      for (int i = 0; i < n; ++i) out.dqdd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
+      p.qdd[j] = s.qdd[j];
+    }
+  }
+}
+
+void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& b, const SampleState& s,
+                           const Eigen::MatrixXd& dC_dT, double T, RowSensitivity& out) {
+  const int n = problem.dof(), p = problem.basis().degree();
+  for (int j = 0; j < n; ++j) {
+    double d0 = 0, d1 = 0, d2 = 0;
+    for (int r = 0; r <= p; ++r) {
+      const double c = dC_dT(b.first + r, j);
+      d0 += c * b.b0[r];
+      d1 += c * b.b1[r];
+      d2 += c * b.b2[r];
+    }
+    out.dq_dT[j] = d0;
+    out.dqd_dT[j] = -s.qd[j] / T + d1 / T;
+    out.dqdd_dT[j] = -2.0 * s.qdd[j] / T + d2 / (T * T);
+  }
+}
+
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T, const RowSensitivity& sens,
+                    int r, double* jac) {
+  const RowLayout& L = problem.layout();
+  const int n = L.dof, p = problem.basis().degree();
+  const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
+  // Decoupled rows depend on one joint only.
+  const int j_begin = r < 3 * n ? r % n : 0;
+  const int j_end = r < 3 * n ? j_begin + 1 : n;
+  double dT = 0.0;
+  for (int j = j_begin; j < j_end; ++j) {
+    const double a = sens.dq(r, j), bd = sens.dqd(r, j) * inv_t, c = sens.dqdd(r, j) * inv_t2;
+    for (int k = 0; k <= p; ++k) {
+      const int cp = b.first + k;
+      if (!problem.is_mutable(cp)) continue;
+      jac[problem.z_index(j, cp)] = a * b.b0[k] + bd * b.b1[k] + c * b.b2[k];
+    }
+    dT += sens.dq(r, j) * sens.dq_dT[j] + sens.dqd(r, j) * sens.dqd_dT[j] + sens.dqdd(r, j) * sens.dqdd_dT[j];
+  }
+  jac[problem.t_index()] = dT;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,76 @@
+// `spdup1`: the baseline's finite differences, computed only where B-spline local support and joint
+// separability allow a non-zero (eq. 9): perturbing c_{k,j} re-evaluates only the samples whose p + 1
+// non-zero basis functions include k, and only joint j's kinematic rows plus the coupled rows.
+#include <algorithm>
+
+#include "planner/gradients/pointwise.hpp"
+#include "planner/gradients/stopwatch.hpp"
+#include "planner/gradients/strategies.hpp"
+
+namespace knotspan {
+
+namespace {
+
+class Spdup1 final : public PointwiseConstraints {
+ public:
+  Spdup1(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) {
+    scratch_.resize(p);
+    g1_.resize(p.rows_per_sample());
+  }
+
+  void evaluate(const double* z, double* values, double* jac) override {
+    ++timers.evaluations;
+    evaluate_values_only(z, values);
+    if (!jac) return;
+    ScopedTimer t(timers.gradient_s);
+    const int m = num_rows(), nz = problem_.num_z(), R = problem_.rows_per_sample(), n = problem_.dof();
+    const int p = problem_.basis().degree();
+    const RowLayout& L = problem_.layout();
+    const double h = kFiniteDifferenceStep;
+    std::fill(jac, jac + static_cast<std::ptrdiff_t>(m) * nz, 0.0);
+    auto at = [&](int sample, int row, int col) -> double& {
+      return jac[(static_cast<std::ptrdiff_t>(sample) * R + row) * nz + col];
+    };
+
+    // T moves every sample: a full re-evaluation, as in the baseline.
+    const int tc = problem_.t_index();
+    std::copy(z, z + nz, z_.begin());
+    z_[tc] = z[tc] + h;
+    knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+    for (int i = 0; i < problem_.num_samples(); ++i)
+      for (int r = 0; r < R; ++r) at(i, r, tc) = (scratch_.g(r, i) - eval_.g(r, i)) / h;
+
+    Eigen::MatrixXd& C = eval_.C;
+    SampleState s;
+    SampleValues v;
+    for (int j = 0; j < n; ++j) {
+      for (int k = 3; k <= problem_.basis().num_control() - 4; ++k) {
+        const int col = problem_.z_index(j, k);
+        const double saved = C(k, j);
+        C(k, j) = saved + h;
+        for (int i = 0; i < problem_.num_samples(); ++i) {
+          const SampleBasis& b = problem_.samples()[i];
+          if (k < b.first || k > b.first + p) continue;
+          problem_.sample_state(C, eval_.T, b, s);
+          evaluate_values(problem_.context(), s, v);
+          constraint_rows(problem_.context(), limits_, s, v, g1_.data());
+          for (int r : {L.q(j), L.qd(j), L.qdd(j)}) at(i, r, col) = (g1_[r] - eval_.g(r, i)) / h;
+          for (int r = L.tau(0); r < R; ++r) at(i, r, col) = (g1_[r] - eval_.g(r, i)) / h;
+        }
+        C(k, j) = saved;
+      }
+    }
+  }
+
+ private:
+  std::vector<double> z_, g1_;
+  Evaluation scratch_;
+};
+
+}  // namespace
+
+std::unique_ptr<ConstraintFunction> make_spdup1(const TrajectoryProblem& p, const LimitSet& l) {
+  return std::make_unique<Spdup1>(p, l);
+}
+
+}  // namespace knotspan

@@ -1,0 +1,24 @@
+#include "planner/problem/evaluation.hpp"
+
+namespace knotspan {
+
+void Evaluation::resize(const TrajectoryProblem& problem) {
+  const int n = problem.num_samples();
+  states.resize(n);
+  values.resize(n);
+  g.resize(problem.rows_per_sample(), n);
+}
+
+void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out) {
+  if (static_cast<int>(out.states.size()) != problem.num_samples()) out.resize(problem);
+  out.T = z[problem.t_index()];
+  problem.control_points(z, out.C, &out.dC_dT);
+  const SampleContext& ctx = problem.context();
+  for (int i = 0; i < problem.num_samples(); ++i) {
+    problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);
+    evaluate_values(ctx, out.states[i], out.values[i]);
+    constraint_rows(ctx, limits, out.states[i], out.values[i], out.g.col(i).data());
+  }
+}
+
+}  // namespace knotspan

@@ -1,0 +1,24 @@
+#pragma once
+// One full constraint evaluation of z: control points, the state at every sample, the physical values and the
+// normalised rows. Buffers are sized once per problem and reused (no allocation per evaluation).
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/problem/trajectory_problem.hpp"
+
+namespace knotspan {
+
+struct Evaluation {
+  double T = 0.0;
+  Eigen::MatrixXd C, dC_dT;
+  std::vector<SampleState> states;
+  std::vector<SampleValues> values;
+  Eigen::MatrixXd g;  // rows_per_sample x num_samples: column i holds sample i's rows
+
+  void resize(const TrajectoryProblem& problem);
+  const double* rows(int sample) const { return g.data() + static_cast<std::ptrdiff_t>(sample) * g.rows(); }
+};
+
+void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out);
+
+}  // namespace knotspan

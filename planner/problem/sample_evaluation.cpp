@@ -1,0 +1,73 @@
+#include "planner/problem/sample_evaluation.hpp"
+
+#include <cmath>
+
+#include "planner/robot/dynamics.hpp"
+
+namespace knotspan {
+
+namespace {
+
+// Eq. (6): 2 |y - m| / r - 1, with m the midpoint and r the range. Infinite ranges never bind.
+inline double bound_row(double y, double lower, double upper) {
+  if (!std::isfinite(lower) || !std::isfinite(upper)) return -1.0;
+  return 2.0 * std::abs(y - 0.5 * (lower + upper)) / (upper - lower) - 1.0;
+}
+
+inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
+
+}  // namespace
+
+double bound_row_derivative(double y, double lower, double upper) {
+  if (!std::isfinite(lower) || !std::isfinite(upper)) return 0.0;
+  return 2.0 * sign(y - 0.5 * (lower + upper)) / (upper - lower);
+}
+
+void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
+  const RobotModel& robot = *ctx.robot;
+  forward_kinematics(robot, s.q.data(), v.fs);
+  rnea(robot, s.q.data(), s.qd.data(), s.qdd.data(), v.tau.data());
+  v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+  world_shapes(robot, v.fs, v.shapes);
+  v.self = self_distance(robot, v.shapes);
+  for (int e = 0; e < ctx.layout.n_external; ++e)
+    v.external[e] = nearest_obstacle(v.shapes[robot.external_shapes[e]], *ctx.scene, ctx.backend);
+}
+
+void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,
+                          const Families& which, SampleValues& v) {
+  const RobotModel& robot = *ctx.robot;
+  const bool geometry = which.tcp || which.self || which.external;
+  if (geometry) forward_kinematics(robot, s.q.data(), v.fs);
+  if (which.torque) rnea(robot, s.q.data(), s.qd.data(), s.qdd.data(), v.tau.data());
+  if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+  if (which.self || which.external) world_shapes(robot, v.fs, v.shapes);
+  if (which.self && ref.self.pair >= 0) {
+    const auto& [i, j] = robot.self_pairs[ref.self.pair];
+    v.self = {distance_value(v.shapes[i], v.shapes[j]), ref.self.pair};
+  }
+  if (which.external) {
+    for (int e = 0; e < ctx.layout.n_external; ++e) {
+      const int k = ref.external[e].obstacle;
+      if (k < 0) continue;
+      v.external[e] = {obstacle_distance(v.shapes[robot.external_shapes[e]], ctx.scene->obstacles[k], ctx.backend), k};
+    }
+  }
+}
+
+void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const SampleState& s, const SampleValues& v,
+                     double* g) {
+  const RowLayout& L = ctx.layout;
+  for (int j = 0; j < L.dof; ++j) {
+    g[L.q(j)] = bound_row(s.q[j], lim.q_lower[j], lim.q_upper[j]);
+    g[L.qd(j)] = std::abs(s.qd[j]) / lim.qd_max[j] - 1.0;
+    g[L.qdd(j)] = std::abs(s.qdd[j]) / lim.qdd_max[j] - 1.0;
+    g[L.tau(j)] = std::abs(v.tau[j]) / lim.tau_max[j] - 1.0;
+  }
+  g[L.tcp()] = bound_row(v.tcp_speed, 0.0, lim.tcp_max);
+  g[L.self()] = ctx.robot->self_pairs.empty() ? -1.0 : lim.self_min_m - v.self.distance;
+  for (int e = 0; e < L.n_external; ++e)
+    g[L.external(e)] = v.external[e].obstacle < 0 ? -1.0 : lim.external_min_m[e] - v.external[e].distance;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,53 @@
+#pragma once
+// Everything about one sample point: the physical quantities y (tau, TCP speed, distances) from (q, qd, qdd),
+// and the normalised constraint rows g(y) <= 0. One FK per sample is shared by RNEA's caller, the Jacobian and
+// every distance query.
+#include <array>
+
+#include "planner/problem/limits.hpp"
+#include "planner/robot/collision.hpp"
+
+namespace knotspan {
+
+struct SampleState {
+  std::array<double, kMaxJoints> q{}, qd{}, qdd{};
+};
+
+// Raw physical values at one sample.
+struct SampleValues {
+  FrameState fs;
+  ShapeArray shapes;
+  std::array<double, kMaxJoints> tau{};
+  double tcp_speed = 0.0;
+  SelfDistance self;
+  std::array<NearestObstacle, kMaxShapes> external{};
+};
+
+// Context the evaluation needs (no ownership).
+struct SampleContext {
+  const RobotModel* robot;
+  const Scene* scene;
+  RowLayout layout;
+  DistanceBackend backend = DistanceBackend::kFast;
+};
+
+// Full evaluation: FK, RNEA, TCP speed, worst self pair, nearest obstacle per external shape.
+void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v);
+
+// Re-evaluates only the families selected, reusing the nearest obstacle / worst self pair of `reference`
+// (the paper's hybrid rule: a perturbation re-queries only the nearest obstacle).
+struct Families {
+  bool torque = false, tcp = false, self = false, external = false;
+  bool any() const { return torque || tcp || self || external; }
+};
+void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& reference,
+                          const Families& which, SampleValues& v);
+
+// g rows (layout.rows() values) from the values and limits.
+void constraint_rows(const SampleContext& ctx, const LimitSet& limits, const SampleState& s, const SampleValues& v,
+                     double* g);
+
+// Derivative dg/dy of each row with respect to its own physical quantity (eq. 13; sign(0) = 0 as in the paper).
+double bound_row_derivative(double y, double lower, double upper);
+
+}  // namespace knotspan

@@ -1,0 +1,179 @@
+#include "planner/problem/trajectory_problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "planner/robot/dynamics.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+
+namespace {
+
+BSplineBasis make_basis(const ProblemOptions& o) {
+  if (o.degree < 3) throw_input_error("", "degree", "must be at least 3 (got " + std::to_string(o.degree) + ")");
+  if (o.num_control < std::max(o.degree + 1, 7))
+    throw_input_error("", "K", "must be at least " + std::to_string(std::max(o.degree + 1, 7)) + " for degree " +
+                                   std::to_string(o.degree) + " (got " + std::to_string(o.num_control) + ")");
+  if (o.samples_per_span < 1)
+    throw_input_error("", "samples per span", "must be positive (got " + std::to_string(o.samples_per_span) + ")");
+  if (!(o.solver_limit_scale > 0.0 && o.solver_limit_scale <= 1.0))
+    throw_input_error("", "solver limit scale", "must be in (0, 1]");
+  if (!(o.safety_margin_m >= 0.0) || !(o.solver_clearance_margin_m >= 0.0))
+    throw_input_error("", "clearance margin", "must not be negative");
+  return BSplineBasis(o.degree, o.num_control);
+}
+
+}  // namespace
+
+TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start,
+                                     const BoundaryState& goal, const ProblemOptions& options)
+    : robot_(&robot), scene_(&scene), options_(options), basis_(make_basis(options)), start_(start), goal_(goal) {
+  const int n = robot.dof();
+  if (start.q.size() != n || start.qd.size() != n || start.qdd.size() != n)
+    throw_input_error("", "start", "expected " + std::to_string(n) + " joint values");
+  if (goal.q.size() != n || goal.qd.size() != n || goal.qdd.size() != n)
+    throw_input_error("", "goal", "expected " + std::to_string(n) + " joint values");
+  check_state(robot, start, "", "start");
+  check_state(robot, goal, "", "goal");
+  context_ = SampleContext{&robot, &scene, RowLayout{n, static_cast<int>(robot.external_shapes.size())}, options.backend};
+
+  const int spans = basis_.num_spans(), per = options.samples_per_span;
+  for (int s = 0; s < spans; ++s)
+    for (int k = 0; k < per; ++k) samples_.push_back(basis_at((s + (k + 0.5) / per) / spans));
+
+  // True limits.
+  LimitSet& t = true_limits_;
+  t.q_lower = robot.lower();
+  t.q_upper = robot.upper();
+  t.qd_max = robot.velocity_limit();
+  t.qdd_max = robot.acceleration_limit();
+  t.tau_max = robot.effort_limit();
+  t.tcp_max = robot.tcp_speed_limit;
+  t.self_min_m = options.safety_margin_m;
+  t.external_min_m.fill(options.safety_margin_m);
+
+  // Solver limits: tightened, but never tighter than what the boundary states already need.
+  LimitSet& s = solver_limits_;
+  s = t;
+  const double k = options.solver_limit_scale;
+  JointVector tau0(n), tau1(n);
+  rnea(robot, start.q.data(), start.qd.data(), start.qdd.data(), tau0.data());
+  rnea(robot, goal.q.data(), goal.qd.data(), goal.qdd.data(), tau1.data());
+  for (int j = 0; j < n; ++j) {
+    s.qd_max[j] = std::max({k * t.qd_max[j], std::abs(start.qd[j]), std::abs(goal.qd[j])});
+    s.qdd_max[j] = std::max({k * t.qdd_max[j], std::abs(start.qdd[j]), std::abs(goal.qdd[j])});
+    s.tau_max[j] = std::max({k * t.tau_max[j], 1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
+  }
+  s.tcp_max = k * t.tcp_max;
+  const ClearanceReport c0 = clearance(robot, scene, start.q.data(), options.backend);
+  const ClearanceReport c1 = clearance(robot, scene, goal.q.data(), options.backend);
+  auto fit = [&](double boundary, double& solver_min, double& true_min, const std::string& what) {
+    const double wanted = options.safety_margin_m + options.solver_clearance_margin_m;
+    if (boundary >= wanted) {
+      solver_min = wanted;
+      return;
+    }
+    std::ostringstream os;
+    os.precision(3);
+    if (boundary < options.safety_margin_m) {
+      true_min = boundary;
+      solver_min = boundary;
+      os << what << ": boundary clearance " << boundary * 1e3 << " mm is below the safety margin; requiring "
+         << boundary * 1e3 << " mm";
+    } else {
+      solver_min = options.safety_margin_m + 0.5 * (boundary - options.safety_margin_m);
+      os << what << ": boundary clearance " << boundary * 1e3 << " mm is inside the solver margin; solver uses "
+         << solver_min * 1e3 << " mm";
+    }
+    notes_.push_back(os.str());
+  };
+  if (!robot.self_pairs.empty())
+    fit(std::min(c0.self.distance, c1.self.distance), s.self_min_m, t.self_min_m, "self-collision");
+  for (int e = 0; e < context_.layout.n_external; ++e)
+    fit(std::min(c0.external[e].distance, c1.external[e].distance), s.external_min_m[e], t.external_min_m[e],
+        robot.shapes[robot.external_shapes[e]].name);
+}
+
+SampleBasis TrajectoryProblem::basis_at(double u) const {
+  SampleBasis b;
+  b.u = u;
+  b.first = basis_.evaluate(u, b.b0.data(), b.b1.data(), b.b2.data());
+  b.span = b.first;  // for a clamped basis the span index equals the first non-zero control point
+  return b;
+}
+
+void TrajectoryProblem::control_points(const double* z, Eigen::MatrixXd& C, Eigen::MatrixXd* dC_dT) const {
+  const int K = basis_.num_control(), n = dof();
+  const double T = z[t_index()];
+  BoundaryControl bc = boundary_control(basis_, start_, goal_, T);
+  C.resize(K, n);
+  for (int j = 0; j < n; ++j) {
+    for (int r = 0; r < 3; ++r) {
+      C(r, j) = bc.value(r, j);
+      C(K - 3 + r, j) = bc.value(3 + r, j);
+    }
+    for (int k = 3; k <= K - 4; ++k) C(k, j) = z[z_index(j, k)];
+  }
+  if (dC_dT) {
+    dC_dT->setZero(K, n);
+    for (int j = 0; j < n; ++j)
+      for (int r = 0; r < 3; ++r) {
+        (*dC_dT)(r, j) = bc.d_dT(r, j);
+        (*dC_dT)(K - 3 + r, j) = bc.d_dT(3 + r, j);
+      }
+  }
+}
+
+SplineTrajectory TrajectoryProblem::trajectory(const double* z) const {
+  SplineTrajectory t;
+  t.basis = basis_;
+  t.duration = z[t_index()];
+  control_points(z, t.control);
+  return t;
+}
+
+std::vector<double> TrajectoryProblem::z_from(const SplineTrajectory& traj) const {
+  std::vector<double> z(num_z());
+  for (int j = 0; j < dof(); ++j)
+    for (int k = 3; k <= basis_.num_control() - 4; ++k) z[z_index(j, k)] = traj.control(k, j);
+  z[t_index()] = traj.duration;
+  return z;
+}
+
+void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const SampleBasis& b, SampleState& s) const {
+  const int n = dof(), p = basis_.degree();
+  const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
+  for (int j = 0; j < n; ++j) {
+    double v0 = 0, v1 = 0, v2 = 0;
+    for (int r = 0; r <= p; ++r) {
+      const double c = C(b.first + r, j);
+      v0 += c * b.b0[r];
+      v1 += c * b.b1[r];
+      v2 += c * b.b2[r];
+    }
+    s.q[j] = v0;
+    s.qd[j] = v1 * inv_t;
+    s.qdd[j] = v2 * inv_t2;
+  }
+}
+
+std::string TrajectoryProblem::row_name(int row) const {
+  const RowLayout& L = layout();
+  const RowFamily f = row_family(L, row);
+  std::string name = family_name(f);
+  switch (f) {
+    case RowFamily::kPosition: return name + "[" + robot_->bodies[row].joint_name + "]";
+    case RowFamily::kVelocity: return name + "[" + robot_->bodies[row - L.dof].joint_name + "]";
+    case RowFamily::kAcceleration: return name + "[" + robot_->bodies[row - 2 * L.dof].joint_name + "]";
+    case RowFamily::kTorque: return name + "[" + robot_->bodies[row - 3 * L.dof].joint_name + "]";
+    case RowFamily::kTcpSpeed:
+    case RowFamily::kSelfCollision: return name;
+    case RowFamily::kCollision:
+      return name + "[" + robot_->shapes[robot_->external_shapes[row - L.self() - 1]].name + "]";
+  }
+  return name;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,95 @@
+#include "planner/solve/feasibility.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace knotspan {
+
+namespace {
+
+struct Check {
+  const TrajectoryProblem& problem;
+  const LimitSet& limits;
+  FeasibilityReport& report;
+  double worst_excess = -std::numeric_limits<double>::infinity();
+  bool true_ok = true;
+  bool paper_ok = true;
+
+  void sample(const SplineTrajectory& traj, double u, bool planning) {
+    const SampleContext& ctx = problem.context();
+    const RowLayout& L = ctx.layout;
+    const double t = u * traj.duration;
+    SampleState s;
+    traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+    SampleValues v;
+    evaluate_values(ctx, s, v);
+    std::vector<double> g(L.rows());
+    constraint_rows(ctx, limits, s, v, g.data());
+    for (int r = 0; r < L.rows(); ++r) {
+      if (!std::isfinite(g[r])) {
+        report.finite = false;
+        true_ok = paper_ok = false;
+        continue;
+      }
+      const RowFamily fam = row_family(L, r);
+      const bool clearance = L.is_collision(r);
+      double clear = 0.0, required = 0.0;
+      if (clearance) {
+        clear = r == L.self() ? v.self.distance : v.external[r - L.self() - 1].distance;
+        required = r == L.self() ? limits.self_min_m : limits.external_min_m[r - L.self() - 1];
+        if (!std::isfinite(clear)) continue;  // no pair / no obstacle
+      }
+      const double excess = clearance ? (required - clear) - kClearanceTolerance : g[r] - kRowTolerance;
+      if (excess > 0.0) true_ok = false;
+      if (planning && (clearance ? clear < -0.01 : g[r] > 0.01)) paper_ok = false;
+      auto [it, fresh] = report.family_worst.emplace(family_name(fam), clearance ? clear : g[r]);
+      if (!fresh) it->second = clearance ? std::min(it->second, clear) : std::max(it->second, g[r]);
+      if (clearance)
+        report.min_clearance_m = std::min(report.min_clearance_m, clear);
+      else
+        report.max_violation = std::max(report.max_violation, g[r]);
+      // Normalise the clearance excess to be comparable with rows: 1 cm of penetration ~ a 100 % overshoot.
+      const double score = clearance ? excess * 100.0 : excess;
+      if (score > worst_excess) {
+        worst_excess = score;
+        WorstConstraint& w = report.worst;
+        w.name = problem.row_name(r);
+        w.time_s = t;
+        w.is_clearance = clearance;
+        w.value = clearance ? clear : g[r];
+        w.obstacle.clear();
+        const RobotModel& robot = problem.robot();
+        if (r == L.self() && v.self.pair >= 0) {
+          const auto& [a, b] = robot.self_pairs[v.self.pair];
+          w.obstacle = robot.shapes[a].name + " vs " + robot.shapes[b].name;
+        } else if (r > L.self()) {
+          const int k = v.external[r - L.self() - 1].obstacle;
+          if (k >= 0) w.obstacle = problem.scene().obstacles[k].name;
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj, int refine) {
+  FeasibilityReport report;
+  report.max_violation = -std::numeric_limits<double>::infinity();
+  report.min_clearance_m = std::numeric_limits<double>::infinity();
+  Check check{problem, problem.true_limits(), report};
+  if (!(traj.duration > 0.0) || !std::isfinite(traj.duration) || !traj.control.allFinite()) {
+    report.finite = false;
+    report.worst.name = "non-finite trajectory";
+    return report;
+  }
+  for (const SampleBasis& b : problem.samples()) check.sample(traj, b.u, true);
+  const int fine = problem.num_samples() * refine;
+  for (int k = 0; k <= fine; ++k) check.sample(traj, static_cast<double>(k) / fine, false);
+  report.success = check.true_ok && report.finite;
+  report.success_paper = check.paper_ok && report.finite;
+  return report;
+}
+
+}  // namespace knotspan

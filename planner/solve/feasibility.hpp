@@ -1,0 +1,35 @@
+#pragma once
+// The success verdict of a plan, judged against the TRUE limits at the planning samples and at a finer
+// re-sampling (so a violation cannot hide between samples); the paper's looser verdict is kept for comparison.
+#include <map>
+#include <string>
+
+#include "planner/problem/trajectory_problem.hpp"
+
+namespace knotspan {
+
+struct WorstConstraint {
+  std::string name;      // e.g. "torque[elbow_joint]" or "collision[wrist_3]"
+  std::string obstacle;  // for collision rows: the nearest obstacle (or the self pair)
+  double time_s = 0.0;
+  double value = 0.0;  // normalised row (<= 0 feasible) or, for clearances, the clearance in metres
+  bool is_clearance = false;
+};
+
+struct FeasibilityReport {
+  bool success = false;        // true limits, planning samples and fine re-sampling
+  bool success_paper = false;  // paper: normalised <= 0.01 and clearance >= -0.01 m at the planning samples
+  bool finite = true;          // no NaN/inf anywhere
+  double max_violation = 0.0;  // max normalised kinematic/dynamic row (<= 0 feasible)
+  double min_clearance_m = 0.0;
+  std::map<std::string, double> family_worst;  // per family: max normalised row, or min clearance (m)
+  WorstConstraint worst;                       // the row closest to (or furthest past) its limit
+};
+
+// Tolerances of the verdict: rounding on normalised rows, 0.1 mm on clearances.
+constexpr double kRowTolerance = 1e-9;
+constexpr double kClearanceTolerance = 1e-4;
+
+FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj, int refine = 10);
+
+}  // namespace knotspan

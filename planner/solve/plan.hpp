@@ -1,0 +1,57 @@
+#pragma once
+// What a planning request asks for and what it returns (the types the CLI, the benchmark and tests share).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/solve/feasibility.hpp"
+
+namespace knotspan {
+
+enum class GuessMode { kPaper, kDefault };
+GuessMode parse_guess(const std::string& name);
+const char* guess_name(GuessMode g);
+
+struct SolverOptions {
+  Method method = Method::kSpdup3;
+  int max_evaluations = 400;   // NLopt maxeval: SQP iterations including line-search points
+  double time_limit_s = 20.0;  // per solve
+  double ftol_rel = 1e-6;
+  double xtol_rel = 1e-6;
+  double constraint_tol = 1e-9;
+  double min_duration_s = 0.02;
+  double max_duration_s = 120.0;
+  // Bound control points by the joint limits (by the convex-hull property the whole spline then respects them).
+  bool bound_control_points = true;
+};
+
+struct PlanOptions {
+  SolverOptions solver;
+  GuessMode guess = GuessMode::kDefault;
+  std::uint64_t seed = 1;
+  int restarts = 8;  // default mode: further attempts from perturbed guesses when one fails
+};
+
+struct PlanStats {
+  long n_eval = 0;
+  double compute_s = 0.0;     // wall time of the whole plan() call
+  double constraint_s = 0.0;  // computing constraint values
+  double gradient_s = 0.0;    // computing Jacobians
+  double solver_s = 0.0;      // everything else (SQP, guesses, verdicts)
+  int attempts = 0;
+  std::string solver_status;  // NLopt's last result
+};
+
+struct Plan {
+  bool success = false;
+  bool success_paper = false;
+  SplineTrajectory trajectory;
+  std::vector<double> z;
+  PlanStats stats;
+  FeasibilityReport check;
+  std::string failure_reason;      // empty on success
+  std::vector<std::string> notes;  // e.g. margins reduced because a boundary state is close to an obstacle
+};
+
+}  // namespace knotspan

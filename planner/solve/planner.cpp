@@ -1,0 +1,200 @@
+#include "planner/solve/planner.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlopt.hpp>
+
+#include "planner/solve/initial_guess.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+
+GuessMode parse_guess(const std::string& name) {
+  if (name == "paper") return GuessMode::kPaper;
+  if (name == "default") return GuessMode::kDefault;
+  throw_input_error("", "guess", "unknown initial-guess mode '" + name + "' (paper or default)");
+}
+
+const char* guess_name(GuessMode g) { return g == GuessMode::kPaper ? "paper" : "default"; }
+
+namespace {
+
+struct Callback {
+  ConstraintFunction* fn;
+  int t_index;
+  std::string nonfinite;  // cause, when a NaN/inf was about to reach the solver
+  std::vector<double> best_feasible;
+  double best_T = std::numeric_limits<double>::infinity();
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  const int t = static_cast<Callback*>(data)->t_index;
+  if (grad) {
+    std::fill(grad, grad + n, 0.0);
+    grad[t] = 1.0;
+  }
+  return x[t];
+}
+
+void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+  auto* cb = static_cast<Callback*>(data);
+  cb->fn->evaluate(x, result, grad);
+  double worst = -std::numeric_limits<double>::infinity();
+  for (unsigned i = 0; i < m; ++i) {
+    if (!std::isfinite(result[i])) {
+      int sample = 0, row = 0;
+      cb->fn->locate(static_cast<int>(i), sample, row);
+      cb->nonfinite = "non-finite constraint value (row " + std::to_string(row) + " at sample " + std::to_string(sample) + ")";
+      throw nlopt::forced_stop();
+    }
+    worst = std::max(worst, result[i]);
+  }
+  if (grad)
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m) * n; ++i)
+      if (!std::isfinite(grad[i])) {
+        cb->nonfinite = "non-finite constraint gradient";
+        throw nlopt::forced_stop();
+      }
+  // SLSQP's last iterate is not always its best: remember the shortest point that met every solver row.
+  if (worst <= 0.0 && x[cb->t_index] < cb->best_T) {
+    cb->best_T = x[cb->t_index];
+    cb->best_feasible.assign(x, x + n);
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int nz = problem.num_z();
+  auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
+  const int m = fn->num_rows();
+
+  std::vector<double> lower(nz, -HUGE_VAL), upper(nz, HUGE_VAL);
+  if (o.bound_control_points)
+    for (int j = 0; j < problem.dof(); ++j)
+      for (int k = 3; k <= problem.basis().num_control() - 4; ++k) {
+        lower[problem.z_index(j, k)] = problem.solver_limits().q_lower[j];
+        upper[problem.z_index(j, k)] = problem.solver_limits().q_upper[j];
+      }
+  lower[problem.t_index()] = o.min_duration_s;
+  upper[problem.t_index()] = o.max_duration_s;
+  for (int i = 0; i < nz; ++i) {
+    if (!std::isfinite(z[i])) z[i] = 0.0;
+    z[i] = std::clamp(z[i], lower[i], upper[i]);
+  }
+
+  Plan plan;
+  Callback cb{fn.get(), problem.t_index(), "", {}, std::numeric_limits<double>::infinity()};
+  nlopt::opt opt(nlopt::LD_SLSQP, nz);
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(objective, &cb);
+  opt.add_inequality_mconstraint(constraints, &cb, std::vector<double>(m, o.constraint_tol));
+  opt.set_maxeval(o.max_evaluations);
+  opt.set_maxtime(o.time_limit_s);
+  opt.set_ftol_rel(o.ftol_rel);
+  opt.set_xtol_rel(o.xtol_rel);
+  double f = 0.0;
+  try {
+    plan.stats.solver_status = nlopt_result_to_string(static_cast<nlopt_result>(opt.optimize(z, f)));
+  } catch (const nlopt::roundoff_limited&) {
+    plan.stats.solver_status = "ROUNDOFF_LIMITED";
+  } catch (const nlopt::forced_stop&) {
+    plan.stats.solver_status = "FORCED_STOP";
+  } catch (const std::exception& e) {
+    plan.stats.solver_status = std::string("FAILURE: ") + e.what();
+  }
+  if (!cb.nonfinite.empty()) {
+    plan.failure_reason = cb.nonfinite;
+  } else {
+    plan.z = z;
+    plan.trajectory = problem.trajectory(z.data());
+    plan.check = check_feasibility(problem, plan.trajectory);
+    if (!plan.check.success && !cb.best_feasible.empty() && cb.best_feasible != z) {
+      SplineTrajectory alt = problem.trajectory(cb.best_feasible.data());
+      FeasibilityReport alt_check = check_feasibility(problem, alt);
+      if (alt_check.success) {
+        plan.z = cb.best_feasible;
+        plan.trajectory = alt;
+        plan.check = alt_check;
+      }
+    }
+    plan.success = plan.check.success;
+    plan.success_paper = plan.check.success_paper;
+    if (!plan.success) {
+      const WorstConstraint& w = plan.check.worst;
+      plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
+                            " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") + " at t = " +
+                            std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+    }
+  }
+  plan.notes = problem.notes();
+  plan.stats.n_eval = fn->timers.evaluations;
+  plan.stats.constraint_s = fn->timers.constraint_s;
+  plan.stats.gradient_s = fn->timers.gradient_s;
+  plan.stats.attempts = 1;
+  plan.stats.compute_s = seconds_since(t0);
+  plan.stats.solver_s = std::max(0.0, plan.stats.compute_s - plan.stats.constraint_s - plan.stats.gradient_s);
+  return plan;
+}
+
+namespace {
+void accumulate(PlanStats& total, const PlanStats& s) {
+  total.n_eval += s.n_eval;
+  total.constraint_s += s.constraint_s;
+  total.gradient_s += s.gradient_s;
+  total.attempts += s.attempts;
+  total.solver_status = s.solver_status;
+}
+}  // namespace
+
+Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanStats total;
+  Plan result;
+  auto finish = [&](Plan p) {
+    accumulate(total, p.stats);
+    p.stats = total;
+    p.stats.compute_s = seconds_since(t0);
+    p.stats.solver_s = std::max(0.0, p.stats.compute_s - p.stats.constraint_s - p.stats.gradient_s);
+    return p;
+  };
+  if (options.guess == GuessMode::kPaper) return finish(solve(problem, options.solver, paper_guess(problem, options.seed)));
+
+  const double T0 = duration_estimate(problem);
+  const std::vector<double> line = straight_line_guess(problem, T0);
+  result = solve(problem, options.solver, line);
+  std::mt19937_64 rng(options.seed);
+  for (int r = 1; r <= options.restarts && !result.success; ++r) {
+    accumulate(total, result.stats);
+    std::vector<double> z = perturbed_guess(problem, line, 0.2 * r, rng);
+    z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
+    result = solve(problem, options.solver, z);
+  }
+  return finish(result);
+}
+
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> z = previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof()
+                              ? problem.z_from(previous)
+                              : straight_line_guess(problem, duration_estimate(problem));
+  Plan p = solve(problem, options.solver, z);
+  if (p.success) return p;
+  Plan fallback = plan(problem, options);
+  fallback.stats.n_eval += p.stats.n_eval;
+  fallback.stats.attempts += 1;
+  fallback.stats.compute_s = seconds_since(t0);
+  return fallback;
+}
+
+}  // namespace knotspan

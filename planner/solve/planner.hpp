@@ -1,0 +1,17 @@
+#pragma once
+// Time-optimal planning by SQP (NLopt's SLSQP): min T s.t. g(z) <= 0.
+#include "planner/solve/plan.hpp"
+
+namespace knotspan {
+
+// One SLSQP run from z0.
+Plan solve(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0);
+
+// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from perturbed
+// guesses until one succeeds (the first success is returned; see README).
+Plan plan(const TrajectoryProblem& problem, const PlanOptions& options);
+
+// Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous);
+
+}  // namespace knotspan
