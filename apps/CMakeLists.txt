@@ -1,6 +1,7 @@
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(APP_SOURCES)
   add_executable(knotspan ${APP_SOURCES})
+  target_compile_definitions(knotspan PRIVATE KNOTSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(knotspan PRIVATE knotspan_planner CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
   if(TARGET knotspan_sim)
     target_link_libraries(knotspan PRIVATE knotspan_sim)

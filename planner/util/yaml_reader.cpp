@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -55,6 +56,11 @@ std::string YamlField::as_string() const {
 double YamlField::as_number() const {
   if (!node_.IsScalar()) fail("expected a number");
   const std::string& s = node_.Scalar();
+  // YAML spells non-finite floats .nan / .inf, which std::stod does not read.
+  std::string lower;
+  for (char c : s) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+    fail("expected a finite number, got '" + s + "'");
   std::size_t used = 0;
   double v = 0.0;
   try {

@@ -1,0 +1,254 @@
+#include "bench_runs.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "plot.hpp"
+#include "planner/io/trajectory_io.hpp"
+#include "planner/solve/planner.hpp"
+
+namespace knotspan::cli {
+
+std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
+  // splitmix64 of a packed key: independent streams per (task, run), reproducible from the one seed.
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(task) * 1000003ULL + static_cast<std::uint64_t>(run);
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c) {
+  struct Job {
+    std::string method;
+    int task, run;
+  };
+  std::vector<Job> jobs;
+  for (const std::string& m : c.methods)
+    for (int t : c.tasks)
+      for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r});
+  std::vector<BenchRow> rows(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex progress;
+  std::size_t done = 0;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const Job& j = jobs[i];
+      const Task& task = tasks.tasks[j.task];
+      TrajectoryProblem problem(world.robot, world.scene, task.start, task.goal, c.problem);
+      PlanOptions o = c.plan;
+      o.solver.method = parse_method(j.method);
+      o.guess = c.guess;
+      o.seed = run_seed(c.seed, j.task, j.run);
+      Plan p = plan(problem, o);
+      BenchRow& row = rows[i];
+      row = {j.method, j.task, j.run, o.seed, p.success, p.success_paper, p.stats.compute_s, p.stats.gradient_s,
+             p.stats.constraint_s, p.stats.solver_s, p.stats.n_eval, p.trajectory.duration, p.check.max_violation,
+             p.check.min_clearance_m,
+             o.solver.method == Method::kSpdup3 ? problem.num_spans() * problem.rows_per_sample()
+                                                : problem.num_samples() * problem.rows_per_sample()};
+      std::lock_guard<std::mutex> lock(progress);
+      ++done;
+      const int width = 40, filled = static_cast<int>(width * done / jobs.size());
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ", std::string(filled, '#').c_str(),
+                   std::string(width - filled, ' ').c_str(), done, jobs.size(), j.method.c_str(), j.task, j.run,
+                   p.success ? "ok" : "fail", p.stats.compute_s);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, c.threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+  return rows;
+}
+
+void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+  std::ostringstream os;
+  os << "method,task,run,seed,success,success_paper,compute_s,gradient_s,constraint_s,solver_s,n_eval,duration_s,"
+        "max_violation,min_clearance_m\n";
+  os.precision(9);
+  for (const BenchRow& r : rows)
+    os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << "," << r.success_paper << ","
+       << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << "," << r.solver_s << "," << r.n_eval << ","
+       << r.duration_s << "," << r.max_violation << "," << r.min_clearance_m << "\n";
+  write_file_atomically(path, os.str());
+}
+
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(pos);
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
+}
+
+struct MethodStats {
+  std::vector<double> compute, duration_ok;
+  double gradient = 0, constraint = 0, solver = 0, n_eval = 0;
+  int n = 0, ok = 0, ok_paper = 0, rows = 0;
+};
+
+std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
+  std::map<std::string, MethodStats> s;
+  for (const BenchRow& r : rows) {
+    MethodStats& m = s[r.method];
+    m.compute.push_back(r.compute_s);
+    if (r.success) m.duration_ok.push_back(r.duration_s);
+    m.gradient += r.gradient_s;
+    m.constraint += r.constraint_s;
+    m.solver += r.solver_s;
+    m.n_eval += r.n_eval;
+    ++m.n;
+    m.ok += r.success;
+    m.ok_paper += r.success_paper;
+    m.rows = r.rows;
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string machine_description() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  int cores = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0 && model == "unknown CPU") model = line.substr(line.find(':') + 2);
+    if (line.rfind("processor", 0) == 0) ++cores;
+  }
+  return model + ", " + std::to_string(cores) + " logical cores";
+}
+
+std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c, const World& world) {
+  auto stats = collect(rows);
+  std::ostringstream os;
+  os.precision(3);
+  os << "# knotspan benchmark\n\n";
+  os << "- machine: " << machine_description() << "; threads: " << c.threads << "; Release build\n";
+  os << "- scene: " << world.scene.name << ", robot: " << world.robot.name << ", tasks: " << c.tasks.size()
+     << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
+  os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
+     << c.problem.samples_per_span << " samples per span\n";
+  if (c.guess == GuessMode::kPaper)
+    os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, T uniform in [0.1, 2.1] s, one attempt, "
+          "shared by all methods). Differences from the paper's code: control points bounded by the joint limits; the "
+          "solver aims at limits x" << c.problem.solver_limit_scale << " and clearance +"
+       << c.problem.solver_clearance_margin_m * 1e3 << " mm; success is judged against the true limits at the samples "
+          "and 10x between them, clearance >= -0.1 mm (the paper's verdict is the second success column).\n";
+  else
+    os << "- guess: knotspan default (straight joint-space line, T from the limits, up to " << c.plan.restarts
+       << " perturbed restarts)\n";
+  os << "\n| | ";
+  for (const std::string& m : c.methods) os << m << " | ";
+  os << "\n|---|";
+  for (std::size_t i = 0; i < c.methods.size(); ++i) os << "---|";
+  os << "\n";
+  auto row = [&](const std::string& name, auto fn) {
+    os << "| " << name << " | ";
+    for (const std::string& m : c.methods) os << fn(stats[m]) << " | ";
+    os << "\n";
+  };
+  auto share = [](double part, const MethodStats& s) {
+    const double total = s.gradient + s.constraint + s.solver;
+    std::ostringstream o;
+    o.precision(3);
+    o << (total > 0 ? 100.0 * part / total : 0.0) << "% (" << part / std::max(1, s.n) << " s)";
+    return o.str();
+  };
+  row("Gradients", [&](const MethodStats& s) { return share(s.gradient, s); });
+  row("Constraints", [&](const MethodStats& s) { return share(s.constraint, s); });
+  row("SQP and the rest", [&](const MethodStats& s) { return share(s.solver, s); });
+  row("N_eval (mean)", [](const MethodStats& s) { return std::to_string(static_cast<int>(s.n_eval / std::max(1, s.n) + 0.5)); });
+  row("N_con", [](const MethodStats& s) { return std::to_string(s.rows); });
+  auto pct = [](int a, int n) {
+    std::ostringstream o;
+    o.precision(3);
+    o << 100.0 * a / std::max(1, n) << "%";
+    return o.str();
+  };
+  row("success (true limits, 10x re-sampled)", [&](const MethodStats& s) { return pct(s.ok, s.n); });
+  row("success (paper verdict)", [&](const MethodStats& s) { return pct(s.ok_paper, s.n); });
+  row("compute time median [q1, q3] (s)", [](const MethodStats& s) {
+    std::ostringstream o;
+    o.precision(3);
+    o << quantile(s.compute, 0.5) << " [" << quantile(s.compute, 0.25) << ", " << quantile(s.compute, 0.75) << "]";
+    return o.str();
+  });
+  row("compute time p95 (s)", [](const MethodStats& s) {
+    std::ostringstream o;
+    o.precision(3);
+    o << quantile(s.compute, 0.95);
+    return o.str();
+  });
+  row("median duration T of successful runs (s)", [](const MethodStats& s) {
+    std::ostringstream o;
+    o.precision(4);
+    o << quantile(s.duration_ok, 0.5);
+    return o.str();
+  });
+  const bool has_base = stats.count("baseline") > 0;
+  if (has_base) {
+    const double base_med = quantile(stats["baseline"].compute, 0.5);
+    const double base_total = std::max(1e-12, stats["baseline"].gradient + stats["baseline"].constraint + stats["baseline"].solver);
+    row("speedup over baseline (median compute time)", [&](const MethodStats& s) {
+      std::ostringstream o;
+      o.precision(3);
+      o << base_med / std::max(1e-12, quantile(s.compute, 0.5)) << "x";
+      return o.str();
+    });
+    row("speedup over baseline (total compute time)", [&](const MethodStats& s) {
+      std::ostringstream o;
+      o.precision(3);
+      o << base_total / std::max(1e-12, s.gradient + s.constraint + s.solver) << "x";
+      return o.str();
+    });
+  }
+  return os.str();
+}
+
+std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows, const BenchConfig& c) {
+  auto stats = collect(rows);
+  std::ostringstream data, script;
+  const std::string dat = png + ".dat";
+  {
+    std::ofstream out(dat);
+    std::size_t longest = 0;
+    for (const auto& m : c.methods) longest = std::max(longest, stats[m].compute.size());
+    for (std::size_t i = 0; i < longest; ++i) {
+      for (std::size_t k = 0; k < c.methods.size(); ++k) {
+        const auto& v = stats[c.methods[k]].compute;
+        out << (i < v.size() ? std::to_string(v[i]) : std::string("NaN")) << (k + 1 < c.methods.size() ? " " : "\n");
+      }
+    }
+  }
+  script << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
+         << "set output '" << png << "'\n"
+         << "set title 'knotspan: compute time per method (" << rows.size() << " runs)'\n"
+         << "set ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill solid 0.35 border -1\n"
+         << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nunset key\n"
+         << "set xtics (";
+  for (std::size_t k = 0; k < c.methods.size(); ++k) {
+    const MethodStats& s = stats[c.methods[k]];
+    char label[128];
+    std::snprintf(label, sizeof label, "%s\\n%.1f%% success", c.methods[k].c_str(), 100.0 * s.ok / std::max(1, s.n));
+    script << (k ? ", " : "") << "\"" << label << "\" " << k + 1;
+  }
+  script << ")\nset xrange [0.3:" << c.methods.size() + 0.7 << "]\nplot ";
+  for (std::size_t k = 0; k < c.methods.size(); ++k)
+    script << (k ? ", " : "") << "'" << dat << "' using (" << k + 1 << "):" << k + 1 << " lc " << k + 1;
+  script << "\n";
+  std::string err = run_gnuplot(script.str());
+  std::remove(dat.c_str());
+  return err;
+}
+
+}  // namespace knotspan::cli

@@ -1,0 +1,46 @@
+#pragma once
+// The Table I / Fig. 4 benchmark: tasks x runs x methods, optionally on several threads.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+
+namespace knotspan::cli {
+
+struct BenchRow {
+  std::string method;
+  int task = 0, run = 0;
+  std::uint64_t seed = 0;
+  bool success = false, success_paper = false;
+  double compute_s = 0, gradient_s = 0, constraint_s = 0, solver_s = 0;
+  long n_eval = 0;
+  double duration_s = 0, max_violation = 0, min_clearance_m = 0;
+  int rows = 0;  // N_con the solver saw
+};
+
+struct BenchConfig {
+  std::vector<std::string> methods;
+  std::vector<int> tasks;
+  int runs = 3;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  GuessMode guess = GuessMode::kPaper;
+  ProblemOptions problem;
+  PlanOptions plan;
+};
+
+// The seed of one (task, run): shared by every method so that they start from the same guess.
+std::uint64_t run_seed(std::uint64_t seed, int task, int run);
+
+// Rows in (method, task, run) order whatever the thread count. Progress on stderr.
+std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& config);
+
+void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows);
+std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config, const World& world);
+// Box plot of compute time per method with success rates (Fig. 4). Returns "" or the failure reason.
+std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows, const BenchConfig& config);
+
+std::string machine_description();
+
+}  // namespace knotspan::cli

@@ -1,0 +1,168 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "planner/robot/collision.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan::cli {
+
+std::string default_path(const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; }
+
+void ModelArgs::add(CLI::App& app) {
+  app.add_option("--robot", robot, "robot URDF (side file <stem>.collision.yaml next to it)")->capture_default_str();
+  app.add_option("--side", side, "robot side file (capsules, acceleration and TCP limits)");
+  app.add_option("--srdf", srdf, "SRDF with the self-collision filter (default: named by the side file)");
+  app.add_option("--scene", scene, "scene YAML")->capture_default_str();
+}
+
+World load_world(const ModelArgs& a) {
+  World w;
+  w.scene = Scene::load(a.scene);
+  w.robot = RobotModel::load(RobotFiles{a.robot, a.side, a.srdf});
+  w.robot.base_pose = w.scene.base_pose;
+  return w;
+}
+
+void TaskArgs::add(CLI::App& app) {
+  app.add_option("--tasks", tasks, "task YAML")->capture_default_str();
+  app.add_option("--task", task, "task index in the task file")->capture_default_str();
+  app.add_option("--start", start, "start joint positions q1,...,qn (rad), instead of --task");
+  app.add_option("--goal", goal, "goal joint positions q1,...,qn (rad)");
+  app.add_option("--start-velocity", start_velocity, "start joint velocities (rad/s), default 0");
+  app.add_option("--goal-velocity", goal_velocity, "goal joint velocities (rad/s), default 0");
+  app.add_option("--start-acceleration", start_acceleration, "start joint accelerations (rad/s^2), default 0");
+  app.add_option("--goal-acceleration", goal_acceleration, "goal joint accelerations (rad/s^2), default 0");
+}
+
+JointVector parse_joint_list(const std::string& text, int dof, const std::string& flag) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &used);
+    } catch (...) {
+      used = 0;
+    }
+    while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+    if (item.empty() || used != item.size()) throw_input_error("", flag, "'" + item + "' is not a number");
+    if (!std::isfinite(x)) throw_input_error("", flag, "'" + item + "' is not finite");
+    v.push_back(x);
+  }
+  if (static_cast<int>(v.size()) != dof)
+    throw_input_error("", flag, "expected " + std::to_string(dof) + " comma-separated values, got " + std::to_string(v.size()));
+  return Eigen::Map<JointVector>(v.data(), dof);
+}
+
+Task resolve_task(const TaskArgs& a, const RobotModel& robot) {
+  const int n = robot.dof();
+  if (a.start.empty() != a.goal.empty()) throw_input_error("", a.start.empty() ? "--start" : "--goal", "--start and --goal go together");
+  Task t;
+  if (!a.start.empty()) {
+    t.name = "custom";
+    t.start_name = "--start";
+    t.goal_name = "--goal";
+    t.start = BoundaryState::at_rest(parse_joint_list(a.start, n, "--start"));
+    t.goal = BoundaryState::at_rest(parse_joint_list(a.goal, n, "--goal"));
+    if (!a.start_velocity.empty()) t.start.qd = parse_joint_list(a.start_velocity, n, "--start-velocity");
+    if (!a.goal_velocity.empty()) t.goal.qd = parse_joint_list(a.goal_velocity, n, "--goal-velocity");
+    if (!a.start_acceleration.empty()) t.start.qdd = parse_joint_list(a.start_acceleration, n, "--start-acceleration");
+    if (!a.goal_acceleration.empty()) t.goal.qdd = parse_joint_list(a.goal_acceleration, n, "--goal-acceleration");
+    check_state(robot, t.start, "", "--start");
+    check_state(robot, t.goal, "", "--goal");
+    return t;
+  }
+  TaskSet set = TaskSet::load(a.tasks, robot);
+  if (a.task < 0 || a.task >= static_cast<int>(set.tasks.size()))
+    throw_input_error(a.tasks, "--task", std::to_string(a.task) + " is out of range [0, " + std::to_string(set.tasks.size() - 1) + "]");
+  t = set.tasks[a.task];
+  return t;
+}
+
+void check_collision_free(const RobotModel& robot, const Scene& scene, const Task& task) {
+  for (int end = 0; end < 2; ++end) {
+    const BoundaryState& s = end == 0 ? task.start : task.goal;
+    const std::string what = end == 0 ? "start (" + task.start_name + ")" : "goal (" + task.goal_name + ")";
+    ClearanceReport r = clearance(robot, scene, s.q.data());
+    if (r.min_external < 0.0) {
+      const int e = r.min_external_index;
+      std::ostringstream os;
+      os << "is in collision: " << robot.shapes[robot.external_shapes[e]].name << " (link "
+         << robot.shapes[robot.external_shapes[e]].link_name << ") penetrates obstacle '"
+         << scene.obstacles[r.external[e].obstacle].name << "' by " << -r.min_external * 1e3 << " mm";
+      throw_input_error("", what, os.str());
+    }
+    if (r.self.pair >= 0 && r.self.distance < 0.0) {
+      const auto& [a, b] = robot.self_pairs[r.self.pair];
+      std::ostringstream os;
+      os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name << " overlap by "
+         << -r.self.distance * 1e3 << " mm";
+      throw_input_error("", what, os.str());
+    }
+  }
+}
+
+void ProblemArgs::add(CLI::App& app) {
+  app.add_option("--degree", options.degree, "B-spline degree")->capture_default_str();
+  app.add_option("-K,--control-points", options.num_control, "control points per joint")->capture_default_str();
+  app.add_option("--samples-per-span", options.samples_per_span, "constraint samples per knot span")->capture_default_str();
+  app.add_option("--safety-margin", options.safety_margin_m, "required clearance (m)")->capture_default_str();
+  app.add_option("--solver-margin", options.solver_clearance_margin_m, "extra clearance the solver aims for (m)")
+      ->capture_default_str();
+  app.add_option("--limit-scale", options.solver_limit_scale, "solver works against limits times this")->capture_default_str();
+}
+
+void SolverArgs::add(CLI::App& app, bool with_guess) {
+  app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3")->capture_default_str();
+  app.add_option("--seed", options.seed, "random seed")->capture_default_str();
+  app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")->capture_default_str();
+  app.add_option("--max-evaluations", options.solver.max_evaluations, "SLSQP evaluation cap per attempt")->capture_default_str();
+  app.add_option("--time-limit", options.solver.time_limit_s, "time limit per attempt (s)")->capture_default_str();
+  if (with_guess) app.add_option("--guess", guess, "initial guess: default or paper")->capture_default_str();
+}
+
+PlanOptions SolverArgs::resolve() const {
+  PlanOptions o = options;
+  o.solver.method = parse_method(method);
+  o.guess = parse_guess(guess);
+  if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
+  if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
+  if (!(o.solver.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
+  return o;
+}
+
+std::vector<int> parse_index_list(const std::string& text, int count, const std::string& flag) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  std::string item;
+  auto num = [&](const std::string& s) {
+    std::size_t used = 0;
+    int v = -1;
+    try {
+      v = std::stoi(s, &used);
+    } catch (...) {
+      used = 0;
+    }
+    if (s.empty() || used != s.size() || v < 0 || v >= count)
+      throw_input_error("", flag, "'" + s + "' is not an index in [0, " + std::to_string(count - 1) + "]");
+    return v;
+  };
+  while (std::getline(ss, item, ',')) {
+    auto dash = item.find('-');
+    if (dash == std::string::npos) {
+      out.push_back(num(item));
+    } else {
+      int a = num(item.substr(0, dash)), b = num(item.substr(dash + 1));
+      if (b < a) throw_input_error("", flag, "range '" + item + "' is reversed");
+      for (int i = a; i <= b; ++i) out.push_back(i);
+    }
+  }
+  if (out.empty()) throw_input_error("", flag, "empty list");
+  return out;
+}
+
+}  // namespace knotspan::cli

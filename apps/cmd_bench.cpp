@@ -1,0 +1,149 @@
+// `knotspan bench`: the paper's Table I / Fig. 4 benchmark (and, with --micro, the cost of the building blocks).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "bench_runs.hpp"
+#include "planner/util/errors.hpp"
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/io/trajectory_io.hpp"
+#include "planner/robot/dynamics.hpp"
+#include "planner/solve/initial_guess.hpp"
+
+namespace knotspan::cli {
+
+namespace {
+
+// Median over batches of the per-call time (ns) of fn.
+template <typename F>
+double median_ns(int calls_per_batch, F fn) {
+  std::vector<double> t;
+  for (int b = 0; b < 21; ++b) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls_per_batch; ++i) fn(i);
+    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls_per_batch);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions& po) {
+  const RobotModel& r = w.robot;
+  std::mt19937 rng(1);
+  std::vector<JointVector> qs;
+  for (int i = 0; i < 256; ++i) {
+    JointVector q(r.dof());
+    for (int j = 0; j < r.dof(); ++j)
+      q[j] = std::uniform_real_distribution<double>(r.bodies[j].limits.lower, r.bodies[j].limits.upper)(rng);
+    qs.push_back(q);
+  }
+  volatile double sink = 0;
+  FrameState fs;
+  const double fk = median_ns(20000, [&](int i) {
+    forward_kinematics(r, qs[i & 255].data(), fs);
+    sink = sink + fs.p[5].x();
+  });
+  JointVector tau(r.dof());
+  const double rn = median_ns(20000, [&](int i) {
+    rnea(r, qs[i & 255].data(), qs[(i + 1) & 255].data(), qs[(i + 2) & 255].data(), tau.data());
+    sink = sink + tau[0];
+  });
+  std::vector<FrameState> frames(256);
+  for (int i = 0; i < 256; ++i) forward_kinematics(r, qs[i].data(), frames[i]);
+  const double dist = median_ns(5000, [&](int i) {
+    ShapeArray shapes;
+    world_shapes(r, frames[i & 255], shapes);
+    double d = self_distance(r, shapes).distance;
+    for (int e : r.external_shapes) d = std::min(d, nearest_obstacle(shapes[e], w.scene).distance);
+    sink = sink + d;
+  });
+  std::printf("micro-benchmark (median of 21 batches, one thread), %s\n", machine_description().c_str());
+  std::printf("  forward kinematics (%d joints)               %8.1f ns\n", r.dof(), fk);
+  std::printf("  RNEA inverse dynamics                        %8.1f ns\n", rn);
+  std::printf("  robot vs scene distances (%zu shapes x %zu obstacles + %zu self pairs) %8.1f ns\n",
+              r.external_shapes.size(), w.scene.obstacles.size(), r.self_pairs.size(), dist);
+  const Task& t = tasks.tasks[0];
+  TrajectoryProblem p(r, w.scene, t.start, t.goal, po);
+  std::mt19937_64 g(3);
+  std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), 0.2, g);
+  Evaluation ev;
+  const double full = median_ns(200, [&](int) { evaluate(p, p.solver_limits(), z.data(), ev); });
+  std::printf("  one full constraint evaluation (%d samples x %d rows) %8.1f us\n", p.num_samples(), p.rows_per_sample(),
+              full / 1e3);
+  for (Method m : all_methods()) {
+    auto fn = make_constraint_function(m, p, p.solver_limits());
+    std::vector<double> values(fn->num_rows()), jac(static_cast<std::size_t>(fn->num_rows()) * p.num_z());
+    const int calls = m == Method::kBaseline || m == Method::kSpdup1 ? 5 : 50;
+    const double tj = median_ns(calls, [&](int) { fn->evaluate(z.data(), values.data(), jac.data()); });
+    std::printf("  %-8s values + Jacobian (%5d x %d)       %8.3f ms\n", method_name(m), fn->num_rows(), p.num_z(), tj / 1e6);
+  }
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& root, int& exit_code) {
+  auto* cmd = root.add_subcommand("bench", "benchmark the gradient strategies on the kitchen tasks (Table I, Fig. 4)");
+  struct Args {
+    ModelArgs models;
+    std::string tasks_file = default_path("scenes/kitchen_tasks.yaml");
+    std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "0-63", guess = "paper", out = "renders/bench";
+    int runs = 3, threads = 1;
+    std::uint64_t seed = 1;
+    ProblemArgs problem;
+    SolverArgs solver;
+    bool micro = false;
+  };
+  auto a = std::make_shared<Args>();
+  a->models.add(*cmd);
+  a->problem.add(*cmd);
+  cmd->add_option("--tasks-file", a->tasks_file, "task YAML")->capture_default_str();
+  cmd->add_option("--methods", a->methods, "comma-separated strategies")->capture_default_str();
+  cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12")->capture_default_str();
+  cmd->add_option("--runs", a->runs, "runs per task (random guesses)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed of the guesses")->capture_default_str();
+  cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
+  cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")->capture_default_str();
+  cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")->capture_default_str();
+  cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")->capture_default_str();
+  cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")->capture_default_str();
+  cmd->add_option("--time-limit", a->solver.options.solver.time_limit_s, "time limit per attempt (s)")->capture_default_str();
+  cmd->add_flag("--micro", a->micro, "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
+  cmd->callback([a, &exit_code] {
+    World w = load_world(a->models);
+    TaskSet tasks = TaskSet::load(a->tasks_file, w.robot);
+    if (a->micro) {
+      micro_benchmark(w, tasks, a->problem.options);
+      exit_code = kOk;
+      return;
+    }
+    BenchConfig c;
+    std::stringstream ss(a->methods);
+    for (std::string m; std::getline(ss, m, ',');) c.methods.push_back(method_name(parse_method(m)));
+    c.tasks = parse_index_list(a->tasks, static_cast<int>(tasks.tasks.size()), "--tasks");
+    if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
+    if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
+    c.runs = a->runs;
+    c.seed = a->seed;
+    c.threads = a->threads;
+    c.guess = parse_guess(a->guess);
+    c.problem = a->problem.options;
+    c.plan = a->solver.options;
+    TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal, c.problem);
+    std::vector<BenchRow> rows = run_benchmark(w, tasks, c);
+    std::filesystem::create_directories(a->out);
+    write_runs_csv(a->out + "/runs.csv", rows);
+    const std::string md = summary_markdown(rows, c, w);
+    write_file_atomically(a->out + "/summary.md", md);
+    std::string err = plot_compute_time(a->out + "/compute_time.png", rows, c);
+    std::printf("%s\n", md.c_str());
+    std::printf("wrote %s/runs.csv, %s/summary.md%s\n", a->out.c_str(), a->out.c_str(),
+                err.empty() ? (", " + a->out + "/compute_time.png").c_str() : (" (no plot: " + err + ")").c_str());
+    exit_code = kOk;
+  });
+}
+
+}  // namespace knotspan::cli

@@ -1,0 +1,64 @@
+// `knotspan plan` (plan only) and `knotspan plan-and-verify` (plan, verify in MuJoCo, render).
+#include <cstdio>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "plan_run.hpp"
+#include "report.hpp"
+#include "sim_bridge.hpp"
+
+namespace knotspan::cli {
+
+namespace {
+
+int report_plan(const PlanRun& run, const PlanArgs& a, const char* command, const SimOutcome* sim) {
+  RunReport r;
+  r.command = command;
+  r.task_label = run.label;
+  r.method = a.solver.method;
+  r.plan = &run.plan;
+  r.outputs = run.outputs;
+  r.out_dir = run.out_dir;
+  if (sim) {
+    r.verification = sim->summary;
+    r.verification_summary = sim->headline;
+    r.outputs.insert(r.outputs.end(), sim->outputs.begin(), sim->outputs.end());
+  }
+  if (a.json)
+    print_json(r);
+  else
+    print_human(r);
+  if (!run.plan.success) return kNoFeasiblePlan;
+  if (sim && !sim->passed) return kFailedVerification;
+  return kOk;
+}
+
+}  // namespace
+
+void add_plan_commands(CLI::App& root, int& exit_code) {
+  auto* plan = root.add_subcommand("plan", "plan a time-optimal trajectory (no simulation)");
+  auto pa = std::make_shared<PlanArgs>();
+  pa->add(*plan);
+  plan->callback([pa, &exit_code] {
+    auto run = run_plan(*pa);
+    exit_code = report_plan(*run, *pa, "plan", nullptr);
+  });
+
+  auto* pv = root.add_subcommand("plan-and-verify",
+                                 "plan, execute in MuJoCo with torque control, verify between samples, render a video");
+  auto pva = std::make_shared<PlanArgs>();
+  auto sim = std::make_shared<SimArgs>();
+  pva->add(*pv);
+  sim->add(*pv);
+  pv->callback([pva, sim, &exit_code] {
+    auto run = run_plan(*pva);
+    if (!run->plan.success) {
+      exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);
+      return;
+    }
+    SimOutcome outcome = verify_and_render(run->world.robot, run->world.scene, run->plan.trajectory, run->out_dir, *sim);
+    exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);
+  });
+}
+
+}  // namespace knotspan::cli

@@ -1,0 +1,35 @@
+// knotspan: time-optimal B-spline trajectories for robot arms, checked by physics.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "planner/util/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace knotspan::cli;
+  CLI::App app{"knotspan: time-optimal, collision-free B-spline trajectories for robot arms, checked in MuJoCo"};
+  app.require_subcommand(1);
+  int exit_code = kOk;
+  add_info_command(app, exit_code);
+  add_plan_commands(app, exit_code);
+  add_sim_commands(app, exit_code);
+  add_bench_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "knotspan: error: %s (see --help)\n", e.what());
+    return kBadInput;
+  } catch (const knotspan::InputError& e) {
+    std::fprintf(stderr, "knotspan: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "knotspan: internal error: %s\n", e.what());
+    return kInternalError;
+  }
+  return exit_code;
+}

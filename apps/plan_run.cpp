@@ -1,0 +1,49 @@
+#include "plan_run.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "planner/io/trajectory_io.hpp"
+#include "planner/util/errors.hpp"
+#include "planner/solve/planner.hpp"
+
+namespace knotspan::cli {
+
+void PlanArgs::add(CLI::App& app) {
+  models.add(app);
+  task.add(app);
+  problem.add(app);
+  solver.add(app, true);
+  app.add_option("--out", out_dir, "output folder (default renders/<scene>_task<N>)");
+  app.add_flag("--json", json, "print the summary as JSON");
+  app.add_option("--csv-rate", csv_rate_hz, "sampling rate of trajectory.csv (Hz)")->capture_default_str();
+}
+
+std::unique_ptr<PlanRun> run_plan(const PlanArgs& a) {
+  auto run = std::make_unique<PlanRun>();
+  const PlanOptions options = a.solver.resolve();
+  if (!(a.csv_rate_hz > 0.0)) throw_input_error("", "--csv-rate", "must be positive");
+  run->world = load_world(a.models);
+  run->task = resolve_task(a.task, run->world.robot);
+  check_collision_free(run->world.robot, run->world.scene, run->task);
+  run->problem = std::make_unique<TrajectoryProblem>(run->world.robot, run->world.scene, run->task.start, run->task.goal,
+                                                     a.problem.options);
+  const bool custom = !a.task.start.empty();
+  run->label = custom ? "custom task" : "task " + std::to_string(a.task.task) + " (" + run->task.start_name + " -> " +
+                                            run->task.goal_name + ")";
+  run->out_dir = !a.out_dir.empty() ? a.out_dir
+                                    : "renders/" + run->world.scene.name + (custom ? "_custom" : "_task" + std::to_string(a.task.task));
+  std::fprintf(stderr, "knotspan: planning %s with %s ...\n", run->label.c_str(), a.solver.method.c_str());
+  run->plan = plan(*run->problem, options);
+  if (!run->plan.success) return run;
+  std::filesystem::create_directories(run->out_dir);
+  TrajectoryRecord rec{run->plan.trajectory, run->world.robot.joint_names(), run->task.start, run->task.goal,
+                       a.solver.method, run->world.robot.files.urdf, run->world.scene.file, run->label};
+  const std::string json_path = run->out_dir + "/trajectory.json", csv_path = run->out_dir + "/trajectory.csv";
+  write_trajectory_json(json_path, rec, &run->plan);
+  write_trajectory_csv(csv_path, run->plan.trajectory, rec.joint_names, a.csv_rate_hz);
+  run->outputs = {json_path, csv_path};
+  return run;
+}
+
+}  // namespace knotspan::cli

@@ -1,0 +1,191 @@
+#include "planner/io/trajectory_io.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+
+using nlohmann::json;
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw_input_error(path, "", "cannot open for writing");
+    out << text;
+    if (!out) throw_input_error(path, "", "write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+namespace {
+
+json vec(const JointVector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+json state_json(const BoundaryState& s) { return {{"q", vec(s.q)}, {"qd", vec(s.qd)}, {"qdd", vec(s.qdd)}}; }
+
+}  // namespace
+
+void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, const Plan* plan) {
+  const SplineTrajectory& t = r.trajectory;
+  json j;
+  j["format"] = "knotspan-trajectory-1";
+  j["degree"] = t.basis.degree();
+  j["num_control_points"] = t.basis.num_control();
+  j["knots"] = t.basis.knots();
+  j["duration_s"] = t.duration;
+  j["joint_names"] = r.joint_names;
+  json cps = json::object();
+  for (int q = 0; q < t.dof(); ++q) {
+    std::vector<double> c(t.control.rows());
+    for (int k = 0; k < t.control.rows(); ++k) c[k] = t.control(k, q);
+    cps[r.joint_names[q]] = c;
+  }
+  j["control_points"] = cps;
+  j["boundary"] = {{"start", state_json(r.start)}, {"goal", state_json(r.goal)}};
+  j["method"] = r.method;
+  j["robot"] = r.robot_urdf;
+  j["scene"] = r.scene_file;
+  j["task"] = r.task_name;
+  if (plan) {
+    j["solver"] = {{"status", plan->stats.solver_status},     {"n_eval", plan->stats.n_eval},
+                   {"attempts", plan->stats.attempts},        {"compute_s", plan->stats.compute_s},
+                   {"constraint_s", plan->stats.constraint_s}, {"gradient_s", plan->stats.gradient_s},
+                   {"solver_s", plan->stats.solver_s}};
+    json margins = json::object();
+    for (const auto& [k, v] : plan->check.family_worst) margins[k] = v;
+    j["worst_margins"] = margins;
+    j["success"] = plan->success;
+    j["success_paper"] = plan->success_paper;
+    j["notes"] = plan->notes;
+  }
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+void write_trajectory_csv(const std::string& path, const SplineTrajectory& t, const std::vector<std::string>& joints,
+                          double rate_hz) {
+  std::ostringstream os;
+  os << "t";
+  for (const char* suffix : {"_q", "_qd", "_qdd"})
+    for (const std::string& n : joints) os << "," << n << suffix;
+  os << "\n" << std::setprecision(10);
+  const int n = t.dof();
+  const long steps = std::max(1L, static_cast<long>(std::ceil(t.duration * rate_hz)));
+  std::vector<double> q(n), qd(n), qdd(n);
+  for (long k = 0; k <= steps; ++k) {
+    const double time = std::min(t.duration, k / rate_hz);
+    t.evaluate(time, q.data(), qd.data(), qdd.data());
+    os << time;
+    for (double v : q) os << "," << v;
+    for (double v : qd) os << "," << v;
+    for (double v : qdd) os << "," << v;
+    os << "\n";
+  }
+  write_file_atomically(path, os.str());
+}
+
+namespace {
+
+const json& field(const std::string& file, const json& j, const std::string& key) {
+  if (!j.is_object() || !j.contains(key)) throw_input_error(file, key, "missing required field");
+  return j.at(key);
+}
+
+double number(const std::string& file, const std::string& name, const json& j) {
+  if (!j.is_number()) throw_input_error(file, name, "expected a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) throw_input_error(file, name, "expected a finite number");
+  return v;
+}
+
+std::vector<double> numbers(const std::string& file, const std::string& name, const json& j) {
+  if (!j.is_array()) throw_input_error(file, name, "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(number(file, name + "[" + std::to_string(i) + "]", j[i]));
+  return out;
+}
+
+JointVector joint_vector(const std::string& file, const std::string& name, const json& j, int n) {
+  std::vector<double> v = numbers(file, name, j);
+  if (static_cast<int>(v.size()) != n)
+    throw_input_error(file, name, "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+  return Eigen::Map<JointVector>(v.data(), n);
+}
+
+}  // namespace
+
+TrajectoryRecord read_trajectory_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw_input_error(path, "", "cannot open trajectory for reading");
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw_input_error(path, "", std::string("malformed JSON: ") + e.what());
+  }
+  TrajectoryRecord r;
+  const json& deg = field(path, j, "degree");
+  const json& kc = field(path, j, "num_control_points");
+  if (!deg.is_number_integer() || !kc.is_number_integer()) throw_input_error(path, "degree", "expected integers");
+  const int p = deg.get<int>(), K = kc.get<int>();
+  if (p < 3 || p > 9) throw_input_error(path, "degree", "must be in [3, 9], got " + std::to_string(p));
+  if (K < p + 1 || K > 10000) throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
+  r.trajectory.basis = BSplineBasis(p, K);
+  std::vector<double> knots = numbers(path, "knots", field(path, j, "knots"));
+  if (knots.size() != r.trajectory.basis.knots().size())
+    throw_input_error(path, "knots", "expected " + std::to_string(r.trajectory.basis.knots().size()) + " knots");
+  for (std::size_t i = 0; i < knots.size(); ++i)
+    if (std::abs(knots[i] - r.trajectory.basis.knots()[i]) > 1e-9)
+      throw_input_error(path, "knots[" + std::to_string(i) + "]", "not a clamped uniform knot vector");
+  r.trajectory.duration = number(path, "duration_s", field(path, j, "duration_s"));
+  if (!(r.trajectory.duration > 0.0)) throw_input_error(path, "duration_s", "must be positive");
+  const json& names = field(path, j, "joint_names");
+  if (!names.is_array() || names.empty() || names.size() > static_cast<std::size_t>(kMaxJoints))
+    throw_input_error(path, "joint_names", "expected a list of 1 to " + std::to_string(kMaxJoints) + " names");
+  for (const auto& n : names) {
+    if (!n.is_string()) throw_input_error(path, "joint_names", "expected strings");
+    r.joint_names.push_back(n.get<std::string>());
+  }
+  const int n = static_cast<int>(r.joint_names.size());
+  const json& cps = field(path, j, "control_points");
+  r.trajectory.control.resize(K, n);
+  for (int q = 0; q < n; ++q) {
+    const std::string key = "control_points." + r.joint_names[q];
+    if (!cps.is_object() || !cps.contains(r.joint_names[q])) throw_input_error(path, key, "missing");
+    std::vector<double> c = numbers(path, key, cps[r.joint_names[q]]);
+    if (static_cast<int>(c.size()) != K) throw_input_error(path, key, "expected " + std::to_string(K) + " values");
+    for (int k = 0; k < K; ++k) r.trajectory.control(k, q) = c[k];
+  }
+  if (j.contains("boundary")) {
+    const json& b = j["boundary"];
+    for (const char* end : {"start", "goal"}) {
+      const json& s = field(path, b, end);
+      BoundaryState& st = std::string(end) == "start" ? r.start : r.goal;
+      const std::string base = std::string("boundary.") + end;
+      st.q = joint_vector(path, base + ".q", field(path, s, "q"), n);
+      st.qd = joint_vector(path, base + ".qd", field(path, s, "qd"), n);
+      st.qdd = joint_vector(path, base + ".qdd", field(path, s, "qdd"), n);
+    }
+  } else {
+    double q0[kMaxJoints], q1[kMaxJoints];
+    r.trajectory.evaluate(0.0, q0, nullptr, nullptr);
+    r.trajectory.evaluate(r.trajectory.duration, q1, nullptr, nullptr);
+    r.start = BoundaryState::at_rest(Eigen::Map<JointVector>(q0, n));
+    r.goal = BoundaryState::at_rest(Eigen::Map<JointVector>(q1, n));
+  }
+  auto text = [&](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; };
+  r.method = text("method");
+  r.robot_urdf = text("robot");
+  r.scene_file = text("scene");
+  r.task_name = text("task");
+  return r;
+}
+
+}  // namespace knotspan

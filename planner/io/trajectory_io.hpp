@@ -1,0 +1,29 @@
+#pragma once
+// Trajectory files: trajectory.json (the spline itself, with its provenance) and trajectory.csv (a dense
+// sampling that any tool or controller can replay).
+#include <string>
+#include <vector>
+
+#include "planner/solve/plan.hpp"
+
+namespace knotspan {
+
+struct TrajectoryRecord {
+  SplineTrajectory trajectory;
+  std::vector<std::string> joint_names;
+  BoundaryState start, goal;
+  std::string method, robot_urdf, scene_file, task_name;
+};
+
+// Writes atomically (temporary file + rename) so that a failure leaves nothing half-written.
+void write_trajectory_json(const std::string& path, const TrajectoryRecord& record, const Plan* plan);
+void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj, const std::vector<std::string>& joints,
+                          double rate_hz = 1000.0);
+
+// Throws InputError naming the file and field for any malformed content.
+TrajectoryRecord read_trajectory_json(const std::string& path);
+
+// Writes `text` to `path` through a temporary file in the same folder.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace knotspan
