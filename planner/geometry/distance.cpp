@@ -1,0 +1,336 @@
+#include "planner/geometry/distance.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace knotspan {
+namespace {
+
+// Below this gap the direction between witness points is rounding noise, so the normal falls back to a
+// geometric choice. Metres; far below any clearance the planner cares about.
+constexpr double kDirectionEps = 1e-12;
+
+// Relative sin^2 of the angle under which two segments count as parallel. The closed-form interior
+// parameter divides by a*e*sin^2; above this threshold its rounding error costs ~1e-18 m^2 in the
+// squared distance, below it the parallel branch is exact anyway.
+constexpr double kParallelSin2 = 1e-14;
+
+// min/max compile to branch-free minsd/maxsd; random configurations make branches here mispredict.
+inline double clamp01(double x) {
+  return std::min(std::max(x, 0.0), 1.0);
+}
+
+// Any unit vector perpendicular to v, chosen by v's smallest component so the cross product is well
+// conditioned. Returns +z for v == 0 so callers always get a finite unit vector.
+Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& v) {
+  const double n = v.norm();
+  if (!(n > 0.0)) return Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d u = v / n;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  if (std::abs(u.y()) < std::abs(u.x()) && std::abs(u.y()) <= std::abs(u.z())) {
+    axis = Eigen::Vector3d::UnitY();
+  } else if (std::abs(u.z()) < std::abs(u.x()) && std::abs(u.z()) < std::abs(u.y())) {
+    axis = Eigen::Vector3d::UnitZ();
+  }
+  return u.cross(axis).normalized();
+}
+
+// Unit direction of `gap`; when the witnesses coincide, a deterministic vector perpendicular to both
+// directions (the contact plane of two crossing segments), else perpendicular to whichever is non-zero.
+Eigen::Vector3d contact_normal(const Eigen::Vector3d& gap, const Eigen::Vector3d& d1,
+                               const Eigen::Vector3d& d2) {
+  const double n = gap.norm();
+  if (n > kDirectionEps) return gap / n;
+  const Eigen::Vector3d c = d1.cross(d2);
+  const double cn = c.norm();
+  if (cn > kDirectionEps * std::max(1.0, d1.norm() * d2.norm())) return c / cn;
+  return any_perpendicular(d1.squaredNorm() >= d2.squaredNorm() ? d1 : d2);
+}
+
+inline double point_segment_param(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                  const Eigen::Vector3d& d) {
+  const double dd = d.squaredNorm();
+  if (!(dd > 0.0)) return 0.0;
+  return clamp01((p - a).dot(d) / dd);
+}
+
+// ---- capsule-box core -------------------------------------------------------------------------------
+// Everything is in the box frame: segment p(t) = p0 + t*d, t in [0,1], box [-h, h].
+
+struct SegmentBoxCore {
+  double t = 0.0;      // parameter of the closest (separated) or deepest (penetrating) segment point
+  double value = 0.0;  // distance of the segment to the box (> 0) or signed depth (<= 0)
+  int face_axis = 0;   // penetrating only: axis of the face achieving the max in sd
+  double face_sign = 1.0;
+};
+
+// Squared Euclidean distance of p(t) to the box. Branch-free: the hot path sees random configurations,
+// where data-dependent branches mispredict about half the time.
+inline double box_dist2_at(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                           double t) {
+  double f = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::max(std::abs(p0[k] + t * d[k]) - h[k], 0.0);
+    f += e * e;
+  }
+  return f;
+}
+
+// max_k(|p_k(t)| - h_k): equals the signed distance inside the box and never exceeds the Euclidean
+// distance outside, so its minimum over the segment is the penetration value whenever that is <= 0.
+inline double box_chebyshev_at(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                               double t) {
+  double m = -INFINITY;
+  for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(p0[k] + t * d[k]) - h[k]);
+  return m;
+}
+
+// Half the derivative of box_dist2_at with respect to t.
+inline double box_dist2_slope(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                              double t) {
+  double g = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double x = p0[k] + t * d[k];
+    g += d[k] * (x - std::min(std::max(x, -h[k]), h[k]));
+  }
+  return g;
+}
+
+// Closed-form minimum of the squared distance on [lo, hi], a piece on which every coordinate stays on one
+// side of its slab: the active ones contribute (p_k(t) - s_k)^2 with s_k the violated bound.
+inline double min_on_piece(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                           double lo, double hi, double* t_out) {
+  const double mid = 0.5 * (lo + hi);
+  double qa = 0.0, qb = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double x = p0[k] + mid * d[k];
+    const double s = std::min(std::max(x, -h[k]), h[k]);
+    if (x == s) continue;
+    qa += d[k] * d[k];
+    qb += d[k] * (p0[k] - s);
+  }
+  // No active coordinate: the piece lies inside the box. Its midpoint is inside robustly, whereas the
+  // breakpoints may round to just outside and hide the penetration.
+  *t_out = qa > 0.0 ? std::min(hi, std::max(lo, -qb / qa)) : mid;
+  // Re-evaluate with the full formula so a misclassified sliver can never report a too-small value.
+  return box_dist2_at(p0, d, h, *t_out);
+}
+
+// Minimum of the squared distance along the segment. It is convex and piecewise quadratic between the
+// parameters where a coordinate crosses a slab boundary, so only the piece where its slope changes sign
+// needs the closed-form solve.
+inline double min_box_dist2(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                            double* t_best) {
+  double bp[8];
+  int n = 0;
+  bp[n++] = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) continue;
+    const double inv = 1.0 / d[k];
+    const double t1 = (h[k] - p0[k]) * inv;
+    const double t2 = (-h[k] - p0[k]) * inv;
+    if (t1 > 0.0 && t1 < 1.0) bp[n++] = t1;
+    if (t2 > 0.0 && t2 < 1.0) bp[n++] = t2;
+  }
+  bp[n++] = 1.0;
+  for (int i = 2; i < n - 1; ++i) {  // insertion sort of the interior ones: at most 6, no allocation
+    const double v = bp[i];
+    int j = i - 1;
+    while (j >= 1 && bp[j] > v) {
+      bp[j + 1] = bp[j];
+      --j;
+    }
+    bp[j + 1] = v;
+  }
+  int i = 0;  // first piece whose upper end is not still descending
+  while (i + 2 < n && box_dist2_slope(p0, d, h, bp[i + 1]) < 0.0) ++i;
+  double best = min_on_piece(p0, d, h, bp[i], bp[i + 1], t_best);
+  // A slope that rounds to >= 0 at a breakpoint where it is really ~0 stops the scan one piece early. At
+  // the segment's entry into the box that would report a tiny positive distance for a penetrating
+  // segment, so the next piece (the inside one in that case) is always solved too.
+  if (i + 2 < n) {
+    double t;
+    const double f = min_on_piece(p0, d, h, bp[i + 1], bp[i + 2], &t);
+    if (f < best) {
+      best = f;
+      *t_best = t;
+    }
+  }
+  return best;
+}
+
+// Minimum of the convex piecewise-linear max_k(|p_k(t)| - h_k) over [0,1]. Orient each axis so that
+// up_k(t) = s_k p_k(t) - h_k has slope |d_k| >= 0 and down_k(t) = -s_k p_k(t) - h_k slope -|d_k|. Every
+// line's sublevel set is an interval of [0,1], and by Helly's theorem in one dimension intervals share a
+// point iff every pair does; so the minimum is the largest pairwise minimum, and up/down pairs (9, each the
+// value at their clamped crossing) dominate all others. Branch-free, unlike enumerating the vertices.
+// t_best (optional, witnesses only): a parameter where the minimum is attained.
+inline double min_box_chebyshev(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                                double* t_best) {
+  double up0[3], dn0[3], slope[3];
+  for (int k = 0; k < 3; ++k) {
+    const double s = d[k] >= 0.0 ? 1.0 : -1.0;
+    up0[k] = s * p0[k] - h[k];
+    dn0[k] = -s * p0[k] - h[k];
+    slope[k] = std::abs(d[k]);
+  }
+  double best = -INFINITY;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double rate = slope[i] + slope[j];
+      const double tc = rate > 0.0 ? clamp01((dn0[j] - up0[i]) / (rate > 0.0 ? rate : 1.0)) : 0.0;
+      best = std::max(best, std::max(up0[i] + slope[i] * tc, dn0[j] - slope[j] * tc));
+    }
+  }
+  if (t_best != nullptr) {
+    // The minimisers are where every up line and every down line is <= best: an interval.
+    double lo = 0.0, hi = 1.0;
+    for (int k = 0; k < 3; ++k) {
+      if (!(slope[k] > 0.0)) continue;
+      hi = std::min(hi, (best - up0[k]) / slope[k]);
+      lo = std::max(lo, (dn0[k] - best) / slope[k]);
+    }
+    *t_best = clamp01(0.5 * (lo + hi));
+  }
+  return best;
+}
+
+// The value never depends on `witness`, so distance() and distance_value() agree bit for bit.
+inline SegmentBoxCore segment_box(const Capsule& c, const Box& box, bool witness, Eigen::Vector3d* p0_out,
+                                  Eigen::Vector3d* d_out) {
+  const Eigen::Vector3d p0 = box.rotation.transpose() * (c.a - box.center);
+  const Eigen::Vector3d d = box.rotation.transpose() * (c.b - c.a);
+  const Eigen::Vector3d& h = box.half_extents;
+  *p0_out = p0;
+  *d_out = d;
+  SegmentBoxCore r;
+  const double f = min_box_dist2(p0, d, h, &r.t);
+  if (f > 0.0) {
+    r.value = std::sqrt(f);
+    return r;
+  }
+  r.value = std::min(0.0, min_box_chebyshev(p0, d, h, witness ? &r.t : nullptr));
+  if (!witness) return r;
+  const Eigen::Vector3d q = p0 + r.t * d;
+  double m = -INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const double e = std::abs(q[k]) - h[k];
+    if (e > m) {
+      m = e;
+      r.face_axis = k;
+      r.face_sign = q[k] >= 0.0 ? 1.0 : -1.0;
+    }
+  }
+  return r;
+}
+
+inline double capsule_capsule_value(const SegmentClosest& sc, const Capsule& a, const Capsule& b) {
+  return std::sqrt(sc.distance_squared) - a.radius - b.radius;
+}
+
+}  // namespace
+
+SegmentClosest closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                       const Eigen::Vector3d& q0, const Eigen::Vector3d& q1) {
+  const Eigen::Vector3d d1 = p1 - p0;
+  const Eigen::Vector3d d2 = q1 - q0;
+  const Eigen::Vector3d r = p0 - q0;
+  const double a = d1.squaredNorm();
+  const double e = d2.squaredNorm();
+  const double f = d2.dot(r);
+  SegmentClosest out;
+  if (!(a > 0.0) && !(e > 0.0)) {
+    out.s = out.t = 0.0;
+  } else if (!(a > 0.0)) {
+    out.s = 0.0;
+    out.t = clamp01(f / e);
+  } else {
+    const double c = d1.dot(r);
+    if (!(e > 0.0)) {
+      out.t = 0.0;
+      out.s = clamp01(-c / a);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;
+      // Parallel: every s gives the same distance up to the clamp, s = 0 is as good as any and the
+      // t-clamp fix-up below finds the overlap.
+      double s = denom > kParallelSin2 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
+      double t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = clamp01(-c / a);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = clamp01((b - c) / a);
+      }
+      out.s = s;
+      out.t = t;
+    }
+  }
+  out.distance_squared = ((p0 + out.s * d1) - (q0 + out.t * d2)).squaredNorm();
+  return out;
+}
+
+DistanceResult distance(const Capsule& a, const Capsule& b) {
+  const SegmentClosest sc = closest_segment_segment(a.a, a.b, b.a, b.b);
+  const Eigen::Vector3d ca = a.a + sc.s * (a.b - a.a);
+  const Eigen::Vector3d cb = b.a + sc.t * (b.b - b.a);
+  DistanceResult out;
+  out.distance = capsule_capsule_value(sc, a, b);
+  out.normal = contact_normal(ca - cb, a.b - a.a, b.b - b.a);
+  out.point_a = ca - a.radius * out.normal;
+  out.point_b = cb + b.radius * out.normal;
+  return out;
+}
+
+DistanceResult distance(const Capsule& a, const Sphere& b) {
+  const Eigen::Vector3d d = a.b - a.a;
+  const Eigen::Vector3d ca = a.a + point_segment_param(b.center, a.a, d) * d;
+  const Eigen::Vector3d gap = ca - b.center;
+  DistanceResult out;
+  out.distance = gap.norm() - a.radius - b.radius;
+  out.normal = contact_normal(gap, d, Eigen::Vector3d::Zero());
+  out.point_a = ca - a.radius * out.normal;
+  out.point_b = b.center + b.radius * out.normal;
+  return out;
+}
+
+DistanceResult distance(const Capsule& a, const Box& b) {
+  Eigen::Vector3d p0, d;
+  const SegmentBoxCore core = segment_box(a, b, true, &p0, &d);
+  const Eigen::Vector3d q = p0 + core.t * d;  // box frame
+  Eigen::Vector3d on_box, n_local;
+  if (core.value > 0.0) {
+    on_box = q.cwiseMax(-b.half_extents).cwiseMin(b.half_extents);
+    n_local = (q - on_box) / core.value;
+  } else {
+    on_box = q;
+    on_box[core.face_axis] = core.face_sign * b.half_extents[core.face_axis];
+    n_local = Eigen::Vector3d::Zero();
+    n_local[core.face_axis] = core.face_sign;
+  }
+  DistanceResult out;
+  out.distance = core.value - a.radius;
+  out.normal = b.rotation * n_local;
+  out.point_b = b.center + b.rotation * on_box;
+  out.point_a = b.center + b.rotation * q - a.radius * out.normal;
+  return out;
+}
+
+double distance_value(const Capsule& a, const Capsule& b) {
+  return capsule_capsule_value(closest_segment_segment(a.a, a.b, b.a, b.b), a, b);
+}
+
+double distance_value(const Capsule& a, const Sphere& b) {
+  const Eigen::Vector3d d = a.b - a.a;
+  const Eigen::Vector3d ca = a.a + point_segment_param(b.center, a.a, d) * d;
+  return (ca - b.center).norm() - a.radius - b.radius;
+}
+
+double distance_value(const Capsule& a, const Box& b) {
+  Eigen::Vector3d p0, d;
+  return segment_box(a, b, false, &p0, &d).value - a.radius;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,130 @@
+#include "planner/geometry/fcl_distance.hpp"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <memory>
+
+namespace knotspan {
+namespace {
+
+struct FclShape {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::Transform3d pose = fcl::Transform3d::Identity();
+};
+
+// Any right-handed rotation whose third column is z (only the axis of a capsule matters).
+Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& z) {
+  const Eigen::Vector3d helper = std::abs(z.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = helper.cross(z).normalized();
+  Eigen::Matrix3d r;
+  r.col(0) = x;
+  r.col(1) = z.cross(x);
+  r.col(2) = z;
+  return r;
+}
+
+// FCL's capsule is centred on its origin along local z. A zero-length capsule is handed over as a sphere
+// because the direction (and thus the rotation) is undefined and GJK on a zero-height capsule is not
+// something FCL promises to handle.
+FclShape to_fcl(const Capsule& c) {
+  FclShape s;
+  const Eigen::Vector3d axis = c.b - c.a;
+  const double length = axis.norm();
+  s.pose.translation() = 0.5 * (c.a + c.b);
+  if (length > 0.0) {
+    s.geometry = std::make_shared<fcl::Capsuled>(c.radius, length);
+    s.pose.linear() = frame_with_z(axis / length);
+  } else {
+    s.geometry = std::make_shared<fcl::Sphered>(c.radius);
+  }
+  return s;
+}
+
+FclShape to_fcl(const Sphere& sp) {
+  FclShape s;
+  s.geometry = std::make_shared<fcl::Sphered>(sp.radius);
+  s.pose.translation() = sp.center;
+  return s;
+}
+
+// fcl::Boxd takes full side lengths.
+FclShape to_fcl(const Box& b) {
+  FclShape s;
+  s.geometry = std::make_shared<fcl::Boxd>(2.0 * b.half_extents);
+  s.pose.linear() = b.rotation;
+  s.pose.translation() = b.center;
+  return s;
+}
+
+fcl::DistanceResultd fcl_query(const FclShape& a, const FclShape& b, bool signed_distance) {
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = true;
+  request.enable_signed_distance = signed_distance;
+  if (signed_distance) {
+    // Only libccd computes penetration with surface witnesses (DistanceRequest docs, "SD_1, NP").
+    request.gjk_solver_type = fcl::GST_LIBCCD;
+  } else {
+    // The signed path would route even capsule-capsule and capsule-sphere through GJK; the plain path
+    // uses FCL's closed forms for those. Capsule-box still needs GJK: measured against the exact
+    // solution on random pairs, GST_INDEP at 1e-12 is within ~1e-10 m while GST_LIBCCD stalls near
+    // 3e-8 m and is off by ~2e-3 m at the default tolerance of 1e-6.
+    request.gjk_solver_type = fcl::GST_INDEP;
+    request.distance_tolerance = 1e-12;
+  }
+  fcl::DistanceResultd result;
+  fcl::distance(a.geometry.get(), a.pose, b.geometry.get(), b.pose, request, result);
+  return result;
+}
+
+DistanceResult run_distance(const FclShape& a, const FclShape& b) {
+  fcl::DistanceResultd result = fcl_query(a, b, false);
+  // Without the signed flag FCL reports overlap as an implementation-defined value <= 0.
+  if (!(result.min_distance > 0.0)) result = fcl_query(a, b, true);
+  DistanceResult out;
+  out.distance = result.min_distance;
+  out.point_a = result.nearest_points[0];
+  out.point_b = result.nearest_points[1];
+  const Eigen::Vector3d gap = out.point_a - out.point_b;
+  const double n = gap.norm();
+  out.normal = n > 0.0 ? Eigen::Vector3d(gap / n) : Eigen::Vector3d::UnitZ();
+  // Overlapping witnesses lie inside the other shape, so the gap points from a into b.
+  if (out.distance < 0.0) out.normal = -out.normal;
+  return out;
+}
+
+bool run_collide(const FclShape& a, const FclShape& b) {
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::collide(a.geometry.get(), a.pose, b.geometry.get(), b.pose, request, result);
+  return result.isCollision();
+}
+
+}  // namespace
+
+DistanceResult fcl_distance(const Capsule& a, const Capsule& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Capsule& a, const Sphere& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Capsule& a, const Box& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+
+bool fcl_collide(const Capsule& a, const Capsule& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Capsule& a, const Sphere& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Capsule& a, const Box& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+
+}  // namespace knotspan

@@ -1,0 +1,22 @@
+#pragma once
+// FCL-backed reference for the exact queries in distance.hpp. Slow (allocates collision objects, runs
+// GJK/EPA); meant for tests and debugging only, never the planning hot path. FCL stays out of this header
+// so users do not inherit its include paths.
+#include "planner/geometry/distance.hpp"
+#include "planner/geometry/shapes.hpp"
+
+namespace knotspan {
+
+// Distance as FCL computes it: exact positive distance for separated shapes, FCL's signed-distance
+// estimate (negated penetration depth) for overlapping ones. Witness points in the world frame; normal
+// from point_b toward point_a when they differ, else +z.
+DistanceResult fcl_distance(const Capsule& a, const Capsule& b);
+DistanceResult fcl_distance(const Capsule& a, const Sphere& b);
+DistanceResult fcl_distance(const Capsule& a, const Box& b);
+
+// fcl::collide: true when the shapes overlap (touching counts as FCL decides).
+bool fcl_collide(const Capsule& a, const Capsule& b);
+bool fcl_collide(const Capsule& a, const Sphere& b);
+bool fcl_collide(const Capsule& a, const Box& b);
+
+}  // namespace knotspan
