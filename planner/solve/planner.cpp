@@ -2,6 +2,9 @@
 
 #include <nlopt.h>
 
+#include <cstdio>
+#include <cstdlib>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -94,24 +97,52 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
 
   Plan plan;
   Callback cb{fn.get(), problem.t_index(), "", {}, std::numeric_limits<double>::infinity()};
-  nlopt::opt opt(nlopt::LD_SLSQP, nz);
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_min_objective(objective, &cb);
-  opt.add_inequality_mconstraint(constraints, &cb, std::vector<double>(m, o.constraint_tol));
-  opt.set_maxeval(o.max_evaluations);
-  opt.set_maxtime(o.time_limit_s);
-  opt.set_ftol_rel(o.ftol_rel);
-  opt.set_xtol_rel(o.xtol_rel);
-  double f = 0.0;
-  try {
-    plan.stats.solver_status = nlopt_result_to_string(static_cast<nlopt_result>(opt.optimize(z, f)));
-  } catch (const nlopt::roundoff_limited&) {
-    plan.stats.solver_status = "ROUNDOFF_LIMITED";
-  } catch (const nlopt::forced_stop&) {
-    plan.stats.solver_status = "FORCED_STOP";
-  } catch (const std::exception& e) {
-    plan.stats.solver_status = std::string("FAILURE: ") + e.what();
+  // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its quasi-Newton
+  // Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting while a round
+  // still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
+  std::vector<double> values(m);
+  double last_T = std::numeric_limits<double>::infinity(), last_violation = std::numeric_limits<double>::infinity();
+  int stalls = 0;
+  for (int round = 0; round < 12; ++round) {
+    const long used = fn->timers.evaluations;
+    const double elapsed = seconds_since(t0);
+    if (used >= o.max_evaluations || elapsed >= o.time_limit_s) break;
+    nlopt::opt opt(nlopt::LD_SLSQP, nz);
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    opt.set_min_objective(objective, &cb);
+    opt.add_inequality_mconstraint(constraints, &cb, std::vector<double>(m, o.constraint_tol));
+    opt.set_maxeval(static_cast<int>(o.max_evaluations - used));
+    opt.set_maxtime(o.time_limit_s - elapsed);
+    opt.set_ftol_rel(o.ftol_rel);
+    opt.set_xtol_rel(o.xtol_rel);
+    double f = 0.0;
+    nlopt::result result = nlopt::FAILURE;
+    try {
+      result = opt.optimize(z, f);
+      plan.stats.solver_status = nlopt_result_to_string(static_cast<nlopt_result>(result));
+    } catch (const nlopt::roundoff_limited&) {
+      plan.stats.solver_status = "ROUNDOFF_LIMITED";
+    } catch (const nlopt::forced_stop&) {
+      plan.stats.solver_status = "FORCED_STOP";
+    } catch (const std::exception& e) {
+      plan.stats.solver_status = std::string("FAILURE: ") + e.what();
+    }
+    if (!cb.nonfinite.empty() || result == nlopt::MAXEVAL_REACHED || result == nlopt::MAXTIME_REACHED) break;
+    fn->evaluate(z.data(), values.data(), nullptr);
+    const double violation = *std::max_element(values.begin(), values.end());
+    const double T = z[problem.t_index()];
+    bool improved;
+    if (violation <= o.constraint_tol)
+      improved = last_violation > o.constraint_tol || T < last_T * (1.0 - 1e-4);
+    else
+      improved = violation < last_violation * 0.9;
+    last_T = T;
+    last_violation = violation;
+    stalls = improved ? 0 : stalls + 1;
+    if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
+      std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round, plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
+    if (stalls >= (violation <= o.constraint_tol ? 1 : 2)) break;
   }
   if (!cb.nonfinite.empty()) {
     plan.failure_reason = cb.nonfinite;
@@ -170,15 +201,21 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
   };
   if (options.guess == GuessMode::kPaper) return finish(solve(problem, options.solver, paper_guess(problem, options.seed)));
 
+  // First success wins unless its duration is far above the limits-based estimate (a poor local optimum that
+  // detours): then the remaining restarts run and the shortest successful plan is kept.
   const double T0 = duration_estimate(problem);
   const std::vector<double> line = straight_line_guess(problem, T0);
   result = solve(problem, options.solver, line);
+  auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
   std::mt19937_64 rng(options.seed);
-  for (int r = 1; r <= options.restarts && !result.success; ++r) {
-    accumulate(total, result.stats);
+  for (int r = 1; r <= options.restarts && !good_enough(result); ++r) {
     std::vector<double> z = perturbed_guess(problem, line, 0.2 * r, rng);
     z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
-    result = solve(problem, options.solver, z);
+    Plan next = solve(problem, options.solver, z);
+    const bool better = next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
+    const bool replace = better || (!result.success && !next.success);
+    accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go
+    if (replace) result = std::move(next);
   }
   return finish(result);
 }

@@ -1,0 +1,72 @@
+// End-to-end planning on kitchen tasks: every method succeeds against the true limits (10x re-sampled) and they
+// agree on the duration they find.
+#include <gtest/gtest.h>
+
+#include "planner/solve/planner.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan {
+namespace {
+
+class EveryMethod : public ::testing::TestWithParam<int> {};
+
+TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
+  const auto& k = test::kitchen();
+  const Task& task = k.tasks.tasks[GetParam()];
+  TrajectoryProblem problem(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
+  std::vector<double> durations;
+  for (Method m : all_methods()) {
+    PlanOptions o;
+    o.solver.method = m;
+    o.seed = 42;
+    Plan p = plan(problem, o);
+    ASSERT_TRUE(p.success) << method_name(m) << ": " << p.failure_reason;
+    EXPECT_TRUE(p.success_paper) << method_name(m);
+    EXPECT_GE(p.check.min_clearance_m, -kClearanceTolerance) << method_name(m);
+    EXPECT_LE(p.check.max_violation, kRowTolerance) << method_name(m);
+    EXPECT_GT(p.stats.n_eval, 5) << method_name(m);
+    durations.push_back(p.trajectory.duration);
+    std::printf("task %d %-8s T = %.4f s, N_eval %ld, %.3f s\n", GetParam(), method_name(m), p.trajectory.duration,
+                p.stats.n_eval, p.stats.compute_s);
+  }
+  const double lo = *std::min_element(durations.begin(), durations.end());
+  const double hi = *std::max_element(durations.begin(), durations.end());
+  EXPECT_LE(hi / lo, 1.05) << "durations differ by more than 5%";
+}
+
+INSTANTIATE_TEST_SUITE_P(KitchenTasks, EveryMethod, ::testing::Values(2, 3, 11, 12));
+
+TEST(Planner, ReportsTheWorstConstraintWhenNoFeasiblePlanIsFound) {
+  // An evaluation cap of 3 cannot reach feasibility from a random guess: the failure must be named.
+  const auto& k = test::kitchen();
+  const Task& task = k.tasks.tasks[0];
+  TrajectoryProblem problem(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
+  PlanOptions o;
+  o.guess = GuessMode::kPaper;
+  o.seed = 3;
+  o.solver.max_evaluations = 3;
+  Plan p = plan(problem, o);
+  ASSERT_FALSE(p.success);
+  EXPECT_FALSE(p.check.worst.name.empty());
+  EXPECT_NE(p.failure_reason.find("worst constraint"), std::string::npos) << p.failure_reason;
+}
+
+TEST(Planner, WarmStartFromANearbySolutionNeedsFewerEvaluations) {
+  const auto& k = test::kitchen();
+  const Task& task = k.tasks.tasks[11];
+  TrajectoryProblem first(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
+  PlanOptions o;
+  Plan p0 = plan(first, o);
+  ASSERT_TRUE(p0.success);
+  BoundaryState goal = task.goal;
+  goal.q[0] += 0.02;  // re-plan to a nearby goal
+  TrajectoryProblem second(k.robot, k.scene, task.start, goal, ProblemOptions{});
+  Plan cold = plan(second, o);
+  Plan warm = replan(second, o, p0.trajectory);
+  ASSERT_TRUE(warm.success) << warm.failure_reason;
+  EXPECT_LT(warm.stats.n_eval, cold.stats.n_eval);
+  EXPECT_NEAR(warm.trajectory.duration, cold.trajectory.duration, 0.05 * cold.trajectory.duration);
+}
+
+}  // namespace
+}  // namespace knotspan
