@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages knotspan builds and runs with (only those missing). Needs root or sudo.
+set -euo pipefail
+packages=(cmake g++ make pkg-config libeigen3-dev libnlopt-cxx-dev liburdfdom-dev libfcl-dev libyaml-cpp-dev
+  nlohmann-json3-dev libtinyxml2-dev libcli11-dev libmujoco-dev libosmesa6-dev libgtest-dev ffmpeg gnuplot-nox
+  fonts-dejavu-core)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} Debian packages present" >&2
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
