@@ -44,6 +44,26 @@ DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
   return distance(c, o.capsule);
 }
 
+namespace {
+
+// A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre to
+// the obstacle, minus the capsule's reach (half length + radius). Far tighter than bounding spheres for the
+// kitchen's thin slabs, whose bounding spheres are nearly a metre across.
+inline double lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach) {
+  switch (o.kind) {
+    case ObstacleKind::kBox: {
+      const Eigen::Vector3d local = o.box.rotation.transpose() * (centre - o.box.center);
+      const Eigen::Vector3d outside = (local.cwiseAbs() - o.box.half_extents).cwiseMax(0.0);
+      return outside.norm() - reach;
+    }
+    case ObstacleKind::kSphere: return (centre - o.sphere.center).norm() - o.sphere.radius - reach;
+    case ObstacleKind::kCapsule: break;
+  }
+  return (centre - o.bound_center).norm() - o.bound_radius - reach;
+}
+
+}  // namespace
+
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
   NearestObstacle best{std::numeric_limits<double>::infinity(), -1};
   const int n = static_cast<int>(scene.obstacles.size());
@@ -59,15 +79,15 @@ NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceB
   }
   int first = 0;
   for (int k = 0; k < n; ++k) {
-    const Obstacle& o = scene.obstacles[k];
-    bound[k] = (o.bound_center - centre).norm() - o.bound_radius - reach;
+    bound[k] = lower_bound(scene.obstacles[k], centre, reach);
     if (bound[k] < bound[first]) first = k;
   }
-  // Start from the most promising obstacle so that the bound prunes as much as possible.
+  // Start from the most promising obstacle so that the bound prunes as much as possible; the bound is a true
+  // lower bound, so skipping never changes the answer.
   best = {obstacle_distance(c, scene.obstacles[first], backend), first};
   for (int k = 0; k < n; ++k) {
     if (k == first || bound[k] >= best.distance) continue;
-    double d = obstacle_distance(c, scene.obstacles[k], backend);
+    const double d = obstacle_distance(c, scene.obstacles[k], backend);
     if (d < best.distance) best = {d, k};
   }
   return best;

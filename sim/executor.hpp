@@ -1,0 +1,74 @@
+#pragma once
+// Runs a planned SplineTrajectory on the sim model under torque control, step by step at the physics rate,
+// then holds the goal for a settle time and checks that the goal state was reached.
+//
+// Controller, evaluated at every physics step from the measured state (q, qd) at time t:
+//   tau_ff  = rnea(q_d, qd_d, qdd_d)                                   (planner dynamics, desired state)
+//   tau_cmd = tau_ff + M(q) (Kp (q_d - q) + Kd (qd_d - qd)),  Kp = w^2, Kd = 2 zeta w
+//   ctrl    = clip(tau_cmd, +-effort limit)                            (clipping = saturation)
+// M(q) is MuJoCo's joint-space inertia at the measured state, so the feedback is PD with inertia-shaped
+// gain matrices: every joint's error obeys e'' + 2 zeta w e' + w^2 e = 0 regardless of how light it is
+// (the UR5e's wrist 3 has ~1e-4 kg m^2, the shoulder ~3 kg m^2; equal scalar gains would be unstable on one
+// or useless on the other at a 1 ms step). Defaults w = 2 pi 10 rad/s, zeta = 1 (critically damped):
+//   - Feed-forward alone is not enough: most arm poses are open-loop unstable under gravity, and the kitchen
+//     test plan drifts off by radians within seconds without feedback.
+//   - The feed-forward is exact up to integration error; what is left is the semi-implicit Euler step's
+//     half-step lead (~dt/2 * qd, 1.5 mrad at 3 rad/s). A 10 Hz loop cuts that to ~2 zeta/w * dt/2 * |qdd|,
+//     i.e. < 0.3 mrad, well under 1 mm at the TCP.
+//   - w dt = 0.063 (0.13 at 2 ms) keeps the discrete loop far from its stability limit (w dt ~ 2).
+//   - Feedback torque stays tiny for tracking errors of that size (M * w^2 * 3e-4 < 4 N m on the shoulder),
+//     so a feasible plan does not saturate because of the controller.
+#include <mujoco/mujoco.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "planner/spline/trajectory.hpp"
+#include "sim/sim_model.hpp"
+
+namespace knotspan {
+
+struct ExecutionOptions {
+  double settle_time = 0.5;               // s, goal held after the trajectory ends
+  double goal_position_tolerance = 1e-3;  // rad, per joint, at the end of the settle time
+  double goal_velocity_tolerance = 1e-2;  // rad/s
+  double bandwidth = 2.0 * M_PI * 10.0;   // w, rad/s
+  double damping_ratio = 1.0;             // zeta
+  bool feedback = true;                   // false: feed-forward only (for tests and diagnosis)
+};
+
+// One physics step, in planner joint order. All quantities refer to the state at time t.
+struct StepRecord {
+  int step = 0;
+  double t = 0.0;
+  bool settling = false;  // t > trajectory duration: holding the goal
+  JointVector q_des, qd_des, qdd_des;
+  JointVector q, qd, qdd;   // MuJoCo's qpos, qvel at t and the qacc it integrated
+  JointVector tau_ff;       // planner-predicted torque (feed-forward)
+  JointVector tau_cmd;      // controller output before clipping
+  JointVector tau_applied;  // actuator force MuJoCo applied
+};
+
+// Called after every step with the mjData whose contacts, kinematics (xpos, site_xpos, cvel) and forces all
+// belong to time t (qpos/qvel in it have already advanced to t + dt; use record.q and record.qd).
+using StepObserver = std::function<void(const mjData& data, const StepRecord& record)>;
+
+struct ExecutionResult {
+  bool goal_reached = false;
+  double goal_position_error = 0.0;  // max |q - q_goal| at the end, rad
+  double goal_velocity_error = 0.0;  // max |qd - qd_goal| at the end, rad/s
+  JointVector q_final, qd_final;
+  int steps = 0;
+  double sim_time = 0.0;   // simulated seconds (trajectory + settle)
+  double wall_time = 0.0;  // seconds spent simulating (observer included)
+  bool diverged = false;   // MuJoCo found a non-finite state and reset it; the run was stopped there
+  std::vector<std::string> warnings;  // MuJoCo warnings raised during the run
+};
+
+// Starts from the trajectory's initial state (q(0), qd(0)). Throws SimError if the trajectory does not match
+// the model's joint count or MuJoCo fails.
+ExecutionResult execute(const SimModel& model, const SplineTrajectory& trajectory,
+                        const ExecutionOptions& options = {}, const StepObserver& observer = {});
+
+}  // namespace knotspan

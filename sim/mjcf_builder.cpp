@@ -1,0 +1,294 @@
+#include "sim/mjcf_builder.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/robot/kinematics.hpp"
+#include "sim/mjcf_import.hpp"
+#include "sim/sim_error.hpp"
+
+namespace knotspan {
+namespace {
+
+using tinyxml2::XMLElement;
+
+// Contact bits: a robot geom touches a scene geom and nothing else; self contacts come from <pair>s only.
+constexpr int kSceneBit = 1;
+constexpr int kRobotBit = 2;
+
+std::string vec(const Eigen::Vector3d& v) {
+  return format_number(v.x()) + " " + format_number(v.y()) + " " + format_number(v.z());
+}
+
+std::string quat(const Eigen::Matrix3d& r) {
+  const Eigen::Quaterniond q(r);
+  return format_number(q.w()) + " " + format_number(q.x()) + " " + format_number(q.y()) + " " +
+         format_number(q.z());
+}
+
+XMLElement* child(XMLElement* parent, const char* tag) {
+  XMLElement* e = parent->FirstChildElement(tag);
+  return e ? e : parent->InsertNewChildElement(tag);
+}
+
+XMLElement* add(XMLElement* parent, const char* tag) {
+  return parent->InsertNewChildElement(tag);
+}
+
+// Capsule a-b (a sphere when a == b) with the given radius; MuJoCo refuses zero-length fromto.
+void set_capsule(XMLElement* g, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius) {
+  if ((a - b).norm() < 1e-12) {
+    g->SetAttribute("type", "sphere");
+    g->SetAttribute("pos", vec(a).c_str());
+  } else {
+    g->SetAttribute("type", "capsule");
+    g->SetAttribute("fromto", (vec(a) + " " + vec(b)).c_str());
+  }
+  g->SetAttribute("size", format_number(radius).c_str());
+}
+
+void set_margin(XMLElement* e, const SimOptions& o) {
+  e->SetAttribute("margin", format_number(o.contact_margin).c_str());
+  e->SetAttribute("gap", format_number(o.contact_margin).c_str());
+}
+
+void make_visual_only(XMLElement* body) {
+  for (XMLElement* g = body->FirstChildElement("geom"); g; g = g->NextSiblingElement("geom")) {
+    g->SetAttribute("contype", 0);
+    g->SetAttribute("conaffinity", 0);
+    g->SetAttribute("group", kRobotVisualGroup);
+  }
+  for (XMLElement* b = body->FirstChildElement("body"); b; b = b->NextSiblingElement("body"))
+    make_visual_only(b);
+}
+
+XMLElement* find_body(XMLElement* parent, const std::string& name) {
+  for (XMLElement* b = parent->FirstChildElement("body"); b; b = b->NextSiblingElement("body")) {
+    const char* n = b->Attribute("name");
+    if (n && name == n) return b;
+    if (XMLElement* found = find_body(b, name)) return found;
+  }
+  return nullptr;
+}
+
+// Axis-aligned bounds of the scene's obstacles and of the robot's reach around its base.
+struct Bounds {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  void add(const Eigen::Vector3d& c, const Eigen::Vector3d& half) {
+    lo = lo.cwiseMin(c - half);
+    hi = hi.cwiseMax(c + half);
+  }
+};
+
+Bounds scene_bounds(const RobotModel& robot, const Scene& scene) {
+  Bounds b;
+  for (const Obstacle& o : scene.obstacles) {
+    if (o.kind == ObstacleKind::kBox) {
+      b.add(o.box.center, o.box.rotation.cwiseAbs() * o.box.half_extents);
+    } else if (o.kind == ObstacleKind::kSphere) {
+      b.add(o.sphere.center, Eigen::Vector3d::Constant(o.sphere.radius));
+    } else {
+      b.add(o.capsule.a, Eigen::Vector3d::Constant(o.capsule.radius));
+      b.add(o.capsule.b, Eigen::Vector3d::Constant(o.capsule.radius));
+    }
+  }
+  // Reach: base-to-TCP distance of the stretched-out zero pose, a fair bound for a serial arm.
+  RobotModel placed = robot;
+  placed.base_pose = Eigen::Isometry3d::Identity();
+  FrameState fs;
+  const JointVector zero = JointVector::Zero(robot.dof());
+  forward_kinematics(placed, zero.data(), fs);
+  const double reach = tcp_position(placed, fs).norm();
+  b.add(scene.base_pose.translation(), Eigen::Vector3d(reach, reach, reach * 0.5));
+  return b;
+}
+
+void add_assets(XMLElement* root) {
+  XMLElement* asset = child(root, "asset");
+  XMLElement* sky = add(asset, "texture");
+  sky->SetAttribute("type", "skybox");
+  sky->SetAttribute("builtin", "gradient");
+  sky->SetAttribute("rgb1", "0.55 0.65 0.78");
+  sky->SetAttribute("rgb2", "0.12 0.14 0.18");
+  sky->SetAttribute("width", 256);
+  sky->SetAttribute("height", 256);
+  XMLElement* grid = add(asset, "texture");
+  grid->SetAttribute("name", "floor_grid");
+  grid->SetAttribute("type", "2d");
+  grid->SetAttribute("builtin", "checker");
+  grid->SetAttribute("rgb1", "0.32 0.33 0.35");
+  grid->SetAttribute("rgb2", "0.26 0.27 0.29");
+  grid->SetAttribute("width", 256);
+  grid->SetAttribute("height", 256);
+  XMLElement* floor = add(asset, "material");
+  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("texture", "floor_grid");
+  floor->SetAttribute("texrepeat", "8 8");
+  floor->SetAttribute("reflectance", "0");
+}
+
+void add_camera_and_lights(XMLElement* world, const RobotModel& robot, const Scene& scene) {
+  const Bounds b = scene_bounds(robot, scene);
+  const Eigen::Vector3d center = 0.5 * (b.lo + b.hi);
+  const double radius = 0.5 * (b.hi - b.lo).norm();
+  // Look over the robot's shoulder at the scene: from the side of the base away from the obstacles.
+  Eigen::Vector3d away = scene.base_pose.translation() - center;
+  away.z() = 0.0;
+  if (away.norm() < 1e-6) away = -Eigen::Vector3d::UnitX();
+  away.normalize();
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(away);
+  const Eigen::Vector3d dir = (away + 0.45 * side + 0.75 * Eigen::Vector3d::UnitZ()).normalized();
+  const double fovy = 45.0;
+  // The bounding sphere of a box overestimates what must fit; 0.68 keeps the frame tight but complete.
+  const double distance = 0.68 * radius / std::sin(0.5 * fovy * M_PI / 180.0);
+  const Eigen::Vector3d pos = center + distance * dir;
+  const Eigen::Vector3d forward = -dir;
+  const Eigen::Vector3d x = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d y = x.cross(forward);
+  XMLElement* cam = add(world, "camera");
+  cam->SetAttribute("name", kOverviewCamera);
+  cam->SetAttribute("mode", "fixed");
+  cam->SetAttribute("pos", vec(pos).c_str());
+  cam->SetAttribute("xyaxes", (vec(x) + " " + vec(y)).c_str());
+  cam->SetAttribute("fovy", fovy);
+
+  XMLElement* key = add(world, "light");
+  key->SetAttribute("name", "key");
+  key->SetAttribute("directional", "true");
+  key->SetAttribute("pos", vec(center + Eigen::Vector3d(0, 0, 4)).c_str());
+  key->SetAttribute("dir", vec((-dir + Eigen::Vector3d(0, 0, -2)).normalized()).c_str());
+  key->SetAttribute("diffuse", "0.7 0.7 0.7");
+  key->SetAttribute("castshadow", "false");
+
+  XMLElement* floor = add(world, "geom");
+  floor->SetAttribute("name", "floor");
+  floor->SetAttribute("type", "plane");
+  floor->SetAttribute("pos", vec(Eigen::Vector3d(center.x(), center.y(), b.lo.z() - 1e-3)).c_str());
+  const double half = 0.75 * std::max(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y());
+  floor->SetAttribute("size", (format_number(half) + " " + format_number(half) + " 0.05").c_str());
+  floor->SetAttribute("material", "floor");
+  floor->SetAttribute("contype", 0);
+  floor->SetAttribute("conaffinity", 0);
+  floor->SetAttribute("group", kSceneGeomGroup);
+}
+
+void add_obstacles(XMLElement* world, const Scene& scene, const SimOptions& options) {
+  for (const Obstacle& o : scene.obstacles) {
+    XMLElement* g = add(world, "geom");
+    g->SetAttribute("name", (std::string(kSceneGeomPrefix) + o.name).c_str());
+    if (o.kind == ObstacleKind::kBox) {
+      g->SetAttribute("type", "box");
+      g->SetAttribute("pos", vec(o.box.center).c_str());
+      g->SetAttribute("quat", quat(o.box.rotation).c_str());
+      g->SetAttribute("size", vec(o.box.half_extents).c_str());
+    } else if (o.kind == ObstacleKind::kSphere) {
+      set_capsule(g, o.sphere.center, o.sphere.center, o.sphere.radius);
+    } else {
+      set_capsule(g, o.capsule.a, o.capsule.b, o.capsule.radius);
+    }
+    g->SetAttribute("contype", kSceneBit);
+    g->SetAttribute("conaffinity", kRobotBit);
+    g->SetAttribute("group", kSceneGeomGroup);
+    g->SetAttribute("rgba", "0.78 0.62 0.45 0.55");
+    set_margin(g, options);
+  }
+}
+
+void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& robot,
+                      const SimOptions& options) {
+  std::vector<bool> external(robot.shapes.size(), false);
+  for (int i : robot.external_shapes) external[i] = true;
+  for (std::size_t i = 0; i < robot.shapes.size(); ++i) {
+    const CollisionShape& s = robot.shapes[i];
+    XMLElement* body = find_body(world, s.link_name);
+    if (!body)
+      throw SimError("collision shape '" + s.name + "': link '" + s.link_name + "' has no MuJoCo body");
+    // Shapes are stored in the body frame of the planner's lumped body; MuJoCo keeps every URDF link.
+    const Eigen::Isometry3d link_from_body = robot.links[s.link].in_body.inverse();
+    XMLElement* g = body->InsertNewChildElement("geom");
+    g->SetAttribute("name", (std::string(kRobotGeomPrefix) + s.name).c_str());
+    set_capsule(g, link_from_body * s.p1, link_from_body * s.p2, s.radius);
+    g->SetAttribute("contype", external[i] ? kRobotBit : 0);
+    g->SetAttribute("conaffinity", external[i] ? kSceneBit : 0);
+    g->SetAttribute("group", kRobotCollisionGroup);
+    g->SetAttribute("density", 0);
+    g->SetAttribute("rgba", "0.9 0.3 0.2 0.35");
+    set_margin(g, options);
+  }
+  XMLElement* contact = child(root, "contact");
+  for (const auto& [a, b] : robot.self_pairs) {
+    XMLElement* pair = add(contact, "pair");
+    pair->SetAttribute("name", (robot.shapes[a].name + "|" + robot.shapes[b].name).c_str());
+    pair->SetAttribute("geom1", (std::string(kRobotGeomPrefix) + robot.shapes[a].name).c_str());
+    pair->SetAttribute("geom2", (std::string(kRobotGeomPrefix) + robot.shapes[b].name).c_str());
+    set_margin(pair, options);
+  }
+  const LinkFrame& tcp_link = robot.links[robot.tcp_link];
+  XMLElement* tcp_body = find_body(world, tcp_link.name);
+  if (!tcp_body) throw SimError("TCP link '" + tcp_link.name + "' has no MuJoCo body");
+  XMLElement* site = tcp_body->InsertNewChildElement("site");
+  site->SetAttribute("name", kTcpSite);
+  site->SetAttribute("pos", vec(robot.tcp_point).c_str());
+  site->SetAttribute("size", 0.01);
+}
+
+void add_actuators(XMLElement* root, const RobotModel& robot) {
+  XMLElement* actuator = child(root, "actuator");
+  for (const Body& b : robot.bodies) {
+    XMLElement* motor = add(actuator, "motor");
+    motor->SetAttribute("name", b.joint_name.c_str());
+    motor->SetAttribute("joint", b.joint_name.c_str());
+    motor->SetAttribute("gear", 1);
+    motor->SetAttribute("ctrllimited", "true");
+    const std::string e = format_number(b.limits.effort);
+    motor->SetAttribute("ctrlrange", ("-" + e + " " + e).c_str());
+  }
+}
+
+}  // namespace
+
+std::string build_mjcf(const RobotModel& robot, const Scene& scene, const SimOptions& options) {
+  if (!(options.timestep > 0.0 && options.timestep <= 2e-3))
+    throw SimError("sim timestep must be in (0, 0.002] s, got " + format_number(options.timestep));
+  if (!(options.contact_margin >= 0.0)) throw SimError("contact margin must not be negative");
+  tinyxml2::XMLDocument doc;
+  const std::string imported = import_urdf_as_mjcf(robot.files.urdf);
+  if (doc.Parse(imported.c_str()) != tinyxml2::XML_SUCCESS)
+    throw SimError("cannot re-read the imported MJCF");
+  XMLElement* root = doc.FirstChildElement("mujoco");
+  root->SetAttribute("model", (robot.name + " in " + (scene.name.empty() ? "scene" : scene.name)).c_str());
+  // Bodies without an <inertial> (frames like tool0) must stay massless, as in the planner.
+  child(root, "compiler")->SetAttribute("inertiafromgeom", "false");
+  XMLElement* option = child(root, "option");
+  option->SetAttribute("timestep", format_number(options.timestep).c_str());
+  option->SetAttribute("gravity", vec(robot.gravity).c_str());
+  option->SetAttribute("integrator", "Euler");
+  XMLElement* global = child(child(root, "visual"), "global");
+  global->SetAttribute("offwidth", options.offscreen_width);
+  global->SetAttribute("offheight", options.offscreen_height);
+  add_assets(root);
+
+  XMLElement* world = root->FirstChildElement("worldbody");
+  XMLElement* robot_root = find_body(world, robot.base_link);
+  if (!robot_root) throw SimError("base link '" + robot.base_link + "' has no MuJoCo body");
+  make_visual_only(robot_root);
+  XMLElement* mount = world->InsertNewChildElement("body");
+  mount->SetAttribute("name", kBaseMountBody);
+  mount->SetAttribute("pos", vec(scene.base_pose.translation()).c_str());
+  mount->SetAttribute("quat", quat(scene.base_pose.linear()).c_str());
+  mount->InsertEndChild(robot_root);  // moves the imported tree under the mount
+  add_robot_shapes(root, world, robot, options);
+  add_obstacles(world, scene, options);
+  add_camera_and_lights(world, robot, scene);
+  add_actuators(root, robot);
+
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace knotspan

@@ -1,0 +1,22 @@
+#pragma once
+// File forms of a VerifyReport: verify.json (summary), verify.csv (per-step series), verify.png (plot).
+#include <string>
+
+#include "sim/verify_report.hpp"
+
+namespace knotspan {
+
+// Summary: pass/fail, violations, per-joint maxima with limits, TCP/contact/tracking maxima, execution info.
+// NaN ratios are written as null. Throws SimError when the file cannot be written.
+void write_verify_json(const VerifyReport& report, const std::string& path);
+
+// Header row then one row per stored step: t, q_<j>..., qd_<j>..., qdd_<j>..., q_des_<j>..., tau_cmd_<j>...,
+// tau_applied_<j>..., tau_planned_<j>..., tcp_speed, joint_tracking_error, tcp_tracking_error,
+// min_contact_distance (capped at the contact margin).
+void write_verify_csv(const VerifyReport& report, const std::string& path);
+
+// Two panels over time: commanded torque / effort limit and velocity / velocity limit per joint, with the
+// +-1 lines. Runs gnuplot (pngcairo); throws SimError if gnuplot is missing or fails.
+void write_verify_plot(const VerifyReport& report, const std::string& path);
+
+}  // namespace knotspan

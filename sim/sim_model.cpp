@@ -1,0 +1,85 @@
+#include "sim/sim_model.hpp"
+
+#include <cstring>
+#include <fstream>
+
+#include "sim/mjcf_import.hpp"
+#include "sim/sim_error.hpp"
+
+namespace knotspan {
+namespace {
+
+constexpr const char* kVirtualFile = "knotspan_model.xml";
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+// Compiles MJCF text without touching the file system (mjVFS is ~2 MB, so it lives on the heap).
+mjModel* compile(const std::string& xml) {
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), kVirtualFile, static_cast<int>(xml.size())) != 0)
+    throw SimError("cannot create MuJoCo's in-memory model file");
+  const int index = mj_findFileVFS(vfs.get(), kVirtualFile);
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  char error[1000] = "";
+  std::lock_guard<std::mutex> lock(mujoco_compiler_mutex());
+  mjModel* m = mj_loadXML(kVirtualFile, vfs.get(), error, sizeof(error));
+  if (!m) throw SimError(std::string("MuJoCo cannot compile the sim model: ") + error);
+  return m;
+}
+
+}  // namespace
+
+SimModel SimModel::build(const RobotModel& robot, const Scene& scene, const SimOptions& options) {
+  install_mujoco_handlers();
+  SimModel s;
+  s.robot_ = robot;
+  s.robot_.base_pose = scene.base_pose;
+  s.scene_ = scene;
+  s.options_ = options;
+  s.xml_ = build_mjcf(s.robot_, scene, options);
+  s.model_.reset(compile(s.xml_));
+  const mjModel* m = s.model_.get();
+  if (m->nu != robot.dof())
+    throw SimError("sim model has " + std::to_string(m->nu) + " actuators, robot has " +
+                   std::to_string(robot.dof()) + " joints");
+  for (const Body& b : robot.bodies) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, b.joint_name.c_str());
+    const int a = mj_name2id(m, mjOBJ_ACTUATOR, b.joint_name.c_str());
+    if (j < 0 || a < 0 || m->jnt_type[j] != mjJNT_HINGE)
+      throw SimError("joint '" + b.joint_name + "' is not a hinge with a motor in the sim model");
+    s.qpos_adr_.push_back(m->jnt_qposadr[j]);
+    s.dof_adr_.push_back(m->jnt_dofadr[j]);
+    s.actuator_.push_back(a);
+  }
+  s.tcp_site_ = mj_name2id(m, mjOBJ_SITE, kTcpSite);
+  const std::string robot_prefix = kRobotGeomPrefix, scene_prefix = kSceneGeomPrefix;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const std::string name = s.geom_name(g);
+    s.geom_robot_.push_back(name.rfind(robot_prefix, 0) == 0);
+    s.geom_scene_.push_back(name.rfind(scene_prefix, 0) == 0);
+  }
+  return s;
+}
+
+void SimModel::write_xml(const std::string& path) const {
+  std::ofstream out(path);
+  out << xml_;
+  if (!out) throw SimError("cannot write " + path);
+}
+
+std::string SimModel::geom_name(int geom) const {
+  const char* name = mj_id2name(model_.get(), mjOBJ_GEOM, geom);
+  return name ? name : "geom" + std::to_string(geom);
+}
+
+SimData::SimData(const SimModel& model) : data_(mj_makeData(model.model())) {
+  if (!data_) throw SimError("MuJoCo cannot allocate mjData");
+}
+
+}  // namespace knotspan

@@ -1,0 +1,211 @@
+#include "sim/verifier.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "planner/robot/kinematics.hpp"
+#include "sim/report_writers.hpp"
+#include "sim/sim_error.hpp"
+
+namespace knotspan {
+
+const Violation* VerifyReport::find(const std::string& check, const std::string& subject_part) const {
+  for (const Violation& v : violations)
+    if (v.check == check && v.subject.find(subject_part) != std::string::npos) return &v;
+  return nullptr;
+}
+
+Verifier::Verifier(const SimModel& model, double trajectory_duration, const VerifyOptions& options)
+    : sim_(model), options_(options) {
+  const RobotModel& robot = model.robot();
+  report_.trajectory_duration = trajectory_duration;
+  report_.tcp_speed_limit = robot.tcp_speed_limit;
+  report_.min_contact_distance = model.options().contact_margin;
+  for (const Body& b : robot.bodies) {
+    JointSummary j;
+    j.joint = b.joint_name;
+    j.effort_limit = b.limits.effort;
+    j.velocity_limit = b.limits.velocity;
+    j.acceleration_limit = b.limits.acceleration;
+    j.lower = b.limits.lower;
+    j.upper = b.limits.upper;
+    j.min_position = std::numeric_limits<double>::infinity();
+    j.max_position = -j.min_position;
+    report_.joints.push_back(j);
+  }
+}
+
+void Verifier::judge(const char* check, const std::string& subject, double t, double value, double limit,
+                     double ratio, bool violated) {
+  if (!violated) return;
+  const std::string key = std::string(check) + "|" + subject;
+  auto it = open_.find(key);
+  if (it == open_.end()) {
+    Violation v;
+    v.check = check;
+    v.subject = subject;
+    v.first_time = v.worst_time = t;
+    v.worst_value = value;
+    v.limit = limit;
+    v.ratio = ratio;
+    it = open_.emplace(key, v).first;
+  }
+  Violation& v = it->second;
+  ++v.steps;
+  const bool worse = std::isnan(ratio) ? value > v.worst_value : ratio > v.ratio;
+  if (worse) {
+    v.worst_time = t;
+    v.worst_value = value;
+    v.limit = limit;
+    v.ratio = ratio;
+  }
+}
+
+void Verifier::observe(const mjData& d, const StepRecord& r) {
+  const RobotModel& robot = sim_.robot();
+  const mjModel* m = sim_.model();
+  const bool judged = options_.check_settle_phase || !r.settling;
+  const double tol = 1.0 + options_.limit_tolerance;
+  auto magnitude = [&](const char* check, const std::string& subject, double value, double limit) {
+    const double ratio = std::abs(value) / limit;
+    judge(check, subject, r.t, value, limit, ratio, judged && ratio > tol);
+    return std::abs(value);
+  };
+  for (int i = 0; i < robot.dof(); ++i) {
+    JointSummary& j = report_.joints[i];
+    j.max_torque_cmd =
+        std::max(j.max_torque_cmd, magnitude(check::kTorque, j.joint, r.tau_cmd[i], j.effort_limit));
+    if (std::abs(r.tau_cmd[i]) > j.effort_limit) ++j.saturated_steps;
+    j.max_torque_applied = std::max(
+        j.max_torque_applied, magnitude(check::kAppliedTorque, j.joint, r.tau_applied[i], j.effort_limit));
+    j.max_velocity =
+        std::max(j.max_velocity, magnitude(check::kVelocity, j.joint, r.qd[i], j.velocity_limit));
+    j.max_acceleration = std::max(j.max_acceleration,
+                                  magnitude(check::kAcceleration, j.joint, r.qdd[i], j.acceleration_limit));
+    j.min_position = std::min(j.min_position, r.q[i]);
+    j.max_position = std::max(j.max_position, r.q[i]);
+    if (std::isfinite(j.lower) && std::isfinite(j.upper)) {
+      const double mid = 0.5 * (j.lower + j.upper);
+      const double bound = r.q[i] >= mid ? j.upper : j.lower;
+      const double ratio = (r.q[i] - mid) / (bound - mid);
+      judge(check::kPosition, j.joint, r.t, r.q[i], bound, ratio, judged && ratio > tol);
+    }
+    const double err = std::abs(r.q_des[i] - r.q[i]);
+    j.max_tracking_error = std::max(j.max_tracking_error, err);
+    judge(check::kJointTracking, j.joint, r.t, err, options_.max_joint_tracking_error,
+          err / options_.max_joint_tracking_error, judged && err > options_.max_joint_tracking_error);
+    j.max_torque_model_error = std::max(j.max_torque_model_error, std::abs(r.tau_applied[i] - r.tau_ff[i]));
+    report_.max_torque_model_error = std::max(report_.max_torque_model_error, j.max_torque_model_error);
+  }
+
+  mjtNum velocity[6];
+  mj_objectVelocity(m, &d, mjOBJ_SITE, sim_.tcp_site(), velocity, 0);
+  const double speed = Eigen::Map<const Eigen::Vector3d>(velocity + 3).norm();
+  report_.max_tcp_speed =
+      std::max(report_.max_tcp_speed, magnitude(check::kTcpSpeed, "tcp", speed, robot.tcp_speed_limit));
+
+  FrameState fs;
+  forward_kinematics(robot, r.q_des.data(), fs);
+  const Eigen::Vector3d tcp_sim = Eigen::Map<const Eigen::Vector3d>(d.site_xpos + 3 * sim_.tcp_site());
+  const double tcp_err = (tcp_position(robot, fs) - tcp_sim).norm();
+  report_.max_tcp_tracking_error = std::max(report_.max_tcp_tracking_error, tcp_err);
+  judge(check::kTcpTracking, "tcp", r.t, tcp_err, options_.max_tcp_tracking_error,
+        tcp_err / options_.max_tcp_tracking_error, judged && tcp_err > options_.max_tcp_tracking_error);
+  const double joint_err = (r.q_des - r.q).cwiseAbs().maxCoeff();
+  report_.max_joint_tracking_error = std::max(report_.max_joint_tracking_error, joint_err);
+
+  double min_dist = sim_.options().contact_margin;
+  bool penetrating = false;
+  for (int c = 0; c < d.ncon; ++c) {
+    const mjContact& con = d.contact[c];
+    min_dist = std::min(min_dist, static_cast<double>(con.dist));
+    if (!(con.dist < -options_.penetration_tolerance) || !judged) continue;
+    penetrating = true;
+    const bool self = sim_.is_robot_geom(con.geom1) && sim_.is_robot_geom(con.geom2);
+    // Robot geom first, so a subject reads "robot/<shape> vs scene/<obstacle>".
+    const bool swap = !sim_.is_robot_geom(con.geom1);
+    const std::string subject =
+        sim_.geom_name(swap ? con.geom2 : con.geom1) + " vs " + sim_.geom_name(swap ? con.geom1 : con.geom2);
+    judge(self ? check::kSelfCollision : check::kCollision, subject, r.t, -con.dist, 0.0,
+          std::numeric_limits<double>::quiet_NaN(), true);
+    report_.max_penetration = std::max(report_.max_penetration, -static_cast<double>(con.dist));
+  }
+  if (penetrating) ++report_.contact_steps;
+  report_.min_contact_distance = std::min(report_.min_contact_distance, min_dist);
+
+  if (r.step % std::max(1, options_.csv_stride) == 0) {
+    VerifySample s;
+    s.t = r.t;
+    s.q = r.q;
+    s.qd = r.qd;
+    s.qdd = r.qdd;
+    s.q_des = r.q_des;
+    s.tau_cmd = r.tau_cmd;
+    s.tau_applied = r.tau_applied;
+    s.tau_ff = r.tau_ff;
+    s.tcp_speed = speed;
+    s.joint_tracking_error = joint_err;
+    s.tcp_tracking_error = tcp_err;
+    s.min_contact_distance = min_dist;
+    report_.series.push_back(std::move(s));
+  }
+}
+
+VerifyReport Verifier::finish(const ExecutionResult& execution) {
+  report_.execution = execution;
+  if (!execution.goal_reached) {
+    Violation v;
+    v.check = check::kGoal;
+    v.subject = "final_state";
+    v.first_time = v.worst_time = execution.sim_time;
+    v.worst_value = execution.goal_position_error;
+    v.steps = 1;
+    open_.emplace(std::string(check::kGoal), v);
+  }
+  if (execution.diverged) {
+    Violation v;
+    v.check = check::kSimulation;
+    v.subject = "diverged";
+    v.first_time = v.worst_time = execution.sim_time;
+    v.steps = 1;
+    open_.emplace(std::string(check::kSimulation), v);
+  }
+  // A full contact or constraint buffer means contacts went unseen: the run proves nothing.
+  for (std::size_t i = 0; i < execution.warnings.size(); ++i) {
+    Violation v;
+    v.check = check::kSimulation;
+    v.subject = execution.warnings[i];
+    v.first_time = v.worst_time = 0.0;
+    v.steps = 1;
+    open_.emplace(std::string(check::kSimulation) + "|warning" + std::to_string(i), v);
+  }
+  report_.violations.clear();
+  for (const auto& [key, v] : open_) report_.violations.push_back(v);
+  std::stable_sort(report_.violations.begin(), report_.violations.end(),
+                   [](const Violation& a, const Violation& b) { return a.first_time < b.first_time; });
+  report_.passed = report_.violations.empty();
+  return report_;
+}
+
+VerifyReport verify(const SimModel& model, const SplineTrajectory& trajectory,
+                    const ExecutionOptions& execution, const VerifyOptions& options) {
+  Verifier verifier(model, trajectory.duration, options);
+  const ExecutionResult result = execute(model, trajectory, execution, verifier.observer());
+  return verifier.finish(result);
+}
+
+VerifyReport execute_and_verify(const SimModel& model, const SplineTrajectory& trajectory,
+                                const std::string& out_dir, const ExecutionOptions& execution,
+                                const VerifyOptions& options, bool write_plot) {
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  model.write_xml((dir / "model.xml").string());
+  VerifyReport report = verify(model, trajectory, execution, options);
+  write_verify_json(report, (dir / "verify.json").string());
+  write_verify_csv(report, (dir / "verify.csv").string());
+  if (write_plot) write_verify_plot(report, (dir / "verify.png").string());
+  return report;
+}
+
+}  // namespace knotspan

@@ -1,0 +1,63 @@
+#pragma once
+// Independent check of an executed plan, from MuJoCo's own state at every physics step:
+//   - commanded torque vs effort limit (a command beyond it is clipped: saturation) and applied actuator
+//   force;
+//   - joint position, velocity and acceleration (qpos, qvel, and the qacc MuJoCo integrated) vs the limits;
+//   - TCP speed from MuJoCo's velocity of the `tcp` site (mj_objectVelocity), not from the planner;
+//   - every contact MuJoCo reports (robot-scene and SRDF self pairs): dist < 0 is a collision, named by its
+//     two geoms; near contacts within the margin only feed the minimum-distance statistics;
+//   - tracking error, per joint and at the TCP (planner FK of the desired q vs MuJoCo's site position);
+//   - |applied torque - planner rnea(desired state)|, the sim-vs-planner torque discrepancy;
+//   - the goal state at the end of the settle time, and MuJoCo's own health (divergence, warnings).
+// Magnitude limits get a small relative tolerance (limit_tolerance): a plan that rides a limit exactly must
+// not fail on round-off; the maxima in the report always show the untolerated ratios.
+#include <map>
+#include <string>
+
+#include "sim/executor.hpp"
+#include "sim/verify_report.hpp"
+
+namespace knotspan {
+
+struct VerifyOptions {
+  double limit_tolerance = 1e-3;         // relative, for torque, position, velocity, acceleration, TCP speed
+  double penetration_tolerance = 0.0;    // m; contacts deeper than this count
+  double max_tcp_tracking_error = 1e-3;  // m
+  double max_joint_tracking_error = 2e-3;  // rad
+  bool check_settle_phase = true;          // also judge the goal-holding steps
+  int csv_stride = 1;                      // keep every n-th step in the series
+};
+
+// Accumulates the checks step by step; pass observer() to execute(). Keeps a reference to `model`.
+// The report's series stores every csv_stride-th step (~0.5 kB each).
+class Verifier {
+ public:
+  Verifier(const SimModel& model, double trajectory_duration, const VerifyOptions& options = {});
+  void observe(const mjData& data, const StepRecord& record);
+  StepObserver observer() {
+    return [this](const mjData& d, const StepRecord& r) { observe(d, r); };
+  }
+  // Adds the goal and simulation-health checks and sorts the violations.
+  VerifyReport finish(const ExecutionResult& execution);
+
+ private:
+  void judge(const char* check, const std::string& subject, double t, double value, double limit,
+             double ratio, bool violated);
+  const SimModel& sim_;
+  VerifyOptions options_;
+  VerifyReport report_;
+  std::map<std::string, Violation> open_;  // keyed by check + subject
+};
+
+// execute() + Verifier, no files.
+VerifyReport verify(const SimModel& model, const SplineTrajectory& trajectory,
+                    const ExecutionOptions& execution = {}, const VerifyOptions& options = {});
+
+// verify(), then writes into out_dir (created if missing): model.xml, verify.json, verify.csv, and
+// verify.png when write_plot (needs gnuplot on PATH; throws SimError naming it otherwise).
+// For the video of the same run: render(model, trajectory, options, &report) with options.out_dir = out_dir.
+VerifyReport execute_and_verify(const SimModel& model, const SplineTrajectory& trajectory,
+                                const std::string& out_dir, const ExecutionOptions& execution = {},
+                                const VerifyOptions& options = {}, bool write_plot = true);
+
+}  // namespace knotspan

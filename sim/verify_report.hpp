@@ -1,0 +1,82 @@
+#pragma once
+// What the verifier found in one simulated execution (see verifier.hpp for how each number is measured).
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/executor.hpp"
+
+namespace knotspan {
+
+// Names of the checks, as they appear in Violation::check and verify.json.
+namespace check {
+inline constexpr const char* kTorque = "joint_torque";                 // commanded torque (saturation)
+inline constexpr const char* kAppliedTorque = "joint_torque_applied";  // actuator force MuJoCo applied
+inline constexpr const char* kPosition = "joint_position";
+inline constexpr const char* kVelocity = "joint_velocity";
+inline constexpr const char* kAcceleration = "joint_acceleration";
+inline constexpr const char* kTcpSpeed = "tcp_speed";
+inline constexpr const char* kCollision = "collision";           // robot vs scene
+inline constexpr const char* kSelfCollision = "self_collision";  // robot vs robot (SRDF pairs)
+inline constexpr const char* kJointTracking = "joint_tracking";
+inline constexpr const char* kTcpTracking = "tcp_tracking";
+inline constexpr const char* kGoal = "goal";              // goal state not reached
+inline constexpr const char* kSimulation = "simulation";  // MuJoCo diverged or warned
+}  // namespace check
+
+// One violated check on one subject (a joint name, "tcp", "final_state", or "robot/<shape> vs
+// scene/<obstacle>").
+struct Violation {
+  std::string check;
+  std::string subject;
+  double first_time = 0.0;   // s, first step in violation
+  double worst_time = 0.0;   // s, step of the worst value
+  double worst_value = 0.0;  // raw: N m, rad, rad/s, rad/s^2, m/s, m (collisions: penetration depth)
+  double limit = 0.0;        // the bound that worst_value crossed (collisions: 0)
+  // worst value over its limit, 1 = at the limit; for joint_position the normalised position
+  // (q - mid) / (bound - mid); NaN for collisions and the goal.
+  double ratio = std::numeric_limits<double>::quiet_NaN();
+  int steps = 0;  // steps in violation
+};
+
+// Per joint maxima over the whole run (trajectory and settle), with the limits they are judged against.
+struct JointSummary {
+  std::string joint;
+  double effort_limit = 0.0, velocity_limit = 0.0, acceleration_limit = 0.0, lower = 0.0, upper = 0.0;
+  double max_torque_cmd = 0.0, max_torque_applied = 0.0;  // |.|, N m
+  double max_velocity = 0.0, max_acceleration = 0.0;      // |.|
+  double min_position = 0.0, max_position = 0.0;
+  double max_tracking_error = 0.0;      // |q_des - q|, rad
+  double max_torque_model_error = 0.0;  // |applied - planner rnea(desired)|, N m
+  int saturated_steps = 0;              // steps the command was clipped
+};
+
+// One row of verify.csv.
+struct VerifySample {
+  double t = 0.0;
+  JointVector q, qd, qdd, q_des, tau_cmd, tau_applied, tau_ff;
+  double tcp_speed = 0.0;
+  double joint_tracking_error = 0.0;  // max over joints, rad
+  double tcp_tracking_error = 0.0;    // m
+  double min_contact_distance = 0.0;  // m, min over reported contacts; the contact margin when there is none
+};
+
+struct VerifyReport {
+  bool passed = false;
+  std::vector<Violation> violations;  // ordered by first_time
+  std::vector<JointSummary> joints;
+  double tcp_speed_limit = 0.0, max_tcp_speed = 0.0;
+  double max_joint_tracking_error = 0.0, max_tcp_tracking_error = 0.0;
+  double min_contact_distance = 0.0;  // over the run; the contact margin when nothing came that close
+  double max_penetration = 0.0;       // m, >= 0
+  int contact_steps = 0;              // steps with at least one penetrating contact
+  double max_torque_model_error = 0.0;
+  double trajectory_duration = 0.0;
+  ExecutionResult execution;
+  std::vector<VerifySample> series;  // every csv_stride-th step
+
+  // First violation of `check` whose subject contains `subject_part` (nullptr if none).
+  const Violation* find(const std::string& check, const std::string& subject_part = "") const;
+};
+
+}  // namespace knotspan
