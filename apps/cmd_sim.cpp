@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/io/trajectory_io.hpp"
+#include "sim/renderer.hpp"
+#include "sim/sim_model.hpp"
 #include "sim_bridge.hpp"
 
 namespace knotspan::cli {
@@ -51,6 +53,33 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
       for (const auto& f : o.outputs) std::printf("  output           %s\n", f.c_str());
     }
     exit_code = o.passed ? kOk : kFailedVerification;
+  });
+
+  auto* render_cmd = root.add_subcommand("render", "render a saved trajectory.json to an MP4 (off-screen, OSMesa)");
+  auto ra = std::make_shared<Args>();
+  ra->models.add(*render_cmd);
+  ra->sim.add(*render_cmd);
+  render_cmd->add_option("trajectory", ra->trajectory, "trajectory.json written by plan")->required();
+  render_cmd->add_option("--out", ra->out, "output folder (default: the trajectory's folder)");
+  bool* pngs = new bool(false);
+  render_cmd->add_flag("--pngs", *pngs, "also write every frame as PNG");
+  render_cmd->callback([ra, pngs, &exit_code] {
+    World w = load_world(ra->models);
+    SplineTrajectory t = load_for(ra->trajectory, w.robot);
+    std::string out = ra->out.empty() ? std::filesystem::path(ra->trajectory).parent_path().string() : ra->out;
+    if (out.empty()) out = ".";
+    SimModel model = SimModel::build(w.robot, w.scene);
+    RenderOptions ro;
+    ro.out_dir = out;
+    ro.width = ra->sim.width;
+    ro.height = ra->sim.height;
+    ro.fps = ra->sim.fps;
+    ro.show_tcp_path = ra->sim.tcp_path;
+    ro.write_pngs = *pngs;
+    RenderStats rs = render(model, t, ro);
+    std::printf("knotspan render: %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n", rs.frames,
+                rs.width, rs.height, rs.wall_time, rs.frames_per_second, rs.video_path.c_str());
+    exit_code = kOk;
   });
 }
 

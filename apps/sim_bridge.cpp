@@ -6,6 +6,7 @@
 
 #include "planner/util/errors.hpp"
 
+#include "sim/renderer.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verifier.hpp"
@@ -18,6 +19,7 @@ void SimArgs::add(CLI::App& app) {
   app.add_option("--width", width, "video width (pixels)")->capture_default_str();
   app.add_option("--height", height, "video height (pixels)")->capture_default_str();
   app.add_option("--fps", fps, "video frame rate")->capture_default_str();
+  app.add_flag("!--no-tcp-path", tcp_path, "do not draw the planned TCP path in the video");
 }
 
 namespace {
@@ -62,6 +64,19 @@ SimOutcome verify_and_render(const RobotModel& robot, const Scene& scene, const 
                  {"min_contact_distance_m", report.min_contact_distance},
                  {"goal_reached", report.execution.goal_reached},
                  {"sim_wall_s", report.execution.wall_time}};
+  if (!args.no_video) {
+    std::fprintf(stderr, "knotspan: rendering %dx%d at %.0f fps (OSMesa) ...\n", args.width, args.height, args.fps);
+    RenderOptions ro;
+    ro.out_dir = out_dir;
+    ro.width = args.width;
+    ro.height = args.height;
+    ro.fps = args.fps;
+    ro.show_tcp_path = args.tcp_path;
+    RenderStats rs = render(model, traj, ro, &report);
+    out.outputs.push_back(rs.video_path);
+    out.summary["video"] = {{"path", rs.video_path}, {"frames", rs.frames}, {"render_wall_s", rs.wall_time},
+                            {"render_fps", rs.frames_per_second}};
+  }
   if (!report.violations.empty()) {
     const Violation& v = report.violations.front();
     out.summary["first_violation"] = {{"check", v.check}, {"subject", v.subject}, {"time_s", v.first_time},

@@ -14,7 +14,7 @@ namespace knotspan::cli {
 struct SimArgs {
   bool no_video = false;
   double timestep_s = 0.001;
-  int width = 960, height = 540;
+  int width = 800, height = 450;
   double fps = 30.0;
   bool tcp_path = true;
   void add(CLI::App& app);

@@ -7,27 +7,10 @@
 #include "planner/scene/scene.hpp"
 #include "planner/scene/tasks.hpp"
 #include "planner/spline/trajectory.hpp"
+#include "support/kitchen.hpp"
 #include "support/test_paths.hpp"
 
 namespace knotspan::test {
-
-struct Kitchen {
-  RobotModel robot;
-  Scene scene;
-  TaskSet tasks;
-};
-
-inline const Kitchen& kitchen() {
-  static const Kitchen k = [] {
-    Kitchen out;
-    out.robot = RobotModel::load(source_path("models/ur5e.urdf"));
-    out.scene = Scene::load(source_path("scenes/kitchen.yaml"));
-    out.robot.base_pose = out.scene.base_pose;
-    out.tasks = TaskSet::load(source_path("scenes/kitchen_tasks.yaml"), out.robot);
-    return out;
-  }();
-  return k;
-}
 
 inline JointVector state_q(const std::string& name) {
   for (const Task& t : kitchen().tasks.tasks) {
