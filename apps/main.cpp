@@ -15,6 +15,16 @@ int main(int argc, char** argv) {
   add_plan_commands(app, exit_code);
   add_sim_commands(app, exit_code);
   add_bench_command(app, exit_code);
+  // CLI11 would only say "a subcommand is required"; name the word it did not know.
+  auto known = [&](const char* name) {
+    for (const CLI::App* sub : app.get_subcommands({}))
+      if (sub->check_name(name)) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::fprintf(stderr, "knotspan: error: unknown subcommand '%s' (see --help)\n", argv[1]);
+    return kBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
