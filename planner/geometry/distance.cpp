@@ -11,10 +11,9 @@ namespace {
 // geometric choice. Metres; far below any clearance the planner cares about.
 constexpr double kDirectionEps = 1e-12;
 
-// Relative sin^2 of the angle under which two segments count as parallel. The closed-form interior
-// parameter divides by a*e*sin^2; above this threshold its rounding error costs ~1e-18 m^2 in the
-// squared distance, below it the parallel branch is exact anyway.
-constexpr double kParallelSin2 = 1e-14;
+// Relative sin^2 of the angle under which two segments count as parallel. Below it, taking s = 0 is off by
+// at most |d1| sin = 1e-14 |d1|; above it, the cross-product form of the interior parameter stays accurate.
+constexpr double kParallelSin2 = 1e-28;
 
 // min/max compile to branch-free minsd/maxsd; random configurations make branches here mispredict.
 inline double clamp01(double x) {
@@ -252,10 +251,14 @@ SegmentClosest closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::V
       out.s = clamp01(-c / a);
     } else {
       const double b = d1.dot(d2);
-      const double denom = a * e - b * b;
+      // a*e - b*b and b*f - c*e by Lagrange's identity: the dot-product form cancels for nearly parallel
+      // segments, and near contact sqrt() turned that into ~1e-9 m of distance error (and asymmetry).
+      const Eigen::Vector3d n = d1.cross(d2);
+      const double denom = n.squaredNorm();
+      const double numer = n.dot(d2.cross(r));
       // Parallel: every s gives the same distance up to the clamp, s = 0 is as good as any and the
       // t-clamp fix-up below finds the overlap.
-      double s = denom > kParallelSin2 * a * e ? clamp01((b * f - c * e) / denom) : 0.0;
+      double s = denom > kParallelSin2 * a * e ? clamp01(numer / denom) : 0.0;
       double t = (b * s + f) / e;
       if (t < 0.0) {
         t = 0.0;

@@ -56,7 +56,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
     if (need.torque || need.tcp) {
       p.qd[j] = s.qd[j] + h;
       if (need.torque) {
-        rnea(robot, p.q.data(), p.qd.data(), p.qdd.data(), tau.data());
+        rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
         for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
       }
       if (need.tcp) {
@@ -68,7 +68,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
     // qdd_j: torque only.
     if (need.torque) {
       p.qdd[j] = s.qdd[j] + h;
-      rnea(robot, p.q.data(), p.qd.data(), p.qdd.data(), tau.data());
+      rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
       for (int i = 0; i < n; ++i) out.dqdd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
       p.qdd[j] = s.qdd[j];
     }

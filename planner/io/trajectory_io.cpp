@@ -1,6 +1,7 @@
 #include "planner/io/trajectory_io.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -134,9 +135,11 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
   const json& deg = field(path, j, "degree");
   const json& kc = field(path, j, "num_control_points");
   if (!deg.is_number_integer() || !kc.is_number_integer()) throw_input_error(path, "degree", "expected integers");
-  const int p = deg.get<int>(), K = kc.get<int>();
-  if (p < 3 || p > 9) throw_input_error(path, "degree", "must be in [3, 9], got " + std::to_string(p));
-  if (K < p + 1 || K > 10000) throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
+  // Range-checked before narrowing to int, which would wrap 4294967299 to 3 and accept it.
+  const std::int64_t p64 = deg.get<std::int64_t>(), K64 = kc.get<std::int64_t>();
+  if (p64 < 3 || p64 > 9) throw_input_error(path, "degree", "must be in [3, 9], got " + deg.dump());
+  if (K64 < p64 + 1 || K64 > 10000) throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
+  const int p = static_cast<int>(p64), K = static_cast<int>(K64);
   r.trajectory.basis = BSplineBasis(p, K);
   std::vector<double> knots = numbers(path, "knots", field(path, j, "knots"));
   if (knots.size() != r.trajectory.basis.knots().size())

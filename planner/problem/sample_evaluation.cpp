@@ -26,7 +26,7 @@ double bound_row_derivative(double y, double lower, double upper) {
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;
   forward_kinematics(robot, s.q.data(), v.fs);
-  rnea(robot, s.q.data(), s.qd.data(), s.qdd.data(), v.tau.data());
+  rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   world_shapes(robot, v.fs, v.shapes);
   v.self = self_distance(robot, v.shapes);
@@ -37,9 +37,8 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
 void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,
                           const Families& which, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;
-  const bool geometry = which.tcp || which.self || which.external;
-  if (geometry) forward_kinematics(robot, s.q.data(), v.fs);
-  if (which.torque) rnea(robot, s.q.data(), s.qd.data(), s.qdd.data(), v.tau.data());
+  if (which.any()) forward_kinematics(robot, s.q.data(), v.fs);
+  if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   if (which.self || which.external) world_shapes(robot, v.fs, v.shapes);
   if (which.self && ref.self.pair >= 0) {

@@ -6,16 +6,17 @@
 
 namespace knotspan {
 
-void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau) {
+namespace {
+
+// R[i]: parent body -> body i rotation at the configuration.
+void rnea_core(const RobotModel& model, const Eigen::Matrix3d* R, const double* qd, const double* qdd, double* tau) {
   const int n = model.dof();
-  std::array<Eigen::Matrix3d, kMaxJoints> R;  // parent -> body rotation
   std::array<Eigen::Vector3d, kMaxJoints> w, dw, a, f, m;
   // Gravity enters as an upward acceleration of the base, expressed in the base frame.
   Eigen::Vector3d w_prev = Eigen::Vector3d::Zero(), dw_prev = Eigen::Vector3d::Zero();
   Eigen::Vector3d a_prev = -(model.base_pose.linear().transpose() * model.gravity);
   for (int i = 0; i < n; ++i) {
     const Body& b = model.bodies[i];
-    R[i] = b.origin_rotation * axis_rotation(b.axis, q[i]);
     const Eigen::Matrix3d Rt = R[i].transpose();
     const Eigen::Vector3d& r = b.origin_translation;  // body origin in the parent frame
     const Eigen::Vector3d w_in = Rt * w_prev;
@@ -42,6 +43,18 @@ void rnea(const RobotModel& model, const double* q, const double* qd, const doub
     f_child = fi;
     n_child = ni;
   }
+}
+
+}  // namespace
+
+void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau) {
+  std::array<Eigen::Matrix3d, kMaxJoints> R;
+  for (int i = 0; i < model.dof(); ++i) R[i] = model.bodies[i].origin_rotation * axis_rotation(model.bodies[i].axis, q[i]);
+  rnea_core(model, R.data(), qd, qdd, tau);
+}
+
+void rnea(const RobotModel& model, const FrameState& fs, const double* qd, const double* qdd, double* tau) {
+  rnea_core(model, fs.R_parent.data(), qd, qdd, tau);
 }
 
 void gravity_torques(const RobotModel& model, const double* q, double* tau) {

@@ -7,6 +7,10 @@ namespace knotspan {
 // tau = M(q) qdd + C(q, qd) qd + g(q). All arrays have model.dof() entries. Allocation-free.
 void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau);
 
+// The same from the rotations forward_kinematics already computed at q (no trigonometry).
+struct FrameState;
+void rnea(const RobotModel& model, const FrameState& fk_at_q, const double* qd, const double* qdd, double* tau);
+
 // Gravity torques g(q) (qd = qdd = 0).
 void gravity_torques(const RobotModel& model, const double* q, double* tau);
 

@@ -21,10 +21,10 @@ void forward_kinematics(const RobotModel& model, const double* q, FrameState& ou
   const Eigen::Vector3d* pp = &out.base_p;
   for (int i = 0; i < out.dof; ++i) {
     const Body& b = model.bodies[i];
-    const Eigen::Matrix3d joint_frame = (*Rp) * b.origin_rotation;
+    out.R_parent[i] = b.origin_rotation * axis_rotation(b.axis, q[i]);
     out.p[i] = (*Rp) * b.origin_translation + *pp;
-    out.axis_world[i] = joint_frame * b.axis;
-    out.R[i] = joint_frame * axis_rotation(b.axis, q[i]);
+    out.R[i] = (*Rp) * out.R_parent[i];
+    out.axis_world[i] = out.R[i] * b.axis;  // the joint rotation leaves its own axis fixed
     Rp = &out.R[i];
     pp = &out.p[i];
   }

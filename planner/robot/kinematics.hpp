@@ -15,6 +15,7 @@ struct FrameState {
   std::array<Eigen::Matrix3d, kMaxJoints> R;  // body frame orientation in the world
   std::array<Eigen::Vector3d, kMaxJoints> p;  // body frame origin in the world
   std::array<Eigen::Vector3d, kMaxJoints> axis_world;
+  std::array<Eigen::Matrix3d, kMaxJoints> R_parent;  // parent body frame -> body frame (reused by RNEA)
 
   const Eigen::Matrix3d& rotation(int body) const { return body < 0 ? base_R : R[body]; }
   const Eigen::Vector3d& origin(int body) const { return body < 0 ? base_p : p[body]; }

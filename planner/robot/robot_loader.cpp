@@ -139,6 +139,10 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   for (auto link = urdf->getLink(model.tip_link); link->name != model.base_link;) {
     auto joint = link->parent_joint;
     if (!joint) side["tip_link"].fail("link '" + model.tip_link + "' is not below base link '" + model.base_link + "'");
+    // urdfdom accepts a loop of joints that is detached from the root; walking up it would never end.
+    if (chain.size() >= urdf->links_.size())
+      throw_input_error(urdf_file, "joint '" + joint->name + "'",
+                        "the joints above '" + model.tip_link + "' form a loop");
     chain.insert(chain.begin(), joint);
     link = urdf->getLink(joint->parent_link_name);
   }

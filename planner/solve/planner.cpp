@@ -12,6 +12,7 @@
 #include <nlopt.hpp>
 
 #include "planner/solve/initial_guess.hpp"
+#include "planner/solve/path_search.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -68,6 +69,10 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
     cb->best_feasible.assign(x, x + n);
   }
 }
+
+// Violation of the solver rows below which a round counts as feasible (normalised rows; metres for clearances,
+// against a solver margin of 1.5 mm).
+constexpr double kRoundFeasibleTolerance = 1e-3;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -132,9 +137,12 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     fn->evaluate(z.data(), values.data(), nullptr);
     const double violation = *std::max_element(values.begin(), values.end());
     const double T = z[problem.t_index()];
+    // SLSQP ends "converged" with violations of ~1e-4 of the tightened solver limits; that is well inside the
+    // true limits, so another round would only burn evaluations.
+    const bool feasible = violation <= kRoundFeasibleTolerance;
     bool improved;
-    if (violation <= o.constraint_tol)
-      improved = last_violation > o.constraint_tol || T < last_T * (1.0 - 1e-4);
+    if (feasible)
+      improved = last_violation > kRoundFeasibleTolerance || T < last_T * (1.0 - 1e-4);
     else
       improved = violation < last_violation * 0.9;
     last_T = T;
@@ -142,7 +150,7 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     stalls = improved ? 0 : stalls + 1;
     if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
       std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round, plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
-    if (stalls >= (violation <= o.constraint_tol ? 1 : 2)) break;
+    if (stalls >= (feasible ? 1 : 2)) break;
   }
   if (!cb.nonfinite.empty()) {
     plan.failure_reason = cb.nonfinite;
@@ -188,6 +196,43 @@ void accumulate(PlanStats& total, const PlanStats& s) {
 }
 }  // namespace
 
+namespace {
+
+// A plan that misses the true limits only between samples, and only slightly, is re-solved from where it ended
+// against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit); the
+// result is judged against the original problem.
+Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
+  Plan p = solve(problem, options, std::move(z0));
+  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty(); ++round) {
+    const WorstConstraint& w = p.check.worst;
+    ProblemOptions tight = problem.options();
+    if (w.is_clearance) {
+      const double deficit = problem.options().safety_margin_m - w.value;
+      if (!(w.value > -0.005)) break;
+      tight.solver_clearance_margin_m += 2.0 * std::max(deficit, 0.0) + 0.0005;
+    } else {
+      if (!(w.value > 0.0 && w.value < 0.05)) break;
+      tight.solver_limit_scale = std::max(0.5, tight.solver_limit_scale * (1.0 - 2.0 * w.value) - 0.002);
+    }
+    TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
+    Plan q = solve(tighter, options, p.z);
+    q.check = check_feasibility(problem, q.trajectory);
+    q.success = q.check.success;
+    q.success_paper = q.check.success_paper;
+    if (q.success) q.failure_reason.clear();
+    q.stats.n_eval += p.stats.n_eval;
+    q.stats.constraint_s += p.stats.constraint_s;
+    q.stats.gradient_s += p.stats.gradient_s;
+    q.stats.compute_s += p.stats.compute_s;
+    q.stats.solver_s += p.stats.solver_s;
+    q.notes = problem.notes();
+    p = std::move(q);
+  }
+  return p;
+}
+
+}  // namespace
+
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanStats total;
@@ -199,19 +244,29 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
     p.stats.solver_s = std::max(0.0, p.stats.compute_s - p.stats.constraint_s - p.stats.gradient_s);
     return p;
   };
-  if (options.guess == GuessMode::kPaper) return finish(solve(problem, options.solver, paper_guess(problem, options.seed)));
+  if (options.guess == GuessMode::kPaper)
+    return finish(solve_refined(problem, options.solver, paper_guess(problem, options.seed)));
 
   // First success wins unless its duration is far above the limits-based estimate (a poor local optimum that
   // detours): then the remaining restarts run and the shortest successful plan is kept.
   const double T0 = duration_estimate(problem);
   const std::vector<double> line = straight_line_guess(problem, T0);
-  result = solve(problem, options.solver, line);
-  auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
+  // Attempt 0: the straight line when it is collision-free, else a path found around the obstacles.
   std::mt19937_64 rng(options.seed);
+  const std::vector<JointVector> path0 = find_path(problem, rng);
+  result = solve_refined(problem, options.solver, path0.size() > 2 ? path_guess(problem, path0) : line);
+  auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
   for (int r = 1; r <= options.restarts && !good_enough(result); ++r) {
-    std::vector<double> z = perturbed_guess(problem, line, 0.2 * r, rng);
-    z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
-    Plan next = solve(problem, options.solver, z);
+    // Prefer a collision-free path found by RRT-Connect (a new random one each restart); else a perturbed line.
+    std::vector<double> z;
+    const std::vector<JointVector> path = find_path(problem, rng);
+    if (!path.empty()) {
+      z = path_guess(problem, path);
+    } else {
+      z = perturbed_guess(problem, line, 0.2 * r, rng);
+      z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
+    }
+    Plan next = solve_refined(problem, options.solver, z);
     const bool better = next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
     const bool replace = better || (!result.success && !next.success);
     accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go
@@ -222,10 +277,23 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
 
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<double> z = previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof()
-                              ? problem.z_from(previous)
-                              : straight_line_guess(problem, duration_estimate(problem));
-  Plan p = solve(problem, options.solver, z);
+  const bool compatible =
+      previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof();
+  std::vector<double> z = compatible ? problem.z_from(previous) : straight_line_guess(problem, duration_estimate(problem));
+  if (compatible) {
+    // Carry the previous shape over to the new boundary states: blend the start and goal offsets along the
+    // spline (Greville abscissae), so the warm start meets the new ends without a kink.
+    const BSplineBasis& basis = problem.basis();
+    const JointVector d_start = problem.start().q - previous.control.row(0).transpose();
+    const JointVector d_goal = problem.goal().q - previous.control.row(basis.num_control() - 1).transpose();
+    for (int k = 3; k <= basis.num_control() - 4; ++k) {
+      double g = 0.0;
+      for (int i = 1; i <= basis.degree(); ++i) g += basis.knots()[k + i];
+      g /= basis.degree();
+      for (int j = 0; j < problem.dof(); ++j) z[problem.z_index(j, k)] += (1.0 - g) * d_start[j] + g * d_goal[j];
+    }
+  }
+  Plan p = solve_refined(problem, options.solver, z);
   if (p.success) return p;
   Plan fallback = plan(problem, options);
   fallback.stats.n_eval += p.stats.n_eval;

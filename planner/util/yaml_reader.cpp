@@ -103,7 +103,11 @@ Eigen::Vector3d YamlField::as_vec3() const {
 std::vector<std::string> YamlField::keys() const {
   if (!node_.IsMap()) fail("expected a mapping");
   std::vector<std::string> out;
-  for (auto it = node_.begin(); it != node_.end(); ++it) out.push_back(it->first.as<std::string>());
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    // A complex key (`? [a, b]`) or a null one would make yaml-cpp throw its own exception type.
+    if (!it->first.IsScalar()) fail("expected plain keys, got a list, mapping or null as a key");
+    out.push_back(it->first.Scalar());
+  }
   return out;
 }
 
