@@ -79,13 +79,8 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
                            const Eigen::MatrixXd& dC_dT, double T, RowSensitivity& out) {
   const int n = problem.dof(), p = problem.basis().degree();
   for (int j = 0; j < n; ++j) {
-    double d0 = 0, d1 = 0, d2 = 0;
-    for (int r = 0; r <= p; ++r) {
-      const double c = dC_dT(b.first + r, j);
-      d0 += c * b.b0[r];
-      d1 += c * b.b1[r];
-      d2 += c * b.b2[r];
-    }
+    double d0, d1, d2;
+    b.combine(dC_dT, j, p, d0, d1, d2);
     out.dq_dT[j] = d0;
     out.dqd_dT[j] = -s.qd[j] / T + d1 / T;
     out.dqdd_dT[j] = -2.0 * s.qdd[j] / T + d2 / (T * T);

@@ -146,13 +146,8 @@ void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const S
   const int n = dof(), p = basis_.degree();
   const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
   for (int j = 0; j < n; ++j) {
-    double v0 = 0, v1 = 0, v2 = 0;
-    for (int r = 0; r <= p; ++r) {
-      const double c = C(b.first + r, j);
-      v0 += c * b.b0[r];
-      v1 += c * b.b1[r];
-      v2 += c * b.b2[r];
-    }
+    double v0, v1, v2;
+    b.combine(C, j, p, v0, v1, v2);
     s.q[j] = v0;
     s.qd[j] = v1 * inv_t;
     s.qdd[j] = v2 * inv_t2;

@@ -121,6 +121,14 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   require_readable(urdf_file, "URDF");
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_file);
   if (!urdf) throw_input_error(urdf_file, "", "malformed URDF (urdfdom could not parse it)");
+  // urdfdom links own their children through shared_ptr, so a loop of joints (which urdfdom accepts when it
+  // is detached from the root) would outlive this function; every exit drops those edges.
+  struct ChildLinkReleaser {
+    urdf::ModelInterfaceSharedPtr model;
+    ~ChildLinkReleaser() {
+      for (auto& entry : model->links_) entry.second->child_links.clear();
+    }
+  } release_child_links{urdf};
   model.name = urdf->getName();
 
   model.files.side = given.side.empty() ? default_side_path(urdf_file) : given.side;

@@ -19,16 +19,6 @@ double duration_estimate(const TrajectoryProblem& problem);
 // Control points on the straight start-goal line in joint space (at the Greville abscissae), duration T.
 std::vector<double> straight_line_guess(const TrajectoryProblem& problem, double T);
 
-// Control points on the joint-space polyline start -> via -> goal (the knee at u = 0.5), duration T.
-std::vector<double> via_point_guess(const TrajectoryProblem& problem, const JointVector& via, double T);
-
-// Duration estimate for the polyline through `via` (as duration_estimate, for the longer path).
-double via_duration_estimate(const TrajectoryProblem& problem, const JointVector& via);
-
-// A via point that makes both straight segments collision-free (checked at `checks` points per segment against
-// the solver clearances), sampled around the midpoint with a spread growing over `attempts` tries; false if none.
-bool find_via_point(const TrajectoryProblem& problem, std::mt19937_64& rng, int attempts, JointVector& via);
-
 // `base` with every mutable control point moved by N(0, sigma) radians (clamped to the joint limits).
 std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std::vector<double>& base, double sigma,
                                     std::mt19937_64& rng);

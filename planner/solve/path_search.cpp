@@ -129,9 +129,7 @@ std::vector<double> path_guess(const TrajectoryProblem& p, const std::vector<Joi
   const BSplineBasis& basis = p.basis();
   std::vector<double> z(p.num_z());
   for (int k = 3; k <= basis.num_control() - 4; ++k) {
-    double g = 0.0;
-    for (int i = 1; i <= basis.degree(); ++i) g += basis.knots()[k + i];
-    const JointVector q = at(g / basis.degree());
+    const JointVector q = at(basis.greville(k));
     for (int j = 0; j < p.dof(); ++j) z[p.z_index(j, k)] = q[j];
   }
   double T = 0.2;

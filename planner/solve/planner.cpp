@@ -287,9 +287,7 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
     const JointVector d_start = problem.start().q - previous.control.row(0).transpose();
     const JointVector d_goal = problem.goal().q - previous.control.row(basis.num_control() - 1).transpose();
     for (int k = 3; k <= basis.num_control() - 4; ++k) {
-      double g = 0.0;
-      for (int i = 1; i <= basis.degree(); ++i) g += basis.knots()[k + i];
-      g /= basis.degree();
+      const double g = basis.greville(k);
       for (int j = 0; j < problem.dof(); ++j) z[problem.z_index(j, k)] += (1.0 - g) * d_start[j] + g * d_goal[j];
     }
   }

@@ -23,6 +23,12 @@ BSplineBasis::BSplineBasis(int degree, int num_control) : p_(degree), K_(num_con
   for (int i = K_; i < K_ + p_ + 1; ++i) knots_[i] = 1.0;
 }
 
+double BSplineBasis::greville(int k) const {
+  double g = 0.0;
+  for (int i = 1; i <= p_; ++i) g += knots_[k + i];
+  return g / p_;
+}
+
 int BSplineBasis::span(double u) const {
   const int spans = K_ - p_;
   if (!(u > 0.0)) return 0;

@@ -15,6 +15,9 @@ class BSplineBasis {
   int num_spans() const { return K_ - p_; }
   const std::vector<double>& knots() const { return knots_; }
 
+  // Greville abscissa of control point k: where it "sits" along u (the mean of its p interior knots).
+  double greville(int k) const;
+
   // Index of the knot span holding u (u = 1 belongs to the last span). Clamps u to [0, 1].
   int span(double u) const;
 
