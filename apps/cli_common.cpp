@@ -121,7 +121,7 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--seed", options.seed, "random seed")->capture_default_str();
   app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")->capture_default_str();
   app.add_option("--max-evaluations", options.solver.max_evaluations, "SLSQP evaluation cap per attempt")->capture_default_str();
-  app.add_option("--time-limit", options.solver.time_limit_s, "time limit per attempt (s)")->capture_default_str();
+  app.add_option("--time-limit", options.time_limit_s, "time limit of the whole plan, restarts included (s)")->capture_default_str();
   if (with_guess) app.add_option("--guess", guess, "initial guess: default or paper")->capture_default_str();
 }
 
@@ -131,7 +131,7 @@ PlanOptions SolverArgs::resolve() const {
   o.guess = parse_guess(guess);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
-  if (!(o.solver.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
+  if (!(o.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
   return o;
 }
 

@@ -110,7 +110,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")->capture_default_str();
   cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")->capture_default_str();
   cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")->capture_default_str();
-  cmd->add_option("--time-limit", a->solver.options.solver.time_limit_s, "time limit per attempt (s)")->capture_default_str();
+  cmd->add_option("--time-limit", a->solver.options.time_limit_s, "time limit of the whole plan, restarts included (s)")->capture_default_str();
   cmd->add_flag("--micro", a->micro, "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
     World w = load_world(a->models);

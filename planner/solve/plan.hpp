@@ -30,7 +30,8 @@ struct PlanOptions {
   SolverOptions solver;
   GuessMode guess = GuessMode::kDefault;
   std::uint64_t seed = 1;
-  int restarts = 8;  // default mode: further attempts from perturbed guesses when one fails
+  int restarts = 8;  // default mode: further attempts from new guesses when one fails
+  double time_limit_s = 60.0;  // the whole plan() call, restarts included; each attempt gets what is left
 };
 
 struct PlanStats {

@@ -106,6 +106,7 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
   // Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting while a round
   // still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
   std::vector<double> values(m);
+  plan.stats.solver_status = "MAXTIME_REACHED";  // unless a round runs
   double last_T = std::numeric_limits<double>::infinity(), last_violation = std::numeric_limits<double>::infinity();
   int stalls = 0;
   for (int round = 0; round < 12; ++round) {
@@ -233,8 +234,15 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
 
 }  // namespace
 
-Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
+Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  PlanOptions options = given;
+  // Each attempt may use what is left of the overall budget, so no request outlives its time limit.
+  auto budget = [&] {
+    SolverOptions s = options.solver;
+    s.time_limit_s = std::min(s.time_limit_s, options.time_limit_s - seconds_since(t0));
+    return s;
+  };
   PlanStats total;
   Plan result;
   auto finish = [&](Plan p) {
@@ -245,7 +253,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
     return p;
   };
   if (options.guess == GuessMode::kPaper)
-    return finish(solve_refined(problem, options.solver, paper_guess(problem, options.seed)));
+    return finish(solve_refined(problem, budget(), paper_guess(problem, options.seed)));
 
   // First success wins unless its duration is far above the limits-based estimate (a poor local optimum that
   // detours): then the remaining restarts run and the shortest successful plan is kept.
@@ -254,9 +262,9 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
   // Attempt 0: the straight line when it is collision-free, else a path found around the obstacles.
   std::mt19937_64 rng(options.seed);
   const std::vector<JointVector> path0 = find_path(problem, rng);
-  result = solve_refined(problem, options.solver, path0.size() > 2 ? path_guess(problem, path0) : line);
+  result = solve_refined(problem, budget(), path0.size() > 2 ? path_guess(problem, path0) : line);
   auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
-  for (int r = 1; r <= options.restarts && !good_enough(result); ++r) {
+  for (int r = 1; r <= options.restarts && !good_enough(result) && seconds_since(t0) < options.time_limit_s; ++r) {
     // Prefer a collision-free path found by RRT-Connect (a new random one each restart); else a perturbed line.
     std::vector<double> z;
     const std::vector<JointVector> path = find_path(problem, rng);
@@ -266,7 +274,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options) {
       z = perturbed_guess(problem, line, 0.2 * r, rng);
       z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
     }
-    Plan next = solve_refined(problem, options.solver, z);
+    Plan next = solve_refined(problem, budget(), z);
     const bool better = next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
     const bool replace = better || (!result.success && !next.success);
     accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
 
 #include "support/test_paths.hpp"
 
@@ -163,6 +165,38 @@ TEST(Cli, VerifyOfASpedUpTrajectoryFailsAndKeepsTheEvidence) {
   Result b = run("verify " + out + "/broken.json");
   EXPECT_EQ(b.code, kBadInput) << b.out;
   EXPECT_NE(b.out.find("knots: missing required field"), std::string::npos) << b.out;
+}
+
+}  // namespace
+
+namespace {
+
+// runs.csv without the timing columns (compute_s, gradient_s, constraint_s, solver_s).
+std::vector<std::string> results_without_timing(const std::string& csv) {
+  std::ifstream in(csv);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    std::string kept;
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i < 6 || i > 9) kept += cells[i] + ",";
+    rows.push_back(kept);
+  }
+  return rows;
+}
+
+TEST(Cli, BenchResultsDoNotDependOnTheThreadCount) {
+  const std::string dir = temp_dir("cli_bench");
+  const std::string common = "bench --methods spdup3 --tasks 8,40,41 --runs 2 --seed 5 --guess paper";
+  ASSERT_EQ(run(common + " --threads 1 --out " + dir + "/t1").code, 0);
+  ASSERT_EQ(run(common + " --threads 2 --out " + dir + "/t2").code, 0);
+  const auto a = results_without_timing(dir + "/t1/runs.csv"), b = results_without_timing(dir + "/t2/runs.csv");
+  ASSERT_EQ(a.size(), 7u);  // header + 3 tasks x 2 runs
+  EXPECT_EQ(a, b);
+  EXPECT_TRUE(fs::exists(dir + "/t1/summary.md"));
+  EXPECT_TRUE(fs::exists(dir + "/t1/compute_time.png"));
 }
 
 }  // namespace

@@ -70,3 +70,52 @@ TEST(Planner, WarmStartFromANearbySolutionNeedsFewerEvaluations) {
 
 }  // namespace
 }  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
+  const auto& k = test::kitchen();
+  for (int task : {8, 40}) {  // tasks whose first guess collides: RRT and restarts are exercised
+    const Task& t = k.tasks.tasks[task];
+    TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    for (GuessMode g : {GuessMode::kDefault, GuessMode::kPaper}) {
+      PlanOptions o;
+      o.guess = g;
+      o.seed = 77;
+      Plan a = plan(problem, o), b = plan(problem, o);
+      EXPECT_EQ(a.z, b.z) << task;
+      EXPECT_EQ(a.success, b.success);
+      EXPECT_EQ(a.stats.n_eval, b.stats.n_eval);
+      EXPECT_EQ(a.check.worst.name, b.check.worst.name);
+    }
+  }
+}
+
+TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
+  // Far too little time for a hard task: the call must return promptly and say why it failed.
+  const auto& k = test::kitchen();
+  const Task& t = k.tasks.tasks[8];
+  TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  PlanOptions o;
+  o.solver.method = Method::kBaseline;  // slow gradients: one evaluation alone takes ~20 ms
+  o.time_limit_s = 0.05;
+  Plan p = plan(problem, o);
+  EXPECT_LT(p.stats.compute_s, 0.5);
+  EXPECT_FALSE(p.success);
+  EXPECT_NE(p.failure_reason.find("worst constraint"), std::string::npos) << p.failure_reason;
+}
+
+TEST(Planner, NonFiniteInitialGuessNeverReachesTheSolver) {
+  const auto& k = test::kitchen();
+  const Task& t = k.tasks.tasks[11];
+  TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  std::vector<double> z(problem.num_z(), std::numeric_limits<double>::quiet_NaN());
+  z[problem.t_index()] = std::numeric_limits<double>::infinity();
+  Plan p = solve(problem, SolverOptions{}, z);
+  EXPECT_TRUE(p.check.finite);
+  for (double v : p.z) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace knotspan
