@@ -12,6 +12,7 @@
 #include "plot.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/solve/planner.hpp"
+#include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
 
@@ -51,7 +52,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
       row = {j.method, j.task, j.run, o.seed, p.success, p.success_paper, p.stats.compute_s, p.stats.gradient_s,
              p.stats.constraint_s, p.stats.solver_s, p.stats.n_eval, p.trajectory.duration, p.check.max_violation,
              p.check.min_clearance_m,
-             o.solver.method == Method::kSpdup3 ? problem.num_spans() * problem.rows_per_sample()
+             o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic ? problem.num_spans() * problem.rows_per_sample()
                                                 : problem.num_samples() * problem.rows_per_sample()};
       std::lock_guard<std::mutex> lock(progress);
       ++done;
@@ -78,6 +79,41 @@ void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) 
        << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << "," << r.solver_s << "," << r.n_eval << ","
        << r.duration_s << "," << r.max_violation << "," << r.min_clearance_m << "\n";
   write_file_atomically(path, os.str());
+}
+
+std::vector<BenchRow> read_runs_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw_input_error(path, "", "cannot open for reading");
+  std::vector<BenchRow> rows;
+  std::string line;
+  std::getline(in, line);  // header
+  for (int n = 2; std::getline(in, line); ++n) {
+    std::stringstream ss(line);
+    std::vector<std::string> c;
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    if (c.size() != 14) throw_input_error(path, "line " + std::to_string(n), "expected 14 columns");
+    try {
+      BenchRow r;
+      r.method = c[0];
+      r.task = std::stoi(c[1]);
+      r.run = std::stoi(c[2]);
+      r.seed = std::stoull(c[3]);
+      r.success = c[4] == "1";
+      r.success_paper = c[5] == "1";
+      r.compute_s = std::stod(c[6]);
+      r.gradient_s = std::stod(c[7]);
+      r.constraint_s = std::stod(c[8]);
+      r.solver_s = std::stod(c[9]);
+      r.n_eval = std::stol(c[10]);
+      r.duration_s = std::stod(c[11]);
+      r.max_violation = std::stod(c[12]);
+      r.min_clearance_m = std::stod(c[13]);
+      rows.push_back(r);
+    } catch (const std::exception&) {
+      throw_input_error(path, "line " + std::to_string(n), "malformed number");
+    }
+  }
+  return rows;
 }
 
 namespace {
@@ -233,13 +269,13 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
   script << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
          << "set output '" << png << "'\n"
          << "set title 'knotspan: compute time per method (" << rows.size() << " runs)'\n"
-         << "set ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill solid 0.35 border -1\n"
+         << "set bmargin 5\nset ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nunset key\n"
          << "set xtics (";
   for (std::size_t k = 0; k < c.methods.size(); ++k) {
     const MethodStats& s = stats[c.methods[k]];
     char label[128];
-    std::snprintf(label, sizeof label, "%s\\n%.1f%% success", c.methods[k].c_str(), 100.0 * s.ok / std::max(1, s.n));
+    std::snprintf(label, sizeof label, "%s\\n%.1f%%%% success", c.methods[k].c_str(), 100.0 * s.ok / std::max(1, s.n));
     script << (k ? ", " : "") << "\"" << label << "\" " << k + 1;
   }
   script << ")\nset xrange [0.3:" << c.methods.size() + 0.7 << "]\nplot ";

@@ -96,6 +96,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     ProblemArgs problem;
     SolverArgs solver;
     bool micro = false;
+    std::string from_csv;
   };
   auto a = std::make_shared<Args>();
   a->models.add(*cmd);
@@ -111,6 +112,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")->capture_default_str();
   cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")->capture_default_str();
   cmd->add_option("--time-limit", a->solver.options.time_limit_s, "time limit of the whole plan, restarts included (s)")->capture_default_str();
+  cmd->add_option("--from-csv", a->from_csv, "re-summarise and re-plot an earlier runs.csv instead of running");
   cmd->add_flag("--micro", a->micro, "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
     World w = load_world(a->models);
@@ -133,7 +135,11 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.problem = a->problem.options;
     c.plan = a->solver.options;
     TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal, c.problem);
-    std::vector<BenchRow> rows = run_benchmark(w, tasks, c);
+    std::vector<BenchRow> rows = a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
+    for (BenchRow& r : rows)
+      if (r.rows == 0)
+        r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
+                 check.rows_per_sample();
     std::filesystem::create_directories(a->out);
     write_runs_csv(a->out + "/runs.csv", rows);
     const std::string md = summary_markdown(rows, c, w);

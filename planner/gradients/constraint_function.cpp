@@ -5,7 +5,9 @@
 
 namespace knotspan {
 
-std::vector<Method> all_methods() { return {Method::kBaseline, Method::kSpdup1, Method::kSpdup2, Method::kSpdup3}; }
+std::vector<Method> all_methods() {
+  return {Method::kBaseline, Method::kSpdup1, Method::kSpdup2, Method::kSpdup3, Method::kAnalytic};
+}
 
 const char* method_name(Method m) {
   switch (m) {
@@ -13,6 +15,7 @@ const char* method_name(Method m) {
     case Method::kSpdup1: return "spdup1";
     case Method::kSpdup2: return "spdup2";
     case Method::kSpdup3: return "spdup3";
+    case Method::kAnalytic: return "analytic";
   }
   return "?";
 }
@@ -20,7 +23,7 @@ const char* method_name(Method m) {
 Method parse_method(const std::string& name) {
   for (Method m : all_methods())
     if (name == method_name(m)) return m;
-  throw_input_error("", "method", "unknown method '" + name + "' (baseline, spdup1, spdup2, spdup3)");
+  throw_input_error("", "method", "unknown method '" + name + "' (baseline, spdup1, spdup2, spdup3, analytic)");
 }
 
 std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& p, const LimitSet& l) {
@@ -29,6 +32,7 @@ std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const Tra
     case Method::kSpdup1: return make_spdup1(p, l);
     case Method::kSpdup2: return make_spdup2(p, l);
     case Method::kSpdup3: return make_spdup3(p, l);
+    case Method::kAnalytic: return make_analytic(p, l);
   }
   return nullptr;
 }

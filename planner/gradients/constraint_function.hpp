@@ -9,7 +9,7 @@
 
 namespace knotspan {
 
-enum class Method { kBaseline, kSpdup1, kSpdup2, kSpdup3 };
+enum class Method { kBaseline, kSpdup1, kSpdup2, kSpdup3, kAnalytic };
 
 Method parse_method(const std::string& name);  // throws InputError naming the value
 const char* method_name(Method m);

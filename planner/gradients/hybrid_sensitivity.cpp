@@ -11,12 +11,10 @@ namespace {
 inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
 }  // namespace
 
-void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
-                        const SampleValues& v, const Families& need, RowSensitivity& out) {
+void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
+                           RowSensitivity& out) {
   const RowLayout& L = problem.layout();
   const int n = L.dof, R = L.rows();
-  const SampleContext& ctx = problem.context();
-  const RobotModel& robot = problem.robot();
   out.dq.setZero(R, n);
   out.dqd.setZero(R, n);
   out.dqdd.setZero(R, n);
@@ -27,6 +25,15 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
     out.dqd(L.qd(j), j) = sign(s.qd[j]) / lim.qd_max[j];
     out.dqdd(L.qdd(j), j) = sign(s.qdd[j]) / lim.qdd_max[j];
   }
+}
+
+void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
+                        const SampleValues& v, const Families& need, RowSensitivity& out) {
+  const RowLayout& L = problem.layout();
+  const int n = L.dof;
+  const SampleContext& ctx = problem.context();
+  const RobotModel& robot = problem.robot();
+  kinematic_sensitivity(problem, lim, s, out);
   if (!need.any()) return;
 
   // dg/dy of the coupled rows: the differences are taken on the physical values y, which are smooth.

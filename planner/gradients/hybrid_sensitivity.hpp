@@ -17,6 +17,14 @@ struct RowSensitivity {
   std::array<double, kMaxJoints> dq_dT{}, dqd_dT{}, dqdd_dT{};
 };
 
+// Zeroes `out` and fills the decoupled rows (q, qd, qdd) in closed form (eqs. 14-16).
+void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,
+                           RowSensitivity& out);
+
+// Fills the rows of one sample; `need` selects the coupled families to differentiate.
+using SensitivityFn = void (*)(const TrajectoryProblem&, const LimitSet&, const SampleState&, const SampleValues&,
+                               const Families&, RowSensitivity&);
+
 // `need` selects the coupled families to differentiate; kinematic rows are always filled.
 void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,
                         const SampleValues& v, const Families& need, RowSensitivity& out);

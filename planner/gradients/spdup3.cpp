@@ -1,8 +1,9 @@
-// `spdup3`: spdup2 plus per-knot-span aggregation. Every row is evaluated at every sample, but the solver sees,
+// `spdup3`: spdup2 plus per-knot-span aggregation (and `analytic`: the same aggregation with exact rows). Every row is evaluated at every sample, but the solver sees,
 // for each knot span and row, only the worst sample (N_con = spans * rows_per_sample), and gradients are
 // computed only at those samples and only for the families that selected them.
 #include <algorithm>
 
+#include "planner/gradients/analytic_sensitivity.hpp"
 #include "planner/gradients/hybrid_sensitivity.hpp"
 #include "planner/gradients/stopwatch.hpp"
 #include "planner/gradients/strategies.hpp"
@@ -11,10 +12,12 @@ namespace knotspan {
 
 namespace {
 
-class Spdup3 final : public ConstraintFunction {
+class PerSpan final : public ConstraintFunction {
  public:
-  Spdup3(const TrajectoryProblem& p, const LimitSet& l)
-      : ConstraintFunction(p, l), worst_(static_cast<std::size_t>(p.num_spans()) * p.rows_per_sample()) {}
+  PerSpan(const TrajectoryProblem& p, const LimitSet& l, SensitivityFn sensitivity)
+      : ConstraintFunction(p, l),
+        worst_(static_cast<std::size_t>(p.num_spans()) * p.rows_per_sample()),
+        sensitivity_(sensitivity) {}
 
   int num_rows() const override { return problem_.num_spans() * problem_.rows_per_sample(); }
   void locate(int row, int& sample, int& row_in_sample) const override {
@@ -64,7 +67,7 @@ class Spdup3 final : public ConstraintFunction {
     for (int i = 0; i < problem_.num_samples(); ++i) {
       if (!selected_[i]) continue;
       const SampleBasis& b = problem_.samples()[i];
-      hybrid_sensitivity(problem_, limits_, eval_.states[i], eval_.values[i], needed_[i], sens_);
+      sensitivity_(problem_, limits_, eval_.states[i], eval_.values[i], needed_[i], sens_);
       state_time_derivative(problem_, b, eval_.states[i], eval_.dC_dT, eval_.T, sens_);
       const int s = b.span;
       for (int r = 0; r < R; ++r)
@@ -78,12 +81,17 @@ class Spdup3 final : public ConstraintFunction {
   std::vector<Families> needed_;
   std::vector<char> selected_;
   RowSensitivity sens_;
+  SensitivityFn sensitivity_;
 };
 
 }  // namespace
 
 std::unique_ptr<ConstraintFunction> make_spdup3(const TrajectoryProblem& p, const LimitSet& l) {
-  return std::make_unique<Spdup3>(p, l);
+  return std::make_unique<PerSpan>(p, l, hybrid_sensitivity);
+}
+
+std::unique_ptr<ConstraintFunction> make_analytic(const TrajectoryProblem& p, const LimitSet& l) {
+  return std::make_unique<PerSpan>(p, l, analytic_sensitivity);
 }
 
 }  // namespace knotspan

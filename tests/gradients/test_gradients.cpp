@@ -138,3 +138,47 @@ TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
 
 }  // namespace
 }  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+TEST_P(GradientTest, AnalyticRowsEqualBaselineFiniteDifferencesAtTheWorstSamples) {
+  const auto& k = test::kitchen();
+  const int task = GetParam();
+  BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
+  if (task % 2) {
+    start = moving(start, 0.2, 1.0);
+    goal = moving(goal, -0.1, 0.5);
+  }
+  TrajectoryProblem p(k.robot, k.scene, start, goal, ProblemOptions{});
+  const std::vector<double> z = test_point(p, 300 + task);
+  Jacobian base = compute(Method::kBaseline, p, z);
+  Jacobian an = compute(Method::kAnalytic, p, z);
+  const int R = p.rows_per_sample(), nz = p.num_z();
+  int bad = 0, nonzero = 0, skipped = 0;
+  for (int row = 0; row < an.rows; ++row) {
+    int sample = 0, r = 0;
+    an.fn->locate(row, sample, r);
+    EXPECT_EQ(an.values[row], base.values[sample * R + r]);
+    // Inside an obstacle the depth is a max over the box faces and its minimum along the segment sits where two
+    // faces tie: a kink, where the chosen face's normal and a one-sided difference may legitimately disagree.
+    if (p.layout().is_collision(r) && an.values[row] > 0.002) {
+      ++skipped;
+      continue;
+    }
+    for (int c = 0; c < nz; ++c) {
+      const double a = an.jac[static_cast<std::size_t>(row) * nz + c];
+      const double b = base.jac[static_cast<std::size_t>(sample * R + r) * nz + c];
+      nonzero += b != 0.0;
+      if (std::abs(a - b) > 2e-4 + 1e-3 * std::abs(b) && ++bad < 10)
+        ADD_FAILURE() << "analytic " << p.row_name(r) << " sample " << sample << " col " << c << ": " << a
+                      << " vs baseline " << b;
+    }
+  }
+  EXPECT_EQ(bad, 0);
+  EXPECT_GT(nonzero, 300);
+  EXPECT_LT(skipped, an.rows / 10);
+}
+
+}  // namespace
+}  // namespace knotspan

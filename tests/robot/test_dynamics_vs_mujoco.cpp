@@ -55,3 +55,51 @@ TEST(DynamicsVsMujoco, GravityTorquesAtZeroMatchHandComputation) {
 
 }  // namespace
 }  // namespace knotspan
+
+#include "planner/robot/dynamics_derivatives.hpp"
+
+namespace knotspan {
+namespace {
+
+TEST(DynamicsDerivatives, MatchCentralDifferencesAndTheMassMatrixOfMujoco) {
+  RobotModel robot = RobotModel::load(test::source_path("models/ur5e.urdf"));
+  test::MujocoRobot mj(test::source_path("models/ur5e.urdf"));
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 100; ++trial) {
+    JointVector q(6), qd(6), qdd(6), tau(6), tp(6), tm(6);
+    for (int i = 0; i < 6; ++i) {
+      q[i] = 3.0 * unit(rng);
+      qd[i] = 3.0 * unit(rng);
+      qdd[i] = 10.0 * unit(rng);
+    }
+    JointMatrix dq, dqd, dqdd;
+    rnea_derivatives(robot, q.data(), qd.data(), qdd.data(), tau.data(), dq, dqd, dqdd);
+    JointVector ref(6);
+    rnea(robot, q.data(), qd.data(), qdd.data(), ref.data());
+    EXPECT_LT((tau - ref).cwiseAbs().maxCoeff(), 1e-10);
+    for (int j = 0; j < 6; ++j) {
+      for (JointVector* x : {&q, &qd}) {
+        const double keep = (*x)[j];
+        (*x)[j] = keep + h;
+        rnea(robot, q.data(), qd.data(), qdd.data(), tp.data());
+        (*x)[j] = keep - h;
+        rnea(robot, q.data(), qd.data(), qdd.data(), tm.data());
+        (*x)[j] = keep;
+        const JointMatrix& d = x == &q ? dq : dqd;
+        EXPECT_LT(((tp - tm) / (2 * h) - d.col(j)).cwiseAbs().maxCoeff(), 1e-5) << "column " << j;
+      }
+    }
+    // d tau / d qdd is the joint-space inertia matrix: MuJoCo's, from mj_fullM.
+    for (int i = 0; i < 6; ++i) mj.d->qpos[i] = q[i];
+    mj_forward(mj.m, mj.d);
+    double M[36];
+    mj_fullM(mj.m, M, mj.d->qM);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) EXPECT_NEAR(dqdd(i, j), M[6 * i + j], 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace knotspan
