@@ -11,10 +11,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(KNOTSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(KNOTSPAN_BUILD_TESTS "Build the test suite" ON)
+option(KNOTSPAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments everything)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(KNOTSPAN_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(KNOTSPAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KNOTSPAN_FUZZ needs clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation everywhere, libFuzzer's main() only in the fuzz executables (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -39,6 +49,9 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(apps)
+if(KNOTSPAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(KNOTSPAN_BUILD_TESTS)
   enable_testing()

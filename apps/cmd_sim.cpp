@@ -61,7 +61,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   ra->sim.add(*render_cmd);
   render_cmd->add_option("trajectory", ra->trajectory, "trajectory.json written by plan")->required();
   render_cmd->add_option("--out", ra->out, "output folder (default: the trajectory's folder)");
-  bool* pngs = new bool(false);
+  auto pngs = std::make_shared<bool>(false);
   render_cmd->add_flag("--pngs", *pngs, "also write every frame as PNG");
   render_cmd->callback([ra, pngs, &exit_code] {
     World w = load_world(ra->models);
