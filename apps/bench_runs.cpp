@@ -9,16 +9,17 @@
 #include <sstream>
 #include <thread>
 
-#include "plot.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
+#include "plot.hpp"
 
 namespace knotspan::cli {
 
 std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
   // splitmix64 of a packed key: independent streams per (task, run), reproducible from the one seed.
-  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(task) * 1000003ULL + static_cast<std::uint64_t>(run);
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(task) * 1000003ULL +
+                    static_cast<std::uint64_t>(run);
   x += 0x9E3779B97F4A7C15ULL;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
@@ -49,17 +50,30 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
       o.seed = run_seed(c.seed, j.task, j.run);
       Plan p = plan(problem, o);
       BenchRow& row = rows[i];
-      row = {j.method, j.task, j.run, o.seed, p.success, p.success_paper, p.stats.compute_s, p.stats.gradient_s,
-             p.stats.constraint_s, p.stats.solver_s, p.stats.n_eval, p.trajectory.duration, p.check.max_violation,
+      row = {j.method,
+             j.task,
+             j.run,
+             o.seed,
+             p.success,
+             p.success_paper,
+             p.stats.compute_s,
+             p.stats.gradient_s,
+             p.stats.constraint_s,
+             p.stats.solver_s,
+             p.stats.n_eval,
+             p.trajectory.duration,
+             p.check.max_violation,
              p.check.min_clearance_m,
-             o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic ? problem.num_spans() * problem.rows_per_sample()
-                                                : problem.num_samples() * problem.rows_per_sample()};
+             o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
+                 ? problem.num_spans() * problem.rows_per_sample()
+                 : problem.num_samples() * problem.rows_per_sample()};
       std::lock_guard<std::mutex> lock(progress);
       ++done;
       const int width = 40, filled = static_cast<int>(width * done / jobs.size());
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, ' ').c_str(), done, jobs.size(), j.method.c_str(), j.task, j.run,
-                   p.success ? "ok" : "fail", p.stats.compute_s);
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done,
+                   jobs.size(), j.method.c_str(), j.task, j.run, p.success ? "ok" : "fail",
+                   p.stats.compute_s);
     }
   };
   std::vector<std::thread> pool;
@@ -71,13 +85,15 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
 
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ostringstream os;
-  os << "method,task,run,seed,success,success_paper,compute_s,gradient_s,constraint_s,solver_s,n_eval,duration_s,"
+  os << "method,task,run,seed,success,success_paper,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
+        "duration_s,"
         "max_violation,min_clearance_m\n";
   os.precision(9);
   for (const BenchRow& r : rows)
-    os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << "," << r.success_paper << ","
-       << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << "," << r.solver_s << "," << r.n_eval << ","
-       << r.duration_s << "," << r.max_violation << "," << r.min_clearance_m << "\n";
+    os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
+       << r.success_paper << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
+       << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
+       << r.min_clearance_m << "\n";
   write_file_atomically(path, os.str());
 }
 
@@ -175,10 +191,13 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
      << c.problem.samples_per_span << " samples per span\n";
   if (c.guess == GuessMode::kPaper)
-    os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, T uniform in [0.1, 2.1] s, one attempt, "
-          "shared by all methods). Differences from the paper's code: control points bounded by the joint limits; the "
-          "solver aims at limits x" << c.problem.solver_limit_scale << " and clearance +"
-       << c.problem.solver_clearance_margin_m * 1e3 << " mm; success is judged against the true limits at the samples "
+    os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, T uniform in [0.1, 2.1] s, "
+          "one attempt, "
+          "shared by all methods). Differences from the paper's code: control points bounded by the joint "
+          "limits; the "
+          "solver aims at limits x"
+       << c.problem.solver_limit_scale << " and clearance +" << c.problem.solver_clearance_margin_m * 1e3
+       << " mm; success is judged against the true limits at the samples "
           "and 10x between them, clearance >= -0.1 mm (the paper's verdict is the second success column).\n";
   else
     os << "- guess: knotspan default (straight joint-space line, T from the limits, up to " << c.plan.restarts
@@ -203,7 +222,9 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   row("Gradients", [&](const MethodStats& s) { return share(s.gradient, s); });
   row("Constraints", [&](const MethodStats& s) { return share(s.constraint, s); });
   row("SQP and the rest", [&](const MethodStats& s) { return share(s.solver, s); });
-  row("N_eval (mean)", [](const MethodStats& s) { return std::to_string(static_cast<int>(s.n_eval / std::max(1, s.n) + 0.5)); });
+  row("N_eval (mean)", [](const MethodStats& s) {
+    return std::to_string(static_cast<int>(s.n_eval / std::max(1, s.n) + 0.5));
+  });
   row("N_con", [](const MethodStats& s) { return std::to_string(s.rows); });
   auto pct = [](int a, int n) {
     std::ostringstream o;
@@ -216,7 +237,8 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   row("compute time median [q1, q3] (s)", [](const MethodStats& s) {
     std::ostringstream o;
     o.precision(3);
-    o << quantile(s.compute, 0.5) << " [" << quantile(s.compute, 0.25) << ", " << quantile(s.compute, 0.75) << "]";
+    o << quantile(s.compute, 0.5) << " [" << quantile(s.compute, 0.25) << ", " << quantile(s.compute, 0.75)
+      << "]";
     return o.str();
   });
   row("compute time p95 (s)", [](const MethodStats& s) {
@@ -234,7 +256,8 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   const bool has_base = stats.count("baseline") > 0;
   if (has_base) {
     const double base_med = quantile(stats["baseline"].compute, 0.5);
-    const double base_total = std::max(1e-12, stats["baseline"].gradient + stats["baseline"].constraint + stats["baseline"].solver);
+    const double base_total =
+        std::max(1e-12, stats["baseline"].gradient + stats["baseline"].constraint + stats["baseline"].solver);
     row("speedup over baseline (median compute time)", [&](const MethodStats& s) {
       std::ostringstream o;
       o.precision(3);
@@ -251,7 +274,8 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   return os.str();
 }
 
-std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows, const BenchConfig& c) {
+std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
+                              const BenchConfig& c) {
   auto stats = collect(rows);
   std::ostringstream data, script;
   const std::string dat = png + ".dat";
@@ -262,20 +286,23 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
     for (std::size_t i = 0; i < longest; ++i) {
       for (std::size_t k = 0; k < c.methods.size(); ++k) {
         const auto& v = stats[c.methods[k]].compute;
-        out << (i < v.size() ? std::to_string(v[i]) : std::string("NaN")) << (k + 1 < c.methods.size() ? " " : "\n");
+        out << (i < v.size() ? std::to_string(v[i]) : std::string("NaN"))
+            << (k + 1 < c.methods.size() ? " " : "\n");
       }
     }
   }
   script << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
          << "set output '" << png << "'\n"
          << "set title 'knotspan: compute time per method (" << rows.size() << " runs)'\n"
-         << "set bmargin 5\nset ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill solid 0.35 border -1\n"
+         << "set bmargin 5\nset ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill "
+            "solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nunset key\n"
          << "set xtics (";
   for (std::size_t k = 0; k < c.methods.size(); ++k) {
     const MethodStats& s = stats[c.methods[k]];
     char label[128];
-    std::snprintf(label, sizeof label, "%s\\n%.1f%%%% success", c.methods[k].c_str(), 100.0 * s.ok / std::max(1, s.n));
+    std::snprintf(label, sizeof label, "%s\\n%.1f%%%% success", c.methods[k].c_str(),
+                  100.0 * s.ok / std::max(1, s.n));
     script << (k ? ", " : "") << "\"" << label << "\" " << k + 1;
   }
   script << ")\nset xrange [0.3:" << c.methods.size() + 0.7 << "]\nplot ";

@@ -39,9 +39,11 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows);
 // Reads a runs.csv back (N_con is not stored: rows stay 0 and the summary fills it from the problem).
 std::vector<BenchRow> read_runs_csv(const std::string& path);
-std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config, const World& world);
+std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config,
+                             const World& world);
 // Box plot of compute time per method with success rates (Fig. 4). Returns "" or the failure reason.
-std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows, const BenchConfig& config);
+std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
+                              const BenchConfig& config);
 
 std::string machine_description();
 

@@ -8,10 +8,13 @@
 
 namespace knotspan::cli {
 
-std::string default_path(const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; }
+std::string default_path(const std::string& relative) {
+  return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative;
+}
 
 void ModelArgs::add(CLI::App& app) {
-  app.add_option("--robot", robot, "robot URDF (side file <stem>.collision.yaml next to it)")->capture_default_str();
+  app.add_option("--robot", robot, "robot URDF (side file <stem>.collision.yaml next to it)")
+      ->capture_default_str();
   app.add_option("--side", side, "robot side file (capsules, acceleration and TCP limits)");
   app.add_option("--srdf", srdf, "SRDF with the self-collision filter (default: named by the side file)");
   app.add_option("--scene", scene, "scene YAML")->capture_default_str();
@@ -32,7 +35,8 @@ void TaskArgs::add(CLI::App& app) {
   app.add_option("--goal", goal, "goal joint positions q1,...,qn (rad)");
   app.add_option("--start-velocity", start_velocity, "start joint velocities (rad/s), default 0");
   app.add_option("--goal-velocity", goal_velocity, "goal joint velocities (rad/s), default 0");
-  app.add_option("--start-acceleration", start_acceleration, "start joint accelerations (rad/s^2), default 0");
+  app.add_option("--start-acceleration", start_acceleration,
+                 "start joint accelerations (rad/s^2), default 0");
   app.add_option("--goal-acceleration", goal_acceleration, "goal joint accelerations (rad/s^2), default 0");
 }
 
@@ -54,13 +58,16 @@ JointVector parse_joint_list(const std::string& text, int dof, const std::string
     v.push_back(x);
   }
   if (static_cast<int>(v.size()) != dof)
-    throw_input_error("", flag, "expected " + std::to_string(dof) + " comma-separated values, got " + std::to_string(v.size()));
+    throw_input_error(
+        "", flag,
+        "expected " + std::to_string(dof) + " comma-separated values, got " + std::to_string(v.size()));
   return Eigen::Map<JointVector>(v.data(), dof);
 }
 
 Task resolve_task(const TaskArgs& a, const RobotModel& robot) {
   const int n = robot.dof();
-  if (a.start.empty() != a.goal.empty()) throw_input_error("", a.start.empty() ? "--start" : "--goal", "--start and --goal go together");
+  if (a.start.empty() != a.goal.empty())
+    throw_input_error("", a.start.empty() ? "--start" : "--goal", "--start and --goal go together");
   Task t;
   if (!a.start.empty()) {
     t.name = "custom";
@@ -70,15 +77,19 @@ Task resolve_task(const TaskArgs& a, const RobotModel& robot) {
     t.goal = BoundaryState::at_rest(parse_joint_list(a.goal, n, "--goal"));
     if (!a.start_velocity.empty()) t.start.qd = parse_joint_list(a.start_velocity, n, "--start-velocity");
     if (!a.goal_velocity.empty()) t.goal.qd = parse_joint_list(a.goal_velocity, n, "--goal-velocity");
-    if (!a.start_acceleration.empty()) t.start.qdd = parse_joint_list(a.start_acceleration, n, "--start-acceleration");
-    if (!a.goal_acceleration.empty()) t.goal.qdd = parse_joint_list(a.goal_acceleration, n, "--goal-acceleration");
+    if (!a.start_acceleration.empty())
+      t.start.qdd = parse_joint_list(a.start_acceleration, n, "--start-acceleration");
+    if (!a.goal_acceleration.empty())
+      t.goal.qdd = parse_joint_list(a.goal_acceleration, n, "--goal-acceleration");
     check_state(robot, t.start, "", "--start");
     check_state(robot, t.goal, "", "--goal");
     return t;
   }
   TaskSet set = TaskSet::load(a.tasks, robot);
   if (a.task < 0 || a.task >= static_cast<int>(set.tasks.size()))
-    throw_input_error(a.tasks, "--task", std::to_string(a.task) + " is out of range [0, " + std::to_string(set.tasks.size() - 1) + "]");
+    throw_input_error(
+        a.tasks, "--task",
+        std::to_string(a.task) + " is out of range [0, " + std::to_string(set.tasks.size() - 1) + "]");
   t = set.tasks[a.task];
   return t;
 }
@@ -99,8 +110,8 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Tas
     if (r.self.pair >= 0 && r.self.distance < 0.0) {
       const auto& [a, b] = robot.self_pairs[r.self.pair];
       std::ostringstream os;
-      os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name << " overlap by "
-         << -r.self.distance * 1e3 << " mm";
+      os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name
+         << " overlap by " << -r.self.distance * 1e3 << " mm";
       throw_input_error("", what, os.str());
     }
   }
@@ -108,20 +119,43 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Tas
 
 void ProblemArgs::add(CLI::App& app) {
   app.add_option("--degree", options.degree, "B-spline degree")->capture_default_str();
-  app.add_option("-K,--control-points", options.num_control, "control points per joint")->capture_default_str();
-  app.add_option("--samples-per-span", options.samples_per_span, "constraint samples per knot span")->capture_default_str();
-  app.add_option("--safety-margin", options.safety_margin_m, "required clearance (m)")->capture_default_str();
-  app.add_option("--solver-margin", options.solver_clearance_margin_m, "extra clearance the solver aims for (m)")
+  app.add_option("-K,--control-points", options.num_control, "control points per joint")
       ->capture_default_str();
-  app.add_option("--limit-scale", options.solver_limit_scale, "solver works against limits times this")->capture_default_str();
+  app.add_option("--samples-per-span", options.samples_per_span, "constraint samples per knot span")
+      ->capture_default_str();
+  app.add_option("--safety-margin", options.safety_margin_m, "required clearance (m)")->capture_default_str();
+  app.add_option("--solver-margin", options.solver_clearance_margin_m,
+                 "extra clearance the solver aims for (m)")
+      ->capture_default_str();
+  app.add_option("--limit-scale", options.solver_limit_scale, "solver works against limits times this")
+      ->capture_default_str();
+  app.add_option("--distance", distance, "distance queries: fast (exact closed forms) or fcl (FCL reference)")
+      ->capture_default_str();
+}
+
+ProblemOptions ProblemArgs::resolve() const {
+  ProblemOptions o = options;
+  if (distance == "fast")
+    o.backend = DistanceBackend::kFast;
+  else if (distance == "fcl")
+    o.backend = DistanceBackend::kFcl;
+  else
+    throw_input_error("", "--distance", "unknown backend '" + distance + "' (fast or fcl)");
+  return o;
 }
 
 void SolverArgs::add(CLI::App& app, bool with_guess) {
-  app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3")->capture_default_str();
+  app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3")
+      ->capture_default_str();
   app.add_option("--seed", options.seed, "random seed")->capture_default_str();
-  app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")->capture_default_str();
-  app.add_option("--max-evaluations", options.solver.max_evaluations, "SLSQP evaluation cap per attempt")->capture_default_str();
-  app.add_option("--time-limit", options.time_limit_s, "time limit of the whole plan, restarts included (s)")->capture_default_str();
+  app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")
+      ->capture_default_str();
+  app.add_option("--max-evaluations", options.solver.max_evaluations, "SLSQP evaluation cap per attempt")
+      ->capture_default_str();
+  app.add_option("--time-limit", options.time_limit_s, "time limit of the whole plan, restarts included (s)")
+      ->capture_default_str();
+  app.add_option("--ftol", options.solver.ftol_rel, "SLSQP relative tolerance on T")->capture_default_str();
+  app.add_option("--xtol", options.solver.xtol_rel, "SLSQP relative tolerance on z")->capture_default_str();
   if (with_guess) app.add_option("--guess", guess, "initial guess: default or paper")->capture_default_str();
 }
 
@@ -132,6 +166,8 @@ PlanOptions SolverArgs::resolve() const {
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
   if (!(o.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
+  if (!(o.solver.ftol_rel >= 0.0) || !(o.solver.xtol_rel >= 0.0))
+    throw_input_error("", "--ftol/--xtol", "must not be negative");
   return o;
 }
 

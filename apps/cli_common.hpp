@@ -41,7 +41,9 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Tas
 
 struct ProblemArgs {
   ProblemOptions options;
+  std::string distance = "fast";
   void add(CLI::App& app);
+  ProblemOptions resolve() const;  // parses the distance backend name
 };
 
 struct SolverArgs {

@@ -1,4 +1,5 @@
-// `knotspan bench`: the paper's Table I / Fig. 4 benchmark (and, with --micro, the cost of the building blocks).
+// `knotspan bench`: the paper's Table I / Fig. 4 benchmark (and, with --micro, the cost of the building
+// blocks).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -6,13 +7,13 @@
 #include <random>
 
 #include "bench_runs.hpp"
-#include "planner/util/errors.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
+#include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
 
@@ -25,7 +26,8 @@ double median_ns(int calls_per_batch, F fn) {
   for (int b = 0; b < 21; ++b) {
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < calls_per_batch; ++i) fn(i);
-    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / calls_per_batch);
+    t.push_back(std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+                calls_per_batch);
   }
   std::sort(t.begin(), t.end());
   return t[t.size() / 2];
@@ -72,25 +74,28 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
   std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), 0.2, g);
   Evaluation ev;
   const double full = median_ns(200, [&](int) { evaluate(p, p.solver_limits(), z.data(), ev); });
-  std::printf("  one full constraint evaluation (%d samples x %d rows) %8.1f us\n", p.num_samples(), p.rows_per_sample(),
-              full / 1e3);
+  std::printf("  one full constraint evaluation (%d samples x %d rows) %8.1f us\n", p.num_samples(),
+              p.rows_per_sample(), full / 1e3);
   for (Method m : all_methods()) {
     auto fn = make_constraint_function(m, p, p.solver_limits());
     std::vector<double> values(fn->num_rows()), jac(static_cast<std::size_t>(fn->num_rows()) * p.num_z());
     const int calls = m == Method::kBaseline || m == Method::kSpdup1 ? 5 : 50;
     const double tj = median_ns(calls, [&](int) { fn->evaluate(z.data(), values.data(), jac.data()); });
-    std::printf("  %-8s values + Jacobian (%5d x %d)       %8.3f ms\n", method_name(m), fn->num_rows(), p.num_z(), tj / 1e6);
+    std::printf("  %-8s values + Jacobian (%5d x %d)       %8.3f ms\n", method_name(m), fn->num_rows(),
+                p.num_z(), tj / 1e6);
   }
 }
 
 }  // namespace
 
 void add_bench_command(CLI::App& root, int& exit_code) {
-  auto* cmd = root.add_subcommand("bench", "benchmark the gradient strategies on the kitchen tasks (Table I, Fig. 4)");
+  auto* cmd = root.add_subcommand("bench",
+                                  "benchmark the gradient strategies on the kitchen tasks (Table I, Fig. 4)");
   struct Args {
     ModelArgs models;
     std::string tasks_file = default_path("scenes/kitchen_tasks.yaml");
-    std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "0-63", guess = "paper", out = "renders/bench";
+    std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "0-63", guess = "paper",
+                out = "renders/bench";
     int runs = 3, threads = 1;
     std::uint64_t seed = 1;
     ProblemArgs problem;
@@ -107,18 +112,26 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--runs", a->runs, "runs per task (random guesses)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the guesses")->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
-  cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")->capture_default_str();
-  cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")->capture_default_str();
-  cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")->capture_default_str();
-  cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")->capture_default_str();
-  cmd->add_option("--time-limit", a->solver.options.time_limit_s, "time limit of the whole plan, restarts included (s)")->capture_default_str();
-  cmd->add_option("--from-csv", a->from_csv, "re-summarise and re-plot an earlier runs.csv instead of running");
-  cmd->add_flag("--micro", a->micro, "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
+  cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")
+      ->capture_default_str();
+  cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")
+      ->capture_default_str();
+  cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")
+      ->capture_default_str();
+  cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", a->solver.options.time_limit_s,
+                  "time limit of the whole plan, restarts included (s)")
+      ->capture_default_str();
+  cmd->add_option("--from-csv", a->from_csv,
+                  "re-summarise and re-plot an earlier runs.csv instead of running");
+  cmd->add_flag("--micro", a->micro,
+                "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
     World w = load_world(a->models);
     TaskSet tasks = TaskSet::load(a->tasks_file, w.robot);
     if (a->micro) {
-      micro_benchmark(w, tasks, a->problem.options);
+      micro_benchmark(w, tasks, a->problem.resolve());
       exit_code = kOk;
       return;
     }
@@ -132,10 +145,12 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.seed = a->seed;
     c.threads = a->threads;
     c.guess = parse_guess(a->guess);
-    c.problem = a->problem.options;
+    c.problem = a->problem.resolve();
     c.plan = a->solver.options;
-    TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal, c.problem);
-    std::vector<BenchRow> rows = a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
+    TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
+                            c.problem);
+    std::vector<BenchRow> rows =
+        a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
     for (BenchRow& r : rows)
       if (r.rows == 0)
         r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
@@ -146,8 +161,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     write_file_atomically(a->out + "/summary.md", md);
     std::string err = plot_compute_time(a->out + "/compute_time.png", rows, c);
     std::printf("%s\n", md.c_str());
-    std::printf("wrote %s/runs.csv, %s/summary.md%s\n", a->out.c_str(), a->out.c_str(),
-                err.empty() ? (", " + a->out + "/compute_time.png").c_str() : (" (no plot: " + err + ")").c_str());
+    std::printf(
+        "wrote %s/runs.csv, %s/summary.md%s\n", a->out.c_str(), a->out.c_str(),
+        err.empty() ? (", " + a->out + "/compute_time.png").c_str() : (" (no plot: " + err + ")").c_str());
     exit_code = kOk;
   });
 }

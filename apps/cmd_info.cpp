@@ -17,8 +17,9 @@ void print_state(const World& w, const char* label, const BoundaryState& s) {
   const Eigen::Vector3d p = tcp_position(w.robot, fs);
   ClearanceReport c = clearance(w.robot, w.scene, s.q.data());
   const int e = c.min_external_index;
-  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %.1f mm (%s to %s); self %.1f mm\n", label, p.x(), p.y(),
-              p.z(), c.min_external * 1e3, w.robot.shapes[w.robot.external_shapes[e]].name.c_str(),
+  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %.1f mm (%s to %s); self %.1f mm\n", label,
+              p.x(), p.y(), p.z(), c.min_external * 1e3,
+              w.robot.shapes[w.robot.external_shapes[e]].name.c_str(),
               w.scene.obstacles[c.external[e].obstacle].name.c_str(), c.self.distance * 1e3);
 }
 
@@ -34,14 +35,17 @@ void add_info_command(CLI::App& root, int& exit_code) {
     World w = load_world(*models);
     const RobotModel& r = w.robot;
     std::printf("robot %s (%s): %d joints, %zu links, %zu collision shapes (%zu vs scene), %zu self pairs\n",
-                r.name.c_str(), r.files.urdf.c_str(), r.dof(), r.links.size(), r.shapes.size(), r.external_shapes.size(),
-                r.self_pairs.size());
+                r.name.c_str(), r.files.urdf.c_str(), r.dof(), r.links.size(), r.shapes.size(),
+                r.external_shapes.size(), r.self_pairs.size());
     for (const Body& b : r.bodies)
-      std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.3f kg\n", b.joint_name.c_str(),
-                  b.limits.lower, b.limits.upper, b.limits.velocity, b.limits.acceleration, b.limits.effort, b.mass);
+      std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.3f kg\n",
+                  b.joint_name.c_str(), b.limits.lower, b.limits.upper, b.limits.velocity,
+                  b.limits.acceleration, b.limits.effort, b.mass);
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
-    std::printf("scene %s (%s): %zu obstacles\n", w.scene.name.c_str(), w.scene.file.c_str(), w.scene.obstacles.size());
-    for (const Obstacle& o : w.scene.obstacles) std::printf("  %-24s %s\n", o.name.c_str(), kind_name(o.kind));
+    std::printf("scene %s (%s): %zu obstacles\n", w.scene.name.c_str(), w.scene.file.c_str(),
+                w.scene.obstacles.size());
+    for (const Obstacle& o : w.scene.obstacles)
+      std::printf("  %-24s %s\n", o.name.c_str(), kind_name(o.kind));
     Task t = resolve_task(*task, r);
     std::printf("task %s: %s -> %s\n", t.name.c_str(), t.start_name.c_str(), t.goal_name.c_str());
     print_state(w, "start", t.start);

@@ -44,8 +44,9 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
     exit_code = report_plan(*run, *pa, "plan", nullptr);
   });
 
-  auto* pv = root.add_subcommand("plan-and-verify",
-                                 "plan, execute in MuJoCo with torque control, verify between samples, render a video");
+  auto* pv = root.add_subcommand(
+      "plan-and-verify",
+      "plan, execute in MuJoCo with torque control, verify between samples, render a video");
   auto pva = std::make_shared<PlanArgs>();
   auto sim = std::make_shared<SimArgs>();
   pva->add(*pv);
@@ -56,7 +57,8 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
       exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);
       return;
     }
-    SimOutcome outcome = verify_and_render(run->world.robot, run->world.scene, run->plan.trajectory, run->out_dir, *sim);
+    SimOutcome outcome =
+        verify_and_render(run->world.robot, run->world.scene, run->plan.trajectory, run->out_dir, *sim);
     exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);
   });
 }

@@ -3,10 +3,10 @@
 #include <filesystem>
 
 #include "cli_common.hpp"
-#include "planner/util/errors.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/io/trajectory_io.hpp"
+#include "planner/util/errors.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_model.hpp"
 #include "sim_bridge.hpp"
@@ -18,7 +18,8 @@ namespace {
 SplineTrajectory load_for(const std::string& file, const RobotModel& robot) {
   TrajectoryRecord rec = read_trajectory_json(file);
   if (rec.joint_names != robot.joint_names())
-    throw_input_error(file, "joint_names", "do not match the robot's joints (" + std::to_string(robot.dof()) + " joints)");
+    throw_input_error(file, "joint_names",
+                      "do not match the robot's joints (" + std::to_string(robot.dof()) + " joints)");
   return rec.trajectory;
 }
 
@@ -41,13 +42,15 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   verify->callback([va, &exit_code] {
     World w = load_world(va->models);
     SplineTrajectory t = load_for(va->trajectory, w.robot);
-    std::string out = va->out.empty() ? std::filesystem::path(va->trajectory).parent_path().string() : va->out;
+    std::string out =
+        va->out.empty() ? std::filesystem::path(va->trajectory).parent_path().string() : va->out;
     if (out.empty()) out = ".";
     SimArgs sim = va->sim;
     sim.no_video = true;
     SimOutcome o = verify_and_render(w.robot, w.scene, t, out, sim);
     if (va->json)
-      std::printf("%s\n", nlohmann::json({{"verification", o.summary}, {"outputs", o.outputs}}).dump(2).c_str());
+      std::printf("%s\n",
+                  nlohmann::json({{"verification", o.summary}, {"outputs", o.outputs}}).dump(2).c_str());
     else {
       std::printf("knotspan verify: %s\n  %s\n", va->trajectory.c_str(), o.headline.c_str());
       for (const auto& f : o.outputs) std::printf("  output           %s\n", f.c_str());
@@ -55,7 +58,8 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     exit_code = o.passed ? kOk : kFailedVerification;
   });
 
-  auto* render_cmd = root.add_subcommand("render", "render a saved trajectory.json to an MP4 (off-screen, OSMesa)");
+  auto* render_cmd =
+      root.add_subcommand("render", "render a saved trajectory.json to an MP4 (off-screen, OSMesa)");
   auto ra = std::make_shared<Args>();
   ra->models.add(*render_cmd);
   ra->sim.add(*render_cmd);
@@ -66,7 +70,8 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   render_cmd->callback([ra, pngs, &exit_code] {
     World w = load_world(ra->models);
     SplineTrajectory t = load_for(ra->trajectory, w.robot);
-    std::string out = ra->out.empty() ? std::filesystem::path(ra->trajectory).parent_path().string() : ra->out;
+    std::string out =
+        ra->out.empty() ? std::filesystem::path(ra->trajectory).parent_path().string() : ra->out;
     if (out.empty()) out = ".";
     SimModel model = SimModel::build(w.robot, w.scene);
     RenderOptions ro;
@@ -77,8 +82,8 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     ro.show_tcp_path = ra->sim.tcp_path;
     ro.write_pngs = *pngs;
     RenderStats rs = render(model, t, ro);
-    std::printf("knotspan render: %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n", rs.frames,
-                rs.width, rs.height, rs.wall_time, rs.frames_per_second, rs.video_path.c_str());
+    std::printf("knotspan render: %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n",
+                rs.frames, rs.width, rs.height, rs.wall_time, rs.frames_per_second, rs.video_path.c_str());
     exit_code = kOk;
   });
 }

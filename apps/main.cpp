@@ -8,7 +8,8 @@
 
 int main(int argc, char** argv) {
   using namespace knotspan::cli;
-  CLI::App app{"knotspan: time-optimal, collision-free B-spline trajectories for robot arms, checked in MuJoCo"};
+  CLI::App app{
+      "knotspan: time-optimal, collision-free B-spline trajectories for robot arms, checked in MuJoCo"};
   app.require_subcommand(1);
   int exit_code = kOk;
   add_info_command(app, exit_code);

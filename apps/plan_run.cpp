@@ -4,8 +4,8 @@
 #include <filesystem>
 
 #include "planner/io/trajectory_io.hpp"
-#include "planner/util/errors.hpp"
 #include "planner/solve/planner.hpp"
+#include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
 
@@ -26,20 +26,24 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& a) {
   run->world = load_world(a.models);
   run->task = resolve_task(a.task, run->world.robot);
   check_collision_free(run->world.robot, run->world.scene, run->task);
-  run->problem = std::make_unique<TrajectoryProblem>(run->world.robot, run->world.scene, run->task.start, run->task.goal,
-                                                     a.problem.options);
+  run->problem = std::make_unique<TrajectoryProblem>(run->world.robot, run->world.scene, run->task.start,
+                                                     run->task.goal, a.problem.resolve());
   const bool custom = !a.task.start.empty();
-  run->label = custom ? "custom task" : "task " + std::to_string(a.task.task) + " (" + run->task.start_name + " -> " +
-                                            run->task.goal_name + ")";
+  run->label = custom ? "custom task"
+                      : "task " + std::to_string(a.task.task) + " (" + run->task.start_name + " -> " +
+                            run->task.goal_name + ")";
   run->out_dir = !a.out_dir.empty() ? a.out_dir
-                                    : "renders/" + run->world.scene.name + (custom ? "_custom" : "_task" + std::to_string(a.task.task));
+                                    : "renders/" + run->world.scene.name +
+                                          (custom ? "_custom" : "_task" + std::to_string(a.task.task));
   std::fprintf(stderr, "knotspan: planning %s with %s ...\n", run->label.c_str(), a.solver.method.c_str());
   run->plan = plan(*run->problem, options);
   if (!run->plan.success) return run;
   std::filesystem::create_directories(run->out_dir);
-  TrajectoryRecord rec{run->plan.trajectory, run->world.robot.joint_names(), run->task.start, run->task.goal,
-                       a.solver.method, run->world.robot.files.urdf, run->world.scene.file, run->label};
-  const std::string json_path = run->out_dir + "/trajectory.json", csv_path = run->out_dir + "/trajectory.csv";
+  TrajectoryRecord rec{
+      run->plan.trajectory, run->world.robot.joint_names(), run->task.start,       run->task.goal,
+      a.solver.method,      run->world.robot.files.urdf,    run->world.scene.file, run->label};
+  const std::string json_path = run->out_dir + "/trajectory.json",
+                    csv_path = run->out_dir + "/trajectory.csv";
   write_trajectory_json(json_path, rec, &run->plan);
   write_trajectory_csv(csv_path, run->plan.trajectory, rec.joint_names, a.csv_rate_hz);
   run->outputs = {json_path, csv_path};

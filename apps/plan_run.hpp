@@ -1,5 +1,6 @@
 #pragma once
-// Planning as the commands do it: parse, load, check, plan, and write trajectory files only for a feasible plan.
+// Planning as the commands do it: parse, load, check, plan, and write trajectory files only for a feasible
+// plan.
 #include <memory>
 #include <string>
 

@@ -22,7 +22,9 @@ nlohmann::json plan_json(const Plan& p) {
           {"min_clearance_m", p.check.min_clearance_m},
           {"worst_margins", margins},
           {"worst_constraint",
-           {{"name", p.check.worst.name}, {"obstacle", p.check.worst.obstacle}, {"time_s", p.check.worst.time_s},
+           {{"name", p.check.worst.name},
+            {"obstacle", p.check.worst.obstacle},
+            {"time_s", p.check.worst.time_s},
             {"value", p.check.worst.value}}},
           {"failure_reason", p.failure_reason},
           {"notes", p.notes}};
@@ -32,9 +34,10 @@ void print_human(const RunReport& r) {
   const Plan& p = *r.plan;
   std::printf("knotspan %s: %s, method %s\n", r.command.c_str(), r.task_label.c_str(), r.method.c_str());
   std::printf("  duration T       %.4f s\n", p.trajectory.duration);
-  std::printf("  compute time     %.4f s (constraints %.4f, gradients %.4f, solver %.4f), N_eval %ld, attempts %d\n",
-              p.stats.compute_s, p.stats.constraint_s, p.stats.gradient_s, p.stats.solver_s, p.stats.n_eval,
-              p.stats.attempts);
+  std::printf(
+      "  compute time     %.4f s (constraints %.4f, gradients %.4f, solver %.4f), N_eval %ld, attempts %d\n",
+      p.stats.compute_s, p.stats.constraint_s, p.stats.gradient_s, p.stats.solver_s, p.stats.n_eval,
+      p.stats.attempts);
   std::ostringstream m;
   for (const auto& [k, v] : p.check.family_worst) {
     if (k == "collision" || k == "self_collision")
@@ -42,7 +45,8 @@ void print_human(const RunReport& r) {
     else
       m << " " << k << " " << v << ";";
   }
-  std::printf("  worst margins   %s (normalised rows <= 0 are within limits; clearances in mm)\n", m.str().c_str());
+  std::printf("  worst margins   %s (normalised rows <= 0 are within limits; clearances in mm)\n",
+              m.str().c_str());
   for (const std::string& n : p.notes) std::printf("  note             %s\n", n.c_str());
   if (p.success)
     std::printf("  plan             feasible against the true limits at the samples and 10x between them\n");
@@ -53,8 +57,11 @@ void print_human(const RunReport& r) {
 }
 
 void print_json(const RunReport& r) {
-  nlohmann::json j = {{"command", r.command}, {"task", r.task_label}, {"method", r.method},
-                      {"plan", plan_json(*r.plan)}, {"outputs", r.outputs}};
+  nlohmann::json j = {{"command", r.command},
+                      {"task", r.task_label},
+                      {"method", r.method},
+                      {"plan", plan_json(*r.plan)},
+                      {"outputs", r.outputs}};
   if (!r.verification.is_null()) j["verification"] = r.verification;
   std::printf("%s\n", j.dump(2).c_str());
 }

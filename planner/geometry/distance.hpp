@@ -1,13 +1,14 @@
 #pragma once
 // Exact signed distances between the collision primitives (closed form / exact segment methods, no sampling).
 //
-// Sign convention: distance > 0 when apart, < 0 when penetrating. For a capsule the shape is the segment swept
-// by a ball, so every query reduces to "segment vs shape" minus the radius:
+// Sign convention: distance > 0 when apart, < 0 when penetrating. For a capsule the shape is the segment
+// swept by a ball, so every query reduces to "segment vs shape" minus the radius:
 //   capsule-capsule: |closest points of the two segments| - r1 - r2
 //   capsule-sphere:  |closest point of the segment to the centre| - r1 - r2
 //   capsule-box:     min over the segment of the point-box signed distance, minus r
-// The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere convention),
-// which is continuous across contact and has the right sign; it is not the minimum separating translation.
+// The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
+// convention), which is continuous across contact and has the right sign; it is not the minimum separating
+// translation.
 #include <Eigen/Core>
 
 #include "planner/geometry/shapes.hpp"
@@ -15,10 +16,10 @@
 namespace knotspan {
 
 struct DistanceResult {
-  double distance = 0.0;            // signed, metres
-  Eigen::Vector3d point_a;          // witness on the surface of the first shape
-  Eigen::Vector3d point_b;          // witness on the surface of the second shape
-  Eigen::Vector3d normal;           // unit; moving shape a along +normal increases the distance (first-order)
+  double distance = 0.0;    // signed, metres
+  Eigen::Vector3d point_a;  // witness on the surface of the first shape
+  Eigen::Vector3d point_b;  // witness on the surface of the second shape
+  Eigen::Vector3d normal;   // unit; moving shape a along +normal increases the distance (first-order)
 };
 
 // Closest points between segments [p0,p1] and [q0,q1]: parameters s, t in [0,1]. Robust for parallel and

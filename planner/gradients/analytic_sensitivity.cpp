@@ -6,12 +6,16 @@ namespace knotspan {
 
 namespace {
 
-inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
+inline double sign(double x) {
+  return (x > 0.0) - (x < 0.0);
+}
 
-// d(distance)/dq of a witness point p on a shape fixed to `body`, along the unit normal n (towards that shape).
-void distance_gradient(const FrameState& fs, int body, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double scale,
-                       int n_joints, double* row_dq, int stride) {
-  for (int k = 0; k <= body && k < n_joints; ++k) row_dq[k * stride] += scale * n.dot(fs.axis_world[k].cross(p - fs.p[k]));
+// d(distance)/dq of a witness point p on a shape fixed to `body`, along the unit normal n (towards that
+// shape).
+void distance_gradient(const FrameState& fs, int body, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                       double scale, int n_joints, double* row_dq, int stride) {
+  for (int k = 0; k <= body && k < n_joints; ++k)
+    row_dq[k * stride] += scale * n.dot(fs.axis_world[k].cross(p - fs.p[k]));
 }
 
 }  // namespace
@@ -68,8 +72,8 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
       if (k < 0) continue;
       const int shape = robot.external_shapes[e];
       const DistanceResult d = obstacle_distance_result(v.shapes[shape], problem.scene().obstacles[k]);
-      distance_gradient(v.fs, robot.shapes[shape].body, d.point_a, d.normal, -1.0, n, out.dq.data() + L.external(e),
-                        stride);
+      distance_gradient(v.fs, robot.shapes[shape].body, d.point_a, d.normal, -1.0, n,
+                        out.dq.data() + L.external(e), stride);
     }
   }
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The `analytic` strategy's rows: no finite differences at all.
-//   torque:     exact d tau / d(q, qd, qdd) by forward-mode differentiation of RNEA (dynamics_derivatives.hpp);
-//   TCP speed:  v = J(q) qd, so d|v|/d qd = v^T J / |v| and d|v|/d q_k = v^T dJ/dq_k qd / |v| with
+//   torque:     exact d tau / d(q, qd, qdd) by forward-mode differentiation of RNEA
+//   (dynamics_derivatives.hpp); TCP speed:  v = J(q) qd, so d|v|/d qd = v^T J / |v| and d|v|/d q_k = v^T
+//   dJ/dq_k qd / |v| with
 //               dJ_i/dq_k = z_k x J_i (k <= i), z_i x J_k (k > i) for the geometric Jacobian;
 //   distances:  d d/d q = n^T (J_a(p_a) - J_b(p_b)): the witness normal times the point Jacobians of the two
 //               witness points (envelope theorem; the point on a static obstacle has no Jacobian).

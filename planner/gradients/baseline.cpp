@@ -12,7 +12,9 @@ namespace {
 
 class Baseline final : public PointwiseConstraints {
  public:
-  Baseline(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) { scratch_.resize(p); }
+  Baseline(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) {
+    scratch_.resize(p);
+  }
 
   void evaluate(const double* z, double* values, double* jac) override {
     ++timers.evaluations;

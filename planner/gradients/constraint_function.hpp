@@ -34,7 +34,8 @@ class ConstraintFunction {
   ConstraintTimers timers;
 
  protected:
-  ConstraintFunction(const TrajectoryProblem& problem, const LimitSet& limits) : problem_(problem), limits_(limits) {
+  ConstraintFunction(const TrajectoryProblem& problem, const LimitSet& limits)
+      : problem_(problem), limits_(limits) {
     eval_.resize(problem);
   }
   const TrajectoryProblem& problem_;

@@ -8,7 +8,9 @@
 namespace knotspan {
 
 namespace {
-inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
+inline double sign(double x) {
+  return (x > 0.0) - (x < 0.0);
+}
 }  // namespace
 
 void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
@@ -20,7 +22,8 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
   out.dqdd.setZero(R, n);
   // Closed form for the decoupled rows (eqs. 14-16).
   for (int j = 0; j < n; ++j) {
-    out.dq(L.q(j), j) = 2.0 * sign(s.q[j] - 0.5 * (lim.q_lower[j] + lim.q_upper[j])) / (lim.q_upper[j] - lim.q_lower[j]);
+    out.dq(L.q(j), j) =
+        2.0 * sign(s.q[j] - 0.5 * (lim.q_lower[j] + lim.q_upper[j])) / (lim.q_upper[j] - lim.q_lower[j]);
     if (!std::isfinite(lim.q_lower[j]) || !std::isfinite(lim.q_upper[j])) out.dq(L.q(j), j) = 0.0;
     out.dqd(L.qd(j), j) = sign(s.qd[j]) / lim.qd_max[j];
     out.dqdd(L.qdd(j), j) = sign(s.qdd[j]) / lim.qdd_max[j];
@@ -94,8 +97,8 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
   }
 }
 
-void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T, const RowSensitivity& sens,
-                    int r, double* jac) {
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
+                    const RowSensitivity& sens, int r, double* jac) {
   const RowLayout& L = problem.layout();
   const int n = L.dof, p = problem.basis().degree();
   const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;

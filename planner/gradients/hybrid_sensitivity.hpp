@@ -1,7 +1,7 @@
 #pragma once
 // The hybrid chain rule of spdup2/spdup3 (eqs. 13-28): at one sample, dg/dq, dg/dqd, dg/dqdd for every row
-// (closed form for the kinematic rows, forward differences w.r.t. each joint's q, qd, qdd for the coupled rows),
-// then mapped to z through the precomputed basis values.
+// (closed form for the kinematic rows, forward differences w.r.t. each joint's q, qd, qdd for the coupled
+// rows), then mapped to z through the precomputed basis values.
 #include <Eigen/Core>
 
 #include "planner/problem/trajectory_problem.hpp"
@@ -13,7 +13,8 @@ constexpr int kMaxRowsPerSample = 4 * kMaxJoints + 2 + kMaxShapes;
 struct RowSensitivity {
   using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRowsPerSample, kMaxJoints>;
   Mat dq, dqd, dqdd;  // rows_per_sample x dof
-  // d(q, qd, qdd)/dT at the sample (from qd = q'/T, qdd = q''/T^2 and the T-dependent boundary control points).
+  // d(q, qd, qdd)/dT at the sample (from qd = q'/T, qdd = q''/T^2 and the T-dependent boundary control
+  // points).
   std::array<double, kMaxJoints> dq_dT{}, dqd_dT{}, dqdd_dT{};
 };
 
@@ -22,8 +23,8 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
                            RowSensitivity& out);
 
 // Fills the rows of one sample; `need` selects the coupled families to differentiate.
-using SensitivityFn = void (*)(const TrajectoryProblem&, const LimitSet&, const SampleState&, const SampleValues&,
-                               const Families&, RowSensitivity&);
+using SensitivityFn = void (*)(const TrajectoryProblem&, const LimitSet&, const SampleState&,
+                               const SampleValues&, const Families&, RowSensitivity&);
 
 // `need` selects the coupled families to differentiate; kinematic rows are always filled.
 void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,
@@ -33,8 +34,9 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits
 void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& b, const SampleState& s,
                            const Eigen::MatrixXd& dC_dT, double T, RowSensitivity& out);
 
-// Writes row `r` of the sample's Jacobian into jac_row (length N_z); entries outside the support stay untouched.
-void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T, const RowSensitivity& sens,
-                    int r, double* jac_row);
+// Writes row `r` of the sample's Jacobian into jac_row (length N_z); entries outside the support stay
+// untouched.
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
+                    const RowSensitivity& sens, int r, double* jac_row);
 
 }  // namespace knotspan

@@ -1,6 +1,7 @@
-// `spdup3`: spdup2 plus per-knot-span aggregation (and `analytic`: the same aggregation with exact rows). Every row is evaluated at every sample, but the solver sees,
-// for each knot span and row, only the worst sample (N_con = spans * rows_per_sample), and gradients are
-// computed only at those samples and only for the families that selected them.
+// `spdup3`: spdup2 plus per-knot-span aggregation (and `analytic`: the same aggregation with exact rows).
+// Every row is evaluated at every sample, but the solver sees, for each knot span and row, only the worst
+// sample (N_con = spans * rows_per_sample), and gradients are computed only at those samples and only for the
+// families that selected them.
 #include <algorithm>
 
 #include "planner/gradients/analytic_sensitivity.hpp"

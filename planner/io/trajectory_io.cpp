@@ -28,9 +28,13 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 
 namespace {
 
-json vec(const JointVector& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json vec(const JointVector& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
-json state_json(const BoundaryState& s) { return {{"q", vec(s.q)}, {"qd", vec(s.qd)}, {"qdd", vec(s.qdd)}}; }
+json state_json(const BoundaryState& s) {
+  return {{"q", vec(s.q)}, {"qd", vec(s.qd)}, {"qdd", vec(s.qdd)}};
+}
 
 }  // namespace
 
@@ -56,8 +60,8 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
   j["scene"] = r.scene_file;
   j["task"] = r.task_name;
   if (plan) {
-    j["solver"] = {{"status", plan->stats.solver_status},     {"n_eval", plan->stats.n_eval},
-                   {"attempts", plan->stats.attempts},        {"compute_s", plan->stats.compute_s},
+    j["solver"] = {{"status", plan->stats.solver_status},      {"n_eval", plan->stats.n_eval},
+                   {"attempts", plan->stats.attempts},         {"compute_s", plan->stats.compute_s},
                    {"constraint_s", plan->stats.constraint_s}, {"gradient_s", plan->stats.gradient_s},
                    {"solver_s", plan->stats.solver_s}};
     json margins = json::object();
@@ -70,8 +74,8 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
-void write_trajectory_csv(const std::string& path, const SplineTrajectory& t, const std::vector<std::string>& joints,
-                          double rate_hz) {
+void write_trajectory_csv(const std::string& path, const SplineTrajectory& t,
+                          const std::vector<std::string>& joints, double rate_hz) {
   std::ostringstream os;
   os << "t";
   for (const char* suffix : {"_q", "_qd", "_qdd"})
@@ -109,14 +113,16 @@ double number(const std::string& file, const std::string& name, const json& j) {
 std::vector<double> numbers(const std::string& file, const std::string& name, const json& j) {
   if (!j.is_array()) throw_input_error(file, name, "expected a list of numbers");
   std::vector<double> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(number(file, name + "[" + std::to_string(i) + "]", j[i]));
+  for (std::size_t i = 0; i < j.size(); ++i)
+    out.push_back(number(file, name + "[" + std::to_string(i) + "]", j[i]));
   return out;
 }
 
 JointVector joint_vector(const std::string& file, const std::string& name, const json& j, int n) {
   std::vector<double> v = numbers(file, name, j);
   if (static_cast<int>(v.size()) != n)
-    throw_input_error(file, name, "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
+    throw_input_error(file, name,
+                      "expected " + std::to_string(n) + " values, got " + std::to_string(v.size()));
   return Eigen::Map<JointVector>(v.data(), n);
 }
 
@@ -134,16 +140,19 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
   TrajectoryRecord r;
   const json& deg = field(path, j, "degree");
   const json& kc = field(path, j, "num_control_points");
-  if (!deg.is_number_integer() || !kc.is_number_integer()) throw_input_error(path, "degree", "expected integers");
+  if (!deg.is_number_integer() || !kc.is_number_integer())
+    throw_input_error(path, "degree", "expected integers");
   // Range-checked before narrowing to int, which would wrap 4294967299 to 3 and accept it.
   const std::int64_t p64 = deg.get<std::int64_t>(), K64 = kc.get<std::int64_t>();
   if (p64 < 3 || p64 > 9) throw_input_error(path, "degree", "must be in [3, 9], got " + deg.dump());
-  if (K64 < p64 + 1 || K64 > 10000) throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
+  if (K64 < p64 + 1 || K64 > 10000)
+    throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
   const int p = static_cast<int>(p64), K = static_cast<int>(K64);
   r.trajectory.basis = BSplineBasis(p, K);
   std::vector<double> knots = numbers(path, "knots", field(path, j, "knots"));
   if (knots.size() != r.trajectory.basis.knots().size())
-    throw_input_error(path, "knots", "expected " + std::to_string(r.trajectory.basis.knots().size()) + " knots");
+    throw_input_error(path, "knots",
+                      "expected " + std::to_string(r.trajectory.basis.knots().size()) + " knots");
   for (std::size_t i = 0; i < knots.size(); ++i)
     if (std::abs(knots[i] - r.trajectory.basis.knots()[i]) > 1e-9)
       throw_input_error(path, "knots[" + std::to_string(i) + "]", "not a clamped uniform knot vector");
@@ -151,7 +160,8 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
   if (!(r.trajectory.duration > 0.0)) throw_input_error(path, "duration_s", "must be positive");
   const json& names = field(path, j, "joint_names");
   if (!names.is_array() || names.empty() || names.size() > static_cast<std::size_t>(kMaxJoints))
-    throw_input_error(path, "joint_names", "expected a list of 1 to " + std::to_string(kMaxJoints) + " names");
+    throw_input_error(path, "joint_names",
+                      "expected a list of 1 to " + std::to_string(kMaxJoints) + " names");
   for (const auto& n : names) {
     if (!n.is_string()) throw_input_error(path, "joint_names", "expected strings");
     r.joint_names.push_back(n.get<std::string>());
@@ -163,7 +173,8 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     const std::string key = "control_points." + r.joint_names[q];
     if (!cps.is_object() || !cps.contains(r.joint_names[q])) throw_input_error(path, key, "missing");
     std::vector<double> c = numbers(path, key, cps[r.joint_names[q]]);
-    if (static_cast<int>(c.size()) != K) throw_input_error(path, key, "expected " + std::to_string(K) + " values");
+    if (static_cast<int>(c.size()) != K)
+      throw_input_error(path, key, "expected " + std::to_string(K) + " values");
     for (int k = 0; k < K; ++k) r.trajectory.control(k, q) = c[k];
   }
   if (j.contains("boundary")) {
@@ -183,7 +194,9 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     r.start = BoundaryState::at_rest(Eigen::Map<JointVector>(q0, n));
     r.goal = BoundaryState::at_rest(Eigen::Map<JointVector>(q1, n));
   }
-  auto text = [&](const char* key) { return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : ""; };
+  auto text = [&](const char* key) {
+    return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+  };
   r.method = text("method");
   r.robot_urdf = text("robot");
   r.scene_file = text("scene");

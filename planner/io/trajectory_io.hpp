@@ -17,8 +17,8 @@ struct TrajectoryRecord {
 
 // Writes atomically (temporary file + rename) so that a failure leaves nothing half-written.
 void write_trajectory_json(const std::string& path, const TrajectoryRecord& record, const Plan* plan);
-void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj, const std::vector<std::string>& joints,
-                          double rate_hz = 1000.0);
+void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj,
+                          const std::vector<std::string>& joints, double rate_hz = 1000.0);
 
 // Throws InputError naming the file and field for any malformed content.
 TrajectoryRecord read_trajectory_json(const std::string& path);

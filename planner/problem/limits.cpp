@@ -14,13 +14,20 @@ RowFamily row_family(const RowLayout& l, int r) {
 
 const char* family_name(RowFamily f) {
   switch (f) {
-    case RowFamily::kPosition: return "position";
-    case RowFamily::kVelocity: return "velocity";
-    case RowFamily::kAcceleration: return "acceleration";
-    case RowFamily::kTorque: return "torque";
-    case RowFamily::kTcpSpeed: return "tcp_speed";
-    case RowFamily::kSelfCollision: return "self_collision";
-    case RowFamily::kCollision: return "collision";
+    case RowFamily::kPosition:
+      return "position";
+    case RowFamily::kVelocity:
+      return "velocity";
+    case RowFamily::kAcceleration:
+      return "acceleration";
+    case RowFamily::kTorque:
+      return "torque";
+    case RowFamily::kTcpSpeed:
+      return "tcp_speed";
+    case RowFamily::kSelfCollision:
+      return "self_collision";
+    case RowFamily::kCollision:
+      return "collision";
   }
   return "?";
 }

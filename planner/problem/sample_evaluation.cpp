@@ -14,7 +14,9 @@ inline double bound_row(double y, double lower, double upper) {
   return 2.0 * std::abs(y - 0.5 * (lower + upper)) / (upper - lower) - 1.0;
 }
 
-inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
+inline double sign(double x) {
+  return (x > 0.0) - (x < 0.0);
+}
 
 }  // namespace
 
@@ -49,13 +51,14 @@ void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const 
     for (int e = 0; e < ctx.layout.n_external; ++e) {
       const int k = ref.external[e].obstacle;
       if (k < 0) continue;
-      v.external[e] = {obstacle_distance(v.shapes[robot.external_shapes[e]], ctx.scene->obstacles[k], ctx.backend), k};
+      v.external[e] = {
+          obstacle_distance(v.shapes[robot.external_shapes[e]], ctx.scene->obstacles[k], ctx.backend), k};
     }
   }
 }
 
-void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const SampleState& s, const SampleValues& v,
-                     double* g) {
+void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const SampleState& s,
+                     const SampleValues& v, double* g) {
   const RowLayout& L = ctx.layout;
   for (int j = 0; j < L.dof; ++j) {
     g[L.q(j)] = bound_row(s.q[j], lim.q_lower[j], lim.q_upper[j]);

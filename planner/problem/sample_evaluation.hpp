@@ -1,7 +1,7 @@
 #pragma once
 // Everything about one sample point: the physical quantities y (tau, TCP speed, distances) from (q, qd, qdd),
-// and the normalised constraint rows g(y) <= 0. One FK per sample is shared by RNEA's caller, the Jacobian and
-// every distance query.
+// and the normalised constraint rows g(y) <= 0. One FK per sample is shared by RNEA's caller, the Jacobian
+// and every distance query.
 #include <array>
 
 #include "planner/problem/limits.hpp"
@@ -44,10 +44,11 @@ void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const 
                           const Families& which, SampleValues& v);
 
 // g rows (layout.rows() values) from the values and limits.
-void constraint_rows(const SampleContext& ctx, const LimitSet& limits, const SampleState& s, const SampleValues& v,
-                     double* g);
+void constraint_rows(const SampleContext& ctx, const LimitSet& limits, const SampleState& s,
+                     const SampleValues& v, double* g);
 
-// Derivative dg/dy of each row with respect to its own physical quantity (eq. 13; sign(0) = 0 as in the paper).
+// Derivative dg/dy of each row with respect to its own physical quantity (eq. 13; sign(0) = 0 as in the
+// paper).
 double bound_row_derivative(double y, double lower, double upper);
 
 }  // namespace knotspan

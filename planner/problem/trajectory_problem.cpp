@@ -12,12 +12,15 @@ namespace knotspan {
 namespace {
 
 BSplineBasis make_basis(const ProblemOptions& o) {
-  if (o.degree < 3) throw_input_error("", "degree", "must be at least 3 (got " + std::to_string(o.degree) + ")");
+  if (o.degree < 3)
+    throw_input_error("", "degree", "must be at least 3 (got " + std::to_string(o.degree) + ")");
   if (o.num_control < std::max(o.degree + 1, 7))
-    throw_input_error("", "K", "must be at least " + std::to_string(std::max(o.degree + 1, 7)) + " for degree " +
-                                   std::to_string(o.degree) + " (got " + std::to_string(o.num_control) + ")");
+    throw_input_error("", "K",
+                      "must be at least " + std::to_string(std::max(o.degree + 1, 7)) + " for degree " +
+                          std::to_string(o.degree) + " (got " + std::to_string(o.num_control) + ")");
   if (o.samples_per_span < 1)
-    throw_input_error("", "samples per span", "must be positive (got " + std::to_string(o.samples_per_span) + ")");
+    throw_input_error("", "samples per span",
+                      "must be positive (got " + std::to_string(o.samples_per_span) + ")");
   if (!(o.solver_limit_scale > 0.0 && o.solver_limit_scale <= 1.0))
     throw_input_error("", "solver limit scale", "must be in (0, 1]");
   if (!(o.safety_margin_m >= 0.0) || !(o.solver_clearance_margin_m >= 0.0))
@@ -29,7 +32,12 @@ BSplineBasis make_basis(const ProblemOptions& o) {
 
 TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start,
                                      const BoundaryState& goal, const ProblemOptions& options)
-    : robot_(&robot), scene_(&scene), options_(options), basis_(make_basis(options)), start_(start), goal_(goal) {
+    : robot_(&robot),
+      scene_(&scene),
+      options_(options),
+      basis_(make_basis(options)),
+      start_(start),
+      goal_(goal) {
   const int n = robot.dof();
   if (start.q.size() != n || start.qd.size() != n || start.qdd.size() != n)
     throw_input_error("", "start", "expected " + std::to_string(n) + " joint values");
@@ -37,7 +45,8 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
     throw_input_error("", "goal", "expected " + std::to_string(n) + " joint values");
   check_state(robot, start, "", "start");
   check_state(robot, goal, "", "goal");
-  context_ = SampleContext{&robot, &scene, RowLayout{n, static_cast<int>(robot.external_shapes.size())}, options.backend};
+  context_ = SampleContext{&robot, &scene, RowLayout{n, static_cast<int>(robot.external_shapes.size())},
+                           options.backend};
 
   const int spans = basis_.num_spans(), per = options.samples_per_span;
   for (int s = 0; s < spans; ++s)
@@ -84,8 +93,8 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
          << boundary * 1e3 << " mm";
     } else {
       solver_min = options.safety_margin_m + 0.5 * (boundary - options.safety_margin_m);
-      os << what << ": boundary clearance " << boundary * 1e3 << " mm is inside the solver margin; solver uses "
-         << solver_min * 1e3 << " mm";
+      os << what << ": boundary clearance " << boundary * 1e3
+         << " mm is inside the solver margin; solver uses " << solver_min * 1e3 << " mm";
     }
     notes_.push_back(os.str());
   };
@@ -142,7 +151,8 @@ std::vector<double> TrajectoryProblem::z_from(const SplineTrajectory& traj) cons
   return z;
 }
 
-void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const SampleBasis& b, SampleState& s) const {
+void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const SampleBasis& b,
+                                     SampleState& s) const {
   const int n = dof(), p = basis_.degree();
   const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
   for (int j = 0; j < n; ++j) {
@@ -159,12 +169,17 @@ std::string TrajectoryProblem::row_name(int row) const {
   const RowFamily f = row_family(L, row);
   std::string name = family_name(f);
   switch (f) {
-    case RowFamily::kPosition: return name + "[" + robot_->bodies[row].joint_name + "]";
-    case RowFamily::kVelocity: return name + "[" + robot_->bodies[row - L.dof].joint_name + "]";
-    case RowFamily::kAcceleration: return name + "[" + robot_->bodies[row - 2 * L.dof].joint_name + "]";
-    case RowFamily::kTorque: return name + "[" + robot_->bodies[row - 3 * L.dof].joint_name + "]";
+    case RowFamily::kPosition:
+      return name + "[" + robot_->bodies[row].joint_name + "]";
+    case RowFamily::kVelocity:
+      return name + "[" + robot_->bodies[row - L.dof].joint_name + "]";
+    case RowFamily::kAcceleration:
+      return name + "[" + robot_->bodies[row - 2 * L.dof].joint_name + "]";
+    case RowFamily::kTorque:
+      return name + "[" + robot_->bodies[row - 3 * L.dof].joint_name + "]";
     case RowFamily::kTcpSpeed:
-    case RowFamily::kSelfCollision: return name;
+    case RowFamily::kSelfCollision:
+      return name;
     case RowFamily::kCollision:
       return name + "[" + robot_->shapes[robot_->external_shapes[row - L.self() - 1]].name + "]";
   }

@@ -37,8 +37,8 @@ struct SampleBasis {
 class TrajectoryProblem {
  public:
   // Throws InputError for K too small for the degree, non-positive sample counts, or bad boundary states.
-  TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start, const BoundaryState& goal,
-                    const ProblemOptions& options);
+  TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start,
+                    const BoundaryState& goal, const ProblemOptions& options);
 
   const RobotModel& robot() const { return *robot_; }
   const Scene& scene() const { return *scene_; }

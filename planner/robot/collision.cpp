@@ -22,33 +22,42 @@ void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out
 double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend) {
   if (backend == DistanceBackend::kFcl) {
     switch (o.kind) {
-      case ObstacleKind::kBox: return fcl_distance(c, o.box).distance;
-      case ObstacleKind::kSphere: return fcl_distance(c, o.sphere).distance;
-      case ObstacleKind::kCapsule: return fcl_distance(c, o.capsule).distance;
+      case ObstacleKind::kBox:
+        return fcl_distance(c, o.box).distance;
+      case ObstacleKind::kSphere:
+        return fcl_distance(c, o.sphere).distance;
+      case ObstacleKind::kCapsule:
+        return fcl_distance(c, o.capsule).distance;
     }
   }
   switch (o.kind) {
-    case ObstacleKind::kBox: return distance_value(c, o.box);
-    case ObstacleKind::kSphere: return distance_value(c, o.sphere);
-    case ObstacleKind::kCapsule: return distance_value(c, o.capsule);
+    case ObstacleKind::kBox:
+      return distance_value(c, o.box);
+    case ObstacleKind::kSphere:
+      return distance_value(c, o.sphere);
+    case ObstacleKind::kCapsule:
+      return distance_value(c, o.capsule);
   }
   return std::numeric_limits<double>::infinity();
 }
 
 DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
   switch (o.kind) {
-    case ObstacleKind::kBox: return distance(c, o.box);
-    case ObstacleKind::kSphere: return distance(c, o.sphere);
-    case ObstacleKind::kCapsule: break;
+    case ObstacleKind::kBox:
+      return distance(c, o.box);
+    case ObstacleKind::kSphere:
+      return distance(c, o.sphere);
+    case ObstacleKind::kCapsule:
+      break;
   }
   return distance(c, o.capsule);
 }
 
 namespace {
 
-// A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre to
-// the obstacle, minus the capsule's reach (half length + radius). Far tighter than bounding spheres for the
-// kitchen's thin slabs, whose bounding spheres are nearly a metre across.
+// A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre
+// to the obstacle, minus the capsule's reach (half length + radius). Far tighter than bounding spheres for
+// the kitchen's thin slabs, whose bounding spheres are nearly a metre across.
 inline double lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach) {
   switch (o.kind) {
     case ObstacleKind::kBox: {
@@ -56,8 +65,10 @@ inline double lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, doub
       const Eigen::Vector3d outside = (local.cwiseAbs() - o.box.half_extents).cwiseMax(0.0);
       return outside.norm() - reach;
     }
-    case ObstacleKind::kSphere: return (centre - o.sphere.center).norm() - o.sphere.radius - reach;
-    case ObstacleKind::kCapsule: break;
+    case ObstacleKind::kSphere:
+      return (centre - o.sphere.center).norm() - o.sphere.radius - reach;
+    case ObstacleKind::kCapsule:
+      break;
   }
   return (centre - o.bound_center).norm() - o.bound_radius - reach;
 }
@@ -104,7 +115,8 @@ SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes) {
   return best;
 }
 
-ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q, DistanceBackend backend) {
+ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q,
+                          DistanceBackend backend) {
   FrameState fs;
   forward_kinematics(model, q, fs);
   ShapeArray shapes;

@@ -22,12 +22,14 @@ void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out
 Capsule world_shape(const RobotModel& model, const FrameState& fs, int shape);
 
 // Signed distance between a capsule and one obstacle (exact; witnesses when `result` is wanted).
-double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend = DistanceBackend::kFast);
+double obstacle_distance(const Capsule& c, const Obstacle& o,
+                         DistanceBackend backend = DistanceBackend::kFast);
 DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o);
 
 // Nearest obstacle to one capsule. Obstacles whose bounding sphere is already further than the best distance
 // found are skipped (the bound is a true lower bound, so the answer is exact).
-NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend = DistanceBackend::kFast);
+NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene,
+                                 DistanceBackend backend = DistanceBackend::kFast);
 
 struct SelfDistance {
   double distance = 1e9;

@@ -9,7 +9,8 @@ namespace knotspan {
 namespace {
 
 // R[i]: parent body -> body i rotation at the configuration.
-void rnea_core(const RobotModel& model, const Eigen::Matrix3d* R, const double* qd, const double* qdd, double* tau) {
+void rnea_core(const RobotModel& model, const Eigen::Matrix3d* R, const double* qd, const double* qdd,
+               double* tau) {
   const int n = model.dof();
   std::array<Eigen::Vector3d, kMaxJoints> w, dw, a, f, m;
   // Gravity enters as an upward acceleration of the base, expressed in the base frame.
@@ -49,7 +50,8 @@ void rnea_core(const RobotModel& model, const Eigen::Matrix3d* R, const double* 
 
 void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau) {
   std::array<Eigen::Matrix3d, kMaxJoints> R;
-  for (int i = 0; i < model.dof(); ++i) R[i] = model.bodies[i].origin_rotation * axis_rotation(model.bodies[i].axis, q[i]);
+  for (int i = 0; i < model.dof(); ++i)
+    R[i] = model.bodies[i].origin_rotation * axis_rotation(model.bodies[i].axis, q[i]);
   rnea_core(model, R.data(), qd, qdd, tau);
 }
 

@@ -9,7 +9,8 @@ void rnea(const RobotModel& model, const double* q, const double* qd, const doub
 
 // The same from the rotations forward_kinematics already computed at q (no trigonometry).
 struct FrameState;
-void rnea(const RobotModel& model, const FrameState& fk_at_q, const double* qd, const double* qdd, double* tau);
+void rnea(const RobotModel& model, const FrameState& fk_at_q, const double* qd, const double* qdd,
+          double* tau);
 
 // Gravity torques g(q) (qd = qdd = 0).
 void gravity_torques(const RobotModel& model, const double* q, double* tau);

@@ -1,7 +1,7 @@
 #include "planner/robot/dynamics_derivatives.hpp"
 
-#include <unsupported/Eigen/AutoDiff>
 #include <array>
+#include <unsupported/Eigen/AutoDiff>
 
 namespace knotspan {
 
@@ -14,7 +14,9 @@ using Scalar = Eigen::AutoDiffScalar<Derivatives>;
 using Vec3 = Eigen::Matrix<Scalar, 3, 1>;
 using Mat3 = Eigen::Matrix<Scalar, 3, 3>;
 
-Vec3 lift(const Eigen::Vector3d& v) { return v.cast<Scalar>(); }
+Vec3 lift(const Eigen::Vector3d& v) {
+  return v.cast<Scalar>();
+}
 
 Scalar variable(double value, int direction) {
   Derivatives d = Derivatives::Zero();
@@ -29,15 +31,15 @@ Mat3 rotation(const Eigen::Vector3d& k, const Scalar& angle) {
   const Scalar c = cos(angle), s = sin(angle), v = Scalar(1.0) - c;
   Mat3 r;
   r << c + k.x() * k.x() * v, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,  //
-      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,    //
+      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,   //
       k.z() * k.x() * v - k.y() * s, k.z() * k.y() * v + k.x() * s, c + k.z() * k.z() * v;
   return r;
 }
 
 }  // namespace
 
-void rnea_derivatives(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau,
-                      JointMatrix& dq, JointMatrix& dqd, JointMatrix& dqdd) {
+void rnea_derivatives(const RobotModel& model, const double* q, const double* qd, const double* qdd,
+                      double* tau, JointMatrix& dq, JointMatrix& dqd, JointMatrix& dqdd) {
   const int n = model.dof();
   std::array<Mat3, kMaxJoints> R;
   std::array<Vec3, kMaxJoints> f, m;
@@ -45,7 +47,8 @@ void rnea_derivatives(const RobotModel& model, const double* q, const double* qd
   Vec3 a_prev = lift(-(model.base_pose.linear().transpose() * model.gravity));
   for (int i = 0; i < n; ++i) {
     const Body& b = model.bodies[i];
-    const Scalar qi = variable(q[i], i), qdi = variable(qd[i], kMaxJoints + i), qddi = variable(qdd[i], 2 * kMaxJoints + i);
+    const Scalar qi = variable(q[i], i), qdi = variable(qd[i], kMaxJoints + i),
+                 qddi = variable(qdd[i], 2 * kMaxJoints + i);
     R[i] = b.origin_rotation.cast<Scalar>() * rotation(b.axis, qi);
     const Mat3 Rt = R[i].transpose();
     const Vec3 r = lift(b.origin_translation), axis = lift(b.axis), com = lift(b.com);

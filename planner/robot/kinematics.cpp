@@ -8,7 +8,7 @@ Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& k, double angle) {
   const double c = std::cos(angle), s = std::sin(angle), v = 1.0 - c;
   Eigen::Matrix3d r;
   r << c + k.x() * k.x() * v, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,  //
-      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,    //
+      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,   //
       k.z() * k.x() * v - k.y() * s, k.z() * k.y() * v + k.x() * s, c + k.z() * k.z() * v;
   return r;
 }
@@ -38,7 +38,8 @@ Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int l
   return body * lf.in_body;
 }
 
-void point_jacobian(const RobotModel& model, const FrameState& fs, int body, const Eigen::Vector3d& x, PointJacobian& J) {
+void point_jacobian(const RobotModel& model, const FrameState& fs, int body, const Eigen::Vector3d& x,
+                    PointJacobian& J) {
   J.setZero(3, model.dof());
   for (int i = 0; i <= body; ++i) J.col(i) = fs.axis_world[i].cross(x - fs.p[i]);
 }

@@ -19,7 +19,9 @@ struct FrameState {
 
   const Eigen::Matrix3d& rotation(int body) const { return body < 0 ? base_R : R[body]; }
   const Eigen::Vector3d& origin(int body) const { return body < 0 ? base_p : p[body]; }
-  Eigen::Vector3d point(int body, const Eigen::Vector3d& local) const { return rotation(body) * local + origin(body); }
+  Eigen::Vector3d point(int body, const Eigen::Vector3d& local) const {
+    return rotation(body) * local + origin(body);
+  }
 };
 
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
@@ -32,8 +34,8 @@ void forward_kinematics(const RobotModel& model, const double* q, FrameState& ou
 Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link);
 
 // Linear-velocity Jacobian of a world point rigidly attached to `body`.
-void point_jacobian(const RobotModel& model, const FrameState& fs, int body, const Eigen::Vector3d& point_world,
-                    PointJacobian& J);
+void point_jacobian(const RobotModel& model, const FrameState& fs, int body,
+                    const Eigen::Vector3d& point_world, PointJacobian& J);
 
 Eigen::Vector3d tcp_position(const RobotModel& model, const FrameState& fs);
 // TCP velocity J(q) qd.

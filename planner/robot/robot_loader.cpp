@@ -46,12 +46,15 @@ void read_srdf(const std::string& file, RobotModel& model) {
   require_readable(file, "SRDF");
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
-    throw_input_error(file, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
+    throw_input_error(file, "line " + std::to_string(doc.ErrorLineNum()),
+                      std::string("malformed XML: ") + doc.ErrorStr());
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw_input_error(file, "", "no <robot> element");
   int index = 0;
-  for (const auto* e = robot->FirstChildElement("disable_collisions"); e; e = e->NextSiblingElement("disable_collisions")) {
-    std::string field = "disable_collisions[" + std::to_string(index++) + "] (line " + std::to_string(e->GetLineNum()) + ")";
+  for (const auto* e = robot->FirstChildElement("disable_collisions"); e;
+       e = e->NextSiblingElement("disable_collisions")) {
+    std::string field =
+        "disable_collisions[" + std::to_string(index++) + "] (line " + std::to_string(e->GetLineNum()) + ")";
     const char* a = e->Attribute("link1");
     const char* b = e->Attribute("link2");
     if (!a || !b) throw_input_error(file, field, "needs attributes link1 and link2");
@@ -146,7 +149,8 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   std::vector<urdf::JointConstSharedPtr> chain;
   for (auto link = urdf->getLink(model.tip_link); link->name != model.base_link;) {
     auto joint = link->parent_joint;
-    if (!joint) side["tip_link"].fail("link '" + model.tip_link + "' is not below base link '" + model.base_link + "'");
+    if (!joint)
+      side["tip_link"].fail("link '" + model.tip_link + "' is not below base link '" + model.base_link + "'");
     // urdfdom accepts a loop of joints that is detached from the root; walking up it would never end.
     if (chain.size() >= urdf->links_.size())
       throw_input_error(urdf_file, "joint '" + joint->name + "'",
@@ -169,9 +173,11 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   for (const auto& j : chain) {
     if (j->type == urdf::Joint::FIXED) continue;
     if (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS)
-      throw_input_error(urdf_file, "joint '" + j->name + "'", "type not supported (revolute, continuous or fixed only)");
+      throw_input_error(urdf_file, "joint '" + j->name + "'",
+                        "type not supported (revolute, continuous or fixed only)");
     if (model.dof() >= kMaxJoints)
-      throw_input_error(urdf_file, "joint '" + j->name + "'", "chain has more than " + std::to_string(kMaxJoints) + " moving joints");
+      throw_input_error(urdf_file, "joint '" + j->name + "'",
+                        "chain has more than " + std::to_string(kMaxJoints) + " moving joints");
     Body b;
     b.joint_name = j->name;
     b.link_name = j->child_link_name;
@@ -179,7 +185,8 @@ RobotModel RobotModel::load(const RobotFiles& given) {
     if (!(axis.norm() > 1e-9)) throw_input_error(urdf_file, "joint '" + j->name + "'.axis", "zero axis");
     b.axis = axis.normalized();
     if (j->type == urdf::Joint::REVOLUTE) {
-      if (!j->limits) throw_input_error(urdf_file, "joint '" + j->name + "'", "revolute joint without <limit>");
+      if (!j->limits)
+        throw_input_error(urdf_file, "joint '" + j->name + "'", "revolute joint without <limit>");
       b.limits.lower = j->limits->lower;
       b.limits.upper = j->limits->upper;
       if (!(b.limits.lower < b.limits.upper))
@@ -189,13 +196,16 @@ RobotModel RobotModel::load(const RobotFiles& given) {
       b.limits.upper = std::numeric_limits<double>::infinity();
     }
     if (!j->limits || !(j->limits->velocity > 0.0) || !(j->limits->effort > 0.0))
-      throw_input_error(urdf_file, "joint '" + j->name + "'.limit", "velocity and effort limits must be positive");
+      throw_input_error(urdf_file, "joint '" + j->name + "'.limit",
+                        "velocity and effort limits must be positive");
     b.limits.velocity = j->limits->velocity;
     b.limits.effort = j->limits->effort;
     joint_body[j->name] = model.dof();
     model.bodies.push_back(b);
   }
-  if (model.dof() == 0) throw_input_error(urdf_file, "", "no moving joint between '" + model.base_link + "' and '" + model.tip_link + "'");
+  if (model.dof() == 0)
+    throw_input_error(urdf_file, "",
+                      "no moving joint between '" + model.base_link + "' and '" + model.tip_link + "'");
 
   while (!stack.empty()) {
     Pending p = stack.back();
@@ -213,7 +223,8 @@ RobotModel RobotModel::load(const RobotFiles& given) {
         stack.push_back({child, joint_body[joint->name], Eigen::Isometry3d::Identity()});
       } else {
         throw_input_error(urdf_file, "joint '" + joint->name + "'",
-                          "moving joint off the '" + model.base_link + "' -> '" + model.tip_link + "' chain (serial chains only)");
+                          "moving joint off the '" + model.base_link + "' -> '" + model.tip_link +
+                              "' chain (serial chains only)");
       }
     }
   }
@@ -233,7 +244,8 @@ RobotModel RobotModel::load(const RobotFiles& given) {
     auto shift = [](double m, const Eigen::Vector3d& d) {
       return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
     };
-    b.inertia_com = b.inertia_com + shift(b.mass, b.com - com_new) + rotated + shift(in.mass, pose.translation() - com_new);
+    b.inertia_com = b.inertia_com + shift(b.mass, b.com - com_new) + rotated +
+                    shift(in.mass, pose.translation() - com_new);
     b.mass = m_new;
     b.com = com_new;
   }
@@ -277,11 +289,11 @@ int RobotModel::joint_index(const std::string& n) const {
   return -1;
 }
 
-#define KNOTSPAN_LIMIT_VECTOR(fn, expr)       \
-  JointVector RobotModel::fn() const {        \
-    JointVector v(dof());                     \
+#define KNOTSPAN_LIMIT_VECTOR(fn, expr)          \
+  JointVector RobotModel::fn() const {           \
+    JointVector v(dof());                        \
     for (int i = 0; i < dof(); ++i) v[i] = expr; \
-    return v;                                 \
+    return v;                                    \
   }
 KNOTSPAN_LIMIT_VECTOR(lower, bodies[i].limits.lower)
 KNOTSPAN_LIMIT_VECTOR(upper, bodies[i].limits.upper)

@@ -29,8 +29,8 @@ struct Body {
   Eigen::Vector3d origin_translation = Eigen::Vector3d::Zero();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // unit, in the joint (= child body) frame
   double mass = 0.0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();                  // in the body frame
-  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();          // about the com, body frame axes
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();          // in the body frame
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();  // about the com, body frame axes
   JointLimits limits;
 };
 
@@ -66,14 +66,15 @@ class RobotModel {
   int dof() const { return static_cast<int>(bodies.size()); }
   int link_index(const std::string& name) const;  // -1 if absent
   int joint_index(const std::string& name) const;
-  JointVector lower() const, upper() const, velocity_limit() const, acceleration_limit() const, effort_limit() const;
+  JointVector lower() const, upper() const, velocity_limit() const, acceleration_limit() const,
+      effort_limit() const;
   std::vector<std::string> joint_names() const;
 
   std::string name;
   RobotFiles files;  // as resolved
   std::string base_link, tip_link;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // world <- base link; set from the scene
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);      // world frame
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);       // world frame
   std::vector<Body> bodies;
   std::vector<LinkFrame> links;
   int tcp_link = -1;
@@ -82,8 +83,8 @@ class RobotModel {
   Eigen::Vector3d tcp_in_body = Eigen::Vector3d::Zero();
   double tcp_speed_limit = 0.0;
   std::vector<CollisionShape> shapes;
-  std::vector<int> external_shapes;                   // indices of shapes checked against the scene
-  std::vector<std::pair<int, int>> self_pairs;        // shape index pairs checked against each other
+  std::vector<int> external_shapes;             // indices of shapes checked against the scene
+  std::vector<std::pair<int, int>> self_pairs;  // shape index pairs checked against each other
   std::vector<std::pair<std::string, std::string>> disabled_link_pairs;  // from the SRDF
 };
 

@@ -10,9 +10,12 @@ namespace knotspan {
 
 const char* kind_name(ObstacleKind k) {
   switch (k) {
-    case ObstacleKind::kBox: return "box";
-    case ObstacleKind::kSphere: return "sphere";
-    case ObstacleKind::kCapsule: return "capsule";
+    case ObstacleKind::kBox:
+      return "box";
+    case ObstacleKind::kSphere:
+      return "sphere";
+    case ObstacleKind::kCapsule:
+      return "capsule";
   }
   return "?";
 }
@@ -57,7 +60,9 @@ Scene Scene::load(const std::string& file) {
     YamlField robot = root["robot"];
     if (robot.has("urdf")) {
       std::filesystem::path p(robot["urdf"].as_string());
-      scene.robot_urdf = p.is_absolute() ? p.string() : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+      scene.robot_urdf = p.is_absolute()
+                             ? p.string()
+                             : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
     }
     if (robot.has("base")) {
       YamlField base = robot["base"];

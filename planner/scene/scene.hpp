@@ -23,8 +23,8 @@ struct Obstacle {
 
 struct Scene {
   std::string name;
-  std::string file;       // where it was loaded from
-  std::string robot_urdf; // resolved path of the robot the scene names (may be empty)
+  std::string file;        // where it was loaded from
+  std::string robot_urdf;  // resolved path of the robot the scene names (may be empty)
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
   std::vector<Obstacle> obstacles;
 

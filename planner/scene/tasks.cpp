@@ -38,7 +38,8 @@ BoundaryState read_state(const YamlField& f, const std::vector<int>& order, int 
 
 }  // namespace
 
-void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file, const std::string& what) {
+void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file,
+                 const std::string& what) {
   for (int i = 0; i < robot.dof(); ++i) {
     const JointLimits& l = robot.bodies[i].limits;
     const std::string& j = robot.bodies[i].joint_name;
@@ -51,8 +52,10 @@ void check_state(const RobotModel& robot, const BoundaryState& s, const std::str
     if (!std::isfinite(s.qd[i])) bad("velocity", s.qd[i], "is not finite");
     if (!std::isfinite(s.qdd[i])) bad("acceleration", s.qdd[i], "is not finite");
     if (s.q[i] < l.lower || s.q[i] > l.upper)
-      bad("position", s.q[i], "is outside [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) + "]");
-    if (std::abs(s.qd[i]) > l.velocity) bad("velocity", s.qd[i], "exceeds the limit " + std::to_string(l.velocity));
+      bad("position", s.q[i],
+          "is outside [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) + "]");
+    if (std::abs(s.qd[i]) > l.velocity)
+      bad("velocity", s.qd[i], "exceeds the limit " + std::to_string(l.velocity));
     if (std::abs(s.qdd[i]) > l.acceleration)
       bad("acceleration", s.qdd[i], "exceeds the limit " + std::to_string(l.acceleration));
   }

@@ -28,6 +28,7 @@ struct TaskSet {
 };
 
 // Checks a state against the robot's limits; throws InputError naming `what` (e.g. "--start") and the joint.
-void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file, const std::string& what);
+void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file,
+                 const std::string& what);
 
 }  // namespace knotspan

@@ -74,7 +74,8 @@ struct Check {
 
 }  // namespace
 
-FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj, int refine) {
+FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
+                                    int refine) {
   FeasibilityReport report;
   report.max_violation = -std::numeric_limits<double>::infinity();
   report.min_clearance_m = std::numeric_limits<double>::infinity();

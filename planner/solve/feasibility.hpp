@@ -1,6 +1,7 @@
 #pragma once
 // The success verdict of a plan, judged against the TRUE limits at the planning samples and at a finer
-// re-sampling (so a violation cannot hide between samples); the paper's looser verdict is kept for comparison.
+// re-sampling (so a violation cannot hide between samples); the paper's looser verdict is kept for
+// comparison.
 #include <map>
 #include <string>
 
@@ -30,6 +31,7 @@ struct FeasibilityReport {
 constexpr double kRowTolerance = 1e-9;
 constexpr double kClearanceTolerance = 1e-4;
 
-FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj, int refine = 10);
+FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
+                                    int refine = 10);
 
 }  // namespace knotspan

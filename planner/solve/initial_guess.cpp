@@ -19,7 +19,8 @@ double duration_estimate(const TrajectoryProblem& problem) {
   double T = 0.2;
   for (int j = 0; j < robot.dof(); ++j) {
     const double dq = std::abs(problem.goal().q[j] - problem.start().q[j]);
-    T = std::max({T, 1.875 * dq / robot.bodies[j].limits.velocity, std::sqrt(5.77 * dq / robot.bodies[j].limits.acceleration)});
+    T = std::max({T, 1.875 * dq / robot.bodies[j].limits.velocity,
+                  std::sqrt(5.77 * dq / robot.bodies[j].limits.acceleration)});
   }
   return 1.3 * T;
 }
@@ -30,14 +31,15 @@ std::vector<double> straight_line_guess(const TrajectoryProblem& problem, double
   for (int k = 3; k <= basis.num_control() - 4; ++k) {
     const double greville = basis.greville(k);
     for (int j = 0; j < problem.dof(); ++j)
-      z[problem.z_index(j, k)] = problem.start().q[j] + greville * (problem.goal().q[j] - problem.start().q[j]);
+      z[problem.z_index(j, k)] =
+          problem.start().q[j] + greville * (problem.goal().q[j] - problem.start().q[j]);
   }
   z[problem.t_index()] = T;
   return z;
 }
 
-std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std::vector<double>& base, double sigma,
-                                    std::mt19937_64& rng) {
+std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std::vector<double>& base,
+                                    double sigma, std::mt19937_64& rng) {
   std::normal_distribution<double> noise(0.0, sigma);
   std::vector<double> z = base;
   const RobotModel& robot = problem.robot();

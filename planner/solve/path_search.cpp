@@ -19,7 +19,9 @@ bool configuration_is_clear(const TrajectoryProblem& problem, const JointVector&
 
 namespace {
 
-double joint_distance(const JointVector& a, const JointVector& b) { return (a - b).cwiseAbs().maxCoeff(); }
+double joint_distance(const JointVector& a, const JointVector& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
 
 // Every configuration on the straight segment a-b, at most step apart, is clear (a itself is assumed clear).
 bool edge_is_clear(const TrajectoryProblem& p, const JointVector& a, const JointVector& b, double step) {
@@ -78,7 +80,8 @@ void shortcut(const TrajectoryProblem& p, std::vector<JointVector>& path, std::m
 
 }  // namespace
 
-std::vector<JointVector> find_path(const TrajectoryProblem& p, std::mt19937_64& rng, const PathSearchOptions& o) {
+std::vector<JointVector> find_path(const TrajectoryProblem& p, std::mt19937_64& rng,
+                                   const PathSearchOptions& o) {
   const JointVector& s = p.start().q;
   const JointVector& g = p.goal().q;
   if (edge_is_clear(p, s, g, o.step_rad)) return {s, g};

@@ -10,9 +10,9 @@
 namespace knotspan {
 
 struct PathSearchOptions {
-  double step_rad = 0.05;      // largest joint move between two clearance checks along an edge
-  double extend_rad = 0.6;     // largest joint move of one tree extension
-  int max_nodes = 4000;        // per tree
+  double step_rad = 0.05;   // largest joint move between two clearance checks along an edge
+  double extend_rad = 0.6;  // largest joint move of one tree extension
+  int max_nodes = 4000;     // per tree
   int shortcut_attempts = 80;
   double sampling_margin_rad = 1.5;  // samples within the start-goal box grown by this (and the joint limits)
 };

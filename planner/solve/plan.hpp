@@ -22,7 +22,8 @@ struct SolverOptions {
   double constraint_tol = 1e-9;
   double min_duration_s = 0.02;
   double max_duration_s = 120.0;
-  // Bound control points by the joint limits (by the convex-hull property the whole spline then respects them).
+  // Bound control points by the joint limits (by the convex-hull property the whole spline then respects
+  // them).
   bool bound_control_points = true;
 };
 
@@ -30,7 +31,7 @@ struct PlanOptions {
   SolverOptions solver;
   GuessMode guess = GuessMode::kDefault;
   std::uint64_t seed = 1;
-  int restarts = 8;  // default mode: further attempts from new guesses when one fails
+  int restarts = 8;            // default mode: further attempts from new guesses when one fails
   double time_limit_s = 60.0;  // the whole plan() call, restarts included; each attempt gets what is left
 };
 

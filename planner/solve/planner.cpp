@@ -2,12 +2,11 @@
 
 #include <nlopt.h>
 
-#include <cstdio>
-#include <cstdlib>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <nlopt.hpp>
 
@@ -23,7 +22,9 @@ GuessMode parse_guess(const std::string& name) {
   throw_input_error("", "guess", "unknown initial-guess mode '" + name + "' (paper or default)");
 }
 
-const char* guess_name(GuessMode g) { return g == GuessMode::kPaper ? "paper" : "default"; }
+const char* guess_name(GuessMode g) {
+  return g == GuessMode::kPaper ? "paper" : "default";
+}
 
 namespace {
 
@@ -52,7 +53,8 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
     if (!std::isfinite(result[i])) {
       int sample = 0, row = 0;
       cb->fn->locate(static_cast<int>(i), sample, row);
-      cb->nonfinite = "non-finite constraint value (row " + std::to_string(row) + " at sample " + std::to_string(sample) + ")";
+      cb->nonfinite = "non-finite constraint value (row " + std::to_string(row) + " at sample " +
+                      std::to_string(sample) + ")";
       throw nlopt::forced_stop();
     }
     worst = std::max(worst, result[i]);
@@ -70,8 +72,8 @@ void constraints(unsigned m, double* result, unsigned n, const double* x, double
   }
 }
 
-// Violation of the solver rows below which a round counts as feasible (normalised rows; metres for clearances,
-// against a solver margin of 1.5 mm).
+// Violation of the solver rows below which a round counts as feasible (normalised rows; metres for
+// clearances, against a solver margin of 1.5 mm).
 constexpr double kRoundFeasibleTolerance = 1e-3;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -102,12 +104,13 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
 
   Plan plan;
   Callback cb{fn.get(), problem.t_index(), "", {}, std::numeric_limits<double>::infinity()};
-  // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its quasi-Newton
-  // Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting while a round
-  // still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
+  // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its
+  // quasi-Newton Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting
+  // while a round still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
   std::vector<double> values(m);
   plan.stats.solver_status = "MAXTIME_REACHED";  // unless a round runs
-  double last_T = std::numeric_limits<double>::infinity(), last_violation = std::numeric_limits<double>::infinity();
+  double last_T = std::numeric_limits<double>::infinity(),
+         last_violation = std::numeric_limits<double>::infinity();
   int stalls = 0;
   for (int round = 0; round < 12; ++round) {
     const long used = fn->timers.evaluations;
@@ -150,7 +153,8 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     last_violation = violation;
     stalls = improved ? 0 : stalls + 1;
     if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
-      std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round, plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
+      std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round,
+                   plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
     if (stalls >= (feasible ? 1 : 2)) break;
   }
   if (!cb.nonfinite.empty()) {
@@ -172,9 +176,10 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     plan.success_paper = plan.check.success_paper;
     if (!plan.success) {
       const WorstConstraint& w = plan.check.worst;
-      plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
-                            " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") + " at t = " +
-                            std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+      plan.failure_reason = "worst constraint " + w.name +
+                            (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") + " = " +
+                            std::to_string(w.value) + (w.is_clearance ? " m" : "") +
+                            " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
     }
   }
   plan.notes = problem.notes();
@@ -199,9 +204,9 @@ void accumulate(PlanStats& total, const PlanStats& s) {
 
 namespace {
 
-// A plan that misses the true limits only between samples, and only slightly, is re-solved from where it ended
-// against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit); the
-// result is judged against the original problem.
+// A plan that misses the true limits only between samples, and only slightly, is re-solved from where it
+// ended against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit);
+// the result is judged against the original problem.
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
   Plan p = solve(problem, options, std::move(z0));
   for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty(); ++round) {
@@ -264,8 +269,10 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   const std::vector<JointVector> path0 = find_path(problem, rng);
   result = solve_refined(problem, budget(), path0.size() > 2 ? path_guess(problem, path0) : line);
   auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
-  for (int r = 1; r <= options.restarts && !good_enough(result) && seconds_since(t0) < options.time_limit_s; ++r) {
-    // Prefer a collision-free path found by RRT-Connect (a new random one each restart); else a perturbed line.
+  for (int r = 1; r <= options.restarts && !good_enough(result) && seconds_since(t0) < options.time_limit_s;
+       ++r) {
+    // Prefer a collision-free path found by RRT-Connect (a new random one each restart); else a perturbed
+    // line.
     std::vector<double> z;
     const std::vector<JointVector> path = find_path(problem, rng);
     if (!path.empty()) {
@@ -275,7 +282,8 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
       z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
     }
     Plan next = solve_refined(problem, budget(), z);
-    const bool better = next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
+    const bool better =
+        next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
     const bool replace = better || (!result.success && !next.success);
     accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go
     if (replace) result = std::move(next);
@@ -287,7 +295,8 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
   const auto t0 = std::chrono::steady_clock::now();
   const bool compatible =
       previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof();
-  std::vector<double> z = compatible ? problem.z_from(previous) : straight_line_guess(problem, duration_estimate(problem));
+  std::vector<double> z =
+      compatible ? problem.z_from(previous) : straight_line_guess(problem, duration_estimate(problem));
   if (compatible) {
     // Carry the previous shape over to the new boundary states: blend the start and goal offsets along the
     // spline (Greville abscissae), so the warm start meets the new ends without a kink.
@@ -296,7 +305,8 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
     const JointVector d_goal = problem.goal().q - previous.control.row(basis.num_control() - 1).transpose();
     for (int k = 3; k <= basis.num_control() - 4; ++k) {
       const double g = basis.greville(k);
-      for (int j = 0; j < problem.dof(); ++j) z[problem.z_index(j, k)] += (1.0 - g) * d_start[j] + g * d_goal[j];
+      for (int j = 0; j < problem.dof(); ++j)
+        z[problem.z_index(j, k)] += (1.0 - g) * d_start[j] + g * d_goal[j];
     }
   }
   Plan p = solve_refined(problem, options.solver, z);

@@ -7,8 +7,8 @@ namespace knotspan {
 // One SLSQP run from z0.
 Plan solve(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0);
 
-// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from perturbed
-// guesses until one succeeds (the first success is returned; see README).
+// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from
+// perturbed guesses until one succeeds (the first success is returned; see README).
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& options);
 
 // Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.

@@ -13,7 +13,8 @@ constexpr int kMaxDegree = 9;
 
 BSplineBasis::BSplineBasis(int degree, int num_control) : p_(degree), K_(num_control) {
   if (degree < 3 || degree > kMaxDegree)
-    throw std::invalid_argument("B-spline degree must be in [3, " + std::to_string(kMaxDegree) + "], got " + std::to_string(degree));
+    throw std::invalid_argument("B-spline degree must be in [3, " + std::to_string(kMaxDegree) + "], got " +
+                                std::to_string(degree));
   if (num_control < degree + 1)
     throw std::invalid_argument("B-spline needs at least degree + 1 = " + std::to_string(degree + 1) +
                                 " control points, got " + std::to_string(num_control));

@@ -1,6 +1,6 @@
 #pragma once
-// Clamped uniform B-spline basis on u in [0, 1]: knots, span lookup, and the p+1 non-zero basis functions with
-// their first and second u-derivatives at any u.
+// Clamped uniform B-spline basis on u in [0, 1]: knots, span lookup, and the p+1 non-zero basis functions
+// with their first and second u-derivatives at any u.
 #include <vector>
 
 namespace knotspan {

@@ -24,7 +24,8 @@ void SplineTrajectory::evaluate(double t, double* q, double* qd, double* qdd) co
   }
 }
 
-BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& s, const BoundaryState& g, double T) {
+BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& s, const BoundaryState& g,
+                                 double T) {
   const int n = static_cast<int>(s.q.size());
   const int p = basis.degree();
   BoundaryControl out;

@@ -1,6 +1,6 @@
 #pragma once
-// A joint-space trajectory q(t) = sum_k c_k B_k(t / T), and the boundary control points that pin q, qd, qdd at
-// both ends.
+// A joint-space trajectory q(t) = sum_k c_k B_k(t / T), and the boundary control points that pin q, qd, qdd
+// at both ends.
 #include <Eigen/Core>
 
 #include "planner/scene/tasks.hpp"
@@ -10,8 +10,8 @@ namespace knotspan {
 
 struct SplineTrajectory {
   BSplineBasis basis{5, 16};
-  double duration = 1.0;     // T, seconds
-  Eigen::MatrixXd control;   // num_control x dof
+  double duration = 1.0;    // T, seconds
+  Eigen::MatrixXd control;  // num_control x dof
 
   int dof() const { return static_cast<int>(control.cols()); }
   // State at time t in [0, T] (clamped). Any output may be null.
@@ -25,7 +25,7 @@ struct BoundaryControl {
   Eigen::MatrixXd value;  // 6 x dof
   Eigen::MatrixXd d_dT;   // 6 x dof
 };
-BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& start, const BoundaryState& goal,
-                                 double T);
+BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& start,
+                                 const BoundaryState& goal, double T);
 
 }  // namespace knotspan

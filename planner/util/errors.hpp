@@ -13,6 +13,7 @@ class InputError : public std::runtime_error {
 // "file: field: what" with empty parts left out.
 std::string input_message(const std::string& file, const std::string& field, const std::string& what);
 
-[[noreturn]] void throw_input_error(const std::string& file, const std::string& field, const std::string& what);
+[[noreturn]] void throw_input_error(const std::string& file, const std::string& field,
+                                    const std::string& what);
 
 }  // namespace knotspan

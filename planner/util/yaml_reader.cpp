@@ -25,9 +25,13 @@ YamlField YamlField::load_file(const std::string& file) {
   }
 }
 
-void YamlField::fail(const std::string& what) const { throw_input_error(file_, path_.empty() ? "(top level)" : path_, what); }
+void YamlField::fail(const std::string& what) const {
+  throw_input_error(file_, path_.empty() ? "(top level)" : path_, what);
+}
 
-bool YamlField::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull(); }
+bool YamlField::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
 
 YamlField YamlField::operator[](const std::string& key) const {
   if (!node_.IsMap()) fail("expected a mapping");
@@ -122,7 +126,8 @@ std::optional<Eigen::Matrix3d> nearest_rotation(const Eigen::Matrix3d& m, double
 
 Eigen::Matrix3d YamlField::as_rotation() const {
   if (node_.IsMap()) {
-    if (!has("quaternion")) fail("expected a 3x3 rotation (row-major list of rows) or {quaternion: [w, x, y, z]}");
+    if (!has("quaternion"))
+      fail("expected a 3x3 rotation (row-major list of rows) or {quaternion: [w, x, y, z]}");
     YamlField qf = (*this)["quaternion"];
     std::vector<double> q = qf.as_numbers();
     if (q.size() != 4) qf.fail("expected 4 numbers [w, x, y, z], got " + std::to_string(q.size()));

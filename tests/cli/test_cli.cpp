@@ -26,7 +26,8 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string cmd = "cd " + temp_dir("cli_cwd") + " && " + binary_path("apps/knotspan") + " " + args + " 2>&1";
+  const std::string cmd =
+      "cd " + temp_dir("cli_cwd") + " && " + binary_path("apps/knotspan") + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   Result r;
   std::array<char, 4096> buf;
@@ -48,8 +49,8 @@ void expect_bad_input(const std::string& args, const std::string& part) {
 
 std::string broken_copy(const std::string& file, const std::string& from, const std::string& to) {
   const std::string dir = temp_dir("cli_files");
-  for (const char* f : {"models/ur5e.urdf", "models/ur5e.srdf", "models/ur5e.collision.yaml", "scenes/kitchen.yaml",
-                        "scenes/kitchen_tasks.yaml"})
+  for (const char* f : {"models/ur5e.urdf", "models/ur5e.srdf", "models/ur5e.collision.yaml",
+                        "scenes/kitchen.yaml", "scenes/kitchen_tasks.yaml"})
     fs::copy_file(source_path(f), dir + "/" + fs::path(f).filename().string());
   std::ifstream in(dir + "/" + file);
   std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -84,7 +85,8 @@ TEST(Cli, MissingAndMalformedFiles) {
   expect_bad_input("plan --robot " + d + "/ur5e.urdf", "unknown link 'wrist_7_link'");
   d = broken_copy("ur5e.collision.yaml", "radius: 0.09}", "radius: big}");
   expect_bad_input("plan --robot " + d + "/ur5e.urdf", "capsules[0].radius");
-  d = broken_copy("kitchen.yaml", "half_extents: [0.36029, 0.06, 0.36242]", "half_extents: [0.36029, -0.06, 0.36242]");
+  d = broken_copy("kitchen.yaml", "half_extents: [0.36029, 0.06, 0.36242]",
+                  "half_extents: [0.36029, -0.06, 0.36242]");
   expect_bad_input("plan --scene " + d + "/kitchen.yaml", "obstacles[0].half_extents");
   d = broken_copy("kitchen_tasks.yaml", "start0: {q: [1.94822,", "start0: {q: [");
   expect_bad_input("plan --tasks " + d + "/kitchen_tasks.yaml", "expected 6 joint values, got 5");
@@ -94,9 +96,11 @@ TEST(Cli, BadJointVectors) {
   const std::string goal = " --goal 2.5825,0.07,-0.3892,0.3196,0.9927,-3.17328";
   expect_bad_input("plan --start 1,2,3" + goal, "--start: expected 6 comma-separated values, got 3");
   expect_bad_input("plan --start 1.94822,nan,-0.0255,-0.4484,0.3704,-3.1288" + goal, "not finite");
-  expect_bad_input("plan --start 1.94822,0.4736,4.0,-0.4484,0.3704,-3.1288" + goal, "position of elbow_joint = 4");
-  expect_bad_input("plan --start 1.94822,0.4736,-0.0255,-0.4484,0.3704,-3.1288 --start-velocity 0,0,0,0,5,0" + goal,
-                   "velocity of wrist_2_joint = 5");
+  expect_bad_input("plan --start 1.94822,0.4736,4.0,-0.4484,0.3704,-3.1288" + goal,
+                   "position of elbow_joint = 4");
+  expect_bad_input(
+      "plan --start 1.94822,0.4736,-0.0255,-0.4484,0.3704,-3.1288 --start-velocity 0,0,0,0,5,0" + goal,
+      "velocity of wrist_2_joint = 5");
   expect_bad_input("plan --start 1,x,3,4,5,6" + goal, "'x' is not a number");
   expect_bad_input("plan --task 64", "--task: 64 is out of range");
 }
@@ -107,7 +111,8 @@ TEST(Cli, StartInCollisionNamesTheLinkAndTheObstacle) {
   const double g1[6] = {0.1706, -2.534, -1.2649, -2.4857, -1.4118, 2.9011};
   std::string q;
   for (int j = 0; j < 6; ++j) q += (j ? "," : "") + std::to_string(s0[j] + 0.85 * (g1[j] - s0[j]));
-  Result r = run("plan --start " + q + " --goal 2.5825,0.07,-0.3892,0.3196,0.9927,-3.17328 --out " + temp_dir("c") + "/x");
+  Result r = run("plan --start " + q + " --goal 2.5825,0.07,-0.3892,0.3196,0.9927,-3.17328 --out " +
+                 temp_dir("c") + "/x");
   EXPECT_EQ(r.code, kBadInput) << r.out;
   EXPECT_NE(r.out.find("is in collision"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("obstacle '"), std::string::npos) << r.out;
@@ -192,7 +197,8 @@ TEST(Cli, BenchResultsDoNotDependOnTheThreadCount) {
   const std::string common = "bench --methods spdup3 --tasks 8,40,41 --runs 2 --seed 5 --guess paper";
   ASSERT_EQ(run(common + " --threads 1 --out " + dir + "/t1").code, 0);
   ASSERT_EQ(run(common + " --threads 2 --out " + dir + "/t2").code, 0);
-  const auto a = results_without_timing(dir + "/t1/runs.csv"), b = results_without_timing(dir + "/t2/runs.csv");
+  const auto a = results_without_timing(dir + "/t1/runs.csv"),
+             b = results_without_timing(dir + "/t2/runs.csv");
   ASSERT_EQ(a.size(), 7u);  // header + 3 tasks x 2 runs
   EXPECT_EQ(a, b);
   EXPECT_TRUE(fs::exists(dir + "/t1/summary.md"));

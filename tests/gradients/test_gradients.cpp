@@ -1,8 +1,8 @@
 // Every strategy's Jacobian against the baseline's finite differences, entry by entry.
 //
 // Tolerance: both sides are forward differences with step h = 1e-7 but along different directions (z for the
-// baseline, q/qd/qdd for the hybrid rule), so they differ by the truncation error h/2 |d2g| (|d2g| up to ~1e3 for
-// torque rows at T ~ 1 s, i.e. ~5e-5) plus rounding eps |g| / h (~2e-9). We allow 2e-4 + 1e-3 |J|.
+// baseline, q/qd/qdd for the hybrid rule), so they differ by the truncation error h/2 |d2g| (|d2g| up to ~1e3
+// for torque rows at T ~ 1 s, i.e. ~5e-5) plus rounding eps |g| / h (~2e-9). We allow 2e-4 + 1e-3 |J|.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -76,7 +76,9 @@ TEST_P(GradientTest, Spdup1EqualsBaselineExactlyAndSpdup2WithinTheFiniteDifferen
       const double err = std::abs(s2.jac[i] - base.jac[i]);
       const double tol = 2e-4 + 1e-3 * std::abs(base.jac[i]);
       if (err > tol) {
-        if (++bad < 10) ADD_FAILURE() << "spdup2 row " << p.row_name(r % 33) << " sample " << r / 33 << " col " << c << ": " << s2.jac[i] << " vs baseline " << base.jac[i];
+        if (++bad < 10)
+          ADD_FAILURE() << "spdup2 row " << p.row_name(r % 33) << " sample " << r / 33 << " col " << c << ": "
+                        << s2.jac[i] << " vs baseline " << base.jac[i];
       }
       worst = std::max(worst, err / tol);
       ++checked;
@@ -106,8 +108,8 @@ TEST_P(GradientTest, Spdup3RowsEqualTheMatchingRowsOfSpdup2) {
     for (int i = 0; i < p.num_samples(); ++i)
       if (p.samples()[i].span == row / R) EXPECT_LE(s2.values[i * R + r], s3.values[row]);
     for (int c = 0; c < p.num_z(); ++c)
-      EXPECT_NEAR(s3.jac[static_cast<std::size_t>(row) * p.num_z() + c], s2.jac[static_cast<std::size_t>(full) * p.num_z() + c],
-                  1e-12)
+      EXPECT_NEAR(s3.jac[static_cast<std::size_t>(row) * p.num_z() + c],
+                  s2.jac[static_cast<std::size_t>(full) * p.num_z() + c], 1e-12)
           << "row " << row << " col " << c;
   }
 }
@@ -132,7 +134,8 @@ TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
             if (!support || jj != j) EXPECT_EQ(v, 0.0);
           }
         if (!support)
-          for (int r = L.tau(0); r < 33; ++r) EXPECT_EQ(base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col], 0.0);
+          for (int r = L.tau(0); r < 33; ++r)
+            EXPECT_EQ(base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col], 0.0);
       }
 }
 
@@ -160,8 +163,9 @@ TEST_P(GradientTest, AnalyticRowsEqualBaselineFiniteDifferencesAtTheWorstSamples
     int sample = 0, r = 0;
     an.fn->locate(row, sample, r);
     EXPECT_EQ(an.values[row], base.values[sample * R + r]);
-    // Inside an obstacle the depth is a max over the box faces and its minimum along the segment sits where two
-    // faces tie: a kink, where the chosen face's normal and a one-sided difference may legitimately disagree.
+    // Inside an obstacle the depth is a max over the box faces and its minimum along the segment sits where
+    // two faces tie: a kink, where the chosen face's normal and a one-sided difference may legitimately
+    // disagree.
     if (p.layout().is_collision(r) && an.values[row] > 0.002) {
       ++skipped;
       continue;

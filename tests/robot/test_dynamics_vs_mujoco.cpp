@@ -40,7 +40,8 @@ TEST(DynamicsVsMujoco, RneaEqualsMjInverseFor1000RandomStates) {
 
 TEST(DynamicsVsMujoco, GravityTorquesAtZeroMatchHandComputation) {
   // At q = 0 the arm is stretched out horizontally; shoulder-lift and elbow hold every mass beyond them.
-  // Lever arms (m) from the URDF: upper-arm com 0.2125, forearm com 0.425 + 0.1961, wrist bodies 0.425 + 0.3922.
+  // Lever arms (m) from the URDF: upper-arm com 0.2125, forearm com 0.425 + 0.1961, wrist bodies 0.425 +
+  // 0.3922.
   RobotModel robot = RobotModel::load(test::source_path("models/ur5e.urdf"));
   const double g = 9.81;
   const double wrists = 1.219 + 1.219 + 0.1879;

@@ -18,13 +18,16 @@ std::string read(const std::string& f) {
   std::ifstream in(f);
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
-void write(const std::string& f, const std::string& text) { std::ofstream(f) << text; }
+void write(const std::string& f, const std::string& text) {
+  std::ofstream(f) << text;
+}
 
 TEST(RobotModel, LoadsTheUr5eFromItsThreeFiles) {
   RobotModel r = RobotModel::load(test::source_path("models/ur5e.urdf"));
   EXPECT_EQ(r.dof(), 6);
-  EXPECT_EQ(r.joint_names(), (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                                                       "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"}));
+  EXPECT_EQ(r.joint_names(),
+            (std::vector<std::string>{"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                      "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"}));
   EXPECT_DOUBLE_EQ(r.bodies[2].limits.upper, M_PI);
   EXPECT_DOUBLE_EQ(r.bodies[0].limits.upper, 2 * M_PI);
   EXPECT_DOUBLE_EQ(r.bodies[3].limits.effort, 28.0);
@@ -46,8 +49,10 @@ TEST(RobotModel, SelfPairsCoverThePapersModel) {
     return false;
   };
   // Paper's pairs by capsule index: (0,3) (0,4) (0,5) (0,6) (1,4) (1,5) (1,6) (3,6), base vs 3,4,5,6.
-  const char* names[] = {"shoulder", "upper_arm", "elbow", "forearm", "wrist_1_axial", "wrist_1_cross", "wrist_3"};
-  for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 3}, {0, 4}, {0, 5}, {0, 6}, {1, 4}, {1, 5}, {1, 6}, {3, 6}})
+  const char* names[] = {"shoulder",      "upper_arm",     "elbow",  "forearm",
+                         "wrist_1_axial", "wrist_1_cross", "wrist_3"};
+  for (auto [a, b] :
+       std::vector<std::pair<int, int>>{{0, 3}, {0, 4}, {0, 5}, {0, 6}, {1, 4}, {1, 5}, {1, 6}, {3, 6}})
     EXPECT_TRUE(has(names[a], names[b])) << names[a] << " - " << names[b];
   for (int c : {3, 4, 5, 6}) EXPECT_TRUE(has("base", names[c])) << "base - " << names[c];
   // Adjacent links never: the SRDF disables them.
@@ -120,7 +125,8 @@ TEST_F(BrokenRobot, MissingAccelerationLimits) {
   expect_error("acceleration_limits", "no limit for joint 'shoulder_pan_joint'");
 }
 TEST_F(BrokenRobot, SrdfNamesUnknownLink) {
-  replace("ur5e.srdf", "link2=\"wrist_3_link\" reason=\"Adjacent\"", "link2=\"wrist_4_link\" reason=\"Adjacent\"");
+  replace("ur5e.srdf", "link2=\"wrist_3_link\" reason=\"Adjacent\"",
+          "link2=\"wrist_4_link\" reason=\"Adjacent\"");
   expect_error("ur5e.srdf", "unknown link 'wrist_4_link'");
 }
 TEST_F(BrokenRobot, MalformedSrdf) {

@@ -19,7 +19,8 @@ TEST(KitchenScene, HoldsFourteenBoxesWithProperRotations) {
   for (const Obstacle& o : s.obstacles) {
     EXPECT_EQ(o.kind, ObstacleKind::kBox) << o.name;
     EXPECT_NEAR(o.box.rotation.determinant(), 1.0, 1e-12) << o.name;
-    EXPECT_LT((o.box.rotation * o.box.rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12) << o.name;
+    EXPECT_LT((o.box.rotation * o.box.rotation.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12)
+        << o.name;
     EXPECT_TRUE((o.box.half_extents.array() > 0).all()) << o.name;
   }
   EXPECT_NEAR(s.base_pose.translation().x(), -0.5, 1e-15);
@@ -40,13 +41,14 @@ TEST(KitchenTasks, SixtyFourTasksIndexedEightTimesStartPlusGoal) {
 }
 
 TEST(KitchenTasks, ToolPositionsMatchThePublishedTableWithin1mm) {
-  // tool0 in the world for the 16 configurations (reference README): checks joint convention and base placement.
+  // tool0 in the world for the 16 configurations (reference README): checks joint convention and base
+  // placement.
   const double table[16][3] = {
-      {-0.00681, -0.93042, 0.04909}, {0.09288, -0.54780, 0.19565}, {-0.00671, -0.80966, 0.21076},
+      {-0.00681, -0.93042, 0.04909}, {0.09288, -0.54780, 0.19565},   {-0.00671, -0.80966, 0.21076},
       {-0.00733, -0.91520, 0.04869}, {-0.00699, -0.77144, -0.13776}, {-0.00692, -0.50600, -0.13642},
       {0.00533, -0.51316, -0.27457}, {-0.00694, -0.59322, -0.22621}, {0.34535, -0.60748, 0.50612},
-      {0.27193, -0.31828, 0.41566},  {0.39058, -0.14674, 0.45079},  {0.15275, -0.45714, 0.95841},
-      {0.11607, 0.12423, 1.10102},   {0.15397, -0.17406, 0.97904},  {0.11581, -0.54940, 1.05433},
+      {0.27193, -0.31828, 0.41566},  {0.39058, -0.14674, 0.45079},   {0.15275, -0.45714, 0.95841},
+      {0.11607, 0.12423, 1.10102},   {0.15397, -0.17406, 0.97904},   {0.11581, -0.54940, 1.05433},
       {0.11602, -0.84938, 0.93533}};
   const auto& k = test::kitchen();
   for (int i = 0; i < 16; ++i) {
@@ -55,7 +57,8 @@ TEST(KitchenTasks, ToolPositionsMatchThePublishedTableWithin1mm) {
     FrameState fs;
     forward_kinematics(k.robot, q.data(), fs);
     const Eigen::Vector3d p = tcp_position(k.robot, fs);
-    EXPECT_LT((p - Eigen::Vector3d(table[i][0], table[i][1], table[i][2])).norm(), 1e-3) << "configuration " << i;
+    EXPECT_LT((p - Eigen::Vector3d(table[i][0], table[i][1], table[i][2])).norm(), 1e-3)
+        << "configuration " << i;
   }
 }
 
@@ -113,7 +116,8 @@ TEST_F(BrokenFile, SceneMissingObstacles) {
   expect_error([&] { Scene::load(f); }, "obstacles", "missing required field");
 }
 TEST_F(BrokenFile, NegativeBoxSize) {
-  auto f = write("s.yaml", "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, -1, 1]}\n");
+  auto f =
+      write("s.yaml", "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, -1, 1]}\n");
   expect_error([&] { Scene::load(f); }, "obstacles[0].half_extents", "negative");
 }
 TEST_F(BrokenFile, NegativeSphereRadius) {
@@ -125,13 +129,15 @@ TEST_F(BrokenFile, UnknownObstacleType) {
   expect_error([&] { Scene::load(f); }, "obstacles[0].type", "unknown obstacle type 'cone'");
 }
 TEST_F(BrokenFile, NonUnitQuaternion) {
-  auto f = write("s.yaml", "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, 1, 1], "
-                           "rotation: {quaternion: [1, 0.5, 0, 0]}}\n");
+  auto f = write("s.yaml",
+                 "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, 1, 1], "
+                 "rotation: {quaternion: [1, 0.5, 0, 0]}}\n");
   expect_error([&] { Scene::load(f); }, "obstacles[0].rotation.quaternion", "not of unit length");
 }
 TEST_F(BrokenFile, ReflectionIsNotARotation) {
-  auto f = write("s.yaml", "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, 1, 1], "
-                           "rotation: [[-1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n");
+  auto f = write("s.yaml",
+                 "obstacles:\n  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, 1, 1], "
+                 "rotation: [[-1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n");
   expect_error([&] { Scene::load(f); }, "obstacles[0].rotation", "not a proper rotation");
 }
 TEST_F(BrokenFile, WrongVectorLength) {
@@ -143,33 +149,49 @@ TEST_F(BrokenFile, DuplicateObstacleName) {
   expect_error([&] { Scene::load(f); }, "obstacles[1].name", "duplicate");
 }
 TEST_F(BrokenFile, TaskWithWrongJointCount) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: [0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
-  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start", "expected 6 joint values, got 5");
+  auto f = write("t.yaml",
+                 "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, "
+                 "wrist_2_joint, wrist_3_joint]\n"
+                 "tasks:\n  - {start: [0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
+  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start",
+               "expected 6 joint values, got 5");
 }
 TEST_F(BrokenFile, TaskOutsideJointLimits) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: [0, 0, 4, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
-  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start", "position of elbow_joint = 4");
+  auto f = write("t.yaml",
+                 "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, "
+                 "wrist_2_joint, wrist_3_joint]\n"
+                 "tasks:\n  - {start: [0, 0, 4, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
+  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start",
+               "position of elbow_joint = 4");
 }
 TEST_F(BrokenFile, TaskVelocityAboveLimit) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: {q: [0, 0, 0, 0, 0, 0], qd: [0, 0, 0, 0, 9, 0]}, goal: [0, 0, 0, 0, 0, 0]}\n");
-  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start", "velocity of wrist_2_joint = 9");
+  auto f = write(
+      "t.yaml",
+      "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, "
+      "wrist_3_joint]\n"
+      "tasks:\n  - {start: {q: [0, 0, 0, 0, 0, 0], qd: [0, 0, 0, 0, 9, 0]}, goal: [0, 0, 0, 0, 0, 0]}\n");
+  expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start",
+               "velocity of wrist_2_joint = 9");
 }
 TEST_F(BrokenFile, TaskNaN) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: [0, .nan, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
+  auto f = write("t.yaml",
+                 "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, "
+                 "wrist_2_joint, wrist_3_joint]\n"
+                 "tasks:\n  - {start: [0, .nan, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
   expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start[1]", "finite");
 }
 TEST_F(BrokenFile, TaskUnknownState) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: nowhere, goal: [0, 0, 0, 0, 0, 0]}\n");
+  auto f = write("t.yaml",
+                 "joints: [shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, "
+                 "wrist_2_joint, wrist_3_joint]\n"
+                 "tasks:\n  - {start: nowhere, goal: [0, 0, 0, 0, 0, 0]}\n");
   expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "tasks[0].start", "unknown state 'nowhere'");
 }
 TEST_F(BrokenFile, TaskUnknownJoint) {
-  auto f = write("t.yaml", "joints: [shoulder_pan_joint, shoulder_lift_joint, knee, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
-                           "tasks:\n  - {start: [0, 0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
+  auto f = write(
+      "t.yaml",
+      "joints: [shoulder_pan_joint, shoulder_lift_joint, knee, wrist_1_joint, wrist_2_joint, wrist_3_joint]\n"
+      "tasks:\n  - {start: [0, 0, 0, 0, 0, 0], goal: [0, 0, 0, 0, 0, 0]}\n");
   expect_error([&] { TaskSet::load(f, test::kitchen().robot); }, "joints[2]", "'knee' is not a joint");
 }
 

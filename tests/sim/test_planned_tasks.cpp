@@ -60,9 +60,12 @@ TEST_P(PlannedTask, ReplayedSixtyPercentFasterIsFlaggedOnThePredictedJointAndTim
     rnea(k.robot, q.data(), qd.data(), qdd.data(), tau.data());
     for (int j = 0; j < 6 && joint < 0; ++j) {
       const JointLimits& l = k.robot.bodies[j].limits;
-      if (std::abs(tau[j]) > l.effort * (1.0 + 1e-3)) kind = check::kTorque;
-      else if (std::abs(qd[j]) > l.velocity * (1.0 + 1e-3)) kind = check::kVelocity;
-      else continue;
+      if (std::abs(tau[j]) > l.effort * (1.0 + 1e-3))
+        kind = check::kTorque;
+      else if (std::abs(qd[j]) > l.velocity * (1.0 + 1e-3))
+        kind = check::kVelocity;
+      else
+        continue;
       joint = j;
       when = t;
     }

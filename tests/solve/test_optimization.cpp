@@ -1,5 +1,5 @@
-// End-to-end planning on kitchen tasks: every method succeeds against the true limits (10x re-sampled) and they
-// agree on the duration they find.
+// End-to-end planning on kitchen tasks: every method succeeds against the true limits (10x re-sampled) and
+// they agree on the duration they find.
 #include <gtest/gtest.h>
 
 #include "planner/solve/planner.hpp"
@@ -26,8 +26,8 @@ TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
     EXPECT_LE(p.check.max_violation, kRowTolerance) << method_name(m);
     EXPECT_GT(p.stats.n_eval, 5) << method_name(m);
     durations.push_back(p.trajectory.duration);
-    std::printf("task %d %-8s T = %.4f s, N_eval %ld, %.3f s\n", GetParam(), method_name(m), p.trajectory.duration,
-                p.stats.n_eval, p.stats.compute_s);
+    std::printf("task %d %-8s T = %.4f s, N_eval %ld, %.3f s\n", GetParam(), method_name(m),
+                p.trajectory.duration, p.stats.n_eval, p.stats.compute_s);
   }
   const double lo = *std::min_element(durations.begin(), durations.end());
   const double hi = *std::max_element(durations.begin(), durations.end());

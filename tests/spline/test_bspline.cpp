@@ -17,7 +17,8 @@ double cox_de_boor(const std::vector<double>& t, int i, int p, double u) {
   }
   double a = 0.0, b = 0.0;
   if (t[i + p] > t[i]) a = (u - t[i]) / (t[i + p] - t[i]) * cox_de_boor(t, i, p - 1, u);
-  if (t[i + p + 1] > t[i + 1]) b = (t[i + p + 1] - u) / (t[i + p + 1] - t[i + 1]) * cox_de_boor(t, i + 1, p - 1, u);
+  if (t[i + p + 1] > t[i + 1])
+    b = (t[i + p + 1] - u) / (t[i + p + 1] - t[i + 1]) * cox_de_boor(t, i + 1, p - 1, u);
   return a + b;
 }
 
