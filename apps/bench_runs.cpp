@@ -13,6 +13,7 @@
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
 #include "plot.hpp"
+#include "sim/verifier.hpp"
 
 namespace knotspan::cli {
 
@@ -36,6 +37,8 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
     for (int t : c.tasks)
       for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r});
   std::vector<BenchRow> rows(jobs.size());
+  std::unique_ptr<SimModel> sim;
+  if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));
   std::atomic<std::size_t> next{0};
   std::mutex progress;
   std::size_t done = 0;
@@ -67,6 +70,12 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
              o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
                  ? problem.num_spans() * problem.rows_per_sample()
                  : problem.num_samples() * problem.rows_per_sample()};
+      if (sim && p.success) {
+        const VerifyReport report = verify(*sim, p.trajectory);  // one mjData per call: thread-safe
+        row.verified = report.passed ? 1 : 0;
+        if (!report.violations.empty())
+          row.first_violation = report.violations.front().check + " " + report.violations.front().subject;
+      }
       std::lock_guard<std::mutex> lock(progress);
       ++done;
       const int width = 40, filled = static_cast<int>(width * done / jobs.size());
@@ -132,6 +141,16 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
   return rows;
 }
 
+void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+  std::ostringstream os;
+  os << "method,task,run,verified,first_violation\n";
+  for (const BenchRow& r : rows)
+    if (r.verified >= 0)
+      os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation
+         << "\n";
+  write_file_atomically(path, os.str());
+}
+
 namespace {
 
 double quantile(std::vector<double> v, double q) {
@@ -146,7 +165,7 @@ double quantile(std::vector<double> v, double q) {
 struct MethodStats {
   std::vector<double> compute, duration_ok;
   double gradient = 0, constraint = 0, solver = 0, n_eval = 0;
-  int n = 0, ok = 0, ok_paper = 0, rows = 0;
+  int n = 0, ok = 0, ok_paper = 0, rows = 0, executed = 0, passed = 0;
 };
 
 std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
@@ -163,6 +182,8 @@ std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
     m.ok += r.success;
     m.ok_paper += r.success_paper;
     m.rows = r.rows;
+    m.executed += r.verified >= 0;
+    m.passed += r.verified == 1;
   }
   return s;
 }
@@ -200,8 +221,10 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
        << " mm; success is judged against the true limits at the samples "
           "and 10x between them, clearance >= -0.1 mm (the paper's verdict is the second success column).\n";
   else
-    os << "- guess: knotspan default (straight joint-space line, T from the limits, up to " << c.plan.restarts
-       << " perturbed restarts)\n";
+    os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
+          "path; T "
+          "from the limits; up to "
+       << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
   os << "\n| | ";
   for (const std::string& m : c.methods) os << m << " | ";
   os << "\n|---|";
@@ -234,6 +257,9 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   };
   row("success (true limits, 10x re-sampled)", [&](const MethodStats& s) { return pct(s.ok, s.n); });
   row("success (paper verdict)", [&](const MethodStats& s) { return pct(s.ok_paper, s.n); });
+  if (c.verify)
+    row("successful plans that pass the MuJoCo verifier",
+        [&](const MethodStats& s) { return std::to_string(s.passed) + "/" + std::to_string(s.executed); });
   row("compute time median [q1, q3] (s)", [](const MethodStats& s) {
     std::ostringstream o;
     o.precision(3);

@@ -17,6 +17,10 @@ struct BenchRow {
   long n_eval = 0;
   double duration_s = 0, max_violation = 0, min_clearance_m = 0;
   int rows = 0;  // N_con the solver saw
+  // With --verify: the successful plan executed in MuJoCo (-1 not run, 0 failed, 1 passed) and its first
+  // finding.
+  int verified = -1;
+  std::string first_violation;
 };
 
 struct BenchConfig {
@@ -28,6 +32,7 @@ struct BenchConfig {
   GuessMode guess = GuessMode::kPaper;
   ProblemOptions problem;
   PlanOptions plan;
+  bool verify = false;  // execute every successful plan in MuJoCo
 };
 
 // The seed of one (task, run): shared by every method so that they start from the same guess.
@@ -37,6 +42,8 @@ std::uint64_t run_seed(std::uint64_t seed, int task, int run);
 std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& config);
 
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows);
+// method,task,run,verified,first_violation for the runs that were executed in MuJoCo.
+void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows);
 // Reads a runs.csv back (N_con is not stored: rows stay 0 and the summary fills it from the problem).
 std::vector<BenchRow> read_runs_csv(const std::string& path);
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config,

@@ -100,7 +100,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     std::uint64_t seed = 1;
     ProblemArgs problem;
     SolverArgs solver;
-    bool micro = false;
+    bool micro = false, verify = false;
     std::string from_csv;
   };
   auto a = std::make_shared<Args>();
@@ -125,6 +125,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--from-csv", a->from_csv,
                   "re-summarise and re-plot an earlier runs.csv instead of running");
+  cmd->add_flag("--verify", a->verify, "execute every successful plan in MuJoCo (writes verified.csv)");
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
@@ -147,6 +148,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.guess = parse_guess(a->guess);
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
+    c.verify = a->verify;
     TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
                             c.problem);
     std::vector<BenchRow> rows =
@@ -157,6 +159,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
                  check.rows_per_sample();
     std::filesystem::create_directories(a->out);
     write_runs_csv(a->out + "/runs.csv", rows);
+    if (c.verify) write_verified_csv(a->out + "/verified.csv", rows);
     const std::string md = summary_markdown(rows, c, w);
     write_file_atomically(a->out + "/summary.md", md);
     std::string err = plot_compute_time(a->out + "/compute_time.png", rows, c);

@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 tasks="${1:-0,9,18,27,36,45,54,63}"
 methods="${2:-spdup2,spdup3,analytic}"
 out=docs/bench/scaling
-bin=./build/apps/knotspan
+bin="${KNOTSPAN_BIN:-./build/apps/knotspan}"
+[ -n "${KNOTSPAN_BIN:-}" ] || bash scripts/build.sh >/dev/null
 mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
