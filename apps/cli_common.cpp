@@ -145,7 +145,7 @@ ProblemOptions ProblemArgs::resolve() const {
 }
 
 void SolverArgs::add(CLI::App& app, bool with_guess) {
-  app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3")
+  app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3, analytic")
       ->capture_default_str();
   app.add_option("--seed", options.seed, "random seed")->capture_default_str();
   app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")
