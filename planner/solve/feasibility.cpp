@@ -1,8 +1,11 @@
 #include "planner/solve/feasibility.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
+
+#include "planner/gradients/hybrid_sensitivity.hpp"
 
 namespace knotspan {
 
@@ -24,7 +27,7 @@ struct Check {
     traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
     SampleValues v;
     evaluate_values(ctx, s, v);
-    std::vector<double> g(L.rows());
+    std::array<double, kMaxRowsPerSample> g;
     constraint_rows(ctx, limits, s, v, g.data());
     for (int r = 0; r < L.rows(); ++r) {
       if (!std::isfinite(g[r])) {

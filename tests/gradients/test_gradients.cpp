@@ -48,17 +48,22 @@ BoundaryState moving(const BoundaryState& s, double v, double a) {
   return out;
 }
 
-class GradientTest : public ::testing::TestWithParam<int> {};
-
-TEST_P(GradientTest, Spdup1EqualsBaselineExactlyAndSpdup2WithinTheFiniteDifferenceError) {
+// The kitchen task; odd tasks get non-zero boundary velocity and acceleration, so that dC/dT matters.
+TrajectoryProblem task_problem(int task) {
   const auto& k = test::kitchen();
-  const int task = GetParam();
   BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
-  if (task % 2) {  // odd tasks: non-zero boundary velocity and acceleration, so dC/dT matters
+  if (task % 2) {
     start = moving(start, 0.2, 1.0);
     goal = moving(goal, -0.1, 0.5);
   }
-  TrajectoryProblem p(k.robot, k.scene, start, goal, ProblemOptions{});
+  return TrajectoryProblem(k.robot, k.scene, start, goal, ProblemOptions{});
+}
+
+class GradientTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(GradientTest, Spdup1EqualsBaselineExactlyAndSpdup2WithinTheFiniteDifferenceError) {
+  const int task = GetParam();
+  TrajectoryProblem p = task_problem(task);
   const std::vector<double> z = test_point(p, 100 + task);
   Jacobian base = compute(Method::kBaseline, p, z);
   Jacobian s1 = compute(Method::kSpdup1, p, z);
@@ -106,7 +111,9 @@ TEST_P(GradientTest, Spdup3RowsEqualTheMatchingRowsOfSpdup2) {
     EXPECT_EQ(s3.values[row], s2.values[full]);
     // It is the worst sample of its span.
     for (int i = 0; i < p.num_samples(); ++i)
-      if (p.samples()[i].span == row / R) EXPECT_LE(s2.values[i * R + r], s3.values[row]);
+      if (p.samples()[i].span == row / R) {
+        EXPECT_LE(s2.values[i * R + r], s3.values[row]);
+      }
     for (int c = 0; c < p.num_z(); ++c)
       EXPECT_NEAR(s3.jac[static_cast<std::size_t>(row) * p.num_z() + c],
                   s2.jac[static_cast<std::size_t>(full) * p.num_z() + c], 1e-12)
@@ -131,11 +138,14 @@ TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
         for (int jj = 0; jj < 6; ++jj)
           for (int r : {L.q(jj), L.qd(jj), L.qdd(jj)}) {
             const double v = base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col];
-            if (!support || jj != j) EXPECT_EQ(v, 0.0);
+            if (!support || jj != j) {
+              EXPECT_EQ(v, 0.0);
+            }
           }
-        if (!support)
+        if (!support) {
           for (int r = L.tau(0); r < 33; ++r)
             EXPECT_EQ(base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col], 0.0);
+        }
       }
 }
 
@@ -146,14 +156,8 @@ namespace knotspan {
 namespace {
 
 TEST_P(GradientTest, AnalyticRowsEqualBaselineFiniteDifferencesAtTheWorstSamples) {
-  const auto& k = test::kitchen();
   const int task = GetParam();
-  BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
-  if (task % 2) {
-    start = moving(start, 0.2, 1.0);
-    goal = moving(goal, -0.1, 0.5);
-  }
-  TrajectoryProblem p(k.robot, k.scene, start, goal, ProblemOptions{});
+  TrajectoryProblem p = task_problem(task);
   const std::vector<double> z = test_point(p, 300 + task);
   Jacobian base = compute(Method::kBaseline, p, z);
   Jacobian an = compute(Method::kAnalytic, p, z);
