@@ -69,7 +69,9 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
              p.check.min_clearance_m,
              o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
                  ? problem.num_spans() * problem.rows_per_sample()
-                 : problem.num_samples() * problem.rows_per_sample()};
+                 : problem.num_samples() * problem.rows_per_sample(),
+             -1,
+             {}};
       if (sim && p.success) {
         const VerifyReport report = verify(*sim, p.trajectory);  // one mjData per call: thread-safe
         row.verified = report.passed ? 1 : 0;
@@ -212,10 +214,9 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
      << c.problem.samples_per_span << " samples per span\n";
   if (c.guess == GuessMode::kPaper)
-    os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, T uniform in [0.1, 2.1] s, "
-          "one attempt, "
-          "shared by all methods). Differences from the paper's code: control points bounded by the joint "
-          "limits; the "
+    os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, absolute as in the paper"
+       << ", T uniform in [0.1, 2.1] s, one attempt, shared by all methods). Differences from the paper's "
+          "code: control points bounded by the joint limits; position rows left to those bounds; the "
           "solver aims at limits x"
        << c.problem.solver_limit_scale << " and clearance +" << c.problem.solver_clearance_margin_m * 1e3
        << " mm; success is judged against the true limits at the samples "

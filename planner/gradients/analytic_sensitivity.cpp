@@ -47,7 +47,7 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
     point_jacobian(robot, fs, body, x, J);
     const Eigen::Vector3d vel = J * Eigen::Map<const JointVector>(s.qd.data(), n);
     const Eigen::Vector3d dir = vel / v.tcp_speed;
-    const double f = 2.0 * sign(v.tcp_speed - 0.5 * lim.tcp_max) / lim.tcp_max;
+    const double f = 1.0 / lim.tcp_max;
     Eigen::Vector3d inner = Eigen::Vector3d::Zero();  // sum_{i<k} qd_i z_i
     for (int k = 0; k < n; ++k) {
       out.dqd(L.tcp(), k) = f * dir.dot(J.col(k));

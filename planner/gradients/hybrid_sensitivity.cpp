@@ -42,7 +42,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
   // dg/dy of the coupled rows: the differences are taken on the physical values y, which are smooth.
   std::array<double, kMaxJoints> dg_dtau;
   for (int i = 0; i < n; ++i) dg_dtau[i] = sign(v.tau[i]) / lim.tau_max[i];
-  const double dg_dtcp = 2.0 * sign(v.tcp_speed - 0.5 * lim.tcp_max) / lim.tcp_max;
+  const double dg_dtcp = 1.0 / lim.tcp_max;
   const double h = kFiniteDifferenceStep, inv_h = 1.0 / h;
 
   SampleState p = s;

@@ -66,7 +66,9 @@ void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const Sample
     g[L.qdd(j)] = std::abs(s.qdd[j]) / lim.qdd_max[j] - 1.0;
     g[L.tau(j)] = std::abs(v.tau[j]) / lim.tau_max[j] - 1.0;
   }
-  g[L.tcp()] = bound_row(v.tcp_speed, 0.0, lim.tcp_max);
+  // Eq. (6) over [-v_max, v_max] rather than the paper's [0, v_max]: identical at the upper bound, but a
+  // standstill (the ends of every trajectory) is not reported as an active row with a meaningless gradient.
+  g[L.tcp()] = v.tcp_speed / lim.tcp_max - 1.0;
   g[L.self()] = ctx.robot->self_pairs.empty() ? -1.0 : lim.self_min_m - v.self.distance;
   for (int e = 0; e < L.n_external; ++e)
     g[L.external(e)] = v.external[e].obstacle < 0 ? -1.0 : lim.external_min_m[e] - v.external[e].distance;

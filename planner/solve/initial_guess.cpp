@@ -1,7 +1,11 @@
 #include "planner/solve/initial_guess.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "planner/problem/evaluation.hpp"
+#include "planner/robot/dynamics.hpp"
 
 namespace knotspan {
 
@@ -48,6 +52,53 @@ std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std:
       double& c = z[problem.z_index(j, k)];
       c = std::clamp(c + noise(rng), robot.bodies[j].limits.lower, robot.bodies[j].limits.upper);
     }
+  return z;
+}
+
+namespace {
+
+// The factor by which the duration of the sampled trajectory must grow to meet the scaled limits.
+double duration_factor(const TrajectoryProblem& problem, const Evaluation& e, double fraction) {
+  const RobotModel& robot = problem.robot();
+  const LimitSet& lim = problem.solver_limits();
+  const int n = problem.dof();
+  std::array<double, kMaxJoints> zero{}, gravity{};
+  double f = 0.0;
+  for (int i = 0; i < problem.num_samples(); ++i) {
+    const SampleState& s = e.states[i];
+    const SampleValues& v = e.values[i];
+    rnea(robot, v.fs, zero.data(), zero.data(), gravity.data());
+    for (int j = 0; j < n; ++j) {
+      f = std::max({f, std::abs(s.qd[j]) / (fraction * lim.qd_max[j]),
+                    std::sqrt(std::abs(s.qdd[j]) / (fraction * lim.qdd_max[j]))});
+      // tau(T) = g + r d with r = (T0 / T)^2; the largest r that keeps |tau| within the limit.
+      const double L = fraction * lim.tau_max[j], g = gravity[j], d = v.tau[j] - gravity[j];
+      if (std::abs(g) >= L || d == 0.0) continue;  // gravity alone decides; timing cannot help
+      const double r_max = d > 0.0 ? (L - g) / d : (L + g) / -d;
+      f = std::max(f, 1.0 / std::sqrt(r_max));
+    }
+    f = std::max(f, v.tcp_speed / (fraction * lim.tcp_max));
+  }
+  return f;
+}
+
+}  // namespace
+
+std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vector<double> z,
+                                      double fraction, double min_T, double max_T) {
+  Evaluation e;
+  e.resize(problem);
+  double& T = z[problem.t_index()];
+  if (!(T > 0.0) || !std::isfinite(T)) T = duration_estimate(problem);
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    evaluate(problem, problem.solver_limits(), z.data(), e);
+    const double f = duration_factor(problem, e, fraction);
+    if (!(f > 0.0) || !std::isfinite(f)) break;
+    const double next = std::clamp(T * f, min_T, max_T);
+    const bool settled = std::abs(next - T) <= 1e-3 * T;
+    T = next;
+    if (settled) break;
+  }
   return z;
 }
 

@@ -24,4 +24,12 @@ std::vector<double> straight_line_guess(const TrajectoryProblem& problem, double
 std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std::vector<double>& base,
                                     double sigma, std::mt19937_64& rng);
 
+// The shortest duration at which the shape of `z` (its control points) meets `fraction` of the solver's
+// velocity, acceleration, torque and TCP-speed limits at every sample: joint speeds scale with 1/T,
+// accelerations with 1/T^2 and torques as gravity + (T0/T)^2 (tau(T0) - gravity). Iterated, because boundary
+// control points move with T when a boundary state is not at rest. Collision rows do not depend on T and are
+// left to the solver. Returns z with that duration (clamped to [min_T, max_T]).
+std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vector<double> z,
+                                      double fraction, double min_T, double max_T);
+
 }  // namespace knotspan

@@ -25,6 +25,9 @@ struct SolverOptions {
   // Bound control points by the joint limits (by the convex-hull property the whole spline then respects
   // them).
   bool bound_control_points = true;
+  // With bounded control points the position rows can never be violated: SLSQP is not given them (its dense
+  // QP costs grow with every row).
+  bool skip_position_rows = true;
 };
 
 struct PlanOptions {
@@ -42,6 +45,7 @@ struct PlanStats {
   double gradient_s = 0.0;    // computing Jacobians
   double solver_s = 0.0;      // everything else (SQP, guesses, verdicts)
   int attempts = 0;
+  int solver_rows = 0;        // rows SLSQP was given in the last round (of the function's num_rows())
   std::string solver_status;  // NLopt's last result
 };
 

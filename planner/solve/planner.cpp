@@ -12,6 +12,7 @@
 
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/path_search.hpp"
+#include "planner/solve/sqp_callback.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -28,53 +29,12 @@ const char* guess_name(GuessMode g) {
 
 namespace {
 
-struct Callback {
-  ConstraintFunction* fn;
-  int t_index;
-  std::string nonfinite;  // cause, when a NaN/inf was about to reach the solver
-  std::vector<double> best_feasible;
-  double best_T = std::numeric_limits<double>::infinity();
-};
-
-double objective(unsigned n, const double* x, double* grad, void* data) {
-  const int t = static_cast<Callback*>(data)->t_index;
-  if (grad) {
-    std::fill(grad, grad + n, 0.0);
-    grad[t] = 1.0;
-  }
-  return x[t];
-}
-
-void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-  auto* cb = static_cast<Callback*>(data);
-  cb->fn->evaluate(x, result, grad);
-  double worst = -std::numeric_limits<double>::infinity();
-  for (unsigned i = 0; i < m; ++i) {
-    if (!std::isfinite(result[i])) {
-      int sample = 0, row = 0;
-      cb->fn->locate(static_cast<int>(i), sample, row);
-      cb->nonfinite = "non-finite constraint value (row " + std::to_string(row) + " at sample " +
-                      std::to_string(sample) + ")";
-      throw nlopt::forced_stop();
-    }
-    worst = std::max(worst, result[i]);
-  }
-  if (grad)
-    for (std::size_t i = 0; i < static_cast<std::size_t>(m) * n; ++i)
-      if (!std::isfinite(grad[i])) {
-        cb->nonfinite = "non-finite constraint gradient";
-        throw nlopt::forced_stop();
-      }
-  // SLSQP's last iterate is not always its best: remember the shortest point that met every solver row.
-  if (worst <= 0.0 && x[cb->t_index] < cb->best_T) {
-    cb->best_T = x[cb->t_index];
-    cb->best_feasible.assign(x, x + n);
-  }
-}
-
 // Violation of the solver rows below which a round counts as feasible (normalised rows; metres for
 // clearances, against a solver margin of 1.5 mm).
 constexpr double kRoundFeasibleTolerance = 1e-3;
+
+// Share of the solver's dynamic limits an initial guess is timed to use.
+constexpr double kGuessLimitFraction = 0.97;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -86,7 +46,6 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
   const auto t0 = std::chrono::steady_clock::now();
   const int nz = problem.num_z();
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
-  const int m = fn->num_rows();
 
   std::vector<double> lower(nz, -HUGE_VAL), upper(nz, HUGE_VAL);
   if (o.bound_control_points)
@@ -103,15 +62,14 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
   }
 
   Plan plan;
-  Callback cb{fn.get(), problem.t_index(), "", {}, std::numeric_limits<double>::infinity()};
+  SqpCallback cb(*fn, problem, o.skip_position_rows && o.bound_control_points);
   // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its
   // quasi-Newton Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting
   // while a round still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
-  std::vector<double> values(m);
   plan.stats.solver_status = "MAXTIME_REACHED";  // unless a round runs
   double last_T = std::numeric_limits<double>::infinity(),
          last_violation = std::numeric_limits<double>::infinity();
-  int stalls = 0;
+  int stalls = 0, retimings = 0;
   for (int round = 0; round < 12; ++round) {
     const long used = fn->timers.evaluations;
     const double elapsed = seconds_since(t0);
@@ -119,12 +77,14 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     nlopt::opt opt(nlopt::LD_SLSQP, nz);
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
-    opt.set_min_objective(objective, &cb);
-    opt.add_inequality_mconstraint(constraints, &cb, std::vector<double>(m, o.constraint_tol));
+    opt.set_min_objective(SqpCallback::objective, &cb);
+    opt.add_inequality_mconstraint(SqpCallback::constraints, &cb,
+                                   std::vector<double>(cb.num_solver_rows(), o.constraint_tol));
     opt.set_maxeval(static_cast<int>(o.max_evaluations - used));
     opt.set_maxtime(o.time_limit_s - elapsed);
     opt.set_ftol_rel(o.ftol_rel);
     opt.set_xtol_rel(o.xtol_rel);
+    plan.stats.solver_rows = cb.num_solver_rows();
     double f = 0.0;
     nlopt::result result = nlopt::FAILURE;
     try {
@@ -133,13 +93,15 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     } catch (const nlopt::roundoff_limited&) {
       plan.stats.solver_status = "ROUNDOFF_LIMITED";
     } catch (const nlopt::forced_stop&) {
-      plan.stats.solver_status = "FORCED_STOP";
+      plan.stats.solver_status = cb.converged() ? "CONVERGED" : "FORCED_STOP";
     } catch (const std::exception& e) {
       plan.stats.solver_status = std::string("FAILURE: ") + e.what();
     }
-    if (!cb.nonfinite.empty() || result == nlopt::MAXEVAL_REACHED || result == nlopt::MAXTIME_REACHED) break;
-    fn->evaluate(z.data(), values.data(), nullptr);
-    const double violation = *std::max_element(values.begin(), values.end());
+    if (cb.converged() || !cb.nonfinite().empty() || result == nlopt::MAXEVAL_REACHED ||
+        result == nlopt::MAXTIME_REACHED)
+      break;
+    cb.evaluate_at(z.data());
+    const double violation = cb.last_worst();
     const double T = z[problem.t_index()];
     // SLSQP ends "converged" with violations of ~1e-4 of the tightened solver limits; that is well inside the
     // true limits, so another round would only burn evaluations.
@@ -152,22 +114,36 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     last_T = T;
     last_violation = violation;
     stalls = improved ? 0 : stalls + 1;
+    // Stuck infeasible, often with joint accelerations many times their limits and a T that SLSQP's
+    // linearisation will not stretch enough: re-time the iterate to its dynamic limits (its shape is kept)
+    // and resume.
+    if (!feasible) {
+      std::vector<double> retimed =
+          time_scaled_guess(problem, z, kGuessLimitFraction, o.min_duration_s, o.max_duration_s);
+      if (std::abs(retimed[problem.t_index()] - T) > 0.01 * T) {
+        z = std::move(retimed);
+        stalls = 0;
+        ++retimings;
+        if (retimings > 3) break;
+      }
+    }
     if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
       std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round,
                    plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
     if (stalls >= (feasible ? 1 : 2)) break;
   }
-  if (!cb.nonfinite.empty()) {
-    plan.failure_reason = cb.nonfinite;
+  if (!cb.nonfinite().empty()) {
+    plan.failure_reason = cb.nonfinite();
   } else {
+    if (!cb.best_acceptable().empty()) z = cb.best_acceptable();  // the shortest acceptable point seen
     plan.z = z;
     plan.trajectory = problem.trajectory(z.data());
     plan.check = check_feasibility(problem, plan.trajectory);
-    if (!plan.check.success && !cb.best_feasible.empty() && cb.best_feasible != z) {
-      SplineTrajectory alt = problem.trajectory(cb.best_feasible.data());
+    if (!plan.check.success && !cb.best_feasible().empty() && cb.best_feasible() != z) {
+      SplineTrajectory alt = problem.trajectory(cb.best_feasible().data());
       FeasibilityReport alt_check = check_feasibility(problem, alt);
       if (alt_check.success) {
-        plan.z = cb.best_feasible;
+        plan.z = cb.best_feasible();
         plan.trajectory = alt;
         plan.check = alt_check;
       }
@@ -263,11 +239,17 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   // First success wins unless its duration is far above the limits-based estimate (a poor local optimum that
   // detours): then the remaining restarts run and the shortest successful plan is kept.
   const double T0 = duration_estimate(problem);
-  const std::vector<double> line = straight_line_guess(problem, T0);
+  // Every default guess starts at the duration its shape needs (with 3% head room), so SQP begins inside the
+  // dynamic limits instead of spending its first iterations finding the time scale.
+  auto timed = [&](std::vector<double> z) {
+    return time_scaled_guess(problem, std::move(z), kGuessLimitFraction, options.solver.min_duration_s,
+                             options.solver.max_duration_s);
+  };
+  const std::vector<double> line = timed(straight_line_guess(problem, T0));
   // Attempt 0: the straight line when it is collision-free, else a path found around the obstacles.
   std::mt19937_64 rng(options.seed);
   const std::vector<JointVector> path0 = find_path(problem, rng);
-  result = solve_refined(problem, budget(), path0.size() > 2 ? path_guess(problem, path0) : line);
+  result = solve_refined(problem, budget(), path0.size() > 2 ? timed(path_guess(problem, path0)) : line);
   auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
   for (int r = 1; r <= options.restarts && !good_enough(result) && seconds_since(t0) < options.time_limit_s;
        ++r) {
@@ -279,8 +261,8 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
       z = path_guess(problem, path);
     } else {
       z = perturbed_guess(problem, line, 0.2 * r, rng);
-      z[problem.t_index()] = T0 * (1.0 + 0.2 * r);
     }
+    z = timed(std::move(z));
     Plan next = solve_refined(problem, budget(), z);
     const bool better =
         next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);

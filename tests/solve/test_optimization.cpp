@@ -93,11 +93,13 @@ TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
 }
 
 TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
-  // Far too little time for a hard task: the call must return promptly and say why it failed.
+  // Far too little time for a hard task from a random (infeasible) guess: the call must return promptly and
+  // say why it failed. (Default guesses are timed to the limits and may already be feasible.)
   const auto& k = test::kitchen();
   const Task& t = k.tasks.tasks[8];
   TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
   PlanOptions o;
+  o.guess = GuessMode::kPaper;
   o.solver.method = Method::kBaseline;  // slow gradients: one evaluation alone takes ~20 ms
   o.time_limit_s = 0.05;
   Plan p = plan(problem, o);

@@ -1,0 +1,68 @@
+#pragma once
+// What SLSQP sees of a constraint function, and what we remember of its iterates.
+//
+// SLSQP may be given a subset of the rows (position rows are redundant when the control points are bounded);
+// every row is still evaluated and a point counts as acceptable only when *all* rows are within the
+// acceptance tolerances.
+//
+// SLSQP's own ftol/xtol tests either stop after a tiny line-search step far from the optimum or keep
+// polishing for dozens of iterations once the worst-sample rows of `spdup3` start switching. Our test:
+// converged when the best acceptable T has not dropped by kProgress (relative) over kStallIterations
+// gradient calls while the iterates hover within kHover of it.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/solve/plan.hpp"
+
+namespace knotspan {
+
+// Acceptance tolerances on the solver rows, which are already tightened (limits x 0.99, clearance + 1.5 mm):
+// still well inside the true limits at the samples; the verdict re-checks between samples.
+constexpr double kAcceptNormalised = 5e-3;
+constexpr double kAcceptClearance_m = 5e-4;
+
+class SqpCallback {
+ public:
+  SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows);
+
+  // Evaluates every row at z (sets last_worst()).
+  void evaluate_at(const double* z);
+  int num_solver_rows() const { return static_cast<int>(rows_.size()); }
+  const std::vector<int>& solver_rows() const { return rows_; }
+
+  // NLopt callbacks (data = this).
+  static double objective(unsigned n, const double* x, double* grad, void* data);
+  static void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data);
+
+  bool converged() const { return converged_; }
+  const std::string& nonfinite() const { return nonfinite_; }
+  // Shortest point that met every row exactly, and shortest acceptable one (empty if none yet).
+  const std::vector<double>& best_feasible() const { return best_feasible_; }
+  const std::vector<double>& best_acceptable() const { return best_acceptable_; }
+  // Worst value over all rows of the last evaluation.
+  double last_worst() const { return last_worst_; }
+
+ private:
+  bool acceptable(const double* values) const;
+  void track(const double* x, unsigned n, bool with_gradient);
+
+  ConstraintFunction& fn_;
+  const TrajectoryProblem& problem_;
+  int m_full_, t_index_;
+  std::vector<int> rows_;
+  std::vector<double> values_, jacobian_;
+  std::vector<int> row_in_sample_;  // per full row
+
+  std::string nonfinite_;
+  std::vector<double> best_feasible_, best_acceptable_;
+  double best_feasible_T_ = std::numeric_limits<double>::infinity();
+  double best_acceptable_T_ = std::numeric_limits<double>::infinity();
+  double progress_T_ = std::numeric_limits<double>::infinity();
+  double last_worst_ = std::numeric_limits<double>::infinity();
+  int stalled_ = 0;
+  bool converged_ = false;
+};
+
+}  // namespace knotspan
