@@ -150,6 +150,9 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--seed", options.seed, "random seed")->capture_default_str();
   app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")
       ->capture_default_str();
+  app.add_option("--attempt-threads", options.threads,
+                 "default guess: attempts run this many at a time (the result does not depend on it)")
+      ->capture_default_str();
   app.add_option("--max-evaluations", options.solver.max_evaluations, "SLSQP evaluation cap per attempt")
       ->capture_default_str();
   app.add_option("--time-limit", options.time_limit_s, "time limit of the whole plan, restarts included (s)")
@@ -164,6 +167,7 @@ PlanOptions SolverArgs::resolve() const {
   o.solver.method = parse_method(method);
   o.guess = parse_guess(guess);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
+  if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
   if (!(o.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
   if (!(o.solver.ftol_rel >= 0.0) || !(o.solver.xtol_rel >= 0.0))

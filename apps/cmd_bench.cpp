@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <random>
 
+#include "bench_replan.hpp"
 #include "bench_runs.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -102,6 +103,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     SolverArgs solver;
     bool micro = false, verify = false;
     std::string from_csv;
+    double replan_offset = 0.0;
   };
   auto a = std::make_shared<Args>();
   a->models.add(*cmd);
@@ -116,6 +118,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")
       ->capture_default_str();
+  cmd->add_option("--attempt-threads", a->solver.options.threads,
+                  "default guess: attempts of one run in parallel (results do not depend on it)")
+      ->capture_default_str();
   cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")
       ->capture_default_str();
   cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")
@@ -126,6 +131,10 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--from-csv", a->from_csv,
                   "re-summarise and re-plot an earlier runs.csv instead of running");
   cmd->add_flag("--verify", a->verify, "execute every successful plan in MuJoCo (writes verified.csv)");
+  cmd->add_option(
+      "--replan", a->replan_offset,
+      "warm-start benchmark instead: re-plan each task to a goal moved by up to this many rad per "
+      "joint, cold and warm (first method only; writes replan.csv, replan.md)");
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
@@ -142,6 +151,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.tasks = parse_index_list(a->tasks, static_cast<int>(tasks.tasks.size()), "--tasks");
     if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
     if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
+    if (a->solver.options.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
     c.runs = a->runs;
     c.seed = a->seed;
     c.threads = a->threads;
@@ -149,6 +159,17 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
     c.verify = a->verify;
+    if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");
+    if (a->replan_offset > 0.0) {
+      std::vector<ReplanRow> rows = run_replan_benchmark(w, tasks, c, a->replan_offset);
+      std::filesystem::create_directories(a->out);
+      write_replan_csv(a->out + "/replan.csv", rows);
+      const std::string md = replan_markdown(rows, c, a->replan_offset);
+      write_file_atomically(a->out + "/replan.md", md);
+      std::printf("%s\nwrote %s/replan.csv, %s/replan.md\n", md.c_str(), a->out.c_str(), a->out.c_str());
+      exit_code = kOk;
+      return;
+    }
     TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
                             c.problem);
     std::vector<BenchRow> rows =

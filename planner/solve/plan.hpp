@@ -35,6 +35,7 @@ struct PlanOptions {
   GuessMode guess = GuessMode::kDefault;
   std::uint64_t seed = 1;
   int restarts = 8;            // default mode: further attempts from new guesses when one fails
+  int threads = 1;             // default mode: attempts run this many at a time (same result for any count)
   double time_limit_s = 60.0;  // the whole plan() call, restarts included; each attempt gets what is left
 };
 

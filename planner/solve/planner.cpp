@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 #include <nlopt.hpp>
+#include <thread>
 
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/path_search.hpp"
@@ -35,6 +36,14 @@ constexpr double kRoundFeasibleTolerance = 1e-3;
 
 // Share of the solver's dynamic limits an initial guess is timed to use.
 constexpr double kGuessLimitFraction = 0.97;
+
+// Independent random stream per attempt (splitmix64 of the seed and the attempt index).
+std::uint64_t attempt_seed(std::uint64_t seed, int attempt) {
+  std::uint64_t x = seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(attempt + 1);
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -236,8 +245,13 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   if (options.guess == GuessMode::kPaper)
     return finish(solve_refined(problem, budget(), paper_guess(problem, options.seed)));
 
-  // First success wins unless its duration is far above the limits-based estimate (a poor local optimum that
-  // detours): then the remaining restarts run and the shortest successful plan is kept.
+  // Attempts in a fixed order, each from its own random stream: 0 is the straight line when it is
+  // collision-free, else an RRT-Connect path; later ones are new RRT-Connect paths (perturbed lines when the
+  // line is clear or no path is found). The first success in attempt order wins unless its duration is far
+  // above the limits-based estimate (a poor local optimum that detours): then later attempts run and the
+  // shortest success is kept. With threads > 1, attempts run in batches of that size; the choice still walks
+  // them in attempt order, so the result does not depend on the thread count (only the work done after a
+  // winner does).
   const double T0 = duration_estimate(problem);
   // Every default guess starts at the duration its shape needs (with 3% head room), so SQP begins inside the
   // dynamic limits instead of spending its first iterations finding the time scale.
@@ -246,29 +260,45 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
                              options.solver.max_duration_s);
   };
   const std::vector<double> line = timed(straight_line_guess(problem, T0));
-  // Attempt 0: the straight line when it is collision-free, else a path found around the obstacles.
-  std::mt19937_64 rng(options.seed);
-  const std::vector<JointVector> path0 = find_path(problem, rng);
-  result = solve_refined(problem, budget(), path0.size() > 2 ? timed(path_guess(problem, path0)) : line);
-  auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
-  for (int r = 1; r <= options.restarts && !good_enough(result) && seconds_since(t0) < options.time_limit_s;
-       ++r) {
-    // Prefer a collision-free path found by RRT-Connect (a new random one each restart); else a perturbed
-    // line.
-    std::vector<double> z;
+  auto attempt = [&](int a) {
+    std::mt19937_64 rng(attempt_seed(options.seed, a));
     const std::vector<JointVector> path = find_path(problem, rng);
-    if (!path.empty()) {
-      z = path_guess(problem, path);
+    std::vector<double> z;
+    if (path.size() > 2)
+      z = timed(path_guess(problem, path));
+    else if (a == 0)
+      z = line;  // clear (or no path found): the straight line
+    else
+      z = timed(perturbed_guess(problem, line, 0.2 * a, rng));  // not the same line again
+    return solve_refined(problem, budget(), z);
+  };
+  auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
+  const int attempts = 1 + std::max(0, options.restarts);
+  const int threads = std::clamp(options.threads, 1, attempts);
+  bool have = false;
+  for (int first = 0; first < attempts && !(have && good_enough(result)); first += threads) {
+    if (first > 0 && seconds_since(t0) >= options.time_limit_s) break;
+    const int count = std::min(threads, attempts - first);
+    std::vector<Plan> batch(count);
+    if (count == 1) {
+      batch[0] = attempt(first);
     } else {
-      z = perturbed_guess(problem, line, 0.2 * r, rng);
+      std::vector<std::thread> workers;
+      for (int i = 0; i < count; ++i) workers.emplace_back([&, i] { batch[i] = attempt(first + i); });
+      for (std::thread& w : workers) w.join();
     }
-    z = timed(std::move(z));
-    Plan next = solve_refined(problem, budget(), z);
-    const bool better =
-        next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
-    const bool replace = better || (!result.success && !next.success);
-    accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go
-    if (replace) result = std::move(next);
+    for (Plan& next : batch) {
+      if (have && good_enough(result)) {
+        accumulate(total, next.stats);  // work done in parallel after the winner
+        continue;
+      }
+      const bool better =
+          next.success && (!result.success || next.trajectory.duration < result.trajectory.duration);
+      const bool replace = !have || better || (!result.success && !next.success);
+      if (have) accumulate(total, replace ? result.stats : next.stats);  // the stats of the plan let go
+      if (replace) result = std::move(next);
+      have = true;
+    }
   }
   return finish(result);
 }

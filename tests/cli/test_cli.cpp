@@ -126,6 +126,9 @@ TEST(Cli, BadProblemSizes) {
   expect_bad_input("plan --samples-per-span -3", "samples per span: must be positive");
   expect_bad_input("plan --method fastest", "unknown method 'fastest'");
   expect_bad_input("bench --tasks 3-1", "reversed");
+  expect_bad_input("bench --replan -0.1", "--replan: must be positive");
+  expect_bad_input("bench --attempt-threads 0", "--attempt-threads: must be positive");
+  expect_bad_input("plan --attempt-threads 0", "--attempt-threads: must be positive");
 }
 
 TEST(Cli, PlanWritesTrajectoryFilesAndJsonSummary) {
@@ -203,6 +206,16 @@ TEST(Cli, BenchResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(a, b);
   EXPECT_TRUE(fs::exists(dir + "/t1/summary.md"));
   EXPECT_TRUE(fs::exists(dir + "/t1/compute_time.png"));
+}
+
+TEST(Cli, ReplanBenchmarkComparesColdAndWarmStarts) {
+  const std::string dir = temp_dir("cli_replan");
+  Result r = run("bench --methods spdup3 --tasks 11 --runs 1 --replan 0.05 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto rows = results_without_timing(dir + "/replan.csv");
+  ASSERT_EQ(rows.size(), 2u);  // header + one re-plan
+  EXPECT_NE(r.out.find("| success | 100% | 100% |"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir + "/replan.md"));
 }
 
 }  // namespace

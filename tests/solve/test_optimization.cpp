@@ -92,6 +92,33 @@ TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
   }
 }
 
+TEST(Planner, ParallelAttemptsGiveTheSameResultAsSequentialOnes) {
+  const auto& k = test::kitchen();
+  for (int task : {8, 40}) {
+    const Task& t = k.tasks.tasks[task];
+    TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    for (bool possible : {true, false}) {  // impossible: every attempt runs and the choice is exercised
+      PlanOptions o;
+      o.seed = 5;
+      if (!possible) {
+        o.solver.max_duration_s = 0.1;  // far too fast for the limits
+        o.solver.max_evaluations = 20;
+      }
+      Plan sequential = plan(problem, o);
+      o.threads = 2;
+      Plan parallel = plan(problem, o);
+      EXPECT_EQ(sequential.z, parallel.z) << "task " << task << (possible ? "" : " (impossible)");
+      EXPECT_EQ(sequential.success, parallel.success);
+      EXPECT_EQ(sequential.success, possible);
+      if (!possible) {
+        EXPECT_FALSE(sequential.success);
+        EXPECT_EQ(sequential.stats.attempts, 9);
+        EXPECT_EQ(parallel.stats.attempts, 9);
+      }
+    }
+  }
+}
+
 TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
   // Far too little time for a hard task from a random (infeasible) guess: the call must return promptly and
   // say why it failed. (Default guesses are timed to the limits and may already be feasible.)
