@@ -14,9 +14,10 @@ void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const do
   out.T = z[problem.t_index()];
   problem.control_points(z, out.C, &out.dC_dT);
   const SampleContext& ctx = problem.context();
+  out.broad.reset(ctx.layout.n_external, static_cast<int>(ctx.scene->obstacles.size()));
   for (int i = 0; i < problem.num_samples(); ++i) {
     problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);
-    evaluate_values(ctx, out.states[i], out.values[i]);
+    evaluate_values(ctx, out.states[i], out.values[i], &out.broad);
     constraint_rows(ctx, limits, out.states[i], out.values[i], out.g.col(i).data());
   }
 }

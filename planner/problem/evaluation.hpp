@@ -14,6 +14,7 @@ struct Evaluation {
   std::vector<SampleState> states;
   std::vector<SampleValues> values;
   Eigen::MatrixXd g;  // rows_per_sample x num_samples: column i holds sample i's rows
+  CoherentBroadPhase broad;
 
   void resize(const TrajectoryProblem& problem);
   const double* rows(int sample) const { return g.data() + static_cast<std::ptrdiff_t>(sample) * g.rows(); }

@@ -25,15 +25,19 @@ double bound_row_derivative(double y, double lower, double upper) {
   return 2.0 * sign(y - 0.5 * (lower + upper)) / (upper - lower);
 }
 
-void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
+void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
+                     CoherentBroadPhase* broad) {
   const RobotModel& robot = *ctx.robot;
   forward_kinematics(robot, s.q.data(), v.fs);
   rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   world_shapes(robot, v.fs, v.shapes);
   v.self = self_distance(robot, v.shapes);
-  for (int e = 0; e < ctx.layout.n_external; ++e)
-    v.external[e] = nearest_obstacle(v.shapes[robot.external_shapes[e]], *ctx.scene, ctx.backend);
+  for (int e = 0; e < ctx.layout.n_external; ++e) {
+    const Capsule& c = v.shapes[robot.external_shapes[e]];
+    v.external[e] =
+        broad ? broad->nearest(e, c, *ctx.scene, ctx.backend) : nearest_obstacle(c, *ctx.scene, ctx.backend);
+  }
 }
 
 void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "planner/problem/limits.hpp"
+#include "planner/robot/coherent_broad_phase.hpp"
 #include "planner/robot/collision.hpp"
 
 namespace knotspan {
@@ -31,8 +32,10 @@ struct SampleContext {
   DistanceBackend backend = DistanceBackend::kFast;
 };
 
-// Full evaluation: FK, RNEA, TCP speed, worst self pair, nearest obstacle per external shape.
-void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v);
+// Full evaluation: FK, RNEA, TCP speed, worst self pair, nearest obstacle per external shape. With `broad`,
+// nearest obstacles come from its coherent broad phase (same answers, faster along a trajectory).
+void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
+                     CoherentBroadPhase* broad = nullptr);
 
 // Re-evaluates only the families selected, reusing the nearest obstacle / worst self pair of `reference`
 // (the paper's hybrid rule: a perturbation re-queries only the nearest obstacle).

@@ -53,12 +53,10 @@ DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
   return distance(c, o.capsule);
 }
 
-namespace {
-
 // A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre
 // to the obstacle, minus the capsule's reach (half length + radius). Far tighter than bounding spheres for
 // the kitchen's thin slabs, whose bounding spheres are nearly a metre across.
-inline double lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach) {
+double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach) {
   switch (o.kind) {
     case ObstacleKind::kBox: {
       const Eigen::Vector3d local = o.box.rotation.transpose() * (centre - o.box.center);
@@ -72,8 +70,6 @@ inline double lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, doub
   }
   return (centre - o.bound_center).norm() - o.bound_radius - reach;
 }
-
-}  // namespace
 
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
   NearestObstacle best{std::numeric_limits<double>::infinity(), -1};
@@ -90,7 +86,7 @@ NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceB
   }
   int first = 0;
   for (int k = 0; k < n; ++k) {
-    bound[k] = lower_bound(scene.obstacles[k], centre, reach);
+    bound[k] = obstacle_lower_bound(scene.obstacles[k], centre, reach);
     if (bound[k] < bound[first]) first = k;
   }
   // Start from the most promising obstacle so that the bound prunes as much as possible; the bound is a true

@@ -26,7 +26,12 @@ double obstacle_distance(const Capsule& c, const Obstacle& o,
                          DistanceBackend backend = DistanceBackend::kFast);
 DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o);
 
-// Nearest obstacle to one capsule. Obstacles whose bounding sphere is already further than the best distance
+// A lower bound on the distance of a capsule (centre, reach = half length + radius) to an obstacle: the exact
+// distance from the centre to a box or sphere (the bounding sphere for capsules) minus the reach. It is
+// 1-Lipschitz in the centre, which CoherentBroadPhase relies on.
+double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach);
+
+// Nearest obstacle to one capsule. Obstacles whose lower bound is already further than the best distance
 // found are skipped (the bound is a true lower bound, so the answer is exact).
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene,
                                  DistanceBackend backend = DistanceBackend::kFast);

@@ -18,6 +18,7 @@ struct Check {
   double worst_excess = -std::numeric_limits<double>::infinity();
   bool true_ok = true;
   bool paper_ok = true;
+  CoherentBroadPhase broad{};  // one track per shape across every sample of this check
 
   void sample(const SplineTrajectory& traj, double u, bool planning) {
     const SampleContext& ctx = problem.context();
@@ -26,7 +27,7 @@ struct Check {
     SampleState s;
     traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
     SampleValues v;
-    evaluate_values(ctx, s, v);
+    evaluate_values(ctx, s, v, &broad);
     std::array<double, kMaxRowsPerSample> g;
     constraint_rows(ctx, limits, s, v, g.data());
     for (int r = 0; r < L.rows(); ++r) {
@@ -83,6 +84,7 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   report.max_violation = -std::numeric_limits<double>::infinity();
   report.min_clearance_m = std::numeric_limits<double>::infinity();
   Check check{problem, problem.true_limits(), report};
+  check.broad.reset(problem.layout().n_external, static_cast<int>(problem.scene().obstacles.size()));
   if (!(traj.duration > 0.0) || !std::isfinite(traj.duration) || !traj.control.allFinite()) {
     report.finite = false;
     report.worst.name = "non-finite trajectory";

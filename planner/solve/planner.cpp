@@ -199,7 +199,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     ProblemOptions tight = problem.options();
     if (w.is_clearance) {
       const double deficit = problem.options().safety_margin_m - w.value;
-      if (!(w.value > -0.005)) break;
+      if (!(w.value > -0.05)) break;
       tight.solver_clearance_margin_m += 2.0 * std::max(deficit, 0.0) + 0.0005;
     } else {
       if (!(w.value > 0.0 && w.value < 0.05)) break;

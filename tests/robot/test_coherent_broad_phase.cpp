@@ -1,0 +1,62 @@
+// The coherent broad phase must give exactly nearest_obstacle()'s answers along any sequence of
+// configurations: smooth walks (where it skips most obstacles) and jumps (where stale bounds must not hide
+// the nearest obstacle).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "planner/robot/coherent_broad_phase.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan {
+namespace {
+
+TEST(CoherentBroadPhase, EqualsTheFullQueryAlongWalksAndJumps) {
+  const auto& k = test::kitchen();
+  const RobotModel& robot = k.robot;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), coin(0.0, 1.0);
+  CoherentBroadPhase broad;
+  long queries = 0, ties = 0;
+  for (int walk = 0; walk < 40; ++walk) {
+    broad.reset(static_cast<int>(robot.external_shapes.size()), static_cast<int>(k.scene.obstacles.size()));
+    JointVector q = k.tasks.tasks[walk % k.tasks.tasks.size()].start.q;
+    for (int step = 0; step < 200; ++step) {
+      const double size = coin(rng) < 0.05 ? 1.5 : 0.03;  // mostly small steps, sometimes a jump
+      for (int j = 0; j < robot.dof(); ++j) q[j] += size * unit(rng);
+      FrameState fs;
+      forward_kinematics(robot, q.data(), fs);
+      ShapeArray shapes;
+      world_shapes(robot, fs, shapes);
+      for (std::size_t e = 0; e < robot.external_shapes.size(); ++e) {
+        const Capsule& c = shapes[robot.external_shapes[e]];
+        const NearestObstacle full = nearest_obstacle(c, k.scene);
+        const NearestObstacle fast = broad.nearest(static_cast<int>(e), c, k.scene, DistanceBackend::kFast);
+        ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step << " shape " << e;
+        if (fast.obstacle != full.obstacle) {  // an exact tie: both obstacles are at that distance
+          ASSERT_EQ(obstacle_distance(c, k.scene.obstacles[fast.obstacle]), full.distance);
+          ++ties;
+        }
+        ++queries;
+      }
+    }
+  }
+  EXPECT_EQ(queries, 40L * 200 * static_cast<long>(robot.external_shapes.size()));
+  EXPECT_LT(ties, queries / 100);
+}
+
+TEST(CoherentBroadPhase, EmptySceneHasNoNearestObstacle) {
+  const auto& k = test::kitchen();
+  Scene empty;
+  CoherentBroadPhase broad;
+  broad.reset(1, 0);
+  FrameState fs;
+  forward_kinematics(k.robot, k.tasks.tasks[0].start.q.data(), fs);
+  const Capsule c = world_shape(k.robot, fs, k.robot.external_shapes[0]);
+  const NearestObstacle n = broad.nearest(0, c, empty, DistanceBackend::kFast);
+  EXPECT_EQ(n.obstacle, -1);
+  EXPECT_TRUE(std::isinf(n.distance));
+}
+
+}  // namespace
+}  // namespace knotspan
