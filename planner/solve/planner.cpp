@@ -51,8 +51,30 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
+namespace {
+
+// What one SLSQP run found: the plan at its shortest good point (`end`, judged by the verdict) and, when
+// that point missed the verdict between samples, a clearly longer point that passed (`fallback`). Callers
+// first try to repair `end` (solve_refined) and keep the fallback otherwise.
+struct Outcome {
+  Plan end;
+  Plan fallback;
+  bool has_fallback = false;
+};
+
+// A passing point at most this much longer than where SLSQP ended is simply taken.
+constexpr double kFallbackSlack = 1.02;
+
+void describe_failure(Plan& plan) {
+  const WorstConstraint& w = plan.check.worst;
+  plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
+                        " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +
+                        " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+}
+
+Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
+  Outcome out;
   const int nz = problem.num_z();
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
 
@@ -106,6 +128,15 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
     } catch (const std::exception& e) {
       plan.stats.solver_status = std::string("FAILURE: ") + e.what();
     }
+    if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
+      std::fprintf(stderr, "slsqp round %d ended: %s at T=%.4f, evals=%ld\n", round,
+                   plan.stats.solver_status.c_str(), z[problem.t_index()], fn->timers.evaluations);
+    // NLopt hands back its best point within constraint_tol, which is often the initial guess while SLSQP
+    // approaches the limits from outside; resume from (and judge) SLSQP's own iterate instead.
+    if (cb.converged())
+      z = cb.best_acceptable();
+    else if (!cb.last_iterate().empty())
+      z = cb.last_iterate();
     if (cb.converged() || !cb.nonfinite().empty() || result == nlopt::MAXEVAL_REACHED ||
         result == nlopt::MAXTIME_REACHED)
       break;
@@ -144,27 +175,43 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
   if (!cb.nonfinite().empty()) {
     plan.failure_reason = cb.nonfinite();
   } else {
-    if (!cb.best_acceptable().empty()) z = cb.best_acceptable();  // the shortest acceptable point seen
-    plan.z = z;
-    plan.trajectory = problem.trajectory(z.data());
-    plan.check = check_feasibility(problem, plan.trajectory);
-    if (!plan.check.success && !cb.best_feasible().empty() && cb.best_feasible() != z) {
-      SplineTrajectory alt = problem.trajectory(cb.best_feasible().data());
-      FeasibilityReport alt_check = check_feasibility(problem, alt);
-      if (alt_check.success) {
-        plan.z = cb.best_feasible();
-        plan.trajectory = alt;
-        plan.check = alt_check;
+    // Candidates, shortest first: where SLSQP ended, the shortest acceptable and the shortest feasible
+    // point seen (SLSQP's last iterate is not always its best). The first that passes the verdict is the
+    // plan when it is not clearly longer than where SLSQP ended; otherwise it is kept as the fallback and
+    // the end point (with its miss) is reported for repair.
+    std::vector<const std::vector<double>*> candidates{&z};
+    for (const std::vector<double>* c : {&cb.best_acceptable(), &cb.best_feasible()})
+      if (!c->empty() && *c != z) candidates.push_back(c);
+    const int t = problem.t_index();
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [t](const auto* a, const auto* b) { return (*a)[t] < (*b)[t]; });
+    Plan end_plan;
+    for (const std::vector<double>* c : candidates) {
+      SplineTrajectory traj = problem.trajectory(c->data());
+      FeasibilityReport check = check_feasibility(problem, traj);
+      if (c == &z) {
+        end_plan.z = z;
+        end_plan.trajectory = traj;
+        end_plan.check = check;
+      }
+      if (check.success) {
+        const bool close = (*c)[t] <= kFallbackSlack * z[t];
+        Plan& target = close ? plan : out.fallback;
+        target.z = *c;
+        target.trajectory = std::move(traj);
+        target.check = std::move(check);
+        target.success = true;
+        target.success_paper = target.check.success_paper;
+        out.has_fallback = !close;
+        break;
       }
     }
-    plan.success = plan.check.success;
-    plan.success_paper = plan.check.success_paper;
     if (!plan.success) {
-      const WorstConstraint& w = plan.check.worst;
-      plan.failure_reason = "worst constraint " + w.name +
-                            (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") + " = " +
-                            std::to_string(w.value) + (w.is_clearance ? " m" : "") +
-                            " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+      plan.z = std::move(end_plan.z);
+      plan.trajectory = std::move(end_plan.trajectory);
+      plan.check = std::move(end_plan.check);
+      plan.success_paper = plan.check.success_paper;
+      describe_failure(plan);
     }
   }
   plan.notes = problem.notes();
@@ -174,7 +221,19 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector
   plan.stats.attempts = 1;
   plan.stats.compute_s = seconds_since(t0);
   plan.stats.solver_s = std::max(0.0, plan.stats.compute_s - plan.stats.constraint_s - plan.stats.gradient_s);
-  return plan;
+  if (out.has_fallback) {
+    out.fallback.stats = plan.stats;
+    out.fallback.notes = plan.notes;
+  }
+  out.end = std::move(plan);
+  return out;
+}
+
+}  // namespace
+
+Plan solve(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
+  Outcome r = solve_outcome(problem, o, std::move(z));
+  return r.end.success || !r.has_fallback ? std::move(r.end) : std::move(r.fallback);
 }
 
 namespace {
@@ -193,17 +252,20 @@ namespace {
 // ended against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit);
 // the result is judged against the original problem.
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
-  Plan p = solve(problem, options, std::move(z0));
+  Outcome first = solve_outcome(problem, options, std::move(z0));
+  Plan p = std::move(first.end);
   for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty(); ++round) {
     const WorstConstraint& w = p.check.worst;
     ProblemOptions tight = problem.options();
     if (w.is_clearance) {
       const double deficit = problem.options().safety_margin_m - w.value;
       if (!(w.value > -0.05)) break;
-      tight.solver_clearance_margin_m += 2.0 * std::max(deficit, 0.0) + 0.0005;
+      tight.solver_clearance_margin_m += 2.0 * std::max(deficit, 0.0) + 0.0005 + kAcceptClearance_m;
     } else {
       if (!(w.value > 0.0 && w.value < 0.05)) break;
-      tight.solver_limit_scale = std::max(0.5, tight.solver_limit_scale * (1.0 - 2.0 * w.value) - 0.002);
+      // Tighter by more than the acceptance slack, or the re-solve lands where it was.
+      tight.solver_limit_scale =
+          std::max(0.5, tight.solver_limit_scale * (1.0 - 2.0 * w.value - kAcceptNormalised) - 0.002);
     }
     TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
     Plan q = solve(tighter, options, p.z);
@@ -219,7 +281,10 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     q.notes = problem.notes();
     p = std::move(q);
   }
-  return p;
+  if (!first.has_fallback || (p.success && p.trajectory.duration < first.fallback.trajectory.duration))
+    return p;
+  first.fallback.stats = p.stats;  // all the work done
+  return std::move(first.fallback);
 }
 
 }  // namespace

@@ -10,8 +10,8 @@ namespace knotspan {
 namespace {
 
 constexpr double kProgress = 1e-4;
-constexpr int kStallIterations = 5;
-constexpr double kHover = 1e-3;
+constexpr int kStallIterations = 3;
+constexpr double kHover = 3e-3;
 
 }  // namespace
 
@@ -101,6 +101,7 @@ void SqpCallback::track(const double* x, unsigned n, bool with_gradient) {
       stalled_ = 0;
     }
   }
+  if (with_gradient) last_iterate_.assign(x, x + n);
   if (!with_gradient || best_acceptable_.empty()) return;
   if (std::abs(T - best_acceptable_T_) > kHover * best_acceptable_T_) stalled_ = 0;
   if (++stalled_ > kStallIterations) {

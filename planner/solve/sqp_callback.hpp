@@ -41,6 +41,8 @@ class SqpCallback {
   // Shortest point that met every row exactly, and shortest acceptable one (empty if none yet).
   const std::vector<double>& best_feasible() const { return best_feasible_; }
   const std::vector<double>& best_acceptable() const { return best_acceptable_; }
+  // Where SLSQP last asked for a gradient (its current iterate), empty before the first.
+  const std::vector<double>& last_iterate() const { return last_iterate_; }
   // Worst value over all rows of the last evaluation.
   double last_worst() const { return last_worst_; }
 
@@ -56,7 +58,7 @@ class SqpCallback {
   std::vector<int> row_in_sample_;  // per full row
 
   std::string nonfinite_;
-  std::vector<double> best_feasible_, best_acceptable_;
+  std::vector<double> best_feasible_, best_acceptable_, last_iterate_;
   double best_feasible_T_ = std::numeric_limits<double>::infinity();
   double best_acceptable_T_ = std::numeric_limits<double>::infinity();
   double progress_T_ = std::numeric_limits<double>::infinity();
