@@ -67,7 +67,8 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
              p.trajectory.duration,
              p.check.max_violation,
              p.check.min_clearance_m,
-             o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
+             p.stats.solver_rows > 0 ? p.stats.solver_rows
+             : o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
                  ? problem.num_spans() * problem.rows_per_sample()
                  : problem.num_samples() * problem.rows_per_sample(),
              -1,
@@ -226,9 +227,13 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
           "and 10x between them, clearance >= -0.1 mm (the paper's verdict is the second success column).\n";
   else
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
-          "path; T "
-          "from the limits; up to "
+          "path; T timed to 97% of the dynamic limits; up to "
        << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
+  os << "- solver: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
+        "iterations; "
+        "acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver clearance); N_con "
+        "is "
+        "what SLSQP sees (position rows are left to the control-point bounds)\n";
   os << "\n| | ";
   for (const std::string& m : c.methods) os << m << " | ";
   os << "\n|---|";

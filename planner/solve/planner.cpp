@@ -243,6 +243,7 @@ void accumulate(PlanStats& total, const PlanStats& s) {
   total.gradient_s += s.gradient_s;
   total.attempts += s.attempts;
   total.solver_status = s.solver_status;
+  total.solver_rows = std::max(total.solver_rows, s.solver_rows);
 }
 }  // namespace
 
