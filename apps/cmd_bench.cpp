@@ -12,6 +12,7 @@
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/io/trajectory_io.hpp"
+#include "planner/robot/coherent_broad_phase.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/util/errors.hpp"
@@ -77,6 +78,39 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
   const double full = median_ns(200, [&](int) { evaluate(p, p.solver_limits(), z.data(), ev); });
   std::printf("  one full constraint evaluation (%d samples x %d rows) %8.1f us\n", p.num_samples(),
               p.rows_per_sample(), full / 1e3);
+  // Its split, part by part over the same samples (each part timed alone, in the evaluation's order).
+  const int ns = p.num_samples();
+  std::vector<SampleValues> vals(ns);
+  const double t_fk = median_ns(200, [&](int) {
+    for (int i = 0; i < ns; ++i) forward_kinematics(r, ev.states[i].q.data(), vals[i].fs);
+  });
+  const double t_rnea = median_ns(200, [&](int) {
+    for (int i = 0; i < ns; ++i)
+      rnea(r, vals[i].fs, ev.states[i].qd.data(), ev.states[i].qdd.data(), vals[i].tau.data());
+  });
+  const double t_tcp = median_ns(200, [&](int) {
+    for (int i = 0; i < ns; ++i)
+      vals[i].tcp_speed = tcp_velocity(r, vals[i].fs, ev.states[i].qd.data()).norm();
+  });
+  const double t_self = median_ns(200, [&](int) {
+    for (int i = 0; i < ns; ++i) {
+      world_shapes(r, vals[i].fs, vals[i].shapes);
+      vals[i].self = self_distance(r, vals[i].shapes);
+    }
+  });
+  CoherentBroadPhase broad;
+  const double t_obst = median_ns(200, [&](int) {
+    broad.reset(static_cast<int>(r.external_shapes.size()), static_cast<int>(w.scene.obstacles.size()));
+    for (int i = 0; i < ns; ++i)
+      for (std::size_t e = 0; e < r.external_shapes.size(); ++e)
+        vals[i].external[e] = broad.nearest(static_cast<int>(e), vals[i].shapes[r.external_shapes[e]],
+                                            w.scene, DistanceBackend::kFast);
+  });
+  std::printf(
+      "    split: FK %.1f us, RNEA %.1f us, TCP speed %.1f us, shapes + self pairs %.1f us, nearest "
+      "obstacles %.1f us, spline and rows %.1f us\n",
+      t_fk / 1e3, t_rnea / 1e3, t_tcp / 1e3, t_self / 1e3, t_obst / 1e3,
+      std::max(0.0, full - t_fk - t_rnea - t_tcp - t_self - t_obst) / 1e3);
   for (Method m : all_methods()) {
     auto fn = make_constraint_function(m, p, p.solver_limits());
     std::vector<double> values(fn->num_rows()), jac(static_cast<std::size_t>(fn->num_rows()) * p.num_z());

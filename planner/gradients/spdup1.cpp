@@ -48,11 +48,13 @@ class Spdup1 final : public PointwiseConstraints {
         const int col = problem_.z_index(j, k);
         const double saved = C(k, j);
         C(k, j) = saved + h;
+        // The samples of one control point's support are consecutive: one coherent broad-phase sequence.
+        broad_.reset(L.n_external, static_cast<int>(problem_.scene().obstacles.size()));
         for (int i = 0; i < problem_.num_samples(); ++i) {
           const SampleBasis& b = problem_.samples()[i];
           if (k < b.first || k > b.first + p) continue;
           problem_.sample_state(C, eval_.T, b, s);
-          evaluate_values(problem_.context(), s, v);
+          evaluate_values(problem_.context(), s, v, &broad_);
           constraint_rows(problem_.context(), limits_, s, v, g1_.data());
           for (int r : {L.q(j), L.qd(j), L.qdd(j)}) at(i, r, col) = (g1_[r] - eval_.g(r, i)) / h;
           for (int r = L.tau(0); r < R; ++r) at(i, r, col) = (g1_[r] - eval_.g(r, i)) / h;
@@ -65,6 +67,7 @@ class Spdup1 final : public PointwiseConstraints {
  private:
   std::vector<double> z_, g1_;
   Evaluation scratch_;
+  CoherentBroadPhase broad_;
 };
 
 }  // namespace
