@@ -224,7 +224,7 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
           "solver aims at limits x"
        << c.problem.solver_limit_scale << " and clearance +" << c.problem.solver_clearance_margin_m * 1e3
        << " mm; success is judged against the true limits at the samples "
-          "and 10x between them, clearance >= -0.1 mm (the paper's verdict is the second success column).\n";
+          "and 10x between them, clearance >= 0 (the paper's verdict is the second success column).\n";
   else
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "

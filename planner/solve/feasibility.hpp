@@ -27,9 +27,10 @@ struct FeasibilityReport {
   WorstConstraint worst;                       // the row closest to (or furthest past) its limit
 };
 
-// Tolerances of the verdict: rounding on normalised rows, 0.1 mm on clearances.
+// Tolerances of the verdict: rounding only. A plan that touches an obstacle between samples fails (MuJoCo
+// would report the contact).
 constexpr double kRowTolerance = 1e-9;
-constexpr double kClearanceTolerance = 1e-4;
+constexpr double kClearanceTolerance = 1e-9;
 
 FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
                                     int refine = 10);
