@@ -1,0 +1,57 @@
+// knotspan's own convergence test: a converged solve ends at a point where every solver row (not only those
+// SLSQP was given) is within the acceptance tolerances, and SLSQP never sees the position rows when the
+// control points are bounded.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/solve/initial_guess.hpp"
+#include "planner/solve/planner.hpp"
+#include "planner/solve/sqp_callback.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan {
+namespace {
+
+TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
+  const auto& k = test::kitchen();
+  int converged = 0;
+  for (int task : {0, 5, 11, 19, 33}) {
+    const Task& t = k.tasks.tasks[task];
+    TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    const std::vector<double> z0 = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 120.0);
+    const Plan plan = solve(p, SolverOptions{}, z0);
+    if (plan.stats.solver_status != "CONVERGED") continue;
+    ++converged;
+    auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());
+    std::vector<double> g(fn->num_rows());
+    fn->evaluate(plan.z.data(), g.data(), nullptr);
+    for (int i = 0; i < fn->num_rows(); ++i) {
+      int sample = 0, row = 0;
+      fn->locate(i, sample, row);
+      const double tol = p.layout().is_collision(row) ? kAcceptClearance_m : kAcceptNormalised;
+      EXPECT_LE(g[i], tol) << "task " << task << " " << p.row_name(row) << " at sample " << sample;
+    }
+    EXPECT_LT(plan.trajectory.duration, z0[p.t_index()]) << "task " << task;
+  }
+  EXPECT_GE(converged, 3);
+}
+
+TEST(Convergence, SolverIsNotGivenPositionRowsWhenControlPointsAreBounded) {
+  const auto& k = test::kitchen();
+  const Task& t = k.tasks.tasks[0];
+  TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());
+  SqpCallback bounded(*fn, p, true), all(*fn, p, false);
+  EXPECT_EQ(all.num_solver_rows(), fn->num_rows());
+  EXPECT_EQ(bounded.num_solver_rows(), fn->num_rows() - p.num_spans() * p.dof());
+  for (int i : bounded.solver_rows()) {
+    int sample = 0, row = 0;
+    fn->locate(i, sample, row);
+    EXPECT_NE(row_family(p.layout(), row), RowFamily::kPosition);
+  }
+}
+
+}  // namespace
+}  // namespace knotspan
