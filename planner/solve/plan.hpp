@@ -1,5 +1,6 @@
 #pragma once
 // What a planning request asks for and what it returns (the types the CLI, the benchmark and tests share).
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ struct SolverOptions {
   // With bounded control points the position rows can never be violated: SLSQP is not given them (its dense
   // QP costs grow with every row).
   bool skip_position_rows = true;
+  // Set by another thread when this solve's result is no longer needed: it stops at the next evaluation.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct PlanOptions {

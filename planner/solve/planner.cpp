@@ -93,7 +93,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
   }
 
   Plan plan;
-  SqpCallback cb(*fn, problem, o.skip_position_rows && o.bound_control_points);
+  SqpCallback cb(*fn, problem, o.skip_position_rows && o.bound_control_points, o.cancel);
   // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its
   // quasi-Newton Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting
   // while a round still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
@@ -124,7 +124,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
     } catch (const nlopt::roundoff_limited&) {
       plan.stats.solver_status = "ROUNDOFF_LIMITED";
     } catch (const nlopt::forced_stop&) {
-      plan.stats.solver_status = cb.converged() ? "CONVERGED" : "FORCED_STOP";
+      plan.stats.solver_status = cb.converged() ? "CONVERGED" : cb.cancelled() ? "CANCELLED" : "FORCED_STOP";
     } catch (const std::exception& e) {
       plan.stats.solver_status = std::string("FAILURE: ") + e.what();
     }
@@ -137,7 +137,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
       z = cb.best_acceptable();
     else if (!cb.last_iterate().empty())
       z = cb.last_iterate();
-    if (cb.converged() || !cb.nonfinite().empty() || result == nlopt::MAXEVAL_REACHED ||
+    if (cb.converged() || cb.cancelled() || !cb.nonfinite().empty() || result == nlopt::MAXEVAL_REACHED ||
         result == nlopt::MAXTIME_REACHED)
       break;
     cb.evaluate_at(z.data());
@@ -255,7 +255,9 @@ namespace {
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
   Outcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
-  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty(); ++round) {
+  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty() &&
+                      !(options.cancel && options.cancel->load());
+       ++round) {
     const WorstConstraint& w = p.check.worst;
     ProblemOptions tight = problem.options();
     if (w.is_clearance) {
@@ -326,7 +328,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
                              options.solver.max_duration_s);
   };
   const std::vector<double> line = timed(straight_line_guess(problem, T0));
-  auto attempt = [&](int a) {
+  auto attempt = [&](int a, const std::atomic<bool>* cancel) {
     std::mt19937_64 rng(attempt_seed(options.seed, a));
     const std::vector<JointVector> path = find_path(problem, rng);
     std::vector<double> z;
@@ -336,7 +338,9 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
       z = line;  // clear (or no path found): the straight line
     else
       z = timed(perturbed_guess(problem, line, 0.2 * a, rng));  // not the same line again
-    return solve_refined(problem, budget(), z);
+    SolverOptions so = budget();
+    so.cancel = cancel;
+    return solve_refined(problem, so, z);
   };
   auto good_enough = [&](const Plan& p) { return p.success && p.trajectory.duration <= 2.0 * T0; };
   const int attempts = 1 + std::max(0, options.restarts);
@@ -347,10 +351,19 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
     const int count = std::min(threads, attempts - first);
     std::vector<Plan> batch(count);
     if (count == 1) {
-      batch[0] = attempt(first);
+      batch[0] = attempt(first, nullptr);
     } else {
+      // An attempt that is good enough makes every later one of its batch irrelevant (the choice walks in
+      // attempt order): those are cancelled, which cannot change the result.
+      std::vector<std::atomic<bool>> cancel(count);
+      for (auto& c : cancel) c = false;
       std::vector<std::thread> workers;
-      for (int i = 0; i < count; ++i) workers.emplace_back([&, i] { batch[i] = attempt(first + i); });
+      for (int i = 0; i < count; ++i)
+        workers.emplace_back([&, i] {
+          batch[i] = attempt(first + i, &cancel[i]);
+          if (good_enough(batch[i]))
+            for (int j = i + 1; j < count; ++j) cancel[j] = true;
+        });
       for (std::thread& w : workers) w.join();
     }
     for (Plan& next : batch) {

@@ -15,9 +15,11 @@ constexpr double kHover = 3e-3;
 
 }  // namespace
 
-SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows)
+SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
+                         const std::atomic<bool>* cancel)
     : fn_(fn),
       problem_(problem),
+      cancel_(cancel),
       m_full_(fn.num_rows()),
       t_index_(problem.t_index()),
       values_(m_full_),
@@ -57,6 +59,7 @@ double SqpCallback::objective(unsigned n, const double* x, double* grad, void* d
 void SqpCallback::constraints(unsigned m, double* result, unsigned n, const double* x, double* grad,
                               void* data) {
   auto* cb = static_cast<SqpCallback*>(data);
+  if (cb->cancelled()) throw nlopt::forced_stop();
   cb->fn_.evaluate(x, cb->values_.data(), grad ? cb->jacobian_.data() : nullptr);
   double worst = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < cb->m_full_; ++i) {

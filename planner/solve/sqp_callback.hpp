@@ -9,6 +9,7 @@
 // polishing for dozens of iterations once the worst-sample rows of `spdup3` start switching. Our test:
 // converged when the best acceptable T has not dropped by kProgress (relative) over kStallIterations
 // gradient calls while the iterates hover within kHover of it.
+#include <atomic>
 #include <limits>
 #include <string>
 #include <vector>
@@ -25,7 +26,8 @@ constexpr double kAcceptClearance_m = 5e-4;
 
 class SqpCallback {
  public:
-  SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows);
+  SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
+              const std::atomic<bool>* cancel = nullptr);
 
   // Evaluates every row at z (sets last_worst()).
   void evaluate_at(const double* z);
@@ -37,6 +39,7 @@ class SqpCallback {
   static void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data);
 
   bool converged() const { return converged_; }
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   const std::string& nonfinite() const { return nonfinite_; }
   // Shortest point that met every row exactly, and shortest acceptable one (empty if none yet).
   const std::vector<double>& best_feasible() const { return best_feasible_; }
@@ -52,6 +55,7 @@ class SqpCallback {
 
   ConstraintFunction& fn_;
   const TrajectoryProblem& problem_;
+  const std::atomic<bool>* cancel_;
   int m_full_, t_index_;
   std::vector<int> rows_;
   std::vector<double> values_, jacobian_;
