@@ -209,9 +209,11 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   std::ostringstream os;
   os.precision(3);
   os << "# knotspan benchmark\n\n";
-  os << "- machine: " << machine_description() << "; threads: " << c.threads << " (runs in parallel)";
+  os << "- machine: " << machine_description() << "; " << c.threads << " run(s) at a time, each ";
   if (c.guess == GuessMode::kDefault && c.plan.threads > 1)
-    os << ", " << c.plan.threads << " attempts of a run in parallel";
+    os << "running " << c.plan.threads << " attempts in parallel";
+  else
+    os << "single-threaded";
   os << "; Release build\n";
   os << "- scene: " << world.scene.name << ", robot: " << world.robot.name << ", tasks: " << c.tasks.size()
      << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
