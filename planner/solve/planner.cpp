@@ -253,11 +253,15 @@ namespace {
 // ended against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit);
 // the result is judged against the original problem.
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
+  const auto t0 = std::chrono::steady_clock::now();
   Outcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
+  SolverOptions remaining = options;  // the re-solves share the one time budget
   for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty() &&
                       !(options.cancel && options.cancel->load());
        ++round) {
+    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s <= 0.0) break;
     const WorstConstraint& w = p.check.worst;
     ProblemOptions tight = problem.options();
     if (w.is_clearance) {
@@ -271,7 +275,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
           std::max(0.5, tight.solver_limit_scale * (1.0 - 2.0 * w.value - kAcceptNormalised) - 0.002);
     }
     TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
-    Plan q = solve(tighter, options, p.z);
+    Plan q = solve(tighter, remaining, p.z);
     q.check = check_feasibility(problem, q.trajectory);
     q.success = q.check.success;
     q.success_paper = q.check.success_paper;

@@ -2,6 +2,9 @@
 // they agree on the duration they find.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
+#include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
 #include "support/kitchen.hpp"
 
@@ -120,17 +123,25 @@ TEST(Planner, ParallelAttemptsGiveTheSameResultAsSequentialOnes) {
 }
 
 TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
-  // Far too little time for a hard task from a random (infeasible) guess: the call must return promptly and
-  // say why it failed. (Default guesses are timed to the limits and may already be feasible.)
+  // Far too little time for a hard task from a random (infeasible) guess: the call must return within its
+  // budget plus about one Jacobian (an evaluation is never interrupted) and say why it failed. (Default
+  // guesses are timed to the limits and may already be feasible.) The bound scales with this build's speed.
   const auto& k = test::kitchen();
   const Task& t = k.tasks.tasks[8];
   TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
   PlanOptions o;
   o.guess = GuessMode::kPaper;
-  o.solver.method = Method::kBaseline;  // slow gradients: one evaluation alone takes ~20 ms
+  o.solver.method = Method::kBaseline;  // slow gradients: a Jacobian is 61 full evaluations
   o.time_limit_s = 0.05;
+  auto fn = make_constraint_function(Method::kBaseline, problem, problem.solver_limits());
+  std::vector<double> z = paper_guess(problem, o.seed), g(fn->num_rows()),
+                      jac(static_cast<std::size_t>(fn->num_rows()) * problem.num_z());
+  const auto t0 = std::chrono::steady_clock::now();
+  fn->evaluate(z.data(), g.data(), jac.data());
+  const double jacobian_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Plan p = plan(problem, o);
-  EXPECT_LT(p.stats.compute_s, 0.5);
+  EXPECT_LT(p.stats.compute_s, o.time_limit_s + 3.0 * jacobian_s + 0.05)
+      << "N_eval " << p.stats.n_eval << ", one Jacobian " << jacobian_s << " s";
   EXPECT_FALSE(p.success);
   EXPECT_NE(p.failure_reason.find("worst constraint"), std::string::npos) << p.failure_reason;
 }
