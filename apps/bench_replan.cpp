@@ -11,17 +11,6 @@
 
 namespace knotspan::cli {
 
-namespace {
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-}  // namespace
-
 std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c,
                                             double offset_rad) {
   std::vector<ReplanRow> rows;
@@ -29,15 +18,13 @@ std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& t
   options.guess = GuessMode::kDefault;
   options.solver.method = parse_method(c.methods.front());
   const int total = static_cast<int>(c.tasks.size()) * c.runs;
+  int done = 0;
   for (int task : c.tasks)
     for (int run = 0; run < c.runs; ++run) {
       const Task& t = tasks.tasks[task];
       options.seed = run_seed(c.seed, task, run);
       TrajectoryProblem first(world.robot, world.scene, t.start, t.goal, c.problem);
       const Plan previous = plan(first, options);
-      ReplanRow row;
-      row.task = task;
-      row.run = run;
       if (previous.success) {
         std::mt19937_64 rng(options.seed ^ 0x5DEECE66DULL);
         std::uniform_real_distribution<double> offset(-offset_rad, offset_rad);
@@ -52,20 +39,11 @@ std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& t
         TrajectoryProblem moved(world.robot, world.scene, t.start, goal, c.problem);
         const Plan cold = plan(moved, options);
         const Plan warm = replan(moved, options, previous.trajectory);
-        row = {task,
-               run,
-               cold.success,
-               warm.success,
-               cold.stats.compute_s,
-               warm.stats.compute_s,
-               cold.stats.n_eval,
-               warm.stats.n_eval,
-               cold.trajectory.duration,
-               warm.trajectory.duration};
-        rows.push_back(row);
+        rows.push_back({task, run, cold.success, warm.success, cold.stats.compute_s, warm.stats.compute_s,
+                        cold.stats.n_eval, warm.stats.n_eval, cold.trajectory.duration,
+                        warm.trajectory.duration});
       }
-      std::fprintf(stderr, "\r[replan] %d/%d (task %d run %d)   ", static_cast<int>(rows.size()), total, task,
-                   run);
+      std::fprintf(stderr, "\r[replan] %d/%d (task %d run %d)   ", ++done, total, task, run);
     }
   std::fprintf(stderr, "\n");
   return rows;
@@ -107,10 +85,10 @@ std::string replan_markdown(const std::vector<ReplanRow>& rows, const BenchConfi
         "the first solution\n\n";
   os << "| | cold | warm |\n|---|---|---|\n";
   os << "| success | " << 100.0 * cold_ok / n << "% | " << 100.0 * warm_ok / n << "% |\n";
-  os << "| compute time median (s) | " << median(cold_s) << " | " << median(warm_s) << " |\n";
+  os << "| compute time median (s) | " << quantile(cold_s, 0.5) << " | " << quantile(warm_s, 0.5) << " |\n";
   os << "| N_eval (mean) | " << cold_eval / n << " | " << warm_eval / n << " |\n";
-  os << "| median duration T (s) | " << median(cold_T) << " | " << median(warm_T) << " |\n";
-  os << "| median T warm / cold (both successful) | | " << median(ratio) << " |\n";
+  os << "| median duration T (s) | " << quantile(cold_T, 0.5) << " | " << quantile(warm_T, 0.5) << " |\n";
+  os << "| median T warm / cold (both successful) | | " << quantile(ratio, 0.5) << " |\n";
   return os.str();
 }
 

@@ -154,8 +154,6 @@ void write_verified_csv(const std::string& path, const std::vector<BenchRow>& ro
   write_file_atomically(path, os.str());
 }
 
-namespace {
-
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -164,6 +162,8 @@ double quantile(std::vector<double> v, double q) {
   const std::size_t hi = std::min(lo + 1, v.size() - 1);
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
+
+namespace {
 
 struct MethodStats {
   std::vector<double> compute, duration_ok;

@@ -54,4 +54,7 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
 
 std::string machine_description();
 
+// Linear-interpolated quantile q in [0, 1] of v (0 for an empty v).
+double quantile(std::vector<double> v, double q);
+
 }  // namespace knotspan::cli

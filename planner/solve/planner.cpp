@@ -101,6 +101,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
   double last_T = std::numeric_limits<double>::infinity(),
          last_violation = std::numeric_limits<double>::infinity();
   int stalls = 0, retimings = 0;
+  static const bool debug = std::getenv("KNOTSPAN_DEBUG_SLSQP") != nullptr;  // rounds on stderr
   for (int round = 0; round < 12; ++round) {
     const long used = fn->timers.evaluations;
     const double elapsed = seconds_since(t0);
@@ -128,7 +129,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
     } catch (const std::exception& e) {
       plan.stats.solver_status = std::string("FAILURE: ") + e.what();
     }
-    if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
+    if (debug)
       std::fprintf(stderr, "slsqp round %d ended: %s at T=%.4f, evals=%ld\n", round,
                    plan.stats.solver_status.c_str(), z[problem.t_index()], fn->timers.evaluations);
     // NLopt hands back its best point within constraint_tol, which is often the initial guess while SLSQP
@@ -167,7 +168,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
         if (retimings > 3) break;
       }
     }
-    if (std::getenv("KNOTSPAN_DEBUG_SLSQP"))
+    if (debug)
       std::fprintf(stderr, "slsqp round %d: %s T=%.4f violation=%.3g evals=%ld\n", round,
                    plan.stats.solver_status.c_str(), T, violation, fn->timers.evaluations);
     if (stalls >= (feasible ? 1 : 2)) break;

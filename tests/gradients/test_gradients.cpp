@@ -96,8 +96,7 @@ TEST_P(GradientTest, Spdup1EqualsBaselineExactlyAndSpdup2WithinTheFiniteDifferen
 
 TEST_P(GradientTest, Spdup3RowsEqualTheMatchingRowsOfSpdup2) {
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[GetParam()];
-  TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem p = test::kitchen_problem(GetParam());
   const std::vector<double> z = test_point(p, 200 + GetParam());
   Jacobian s2 = compute(Method::kSpdup2, p, z);
   Jacobian s3 = compute(Method::kSpdup3, p, z);
@@ -126,8 +125,7 @@ INSTANTIATE_TEST_SUITE_P(KitchenTasks, GradientTest, ::testing::Values(0, 9, 27,
 TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
   // A control point of joint j never moves another joint's kinematic rows, nor samples outside its support.
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[5];
-  TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem p = test::kitchen_problem(5);
   Jacobian base = compute(Method::kBaseline, p, test_point(p, 7));
   const RowLayout& L = p.layout();
   for (int i = 0; i < p.num_samples(); ++i)

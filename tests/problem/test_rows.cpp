@@ -8,38 +8,26 @@
 namespace knotspan {
 namespace {
 
+// Rows at q (at rest) against task 0's true limits, with the problem's own evaluation context.
 struct Rows {
-  SampleContext ctx;
-  LimitSet lim;
+  TrajectoryProblem problem = test::kitchen_problem(0);
+  const SampleContext& ctx = problem.context();
+  const LimitSet& lim = problem.true_limits();
   SampleState s;
   SampleValues v;
-  std::vector<double> g;
+  std::vector<double> g = std::vector<double>(problem.rows_per_sample());
 };
 
-Rows rows_at(const JointVector& q) {
-  const auto& k = test::kitchen();
-  Rows r{SampleContext{&k.robot, &k.scene,
-                       RowLayout{k.robot.dof(), static_cast<int>(k.robot.external_shapes.size())}},
-         {},
-         {},
-         {},
-         {}};
-  r.lim.q_lower = k.robot.lower();
-  r.lim.q_upper = k.robot.upper();
-  r.lim.qd_max = k.robot.velocity_limit();
-  r.lim.qdd_max = k.robot.acceleration_limit();
-  r.lim.tau_max = k.robot.effort_limit();
-  r.lim.tcp_max = k.robot.tcp_speed_limit;
-  for (int j = 0; j < k.robot.dof(); ++j) r.s.q[j] = q[j];
-  r.g.resize(r.ctx.layout.rows());
+void rows_at(const JointVector& q, Rows& r) {
+  for (int j = 0; j < r.problem.dof(); ++j) r.s.q[j] = q[j];
   evaluate_values(r.ctx, r.s, r.v);
   constraint_rows(r.ctx, r.lim, r.s, r.v, r.g.data());
-  return r;
 }
 
 TEST(Rows, StandstillTcpRowIsMinusOneAndAtTheLimitZero) {
   const auto& k = test::kitchen();
-  Rows r = rows_at(k.tasks.tasks[0].start.q);
+  Rows r;
+  rows_at(k.tasks.tasks[0].start.q, r);
   EXPECT_DOUBLE_EQ(r.v.tcp_speed, 0.0);
   EXPECT_DOUBLE_EQ(r.g[r.ctx.layout.tcp()], -1.0);
   // Scale a joint velocity until the TCP moves at exactly the limit: the row is 0 there.
@@ -53,7 +41,8 @@ TEST(Rows, StandstillTcpRowIsMinusOneAndAtTheLimitZero) {
 
 TEST(Rows, PositionAndVelocityRowsFollowEquationSix) {
   const auto& k = test::kitchen();
-  Rows r = rows_at(k.tasks.tasks[0].start.q);
+  Rows r;
+  rows_at(k.tasks.tasks[0].start.q, r);
   const RowLayout& L = r.ctx.layout;
   r.s.q[2] = r.lim.q_upper[2];
   r.s.qd[3] = -0.5 * r.lim.qd_max[3];

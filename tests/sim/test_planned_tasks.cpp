@@ -20,8 +20,7 @@ const Planned& planned_task(int index) {
   auto it = cache.find(index);
   if (it != cache.end()) return it->second;
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[index];
-  TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem problem = test::kitchen_problem(index);
   Plan p = plan(problem, PlanOptions{});
   return cache[index] = Planned{p.trajectory, p.success};
 }

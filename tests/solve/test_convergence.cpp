@@ -18,8 +18,7 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
   const auto& k = test::kitchen();
   int converged = 0;
   for (int task : {0, 5, 11, 19, 33}) {
-    const Task& t = k.tasks.tasks[task];
-    TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    TrajectoryProblem p = test::kitchen_problem(task);
     const std::vector<double> z0 = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 120.0);
     const Plan plan = solve(p, SolverOptions{}, z0);
     if (plan.stats.solver_status != "CONVERGED") continue;
@@ -40,8 +39,7 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
 
 TEST(Convergence, SolverIsNotGivenPositionRowsWhenControlPointsAreBounded) {
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[0];
-  TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem p = test::kitchen_problem(0);
   auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());
   SqpCallback bounded(*fn, p, true), all(*fn, p, false);
   EXPECT_EQ(all.num_solver_rows(), fn->num_rows());

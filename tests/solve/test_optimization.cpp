@@ -80,8 +80,7 @@ namespace {
 TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
   const auto& k = test::kitchen();
   for (int task : {8, 40}) {  // tasks whose first guess collides: RRT and restarts are exercised
-    const Task& t = k.tasks.tasks[task];
-    TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    TrajectoryProblem problem = test::kitchen_problem(task);
     for (GuessMode g : {GuessMode::kDefault, GuessMode::kPaper}) {
       PlanOptions o;
       o.guess = g;
@@ -98,8 +97,7 @@ TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
 TEST(Planner, ParallelAttemptsGiveTheSameResultAsSequentialOnes) {
   const auto& k = test::kitchen();
   for (int task : {8, 40}) {
-    const Task& t = k.tasks.tasks[task];
-    TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    TrajectoryProblem problem = test::kitchen_problem(task);
     for (bool possible : {true, false}) {  // impossible: every attempt runs and the choice is exercised
       PlanOptions o;
       o.seed = 5;
@@ -127,8 +125,7 @@ TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
   // budget plus about one Jacobian (an evaluation is never interrupted) and say why it failed. (Default
   // guesses are timed to the limits and may already be feasible.) The bound scales with this build's speed.
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[8];
-  TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem problem = test::kitchen_problem(8);
   PlanOptions o;
   o.guess = GuessMode::kPaper;
   o.solver.method = Method::kBaseline;  // slow gradients: a Jacobian is 61 full evaluations
@@ -148,8 +145,7 @@ TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
 
 TEST(Planner, NonFiniteInitialGuessNeverReachesTheSolver) {
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[11];
-  TrajectoryProblem problem(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem problem = test::kitchen_problem(11);
   std::vector<double> z(problem.num_z(), std::numeric_limits<double>::quiet_NaN());
   z[problem.t_index()] = std::numeric_limits<double>::infinity();
   Plan p = solve(problem, SolverOptions{}, z);

@@ -30,8 +30,7 @@ double dynamic_usage(const TrajectoryProblem& p, const std::vector<double>& z) {
 TEST(TimeScaledGuess, UsesTheRequestedShareOfTheBindingLimit) {
   const auto& k = test::kitchen();
   for (int task : {0, 5, 17, 40}) {
-    const Task& t = k.tasks.tasks[task];
-    TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+    TrajectoryProblem p = test::kitchen_problem(task);
     for (double T0 : {0.3, 5.0}) {  // far too fast and far too slow
       const std::vector<double> z = time_scaled_guess(p, straight_line_guess(p, T0), 0.97, 0.02, 120.0);
       EXPECT_NEAR(dynamic_usage(p, z), 0.97, 2e-3) << "task " << task << " from T0 = " << T0;
@@ -44,8 +43,7 @@ TEST(TimeScaledGuess, UsesTheRequestedShareOfTheBindingLimit) {
 
 TEST(TimeScaledGuess, RespectsTheDurationBounds) {
   const auto& k = test::kitchen();
-  const Task& t = k.tasks.tasks[3];
-  TrajectoryProblem p(k.robot, k.scene, t.start, t.goal, ProblemOptions{});
+  TrajectoryProblem p = test::kitchen_problem(3);
   const std::vector<double> z = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 0.1);
   EXPECT_DOUBLE_EQ(z[p.t_index()], 0.1);
 }

@@ -1,5 +1,6 @@
 #pragma once
 // The default robot, scene and tasks, loaded once per test binary.
+#include "planner/problem/trajectory_problem.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
 #include "planner/scene/tasks.hpp"
@@ -23,6 +24,13 @@ inline const Kitchen& kitchen() {
     return out;
   }();
   return k;
+}
+
+// Kitchen task `task` as a problem with the default options.
+inline TrajectoryProblem kitchen_problem(int task, const ProblemOptions& options = {}) {
+  const Kitchen& k = kitchen();
+  const Task& t = k.tasks.tasks[task];
+  return TrajectoryProblem(k.robot, k.scene, t.start, t.goal, options);
 }
 
 }  // namespace knotspan::test
