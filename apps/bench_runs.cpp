@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -58,7 +60,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
              j.run,
              o.seed,
              p.success,
-             p.success_paper,
+             p.success_loose,
              p.stats.compute_s,
              p.stats.gradient_s,
              p.stats.constraint_s,
@@ -73,6 +75,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
                  : problem.num_samples() * problem.rows_per_sample(),
              -1,
              {}};
+      row.timing_margin = p.timing.value;
       if (sim && p.success) {
         const VerifyReport report = verify(*sim, p.trajectory);  // one mjData per call: thread-safe
         row.verified = report.passed ? 1 : 0;
@@ -97,15 +100,15 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
 
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ostringstream os;
-  os << "method,task,run,seed,success,success_paper,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
+  os << "method,task,run,seed,success,success_loose,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
         "duration_s,"
-        "max_violation,min_clearance_m\n";
+        "max_violation,min_clearance_m,timing_margin\n";
   os.precision(9);
   for (const BenchRow& r : rows)
     os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
-       << r.success_paper << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
+       << r.success_loose << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
        << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
-       << r.min_clearance_m << "\n";
+       << r.min_clearance_m << "," << r.timing_margin << "\n";
   write_file_atomically(path, os.str());
 }
 
@@ -119,7 +122,9 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
     std::stringstream ss(line);
     std::vector<std::string> c;
     for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-    if (c.size() != 14) throw_input_error(path, "line " + std::to_string(n), "expected 14 columns");
+    // 14 columns: files written before timing_margin was recorded.
+    if (c.size() != 14 && c.size() != 15)
+      throw_input_error(path, "line " + std::to_string(n), "expected 15 columns");
     try {
       BenchRow r;
       r.method = c[0];
@@ -127,7 +132,7 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
       r.run = std::stoi(c[2]);
       r.seed = std::stoull(c[3]);
       r.success = c[4] == "1";
-      r.success_paper = c[5] == "1";
+      r.success_loose = c[5] == "1";
       r.compute_s = std::stod(c[6]);
       r.gradient_s = std::stod(c[7]);
       r.constraint_s = std::stod(c[8]);
@@ -136,6 +141,7 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
       r.duration_s = std::stod(c[11]);
       r.max_violation = std::stod(c[12]);
       r.min_clearance_m = std::stod(c[13]);
+      r.timing_margin = c.size() > 14 ? std::stod(c[14]) : std::numeric_limits<double>::quiet_NaN();
       rows.push_back(r);
     } catch (const std::exception&) {
       throw_input_error(path, "line " + std::to_string(n), "malformed number");
@@ -165,10 +171,13 @@ double quantile(std::vector<double> v, double q) {
 
 namespace {
 
+// A plan none of whose duration-dependent rows is within this share of its limit could simply run faster.
+constexpr double kSlackShare = 0.01;
+
 struct MethodStats {
   std::vector<double> compute, duration_ok;
   double gradient = 0, constraint = 0, solver = 0, n_eval = 0;
-  int n = 0, ok = 0, ok_paper = 0, rows = 0, executed = 0, passed = 0;
+  int n = 0, ok = 0, ok_loose = 0, rows = 0, executed = 0, passed = 0, slack = 0, timed = 0;
 };
 
 std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
@@ -183,10 +192,14 @@ std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
     m.n_eval += r.n_eval;
     ++m.n;
     m.ok += r.success;
-    m.ok_paper += r.success_paper;
+    m.ok_loose += r.success_loose;
     m.rows = r.rows;
     m.executed += r.verified >= 0;
     m.passed += r.verified == 1;
+    if (r.success && std::isfinite(r.timing_margin)) {
+      ++m.timed;
+      m.slack += r.timing_margin < -kSlackShare;
+    }
   }
   return s;
 }
@@ -219,14 +232,33 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
      << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
   os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
      << c.problem.samples_per_span << " samples per span\n";
-  if (c.guess == GuessMode::kPaper)
+  if (c.guess == GuessMode::kPaper && c.plan.solver.plain)
+    os << "- guess: paper protocol, plain (every control point uniform in [-1, 1] rad, absolute as in the "
+          "paper, T uniform in [0.1, 2.1] s, shared by all methods), then ONE plain SLSQP call as the paper "
+          "ran it: NLopt's own stopping tests (ftol "
+       << c.plan.solver.ftol_rel << ", xtol " << c.plan.solver.xtol_rel
+       << "), every row including position rows, control points unbounded (T >= "
+       << c.plan.solver.min_duration_s
+       << " s), NLopt's answer judged as it stands. The solver aims at limits x"
+       << c.problem.solver_limit_scale << " and clearance +" << c.problem.solver_clearance_margin_m * 1e3
+       << " mm.\n";
+  else if (c.guess == GuessMode::kPaper)
     os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, absolute as in the paper"
-       << ", T uniform in [0.1, 2.1] s, one attempt, shared by all methods). Differences from the paper's "
-          "code: control points bounded by the joint limits; position rows left to those bounds; the "
+       << ", T uniform in [0.1, 2.1] s, shared by all methods), solved by knotspan's driver, NOT plain "
+          "SLSQP: "
+          "up to 12 SLSQP rounds (restarts that reset its quasi-Newton model), re-timing of stuck iterates, "
+          "knotspan's own convergence test, a choice among three candidate points (end, best acceptable, "
+          "best "
+          "feasible) and up to 2 re-solves against tightened limits (`--plain` runs the paper's one SLSQP "
+          "call instead). Control points bounded by the joint limits; position rows left to those bounds; "
+          "the "
           "solver aims at limits x"
        << c.problem.solver_limit_scale << " and clearance +" << c.problem.solver_clearance_margin_m * 1e3
-       << " mm; success is judged against the true limits at the samples "
-          "and 10x between them, clearance >= 0 (the paper's verdict is the second success column).\n";
+       << " mm.\n";
+  if (c.guess == GuessMode::kPaper)
+    os << "- verdict: success = every row within the true limits at the samples and 10x between them, "
+          "clearance >= 0; the second success column is a looser verdict (normalised rows <= 0.01 and "
+          "clearance >= -1 cm, at the planning samples only). The paper defines no success criterion.\n";
   else
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "
@@ -267,10 +299,13 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
     return o.str();
   };
   row("success (true limits, 10x re-sampled)", [&](const MethodStats& s) { return pct(s.ok, s.n); });
-  row("success (paper verdict)", [&](const MethodStats& s) { return pct(s.ok_paper, s.n); });
+  row("success (loose: rows <= 0.01, clearance >= -1 cm, planning samples)",
+      [&](const MethodStats& s) { return pct(s.ok_loose, s.n); });
   if (c.verify)
     row("successful plans that pass the MuJoCo verifier",
         [&](const MethodStats& s) { return std::to_string(s.passed) + "/" + std::to_string(s.executed); });
+  row("successful plans with every duration-dependent row > 1% slack",
+      [&](const MethodStats& s) { return std::to_string(s.slack) + "/" + std::to_string(s.timed); });
   row("compute time median [q1, q3] (s)", [](const MethodStats& s) {
     std::ostringstream o;
     o.precision(3);

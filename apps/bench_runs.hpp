@@ -12,7 +12,7 @@ struct BenchRow {
   std::string method;
   int task = 0, run = 0;
   std::uint64_t seed = 0;
-  bool success = false, success_paper = false;
+  bool success = false, success_loose = false;
   double compute_s = 0, gradient_s = 0, constraint_s = 0, solver_s = 0;
   long n_eval = 0;
   double duration_s = 0, max_violation = 0, min_clearance_m = 0;
@@ -21,6 +21,8 @@ struct BenchRow {
   // finding.
   int verified = -1;
   std::string first_violation;
+  // Largest duration-dependent row against the solver limits (0 binds; a time-optimal plan has one near 0).
+  double timing_margin = 0;
 };
 
 struct BenchConfig {

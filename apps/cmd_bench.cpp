@@ -162,6 +162,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--time-limit", a->solver.options.time_limit_s,
                   "time limit of the whole plan, restarts included (s)")
       ->capture_default_str();
+  cmd->add_flag("--plain", a->solver.options.solver.plain,
+                "with --guess paper: one plain SLSQP call per run, as the paper ran it (no knotspan driver)");
   cmd->add_option("--from-csv", a->from_csv,
                   "re-summarise and re-plot an earlier runs.csv instead of running");
   cmd->add_flag("--verify", a->verify, "execute every successful plan in MuJoCo (writes verified.csv)");
@@ -190,6 +192,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.seed = a->seed;
     c.threads = a->threads;
     c.guess = parse_guess(a->guess);
+    if (a->solver.options.solver.plain && c.guess != GuessMode::kPaper)
+      throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
     c.verify = a->verify;

@@ -9,7 +9,7 @@ nlohmann::json plan_json(const Plan& p) {
   nlohmann::json margins = nlohmann::json::object();
   for (const auto& [k, v] : p.check.family_worst) margins[k] = v;
   return {{"success", p.success},
-          {"success_paper", p.success_paper},
+          {"success_loose", p.success_loose},
           {"duration_s", p.trajectory.duration},
           {"compute_s", p.stats.compute_s},
           {"constraint_s", p.stats.constraint_s},
@@ -26,6 +26,7 @@ nlohmann::json plan_json(const Plan& p) {
             {"obstacle", p.check.worst.obstacle},
             {"time_s", p.check.worst.time_s},
             {"value", p.check.worst.value}}},
+          {"timing_margin", {{"row", p.timing.row}, {"value", p.timing.value}, {"time_s", p.timing.time_s}}},
           {"failure_reason", p.failure_reason},
           {"notes", p.notes}};
 }

@@ -68,7 +68,7 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
     for (const auto& [k, v] : plan->check.family_worst) margins[k] = v;
     j["worst_margins"] = margins;
     j["success"] = plan->success;
-    j["success_paper"] = plan->success_paper;
+    j["success_loose"] = plan->success_loose;
     j["notes"] = plan->notes;
   }
   write_file_atomically(path, j.dump(2) + "\n");

@@ -17,7 +17,7 @@ struct Check {
   FeasibilityReport& report;
   double worst_excess = -std::numeric_limits<double>::infinity();
   bool true_ok = true;
-  bool paper_ok = true;
+  bool loose_ok = true;
   CoherentBroadPhase broad{};  // one track per shape across every sample of this check
 
   void sample(const SplineTrajectory& traj, double u, bool planning) {
@@ -33,7 +33,7 @@ struct Check {
     for (int r = 0; r < L.rows(); ++r) {
       if (!std::isfinite(g[r])) {
         report.finite = false;
-        true_ok = paper_ok = false;
+        true_ok = loose_ok = false;
         continue;
       }
       const RowFamily fam = row_family(L, r);
@@ -46,7 +46,7 @@ struct Check {
       }
       const double excess = clearance ? (required - clear) - kClearanceTolerance : g[r] - kRowTolerance;
       if (excess > 0.0) true_ok = false;
-      if (planning && (clearance ? clear < -0.01 : g[r] > 0.01)) paper_ok = false;
+      if (planning && (clearance ? clear < -0.01 : g[r] > 0.01)) loose_ok = false;
       auto [it, fresh] = report.family_worst.emplace(family_name(fam), clearance ? clear : g[r]);
       if (!fresh) it->second = clearance ? std::min(it->second, clear) : std::max(it->second, g[r]);
       if (clearance)
@@ -94,7 +94,7 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   const int fine = problem.num_samples() * refine;
   for (int k = 0; k <= fine; ++k) check.sample(traj, static_cast<double>(k) / fine, false);
   report.success = check.true_ok && report.finite;
-  report.success_paper = check.paper_ok && report.finite;
+  report.success_loose = check.loose_ok && report.finite;
   return report;
 }
 

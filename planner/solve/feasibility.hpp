@@ -1,7 +1,7 @@
 #pragma once
 // The success verdict of a plan, judged against the TRUE limits at the planning samples and at a finer
-// re-sampling (so a violation cannot hide between samples); the paper's looser verdict is kept for
-// comparison.
+// re-sampling (so a violation cannot hide between samples). A looser verdict is kept for comparison with
+// planners that judge only their samples; the paper itself defines no success criterion.
 #include <map>
 #include <string>
 
@@ -18,8 +18,9 @@ struct WorstConstraint {
 };
 
 struct FeasibilityReport {
-  bool success = false;        // true limits, planning samples and fine re-sampling
-  bool success_paper = false;  // paper: normalised <= 0.01 and clearance >= -0.01 m at the planning samples
+  bool success = false;  // true limits, planning samples and fine re-sampling
+  // Loose: normalised rows <= 0.01 and clearance >= -0.01 m, at the planning samples only (not the paper's).
+  bool success_loose = false;
   bool finite = true;          // no NaN/inf anywhere
   double max_violation = 0.0;  // max normalised kinematic/dynamic row (<= 0 feasible)
   double min_clearance_m = 0.0;

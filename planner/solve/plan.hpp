@@ -7,6 +7,7 @@
 
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/solve/feasibility.hpp"
+#include "planner/solve/time_optimality.hpp"
 
 namespace knotspan {
 
@@ -31,6 +32,10 @@ struct SolverOptions {
   bool skip_position_rows = true;
   // Set by another thread when this solve's result is no longer needed: it stops at the next evaluation.
   const std::atomic<bool>* cancel = nullptr;
+  // The paper's protocol exactly: one SLSQP call with NLopt's own stopping tests, every row (position rows
+  // included), no bounds on the control points, and NLopt's answer judged as it is: no restarts, re-timing,
+  // candidate choice or re-solves (the lower bound on T stays, a negative duration is no trajectory).
+  bool plain = false;
 };
 
 struct PlanOptions {
@@ -55,13 +60,16 @@ struct PlanStats {
 
 struct Plan {
   bool success = false;
-  bool success_paper = false;
+  bool success_loose = false;
   SplineTrajectory trajectory;
   std::vector<double> z;
   PlanStats stats;
   FeasibilityReport check;
   std::string failure_reason;      // empty on success
   std::vector<std::string> notes;  // e.g. margins reduced because a boundary state is close to an obstacle
+  // The duration-dependent row closest to the limits the plan was solved against (a re-solve after a miss
+  // between samples aims at tightened ones): a time-optimal plan has one within the acceptance tolerance.
+  TimingMargin timing;
 };
 
 }  // namespace knotspan

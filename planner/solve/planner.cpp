@@ -14,6 +14,7 @@
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/path_search.hpp"
 #include "planner/solve/sqp_callback.hpp"
+#include "planner/solve/time_optimality.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -65,6 +66,9 @@ struct Outcome {
 // A passing point at most this much longer than where SLSQP ended is simply taken.
 constexpr double kFallbackSlack = 1.02;
 
+// Re-timings of a successful plan whose duration-dependent rows are all slack (each solves on from there).
+constexpr int kMaxSlackRetimings = 2;
+
 void describe_failure(Plan& plan) {
   const WorstConstraint& w = plan.check.worst;
   plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
@@ -79,7 +83,8 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
 
   std::vector<double> lower(nz, -HUGE_VAL), upper(nz, HUGE_VAL);
-  if (o.bound_control_points)
+  const bool bounded = o.bound_control_points && !o.plain;
+  if (bounded)
     for (int j = 0; j < problem.dof(); ++j)
       for (int k = 3; k <= problem.basis().num_control() - 4; ++k) {
         lower[problem.z_index(j, k)] = problem.solver_limits().q_lower[j];
@@ -93,7 +98,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
   }
 
   Plan plan;
-  SqpCallback cb(*fn, problem, o.skip_position_rows && o.bound_control_points, o.cancel);
+  SqpCallback cb(*fn, problem, o.skip_position_rows && bounded, o.cancel, !o.plain);
   // SLSQP often stops on its ftol/xtol test after a tiny line-search step, far from the optimum (its
   // quasi-Newton Hessian has gone stale). Restarting from where it stopped resets that model; keep restarting
   // while a round still improves (shorter T when feasible, smaller violation when not) and the budget lasts.
@@ -134,6 +139,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
                    plan.stats.solver_status.c_str(), z[problem.t_index()], fn->timers.evaluations);
     // NLopt hands back its best point within constraint_tol, which is often the initial guess while SLSQP
     // approaches the limits from outside; resume from (and judge) SLSQP's own iterate instead.
+    if (o.plain) break;  // NLopt's answer, as it stands
     if (cb.converged())
       z = cb.best_acceptable();
     else if (!cb.last_iterate().empty())
@@ -181,8 +187,9 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
     // plan when it is not clearly longer than where SLSQP ended; otherwise it is kept as the fallback and
     // the end point (with its miss) is reported for repair.
     std::vector<const std::vector<double>*> candidates{&z};
-    for (const std::vector<double>* c : {&cb.best_acceptable(), &cb.best_feasible()})
-      if (!c->empty() && *c != z) candidates.push_back(c);
+    if (!o.plain)
+      for (const std::vector<double>* c : {&cb.best_acceptable(), &cb.best_feasible()})
+        if (!c->empty() && *c != z) candidates.push_back(c);
     const int t = problem.t_index();
     std::stable_sort(candidates.begin(), candidates.end(),
                      [t](const auto* a, const auto* b) { return (*a)[t] < (*b)[t]; });
@@ -202,7 +209,7 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
         target.trajectory = std::move(traj);
         target.check = std::move(check);
         target.success = true;
-        target.success_paper = target.check.success_paper;
+        target.success_loose = target.check.success_loose;
         out.has_fallback = !close;
         break;
       }
@@ -211,11 +218,14 @@ Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, 
       plan.z = std::move(end_plan.z);
       plan.trajectory = std::move(end_plan.trajectory);
       plan.check = std::move(end_plan.check);
-      plan.success_paper = plan.check.success_paper;
+      plan.success_loose = plan.check.success_loose;
       describe_failure(plan);
     }
   }
   plan.notes = problem.notes();
+  // Against the limits this solve aimed at (a re-solve aims at tightened ones).
+  if (!plan.z.empty()) plan.timing = timing_margin(problem, plan.z.data());
+  if (out.has_fallback) out.fallback.timing = timing_margin(problem, out.fallback.z.data());
   plan.stats.n_eval = fn->timers.evaluations;
   plan.stats.constraint_s = fn->timers.constraint_s;
   plan.stats.gradient_s = fn->timers.gradient_s;
@@ -250,6 +260,51 @@ void accumulate(PlanStats& total, const PlanStats& s) {
 
 namespace {
 
+// A time-optimal plan has a binding duration-dependent row (time_optimality.hpp). A successful plan without
+// one (SLSQP stalled, or only a slow candidate passed) is re-timed to the binding limit, just inside the
+// acceptance slack, and solved on from there; the result replaces it only if it passes and is shorter.
+Plan bind_timing(const TrajectoryProblem& problem, const SolverOptions& options, Plan p) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int t = problem.t_index();
+  // The same path, faster: when the re-timed point passes it is a plan in its own right. Returns the point.
+  auto retime = [&](Plan& plan) {
+    std::vector<double> z = time_scaled_guess(problem, plan.z, 1.0 - 0.5 * kAcceptNormalised,
+                                              options.min_duration_s, options.max_duration_s);
+    if (!(z[t] < plan.z[t] * (1.0 - 1e-4))) return std::vector<double>{};
+    SplineTrajectory traj = problem.trajectory(z.data());
+    FeasibilityReport check = check_feasibility(problem, traj);
+    if (check.success) {
+      plan.z = z;
+      plan.trajectory = std::move(traj);
+      plan.check = std::move(check);
+      plan.success_loose = plan.check.success_loose;
+      plan.timing = timing_margin(problem, z.data());
+    }
+    return z;
+  };
+  auto slack = [&](const Plan& plan) { return plan.success && !is_binding(plan.timing, kAcceptNormalised); };
+  for (int k = 0; k < kMaxSlackRetimings && slack(p); ++k) {
+    SolverOptions remaining = options;
+    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s <= 0.0 || (options.cancel && options.cancel->load())) break;
+    std::vector<double> z = retime(p);
+    if (z.empty()) break;
+    // Solving on from there may find a shorter plan (a different path).
+    Outcome next = solve_outcome(problem, remaining, std::move(z));
+    Plan q = next.end.success || !next.has_fallback ? std::move(next.end) : std::move(next.fallback);
+    PlanStats work = p.stats;
+    accumulate(work, q.stats);
+    work.compute_s = p.stats.compute_s + q.stats.compute_s;
+    work.solver_s = p.stats.solver_s + q.stats.solver_s;
+    const bool better = q.success && q.trajectory.duration < p.trajectory.duration;
+    if (better) p = std::move(q);
+    p.stats = work;
+    if (!better) break;
+  }
+  if (slack(p)) retime(p);  // the last re-solve may have ended slack too
+  return p;
+}
+
 // A plan that misses the true limits only between samples, and only slightly, is re-solved from where it
 // ended against limits tightened by twice the overshoot (or a clearance margin grown by twice the deficit);
 // the result is judged against the original problem.
@@ -258,7 +313,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   Outcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
   SolverOptions remaining = options;  // the re-solves share the one time budget
-  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty() &&
+  for (int round = 0; round < 2 && !options.plain && !p.success && p.check.finite && !p.z.empty() &&
                       !(options.cancel && options.cancel->load());
        ++round) {
     remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
@@ -279,7 +334,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     Plan q = solve(tighter, remaining, p.z);
     q.check = check_feasibility(problem, q.trajectory);
     q.success = q.check.success;
-    q.success_paper = q.check.success_paper;
+    q.success_loose = q.check.success_loose;
     if (q.success) q.failure_reason.clear();
     q.stats.n_eval += p.stats.n_eval;
     q.stats.constraint_s += p.stats.constraint_s;
@@ -289,10 +344,13 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     q.notes = problem.notes();
     p = std::move(q);
   }
-  if (!first.has_fallback || (p.success && p.trajectory.duration < first.fallback.trajectory.duration))
-    return p;
-  first.fallback.stats = p.stats;  // all the work done
-  return std::move(first.fallback);
+  if (first.has_fallback && !(p.success && p.trajectory.duration < first.fallback.trajectory.duration)) {
+    first.fallback.stats = p.stats;  // all the work done
+    p = std::move(first.fallback);
+  }
+  if (options.plain) return p;
+  remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+  return bind_timing(problem, remaining, std::move(p));
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ constexpr double kHover = 3e-3;
 }  // namespace
 
 SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
-                         const std::atomic<bool>* cancel)
+                         const std::atomic<bool>* cancel, bool stop_on_convergence)
     : fn_(fn),
       problem_(problem),
       cancel_(cancel),
@@ -24,7 +24,8 @@ SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& proble
       t_index_(problem.t_index()),
       values_(m_full_),
       jacobian_(static_cast<std::size_t>(m_full_) * problem.num_z()),
-      row_in_sample_(m_full_) {
+      row_in_sample_(m_full_),
+      stop_on_convergence_(stop_on_convergence) {
   for (int i = 0; i < m_full_; ++i) {
     int sample = 0;
     fn_.locate(i, sample, row_in_sample_[i]);
@@ -37,6 +38,11 @@ SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& proble
 void SqpCallback::evaluate_at(const double* z) {
   fn_.evaluate(z, values_.data(), nullptr);
   last_worst_ = *std::max_element(values_.begin(), values_.end());
+}
+
+bool SqpCallback::acceptable_at(const double* z) {
+  evaluate_at(z);
+  return acceptable(values_.data());
 }
 
 bool SqpCallback::acceptable(const double* values) const {
@@ -105,7 +111,7 @@ void SqpCallback::track(const double* x, unsigned n, bool with_gradient) {
     }
   }
   if (with_gradient) last_iterate_.assign(x, x + n);
-  if (!with_gradient || best_acceptable_.empty()) return;
+  if (!with_gradient || best_acceptable_.empty() || !stop_on_convergence_) return;
   if (std::abs(T - best_acceptable_T_) > kHover * best_acceptable_T_) stalled_ = 0;
   if (++stalled_ > kStallIterations) {
     converged_ = true;

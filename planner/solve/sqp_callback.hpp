@@ -26,11 +26,14 @@ constexpr double kAcceptClearance_m = 5e-4;
 
 class SqpCallback {
  public:
+  // stop_on_convergence = false leaves stopping to NLopt's own tests (the paper's protocol).
   SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
-              const std::atomic<bool>* cancel = nullptr);
+              const std::atomic<bool>* cancel = nullptr, bool stop_on_convergence = true);
 
   // Evaluates every row at z (sets last_worst()).
   void evaluate_at(const double* z);
+  // Evaluates every row at z: is every row within the acceptance tolerances?
+  bool acceptable_at(const double* z);
   int num_solver_rows() const { return static_cast<int>(rows_.size()); }
   const std::vector<int>& solver_rows() const { return rows_; }
 
@@ -39,6 +42,11 @@ class SqpCallback {
   static void constraints(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data);
 
   bool converged() const { return converged_; }
+  // Forget the convergence verdict (after the driver moved the iterate), keeping the best points seen.
+  void resume() {
+    converged_ = false;
+    stalled_ = 0;
+  }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
   const std::string& nonfinite() const { return nonfinite_; }
   // Shortest point that met every row exactly, and shortest acceptable one (empty if none yet).
@@ -69,6 +77,7 @@ class SqpCallback {
   double last_worst_ = std::numeric_limits<double>::infinity();
   int stalled_ = 0;
   bool converged_ = false;
+  bool stop_on_convergence_ = true;
 };
 
 }  // namespace knotspan
