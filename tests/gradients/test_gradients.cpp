@@ -1,15 +1,10 @@
-// Every strategy's Jacobian against the baseline's finite differences, entry by entry.
-//
-// Tolerance: both sides are forward differences with step h = 1e-7 but along different directions (z for the
-// baseline, q/qd/qdd for the hybrid rule), so they differ by the truncation error h/2 |d2g| (|d2g| up to ~1e3
-// for torque rows at T ~ 1 s, i.e. ~5e-5) plus rounding eps |g| / h (~2e-9). We allow 2e-4 + 1e-3 |J|.
+// Structural properties of the strategies' Jacobians: spdup1 is the baseline's finite differences computed
+// only where they can be non-zero, spdup3 is spdup2's rows at the worst samples, and the zero blocks of
+// eq. 9. Accuracy against an exact reference is test_central_reference.cpp.
 #include <gtest/gtest.h>
 
-#include <random>
-
+#include "gradients/gradient_points.hpp"
 #include "planner/gradients/constraint_function.hpp"
-#include "planner/solve/initial_guess.hpp"
-#include "support/kitchen.hpp"
 
 namespace knotspan {
 namespace {
@@ -33,69 +28,35 @@ Jacobian compute(Method m, const TrajectoryProblem& p, const std::vector<double>
 
 // A realistic point: the straight line plus noise, so that some rows are active and obstacles are near.
 std::vector<double> test_point(const TrajectoryProblem& p, int seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), 0.3, rng);
-  z[p.t_index()] *= 0.6;  // fast enough that velocity, acceleration and torque rows matter
-  return z;
-}
-
-BoundaryState moving(const BoundaryState& s, double v, double a) {
-  BoundaryState out = s;
-  for (int j = 0; j < s.q.size(); ++j) {
-    out.qd[j] = v * (j % 2 ? 1 : -1);
-    out.qdd[j] = a * (j % 3 ? 1 : -1);
-  }
-  return out;
+  return test::GradientPoint{0, false, test::PointKind::kNearLineFast, static_cast<std::uint64_t>(seed)}.z(p);
 }
 
 // The kitchen task; odd tasks get non-zero boundary velocity and acceleration, so that dC/dT matters.
 TrajectoryProblem task_problem(int task) {
-  const auto& k = test::kitchen();
-  BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
-  if (task % 2) {
-    start = moving(start, 0.2, 1.0);
-    goal = moving(goal, -0.1, 0.5);
-  }
-  return TrajectoryProblem(k.robot, k.scene, start, goal, ProblemOptions{});
+  return test::gradient_problem(task, task % 2 != 0);
 }
 
 class GradientTest : public ::testing::TestWithParam<int> {};
 
-TEST_P(GradientTest, Spdup1EqualsBaselineExactlyAndSpdup2WithinTheFiniteDifferenceError) {
+TEST_P(GradientTest, Spdup1EqualsBaselineExactly) {
   const int task = GetParam();
   TrajectoryProblem p = task_problem(task);
   const std::vector<double> z = test_point(p, 100 + task);
   Jacobian base = compute(Method::kBaseline, p, z);
   Jacobian s1 = compute(Method::kSpdup1, p, z);
-  Jacobian s2 = compute(Method::kSpdup2, p, z);
   ASSERT_EQ(base.rows, 110 * 33);
   ASSERT_EQ(base.cols, 61);
   EXPECT_EQ(base.values, s1.values);
-  EXPECT_EQ(base.values, s2.values);
-  int checked = 0, nonzero = 0, bad = 0;
-  double worst = 0.0;
-  for (int r = 0; r < base.rows; ++r)
-    for (int c = 0; c < base.cols; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * base.cols + c;
-      EXPECT_NEAR(s1.jac[i], base.jac[i], 1e-12) << "spdup1 row " << r << " col " << c;
-      const double err = std::abs(s2.jac[i] - base.jac[i]);
-      const double tol = 2e-4 + 1e-3 * std::abs(base.jac[i]);
-      if (err > tol) {
-        if (++bad < 10)
-          ADD_FAILURE() << "spdup2 row " << p.row_name(r % 33) << " sample " << r / 33 << " col " << c << ": "
-                        << s2.jac[i] << " vs baseline " << base.jac[i];
-      }
-      worst = std::max(worst, err / tol);
-      ++checked;
-      nonzero += base.jac[i] != 0.0;
-    }
-  EXPECT_EQ(bad, 0);
+  int nonzero = 0;
+  for (std::size_t i = 0; i < base.jac.size(); ++i) {
+    // Same differences of the same values; only the order of the arithmetic may differ.
+    EXPECT_NEAR(s1.jac[i], base.jac[i], 1e-12) << "row " << i / base.cols << " col " << i % base.cols;
+    nonzero += base.jac[i] != 0.0;
+  }
   EXPECT_GT(nonzero, 1000);  // the comparison must cover real entries, not only structural zeros
-  RecordProperty("worst_error_over_tolerance", std::to_string(worst));
 }
 
 TEST_P(GradientTest, Spdup3RowsEqualTheMatchingRowsOfSpdup2) {
-  const auto& k = test::kitchen();
   TrajectoryProblem p = test::kitchen_problem(GetParam());
   const std::vector<double> z = test_point(p, 200 + GetParam());
   Jacobian s2 = compute(Method::kSpdup2, p, z);
@@ -124,7 +85,6 @@ INSTANTIATE_TEST_SUITE_P(KitchenTasks, GradientTest, ::testing::Values(0, 9, 27,
 
 TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
   // A control point of joint j never moves another joint's kinematic rows, nor samples outside its support.
-  const auto& k = test::kitchen();
   TrajectoryProblem p = test::kitchen_problem(5);
   Jacobian base = compute(Method::kBaseline, p, test_point(p, 7));
   const RowLayout& L = p.layout();
@@ -145,45 +105,6 @@ TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
             EXPECT_EQ(base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col], 0.0);
         }
       }
-}
-
-}  // namespace
-}  // namespace knotspan
-
-namespace knotspan {
-namespace {
-
-TEST_P(GradientTest, AnalyticRowsEqualBaselineFiniteDifferencesAtTheWorstSamples) {
-  const int task = GetParam();
-  TrajectoryProblem p = task_problem(task);
-  const std::vector<double> z = test_point(p, 300 + task);
-  Jacobian base = compute(Method::kBaseline, p, z);
-  Jacobian an = compute(Method::kAnalytic, p, z);
-  const int R = p.rows_per_sample(), nz = p.num_z();
-  int bad = 0, nonzero = 0, skipped = 0;
-  for (int row = 0; row < an.rows; ++row) {
-    int sample = 0, r = 0;
-    an.fn->locate(row, sample, r);
-    EXPECT_EQ(an.values[row], base.values[sample * R + r]);
-    // Inside an obstacle the depth is a max over the box faces and its minimum along the segment sits where
-    // two faces tie: a kink, where the chosen face's normal and a one-sided difference may legitimately
-    // disagree.
-    if (p.layout().is_collision(r) && an.values[row] > 0.002) {
-      ++skipped;
-      continue;
-    }
-    for (int c = 0; c < nz; ++c) {
-      const double a = an.jac[static_cast<std::size_t>(row) * nz + c];
-      const double b = base.jac[static_cast<std::size_t>(sample * R + r) * nz + c];
-      nonzero += b != 0.0;
-      if (std::abs(a - b) > 2e-4 + 1e-3 * std::abs(b) && ++bad < 10)
-        ADD_FAILURE() << "analytic " << p.row_name(r) << " sample " << sample << " col " << c << ": " << a
-                      << " vs baseline " << b;
-    }
-  }
-  EXPECT_EQ(bad, 0);
-  EXPECT_GT(nonzero, 300);
-  EXPECT_LT(skipped, an.rows / 10);
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+#pragma once
+// The points at which the gradient tests compare the strategies: the paper's random points, near-line points
+// and moving boundary states, on several kitchen tasks.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "planner/solve/initial_guess.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan::test {
+
+// Non-zero boundary velocity and acceleration (alternating signs per joint), so that the boundary control
+// points move with T and dC/dT enters every T derivative near the ends.
+inline BoundaryState moving(const BoundaryState& s, double v, double a) {
+  BoundaryState out = s;
+  for (int j = 0; j < s.q.size(); ++j) {
+    out.qd[j] = v * (j % 2 ? 1 : -1);
+    out.qdd[j] = a * (j % 3 ? 1 : -1);
+  }
+  return out;
+}
+
+inline TrajectoryProblem gradient_problem(int task, bool moving_boundary) {
+  const Kitchen& k = kitchen();
+  BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
+  if (moving_boundary) {
+    start = moving(start, 0.2, 1.0);
+    goal = moving(goal, -0.1, 0.5);
+  }
+  return TrajectoryProblem(k.robot, k.scene, start, goal, ProblemOptions{});
+}
+
+enum class PointKind {
+  kPaper,         // paper_guess: control points uniform in [-1, 1] rad, T uniform in [0.1, 2.1] s
+  kNearLine,      // the straight line at the estimated duration, control points moved by N(0, 0.05) rad
+  kNearLineFast,  // N(0, 0.3) rad and 0.6 x the duration: velocity, acceleration and torque rows matter
+};
+
+struct GradientPoint {
+  int task = 0;
+  bool moving_boundary = false;
+  PointKind kind = PointKind::kPaper;
+  std::uint64_t seed = 0;
+
+  std::vector<double> z(const TrajectoryProblem& p) const {
+    if (kind == PointKind::kPaper) return paper_guess(p, seed);
+    std::mt19937_64 rng(seed);
+    const double sigma = kind == PointKind::kNearLine ? 0.05 : 0.3;
+    std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), sigma, rng);
+    if (kind == PointKind::kNearLineFast) z[p.t_index()] *= 0.6;
+    return z;
+  }
+
+  std::string name() const {
+    const char* k = kind == PointKind::kPaper      ? "Paper"
+                    : kind == PointKind::kNearLine ? "NearLine"
+                                                   : "NearLineFast";
+    return std::string(k) + "Task" + std::to_string(task) + (moving_boundary ? "Moving" : "Rest") + "Seed" +
+           std::to_string(seed);
+  }
+};
+
+inline std::vector<GradientPoint> gradient_points() {
+  std::vector<GradientPoint> out;
+  // Rest-to-rest tasks and tasks with moving boundary states, each at every kind of point.
+  const std::pair<int, bool> tasks[] = {{0, false}, {27, false}, {9, true}, {42, true}};
+  std::uint64_t seed = 1000;
+  for (const auto& [task, moving] : tasks)
+    for (PointKind kind : {PointKind::kPaper, PointKind::kNearLine, PointKind::kNearLineFast})
+      out.push_back({task, moving, kind, ++seed});
+  // More of the paper's random points (several seeds, short and long T).
+  for (int task : {5, 60}) out.push_back({task, false, PointKind::kPaper, ++seed});
+  out.push_back({13, true, PointKind::kPaper, ++seed});
+  return out;
+}
+
+}  // namespace knotspan::test
