@@ -1,5 +1,6 @@
 #include "planner/gradients/hybrid_sensitivity.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/gradients/constraint_function.hpp"
@@ -62,24 +63,28 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
       for (int e = 0; e < L.n_external; ++e)
         if (v.external[e].obstacle >= 0)
           out.dq(L.external(e), j) = -(w.external[e].distance - v.external[e].distance) * inv_h;
-    // qd_j: torque (Coriolis) and TCP speed; FK is unchanged so it is reused.
+    // qd_j: torque (Coriolis) and TCP speed; FK is unchanged so it is reused. The steps on qd and qdd scale
+    // with their size: at short T they reach 1e2..1e4 (rad/s, rad/s^2), where an absolute 1e-7 is ~1e-10
+    // relative and the difference is rounding (eps |tau| / h, up to ~2e-4 of a torque row's scale).
     if (need.torque || need.tcp) {
-      p.qd[j] = s.qd[j] + h;
+      const double hd = h * std::max(1.0, std::abs(s.qd[j])), inv_hd = 1.0 / hd;
+      p.qd[j] = s.qd[j] + hd;
       if (need.torque) {
         rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
-        for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
+        for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_hd;
       }
       if (need.tcp) {
         const double speed = tcp_velocity(robot, v.fs, p.qd.data()).norm();
-        out.dqd(L.tcp(), j) = dg_dtcp * (speed - v.tcp_speed) * inv_h;
+        out.dqd(L.tcp(), j) = dg_dtcp * (speed - v.tcp_speed) * inv_hd;
       }
       p.qd[j] = s.qd[j];
     }
     // qdd_j: torque only.
     if (need.torque) {
-      p.qdd[j] = s.qdd[j] + h;
+      const double hdd = h * std::max(1.0, std::abs(s.qdd[j]));
+      p.qdd[j] = s.qdd[j] + hdd;
       rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
-      for (int i = 0; i < n; ++i) out.dqdd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_h;
+      for (int i = 0; i < n; ++i) out.dqdd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) / hdd;
       p.qdd[j] = s.qdd[j];
     }
   }
