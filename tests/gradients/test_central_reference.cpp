@@ -229,3 +229,53 @@ INSTANTIATE_TEST_SUITE_P(KitchenPoints, CentralReferenceTest, ::testing::ValuesI
 
 }  // namespace
 }  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+// The one-sided-difference residual sees a slope jump anywhere within +-h (including at z itself, where the
+// central differences agree with each other), and stays at rounding level for a smooth function.
+TEST(CentralReferenceKinks, ResidualSeesAKinkAnywhereWithinTheStep) {
+  const double h = test::central_step(0.3);
+  auto residual = [&](auto g) {
+    return test::smoothness_residual(g(0.3 - h), g(0.3 - 0.5 * h), g(0.3), g(0.3 + 0.5 * h), g(0.3 + h), h);
+  };
+  for (double frac : {-0.9, -0.6, -0.3, 0.0, 0.2, 0.5, 0.8}) {
+    const double at = 0.3 + frac * h;
+    // Slope jump 2, as |.| of a row argument.
+    EXPECT_GT(residual([&](double x) { return std::abs(x - at); }), 0.1) << frac;
+  }
+  EXPECT_LT(residual([](double x) { return std::sin(3.0 * x) + x * x; }), 1e-9);
+}
+
+// A velocity that is exactly zero at a sample: the entries of its row with respect to the control points
+// that move it are flagged as a sign switch and excluded, the rest of the row is not.
+TEST(CentralReferenceKinks, ZeroVelocityAtASampleIsDetected) {
+  const TrajectoryProblem p = test::gradient_problem(0, false);
+  std::vector<double> z = test::GradientPoint{0, false, test::PointKind::kNearLine, 7}.z(p);
+  const int sample = 50, joint = 1, deg = p.basis().degree();
+  const SampleBasis& b = p.samples()[sample];
+  Evaluation e;
+  evaluate(p, p.solver_limits(), z.data(), e);
+  int k_best = 0;
+  for (int k = 0; k <= deg; ++k)
+    if (p.is_mutable(b.first + k) && std::abs(b.b1[k]) > std::abs(b.b1[k_best])) k_best = k;
+  ASSERT_TRUE(p.is_mutable(b.first + k_best));
+  const int col = p.z_index(joint, b.first + k_best);
+  z[col] -= e.states[sample].qd[joint] * e.T / b.b1[k_best];  // qd = sum_k c_k B_k'(u) / T -> 0
+  const test::ReferenceJacobian ref = test::central_reference(p, p.solver_limits(), z);
+  ASSERT_LT(std::abs(ref.at.states[sample].qd[joint]), 1e-12);
+  const int row = sample * p.rows_per_sample() + p.layout().qd(joint);
+  EXPECT_TRUE(ref.kink[ref.index(row, col)] & test::kSignSwitch);
+  int flagged = 0;
+  for (int k = 0; k <= deg; ++k)
+    if (p.is_mutable(b.first + k))
+      flagged += (ref.kink[ref.index(row, p.z_index(joint, b.first + k))] & test::kSignSwitch) != 0;
+  EXPECT_GE(flagged, 1);
+  // Another joint's velocity row at the same sample is untouched.
+  const int other = sample * p.rows_per_sample() + p.layout().qd(joint + 1);
+  for (int c = 0; c < p.num_z(); ++c) EXPECT_EQ(ref.kink[ref.index(other, c)] & test::kSignSwitch, 0) << c;
+}
+
+}  // namespace
+}  // namespace knotspan
