@@ -5,6 +5,7 @@
 
 #include "planner/robot/collision.hpp"
 #include "planner/util/errors.hpp"
+#include "robot_names.hpp"
 
 namespace knotspan::cli {
 
@@ -23,7 +24,7 @@ void ModelArgs::add(CLI::App& app) {
 World load_world(const ModelArgs& a) {
   World w;
   w.scene = Scene::load(a.scene);
-  w.robot = RobotModel::load(RobotFiles{a.robot, a.side, a.srdf});
+  w.robot = RobotModel::load(RobotFiles{resolve_robot_name(a.robot), a.side, a.srdf});
   w.robot.base_pose = w.scene.base_pose;
   return w;
 }
