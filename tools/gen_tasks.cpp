@@ -186,6 +186,10 @@ int run(int argc, char** argv) {
   app.add_option("--min-self", min_self, "minimum self-clearance of every state (m)")->capture_default_str();
   app.add_option("--joint-range", range, "sample each joint within its limits and within [-r, r]")
       ->capture_default_str();
+  std::vector<std::string> joint_ranges;
+  app.add_option("--range", joint_ranges,
+                 "sampling range of one joint, NAME=LO:HI (rad), e.g. shoulder_lift_joint=-3.1416:0 keeps a UR's "
+                 "upper arm above the shoulder (repeatable)");
   app.add_option("--min-separation", min_separation, "minimum TCP distance between two goals (m)")
       ->capture_default_str();
   app.add_option("--step", step, "joint-space step of the walk towards contact (rad)")->capture_default_str();
@@ -201,6 +205,15 @@ int run(int argc, char** argv) {
   for (int i = 0; i < robot.dof(); ++i) {
     g.lo[i] = std::max(g.lo[i], -range);
     g.hi[i] = std::min(g.hi[i], range);
+  }
+  for (const std::string& jr : joint_ranges) {
+    const auto eq = jr.find('='), colon = jr.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || colon == std::string::npos) throw_input_error("", "--range", "expected NAME=LO:HI");
+    const int j = robot.joint_index(jr.substr(0, eq));
+    if (j < 0) throw_input_error("", "--range", "unknown joint '" + jr.substr(0, eq) + "'");
+    g.lo[j] = std::max(g.lo[j], std::stod(jr.substr(eq + 1, colon - eq - 1)));
+    g.hi[j] = std::min(g.hi[j], std::stod(jr.substr(colon + 1)));
+    if (!(g.lo[j] < g.hi[j])) throw_input_error("", "--range", "empty range for " + jr.substr(0, eq));
   }
   std::vector<State> S, G;
   auto far_enough = [&](const std::vector<State>& v, const State& s) {

@@ -273,3 +273,46 @@ TEST(UrKinematics, Tool0MatchesThePublishedStandardDhTable) {
 
 }  // namespace
 }  // namespace knotspan
+
+// ---- The shipped task sets: scenes/<scene>_tasks_<robot>.yaml ------------------------------------------------
+#include "planner/robot/collision.hpp"
+#include "planner/scene/scene.hpp"
+#include "planner/scene/tasks.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+namespace {
+
+TEST(ShippedTaskSets, EachNamesItsRobotHas16TasksAndCollisionFreeStatesWithTightGoals) {
+  int sets = 0;
+  for (const auto& f : std::filesystem::directory_iterator(test::source_path("scenes"))) {
+    const std::string stem = f.path().stem().string();
+    const auto at = stem.find("_tasks_");
+    if (f.path().extension() != ".yaml" || at == std::string::npos) continue;
+    ++sets;
+    const std::string scene_name = stem.substr(0, at), robot_name = stem.substr(at + 7);
+    SCOPED_TRACE(stem);
+    RobotModel robot = RobotModel::load(urdf_of(robot_name));
+    Scene scene = Scene::load(test::source_path("scenes/" + scene_name + ".yaml"));
+    robot.base_pose = scene.base_pose;
+    TaskSet set = TaskSet::load(f.path().string(), robot);
+    EXPECT_GE(set.tasks.size(), 16u);
+    for (const Task& t : set.tasks) {
+      for (const BoundaryState* s : {&t.start, &t.goal}) {
+        ClearanceReport c = clearance(robot, scene, s->q.data());
+        EXPECT_GT(c.min_external, 0.0) << t.name;
+        EXPECT_GT(c.self.distance, 0.0) << t.name;
+      }
+      // Tight goals: within a few millimetres of the scene.
+      EXPECT_LE(clearance(robot, scene, t.goal.q.data()).min_external, 0.005) << t.name;
+    }
+    // The file names its robot: another robot with the same joint count is refused.
+    if (robot_name == "panda") continue;
+    RobotModel other = RobotModel::load(urdf_of(robot_name == "ur5e" ? "ur10e" : "ur5e"));
+    EXPECT_THROW(TaskSet::load(f.path().string(), other), InputError);
+  }
+  EXPECT_GE(sets, 5);
+}
+
+}  // namespace
+}  // namespace knotspan
