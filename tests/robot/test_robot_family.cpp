@@ -170,7 +170,7 @@ TEST_P(RobotFamily, RneaEqualsMjInverse) {
 // published 1300 mm is 6.2 % more than its published DH lengths give (1219 mm: a2 + a3 = 1184 mm plus the
 // d4 + d6 offset), so its tolerance is 7 %. Panda: its zero pose is upright, so the reach is the distance from
 // the shoulder (joint-2 centre) to the flange with the arm stretched (q4 and q6 at the limits nearest to
-// straight, q6 swept); 855 mm published, within 5 %.
+// straight, q6 swept): 844 mm, 855 mm published, within 5 %.
 TEST_P(RobotFamily, ReachMatchesDatasheet) {
   const Expected& e = GetParam();
   RobotModel r = RobotModel::load(urdf_of(e.name));
