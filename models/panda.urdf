@@ -33,10 +33,11 @@
 
      Hand: the Franka Hand is a fixed body on the flange, rotated -pi/4 about the flange z (Franka documentation:
      flange to hand frame), with collision capsules in panda.collision.yaml; fingers are not modelled as joints.
-     Its mass is Franka's nominal end-effector load for the hand, 0.73 kg, centre of mass (-0.01, 0, 0.03) m in the
-     flange frame, inertia diag(0.001, 0.0025, 0.0017) kg m^2 (the values Franka's controller is configured with
-     for the Franka Hand, as also used by franka_ros; not checked against a datasheet here). Adding it is the
-     conservative choice: the wrist torques (12 N m) see the hand.
+     Its mass: Franka's product manual, "Mechanical data of Hand" (the values to be set in Desk when the hand is
+     attached; the same appear as m_ee, F_x_Cee, I_ee in Franka's robot-state examples): 0.73 kg, centre of mass
+     (-0.01, 0, 0.03) m in the flange frame, inertia diag(0.001, 0.0025, 0.0017) kg m^2, flange-to-hand rotation
+     -45 deg about z, hand TCP 0.1034 m along z. Gaz et al.'s link 7 does not include the hand (link 7 + hand =
+     1.4655 kg, as quoted elsewhere for the Panda with its hand). The wrist torques (12 N m) see the hand.
 
      The <mujoco> element lets MuJoCo load this same file (one body per link). -->
 <robot name="panda">
