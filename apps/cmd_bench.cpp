@@ -129,7 +129,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   struct Args {
     ModelArgs models;
     std::string tasks_file = default_path("scenes/kitchen_tasks.yaml");
-    std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "0-63", guess = "paper",
+    std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "all", guess = "paper",
                 out = "renders/bench";
     int runs = 3, threads = 1;
     std::uint64_t seed = 1;
@@ -144,7 +144,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   a->problem.add(*cmd);
   cmd->add_option("--tasks-file", a->tasks_file, "task YAML")->capture_default_str();
   cmd->add_option("--methods", a->methods, "comma-separated strategies")->capture_default_str();
-  cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12")->capture_default_str();
+  cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12, or all (every task of the file)")
+      ->capture_default_str();
   cmd->add_option("--runs", a->runs, "runs per task (random guesses)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the guesses")->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
@@ -182,7 +183,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     BenchConfig c;
     std::stringstream ss(a->methods);
     for (std::string m; std::getline(ss, m, ',');) c.methods.push_back(method_name(parse_method(m)));
-    c.tasks = parse_index_list(a->tasks, static_cast<int>(tasks.tasks.size()), "--tasks");
+    const int n_tasks = static_cast<int>(tasks.tasks.size());
+    c.tasks = parse_index_list(a->tasks == "all" ? "0-" + std::to_string(n_tasks - 1) : a->tasks, n_tasks,
+                               "--tasks");
     if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
     if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
     if (a->solver.options.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");

@@ -68,7 +68,8 @@ TaskSet TaskSet::load(const std::string& file, const RobotModel& robot) {
   const int dof = robot.dof();
   // Optional: the robot the file was made for (its URDF <robot name>); another robot is bad input.
   if (root.has("robot") && root["robot"].as_string() != robot.name)
-    root["robot"].fail("the tasks are for robot '" + root["robot"].as_string() + "', not '" + robot.name + "'");
+    root["robot"].fail("the tasks are for robot '" + root["robot"].as_string() + "', not '" + robot.name +
+                       "'");
   YamlField jf = root["joints"];
   std::vector<int> order;
   for (std::size_t i = 0; i < jf.size(); ++i) {

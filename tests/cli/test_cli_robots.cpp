@@ -19,8 +19,8 @@ struct Output {
 Output knotspan_cli(const std::string& args) {
   // Runs in a scratch folder (plan writes renders/... there); scenes/ and models/ resolve through a link.
   const std::string dir = knotspan::test::temp_dir("cli_robots");
-  const std::string cmd = "cd " + dir + " && ln -sfn " + knotspan::test::source_path("scenes") + " scenes && " +
-                          knotspan::test::binary_path("apps/knotspan") + " " + args + " 2>&1";
+  const std::string cmd = "cd " + dir + " && ln -sfn " + knotspan::test::source_path("scenes") +
+                          " scenes && " + knotspan::test::binary_path("apps/knotspan") + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   Output r;
   std::array<char, 4096> buf;
@@ -53,7 +53,8 @@ TEST(CliRobots, TaskFileForAnotherRobotIsBadInput) {
 
 TEST(CliRobots, SevenJointPandaPlans) {
   Output r = knotspan_cli(
-      "plan --robot panda --scene scenes/tabletop.yaml --tasks scenes/tabletop_tasks_panda.yaml --task 0 --json");
+      "plan --robot panda --scene scenes/tabletop.yaml --tasks scenes/tabletop_tasks_panda.yaml --task 0 "
+      "--json");
   EXPECT_EQ(r.code, 0) << r.text;
   EXPECT_NE(r.text.find("\"success\": true"), std::string::npos) << r.text;
 }

@@ -1,14 +1,18 @@
 // Every shipped robot (models/*.urdf): loads, agrees with MuJoCo (FK 1e-9, RNEA 1e-6), reads back the limits
-// its sources publish, and has the datasheet reach; the Panda's FK also matches its published modified-DH table
-// and the UR arms' FK matches Universal Robots' standard-DH table (both computed independently here).
+// its sources publish, and has the datasheet reach; the Panda's FK also matches its published modified-DH
+// table and the UR arms' FK matches Universal Robots' standard-DH table (both computed independently here).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <random>
 
+#include "planner/robot/collision.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
+#include "planner/scene/scene.hpp"
+#include "planner/scene/tasks.hpp"
+#include "planner/util/errors.hpp"
 #include "robot/mujoco_fixture.hpp"
 
 namespace knotspan {
@@ -21,11 +25,13 @@ struct Expected {
   const char* name;
   int dof;
   std::vector<double> lower, upper, velocity, acceleration, effort;
-  double reach_m;        // datasheet reach
-  double reach_tol;      // relative tolerance of the reach check (see ReachMatchesDatasheet)
+  double reach_m;    // datasheet reach
+  double reach_tol;  // relative tolerance of the reach check (see ReachMatchesDatasheet)
 };
 
-std::vector<double> rep(int n, double v) { return std::vector<double>(n, v); }
+std::vector<double> rep(int n, double v) {
+  return std::vector<double>(n, v);
+}
 
 // UR: position +-2 pi, elbow +-pi; velocity from the e-Series datasheets; effort per joint size (UR's "Max.
 // joint torques"); acceleration 13.96 / pi x velocity (side files). Panda: Franka's published joint limits.
@@ -38,27 +44,58 @@ const std::vector<Expected>& expected() {
       return v;
     };
     std::vector<Expected> v;
-    v.push_back({"ur3e", 6, ur_lo, ur_hi, {kPi, kPi, kPi, p2, p2, p2}, acc({kPi, kPi, kPi, p2, p2, p2}),
-                 {56, 56, 28, 12, 12, 12}, 0.500, 0.02});
-    v.push_back({"ur5e", 6, ur_lo, ur_hi, rep(6, kPi), rep(6, 13.96), {150, 150, 150, 28, 28, 28}, 0.850, 0.02});
-    v.push_back({"ur10e", 6, ur_lo, ur_hi, {v120, v120, kPi, kPi, kPi, kPi},
-                 acc({v120, v120, kPi, kPi, kPi, kPi}), {330, 330, 150, 56, 56, 56}, 1.300, 0.07});
-    v.push_back({"ur16e", 6, ur_lo, ur_hi, {v120, v120, kPi, kPi, kPi, kPi},
-                 acc({v120, v120, kPi, kPi, kPi, kPi}), {330, 330, 150, 56, 56, 56}, 0.900, 0.02});
-    v.push_back({"panda", 7, {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973},
+    v.push_back({"ur3e",
+                 6,
+                 ur_lo,
+                 ur_hi,
+                 {kPi, kPi, kPi, p2, p2, p2},
+                 acc({kPi, kPi, kPi, p2, p2, p2}),
+                 {56, 56, 28, 12, 12, 12},
+                 0.500,
+                 0.02});
+    v.push_back(
+        {"ur5e", 6, ur_lo, ur_hi, rep(6, kPi), rep(6, 13.96), {150, 150, 150, 28, 28, 28}, 0.850, 0.02});
+    v.push_back({"ur10e",
+                 6,
+                 ur_lo,
+                 ur_hi,
+                 {v120, v120, kPi, kPi, kPi, kPi},
+                 acc({v120, v120, kPi, kPi, kPi, kPi}),
+                 {330, 330, 150, 56, 56, 56},
+                 1.300,
+                 0.07});
+    v.push_back({"ur16e",
+                 6,
+                 ur_lo,
+                 ur_hi,
+                 {v120, v120, kPi, kPi, kPi, kPi},
+                 acc({v120, v120, kPi, kPi, kPi, kPi}),
+                 {330, 330, 150, 56, 56, 56},
+                 0.900,
+                 0.02});
+    v.push_back({"panda",
+                 7,
+                 {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973},
                  {2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973},
-                 {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61}, {15, 7.5, 10, 12.5, 15, 20, 20},
-                 {87, 87, 87, 87, 12, 12, 12}, 0.855, 0.05});
+                 {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61},
+                 {15, 7.5, 10, 12.5, 15, 20, 20},
+                 {87, 87, 87, 87, 12, 12, 12},
+                 0.855,
+                 0.05});
     return v;
   }();
   return e;
 }
 
-std::string urdf_of(const std::string& name) { return test::source_path("models/" + name + ".urdf"); }
+std::string urdf_of(const std::string& name) {
+  return test::source_path("models/" + name + ".urdf");
+}
 
 class RobotFamily : public ::testing::TestWithParam<Expected> {};
 
-std::string param_name(const ::testing::TestParamInfo<Expected>& info) { return info.param.name; }
+std::string param_name(const ::testing::TestParamInfo<Expected>& info) {
+  return info.param.name;
+}
 
 TEST(RobotFamilyList, EveryShippedUrdfIsCovered) {
   std::vector<std::string> shipped;
@@ -168,8 +205,8 @@ TEST_P(RobotFamily, RneaEqualsMjInverse) {
 // Datasheet reach. UR: the horizontal distance from the base axis to tool0 with every joint at 0 (the arm
 // stretched out horizontally). The UR5e, UR3e and UR16e match within 2 % (0.04 %, 1.7 %, 1.4 %); the UR10e's
 // published 1300 mm is 6.2 % more than its published DH lengths give (1219 mm: a2 + a3 = 1184 mm plus the
-// d4 + d6 offset), so its tolerance is 7 %. Panda: its zero pose is upright, so the reach is the distance from
-// the shoulder (joint-2 centre) to the flange with the arm stretched (q4 and q6 at the limits nearest to
+// d4 + d6 offset), so its tolerance is 7 %. Panda: its zero pose is upright, so the reach is the distance
+// from the shoulder (joint-2 centre) to the flange with the arm stretched (q4 and q6 at the limits nearest to
 // straight, q6 swept): 844 mm, 855 mm published, within 5 %.
 TEST_P(RobotFamily, ReachMatchesDatasheet) {
   const Expected& e = GetParam();
@@ -221,7 +258,8 @@ TEST(PandaKinematics, FlangeMatchesThePublishedModifiedDhTable) {
   for (int trial = 0; trial < 500; ++trial) {
     JointVector q = random_q(r, rng);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    for (int i = 0; i < 8; ++i) T = T * rot_x(alpha[i]) * trans(a[i], 0, 0) * rot_z(i < 7 ? q[i] : 0.0) * trans(0, 0, d[i]);
+    for (int i = 0; i < 8; ++i)
+      T = T * rot_x(alpha[i]) * trans(a[i], 0, 0) * rot_z(i < 7 ? q[i] : 0.0) * trans(0, 0, d[i]);
     FrameState fs;
     forward_kinematics(r, q.data(), fs);
     const Eigen::Isometry3d P = link_pose(r, fs, flange);
@@ -259,7 +297,8 @@ TEST(UrKinematics, Tool0MatchesThePublishedStandardDhTable) {
     for (int trial = 0; trial < 300; ++trial) {
       JointVector q = random_q(r, rng);
       Eigen::Isometry3d T = rot_z(kPi);
-      for (int i = 0; i < 6; ++i) T = T * rot_z(q[i]) * trans(0, 0, d[i]) * trans(a[i], 0, 0) * rot_x(alpha[i]);
+      for (int i = 0; i < 6; ++i)
+        T = T * rot_z(q[i]) * trans(0, 0, d[i]) * trans(a[i], 0, 0) * rot_x(alpha[i]);
       FrameState fs;
       forward_kinematics(r, q.data(), fs);
       const Eigen::Isometry3d P = link_pose(r, fs, tool0);
@@ -274,11 +313,8 @@ TEST(UrKinematics, Tool0MatchesThePublishedStandardDhTable) {
 }  // namespace
 }  // namespace knotspan
 
-// ---- The shipped task sets: scenes/<scene>_tasks_<robot>.yaml ------------------------------------------------
-#include "planner/robot/collision.hpp"
-#include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
-#include "planner/util/errors.hpp"
+// ---- The shipped task sets: scenes/<scene>_tasks_<robot>.yaml
+// ------------------------------------------------
 
 namespace knotspan {
 namespace {
