@@ -91,6 +91,11 @@ Bounds scene_bounds(const RobotModel& robot, const Scene& scene) {
       b.add(o.box.center, o.box.rotation.cwiseAbs() * o.box.half_extents);
     } else if (o.kind == ObstacleKind::kSphere) {
       b.add(o.sphere.center, Eigen::Vector3d::Constant(o.sphere.radius));
+    } else if (o.kind == ObstacleKind::kCylinder) {
+      const Cylinder& c = o.cylinder;
+      const Eigen::Vector3d axis = c.half_length * c.axis;
+      b.add(c.center + axis, Eigen::Vector3d::Constant(c.radius));
+      b.add(c.center - axis, Eigen::Vector3d::Constant(c.radius));
     } else {
       b.add(o.capsule.a, Eigen::Vector3d::Constant(o.capsule.radius));
       b.add(o.capsule.b, Eigen::Vector3d::Constant(o.capsule.radius));
@@ -187,6 +192,13 @@ void add_obstacles(XMLElement* world, const Scene& scene, const SimOptions& opti
       g->SetAttribute("size", vec(o.box.half_extents).c_str());
     } else if (o.kind == ObstacleKind::kSphere) {
       set_capsule(g, o.sphere.center, o.sphere.center, o.sphere.radius);
+    } else if (o.kind == ObstacleKind::kCylinder) {
+      const Cylinder& c = o.cylinder;
+      g->SetAttribute("type", "cylinder");
+      g->SetAttribute(
+          "fromto",
+          (vec(c.center - c.half_length * c.axis) + " " + vec(c.center + c.half_length * c.axis)).c_str());
+      g->SetAttribute("size", format_number(c.radius).c_str());
     } else {
       set_capsule(g, o.capsule.a, o.capsule.b, o.capsule.radius);
     }

@@ -6,6 +6,8 @@
 //   capsule-capsule: |closest points of the two segments| - r1 - r2
 //   capsule-sphere:  |closest point of the segment to the centre| - r1 - r2
 //   capsule-box:     min over the segment of the point-box signed distance, minus r
+//   capsule-cylinder: min over the segment of the point-cylinder signed distance, minus r
+//   (cylinder_distance.cpp)
 // The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
 // convention), which is continuous across contact and has the right sign; it is not the minimum separating
 // translation.
@@ -34,10 +36,17 @@ SegmentClosest closest_segment_segment(const Eigen::Vector3d& p0, const Eigen::V
 DistanceResult distance(const Capsule& a, const Capsule& b);
 DistanceResult distance(const Capsule& a, const Sphere& b);
 DistanceResult distance(const Capsule& a, const Box& b);
+DistanceResult distance(const Capsule& a, const Cylinder& b);
 
 // Distance-only variants for the hot path (same values, no witnesses).
 double distance_value(const Capsule& a, const Capsule& b);
 double distance_value(const Capsule& a, const Sphere& b);
 double distance_value(const Capsule& a, const Box& b);
+double distance_value(const Capsule& a, const Cylinder& b);
+
+// Signed distance of a point to a solid cylinder (exact, closed form), with the nearest surface point and the
+// outward unit normal there when wanted.
+double point_cylinder_distance(const Eigen::Vector3d& p, const Cylinder& c,
+                               Eigen::Vector3d* surface = nullptr, Eigen::Vector3d* normal = nullptr);
 
 }  // namespace knotspan

@@ -2,6 +2,7 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
@@ -62,6 +63,15 @@ FclShape to_fcl(const Box& b) {
   return s;
 }
 
+// fcl::Cylinderd is centred on its origin along local z and takes the full length.
+FclShape to_fcl(const Cylinder& c) {
+  FclShape s;
+  s.geometry = std::make_shared<fcl::Cylinderd>(c.radius, 2.0 * c.half_length);
+  s.pose.linear() = frame_with_z(c.axis.normalized());
+  s.pose.translation() = c.center;
+  return s;
+}
+
 fcl::DistanceResultd fcl_query(const FclShape& a, const FclShape& b, bool signed_distance) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
@@ -116,6 +126,9 @@ DistanceResult fcl_distance(const Capsule& a, const Sphere& b) {
 DistanceResult fcl_distance(const Capsule& a, const Box& b) {
   return run_distance(to_fcl(a), to_fcl(b));
 }
+DistanceResult fcl_distance(const Capsule& a, const Cylinder& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
 
 bool fcl_collide(const Capsule& a, const Capsule& b) {
   return run_collide(to_fcl(a), to_fcl(b));
@@ -124,6 +137,9 @@ bool fcl_collide(const Capsule& a, const Sphere& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 bool fcl_collide(const Capsule& a, const Box& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Capsule& a, const Cylinder& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 

@@ -13,10 +13,12 @@ namespace knotspan {
 DistanceResult fcl_distance(const Capsule& a, const Capsule& b);
 DistanceResult fcl_distance(const Capsule& a, const Sphere& b);
 DistanceResult fcl_distance(const Capsule& a, const Box& b);
+DistanceResult fcl_distance(const Capsule& a, const Cylinder& b);
 
 // fcl::collide: true when the shapes overlap (touching counts as FCL decides).
 bool fcl_collide(const Capsule& a, const Capsule& b);
 bool fcl_collide(const Capsule& a, const Sphere& b);
 bool fcl_collide(const Capsule& a, const Box& b);
+bool fcl_collide(const Capsule& a, const Cylinder& b);
 
 }  // namespace knotspan

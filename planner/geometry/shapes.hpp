@@ -23,4 +23,12 @@ struct Box {
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
 };
 
+// Solid circular cylinder: axis through `center` along the unit `axis`, flat caps at +-half_length.
+struct Cylinder {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double radius = 0.0;
+  double half_length = 0.0;
+};
+
 }  // namespace knotspan

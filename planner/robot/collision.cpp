@@ -1,5 +1,6 @@
 #include "planner/robot/collision.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "planner/geometry/fcl_distance.hpp"
@@ -28,6 +29,8 @@ double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend ba
         return fcl_distance(c, o.sphere).distance;
       case ObstacleKind::kCapsule:
         return fcl_distance(c, o.capsule).distance;
+      case ObstacleKind::kCylinder:
+        return fcl_distance(c, o.cylinder).distance;
     }
   }
   switch (o.kind) {
@@ -37,6 +40,8 @@ double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend ba
       return distance_value(c, o.sphere);
     case ObstacleKind::kCapsule:
       return distance_value(c, o.capsule);
+    case ObstacleKind::kCylinder:
+      return distance_value(c, o.cylinder);
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -47,6 +52,8 @@ DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
       return distance(c, o.box);
     case ObstacleKind::kSphere:
       return distance(c, o.sphere);
+    case ObstacleKind::kCylinder:
+      return distance(c, o.cylinder);
     case ObstacleKind::kCapsule:
       break;
   }
@@ -65,6 +72,8 @@ double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, do
     }
     case ObstacleKind::kSphere:
       return (centre - o.sphere.center).norm() - o.sphere.radius - reach;
+    case ObstacleKind::kCylinder:  // signed, so it stays a lower bound (and 1-Lipschitz) inside too
+      return point_cylinder_distance(centre, o.cylinder) - reach;
     case ObstacleKind::kCapsule:
       break;
   }

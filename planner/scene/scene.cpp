@@ -1,5 +1,6 @@
 #include "planner/scene/scene.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -16,6 +17,8 @@ const char* kind_name(ObstacleKind k) {
       return "sphere";
     case ObstacleKind::kCapsule:
       return "capsule";
+    case ObstacleKind::kCylinder:
+      return "cylinder";
   }
   return "?";
 }
@@ -33,6 +36,10 @@ void update_bound(Obstacle& o) {
     case ObstacleKind::kCapsule:
       o.bound_center = 0.5 * (o.capsule.a + o.capsule.b);
       o.bound_radius = 0.5 * (o.capsule.b - o.capsule.a).norm() + o.capsule.radius;
+      break;
+    case ObstacleKind::kCylinder:
+      o.bound_center = o.cylinder.center;
+      o.bound_radius = std::hypot(o.cylinder.radius, o.cylinder.half_length);
       break;
   }
 }
@@ -94,8 +101,22 @@ Scene Scene::load(const std::string& file) {
       o.capsule.a = f["p1"].as_vec3();
       o.capsule.b = f["p2"].as_vec3();
       o.capsule.radius = non_negative(f["radius"]);
+    } else if (type == "cylinder") {
+      o.kind = ObstacleKind::kCylinder;
+      o.cylinder.center = f["center"].as_vec3();
+      o.cylinder.radius = non_negative(f["radius"]);
+      o.cylinder.half_length = 0.5 * non_negative(f["length"]);
+      // The axis directly, or a rotation whose third column it is (MuJoCo's and URDF's convention).
+      if (f.has("axis") == f.has("rotation")) f.fail("a cylinder needs exactly one of 'axis' and 'rotation'");
+      if (f.has("axis")) {
+        const Eigen::Vector3d axis = f["axis"].as_vec3();
+        if (!(axis.norm() > 1e-9)) f["axis"].fail("must not be zero");
+        o.cylinder.axis = axis.normalized();
+      } else {
+        o.cylinder.axis = f["rotation"].as_rotation().col(2);
+      }
     } else {
-      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere or capsule)");
+      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule or cylinder)");
     }
     update_bound(o);
     scene.obstacles.push_back(o);

@@ -8,7 +8,7 @@
 
 namespace knotspan {
 
-enum class ObstacleKind { kBox, kSphere, kCapsule };
+enum class ObstacleKind { kBox, kSphere, kCapsule, kCylinder };
 
 struct Obstacle {
   std::string name;
@@ -16,6 +16,7 @@ struct Obstacle {
   Box box;
   Sphere sphere;
   Capsule capsule;
+  Cylinder cylinder;
   // Bounding sphere for the broad phase.
   Eigen::Vector3d bound_center = Eigen::Vector3d::Zero();
   double bound_radius = 0.0;

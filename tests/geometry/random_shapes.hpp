@@ -47,6 +47,16 @@ class ShapeSampler {
     return b;
   }
 
+  // Includes flat discs and long rods.
+  Cylinder cylinder(double half_range) {
+    Cylinder c;
+    c.center = point(half_range);
+    c.axis = rotation().col(2);
+    c.radius = chance(0.1) ? 0.005 : uniform(0.01, 0.4);
+    c.half_length = chance(0.1) ? 0.002 : uniform(0.01, 0.5);
+    return c;
+  }
+
   // Moves b so its reference point lands within `spread` of a random point on a's axis: near-contact
   // and overlapping pairs are rare under independent sampling.
   Eigen::Vector3d near(const Capsule& a, double spread) {
@@ -59,6 +69,7 @@ class ShapeSampler {
   }
   void place_near(const Capsule& a, Sphere* b, double spread) { b->center = near(a, spread); }
   void place_near(const Capsule& a, Box* b, double spread) { b->center = near(a, spread); }
+  void place_near(const Capsule& a, Cylinder* b, double spread) { b->center = near(a, spread); }
 
  private:
   std::mt19937 rng_;

@@ -197,3 +197,46 @@ TEST_F(BrokenFile, TaskUnknownJoint) {
 
 }  // namespace
 }  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+class CylinderScene : public BrokenFile {};
+
+TEST_F(CylinderScene, ReadsAxisOrRotationRadiusAndLength) {
+  auto f = write(
+      "c.yaml",
+      "obstacles:\n"
+      "  - {name: can, type: cylinder, center: [1, 2, 3], axis: [0, 0, 2], radius: 0.04, length: 0.12}\n"
+      "  - {name: pipe, type: cylinder, center: [0, 0, 1], radius: 0.1, length: 1.0,\n"
+      "     rotation: [[1, 0, 0], [0, 0, -1], [0, 1, 0]]}\n");
+  const Scene s = Scene::load(f);
+  ASSERT_EQ(s.obstacles.size(), 2u);
+  const Cylinder& can = s.obstacles[0].cylinder;
+  EXPECT_EQ(s.obstacles[0].kind, ObstacleKind::kCylinder);
+  EXPECT_EQ(std::string(kind_name(s.obstacles[0].kind)), "cylinder");
+  EXPECT_LT((can.axis - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(can.half_length, 0.06);
+  EXPECT_DOUBLE_EQ(can.radius, 0.04);
+  // The rotation's third column is the axis: here the world -y.
+  EXPECT_LT((s.obstacles[1].cylinder.axis - Eigen::Vector3d(0, -1, 0)).norm(), 1e-15);
+  EXPECT_NEAR(s.obstacles[1].bound_radius, std::hypot(0.1, 0.5), 1e-15);
+}
+TEST_F(CylinderScene, NeedsExactlyOneOfAxisAndRotation) {
+  auto f =
+      write("c.yaml", "obstacles:\n  - {name: c, type: cylinder, center: [0, 0, 0], radius: 1, length: 1}\n");
+  expect_error([&] { Scene::load(f); }, "obstacles[0]", "exactly one of 'axis' and 'rotation'");
+}
+TEST_F(CylinderScene, RejectsZeroAxisAndNegativeSizes) {
+  auto f = write("c.yaml",
+                 "obstacles:\n  - {name: c, type: cylinder, center: [0, 0, 0], axis: [0, 0, 0], radius: 1, "
+                 "length: 1}\n");
+  expect_error([&] { Scene::load(f); }, "obstacles[0].axis", "must not be zero");
+  f = write("c.yaml",
+            "obstacles:\n  - {name: c, type: cylinder, center: [0, 0, 0], axis: [0, 0, 1], radius: 1, "
+            "length: -1}\n");
+  expect_error([&] { Scene::load(f); }, "obstacles[0].length", "negative");
+}
+
+}  // namespace
+}  // namespace knotspan
