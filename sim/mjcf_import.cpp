@@ -62,6 +62,46 @@ std::string temp_xml_path() {
       .string();
 }
 
+// Removes the file when the import is done, however it ends.
+struct TempFile {
+  std::string path;
+  ~TempFile() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
+// The URDF text with the compiler options the sim needs, whatever the URDF's own <mujoco> element says:
+// static links stay bodies (the collision shapes and the TCP site hang on them by link name), visuals stay
+// (they are what the renderer shows), no inertia is invented for massless frames (the planner has none),
+// and angles are radians as in URDF. Meshes stay where the URDF's folder puts them, since the copy is read
+// from the temporary folder.
+std::string with_sim_compiler_options(const std::string& urdf_path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(urdf_path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw SimError("MuJoCo cannot import " + urdf_path + ": " + doc.ErrorStr());
+  tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
+  if (!robot) throw SimError("MuJoCo cannot import " + urdf_path + ": no <robot> element");
+  tinyxml2::XMLElement* mujoco = robot->FirstChildElement("mujoco");
+  if (!mujoco) mujoco = robot->InsertNewChildElement("mujoco");
+  tinyxml2::XMLElement* compiler = mujoco->FirstChildElement("compiler");
+  if (!compiler) compiler = mujoco->InsertNewChildElement("compiler");
+  compiler->SetAttribute("angle", "radian");
+  compiler->SetAttribute("fusestatic", "false");
+  compiler->SetAttribute("discardvisual", "false");
+  compiler->SetAttribute("inertiafromgeom", "false");
+  compiler->SetAttribute("strippath", "false");
+  const std::filesystem::path folder = std::filesystem::absolute(urdf_path).parent_path();
+  const char* meshdir = compiler->Attribute("meshdir");
+  const std::filesystem::path mesh_folder = meshdir && std::filesystem::path(meshdir).is_absolute()
+                                                ? std::filesystem::path(meshdir)
+                                                : folder / (meshdir ? meshdir : "");
+  compiler->SetAttribute("meshdir", mesh_folder.lexically_normal().string().c_str());
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
 }  // namespace
 
 std::mutex& mujoco_compiler_mutex() {
@@ -85,7 +125,13 @@ std::string import_urdf_as_mjcf(const std::string& urdf_path) {
   {
     std::lock_guard<std::mutex> lock(mujoco_compiler_mutex());
     char error[1000] = "";
-    model.reset(mj_loadXML(urdf_path.c_str(), nullptr, error, sizeof(error)));
+    TempFile copy{temp_xml_path()};
+    {
+      std::ofstream out(copy.path);
+      out << with_sim_compiler_options(urdf_path);
+      if (!out) throw SimError("cannot write the URDF copy " + copy.path);
+    }
+    model.reset(mj_loadXML(copy.path.c_str(), nullptr, error, sizeof(error)));
     if (!model) throw SimError("MuJoCo cannot import " + urdf_path + ": " + error);
     const std::string path = temp_xml_path();
     const int saved = mj_saveLastXML(path.c_str(), model.get(), error, sizeof(error));

@@ -7,7 +7,10 @@ namespace knotspan {
 
 // The MJCF MuJoCo writes for the URDF, with every body pos/quat, joint pos/axis/range and inertial
 // pos/quat/mass/diaginertia replaced by the compiled model's values printed with 17 significant digits
-// (MuJoCo's writer keeps 6). Throws SimError with MuJoCo's message when the import fails.
+// (MuJoCo's writer keeps 6). The URDF's own <mujoco><compiler/> element is not needed: MuJoCo reads a copy
+// with knotspan's compiler options set (fusestatic, discardvisual, inertiafromgeom false; strippath false;
+// radians; meshdir resolved against the URDF's folder). Throws SimError with MuJoCo's message when the
+// import fails.
 std::string import_urdf_as_mjcf(const std::string& urdf_path);
 
 // MuJoCo's XML compiler remembers the last model it compiled in a process-wide global (mj_saveLastXML

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "planner/robot/dynamics.hpp"
@@ -161,6 +162,39 @@ TEST(SimModel, WrittenXmlReloadsToTheSameModel) {
   EXPECT_GE(mj_name2id(m, mjOBJ_CAMERA, "overview"), 0);
   mj_deleteModel(m);
   std::filesystem::remove_all(dir);
+}
+
+// models/ur5e.urdf with its <mujoco> element replaced by `element` (empty: none), beside copies of its side
+// file and SRDF, so RobotModel::load finds them.
+std::string ur5e_urdf_with_mujoco_element(const std::string& element) {
+  const std::string dir = test::temp_dir("sim_urdf");
+  for (const char* f : {"ur5e.collision.yaml", "ur5e.srdf"})
+    std::filesystem::copy_file(test::source_path(std::string("models/") + f), dir + "/" + f);
+  std::ifstream in(test::source_path("models/ur5e.urdf"));
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto a = text.find("<mujoco>", text.find("<robot")), b = text.find("</mujoco>");
+  EXPECT_NE(a, std::string::npos);
+  text.replace(a, b + std::string("</mujoco>").size() - a, element);
+  std::ofstream(dir + "/ur5e.urdf") << text;
+  return dir + "/ur5e.urdf";
+}
+
+TEST(SimModel, UrdfWithoutOrWithContraryMujocoCompilerElementBuildsTheSameModel) {
+  for (const std::string& element :
+       {std::string(""), std::string("<mujoco><compiler fusestatic=\"true\" discardvisual=\"true\" "
+                                     "angle=\"degree\"/></mujoco>")}) {
+    RobotModel robot = RobotModel::load(ur5e_urdf_with_mujoco_element(element));
+    SimModel s = SimModel::build(robot, test::kitchen().scene);
+    const mjModel* m = s.model();
+    EXPECT_EQ(m->nbody, sim().model()->nbody) << element;
+    EXPECT_EQ(m->ngeom, sim().model()->ngeom) << element;
+    for (int j = 0; j < m->njnt; ++j) {
+      EXPECT_NEAR(m->jnt_range[2 * j], sim().model()->jnt_range[2 * j], 1e-12) << element;
+      EXPECT_NEAR(m->jnt_range[2 * j + 1], sim().model()->jnt_range[2 * j + 1], 1e-12) << element;
+    }
+    for (int i = 0; i < m->nbody; ++i)
+      EXPECT_NEAR(m->body_mass[i], sim().model()->body_mass[i], 1e-12) << element;
+  }
 }
 
 TEST(SimModel, RejectsTimestepAboveTwoMilliseconds) {
