@@ -1,6 +1,7 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "planner/robot/collision.hpp"
@@ -13,19 +14,68 @@ std::string default_path(const std::string& relative) {
 }
 
 void ModelArgs::add(CLI::App& app) {
-  app.add_option("--robot", robot, "robot URDF (side file <stem>.collision.yaml next to it)")
-      ->capture_default_str();
+  app.add_option("--robot", robot,
+                 "robot URDF, side file <stem>.collision.yaml next to it (default: the robot the scene "
+                 "names, else models/ur5e.urdf)");
   app.add_option("--side", side, "robot side file (capsules, acceleration and TCP limits)");
   app.add_option("--srdf", srdf, "SRDF with the self-collision filter (default: named by the side file)");
-  app.add_option("--scene", scene, "scene YAML")->capture_default_str();
+  app.add_option("--scene", scene, "scene YAML (default: scenes/kitchen.yaml)");
 }
 
-World load_world(const ModelArgs& a) {
+namespace {
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  const bool same = std::filesystem::equivalent(a, b, ec);
+  return ec ? std::filesystem::absolute(a).lexically_normal() ==
+                  std::filesystem::absolute(b).lexically_normal()
+            : same;
+}
+
+}  // namespace
+
+World load_world(const ModelArgs& a, const std::string& given_by) {
   World w;
-  w.scene = Scene::load(a.scene);
-  w.robot = RobotModel::load(RobotFiles{a.robot, a.side, a.srdf});
+  const std::string scene_file = a.scene.empty() ? default_path("scenes/kitchen.yaml") : a.scene;
+  w.scene = Scene::load(scene_file);
+  w.scene_origin = a.scene.empty() ? "default scene" : given_by.empty() ? "--scene" : given_by;
+  RobotFiles files{a.robot, a.side, a.srdf};
+  const Scene& s = w.scene;
+  if (!a.robot.empty()) {
+    if (!s.robot_urdf.empty() && !same_file(a.robot, s.robot_urdf))
+      throw_input_error(
+          scene_file, "robot.urdf",
+          "names robot " + s.robot_urdf + " but the robot given is " + a.robot + " (drop one of them)");
+    w.robot_origin = given_by.empty() ? "--robot" : given_by;
+  } else if (!s.robot_urdf.empty()) {
+    files.urdf = s.robot_urdf;
+    if (files.side.empty()) files.side = s.robot_side;
+    if (files.srdf.empty()) files.srdf = s.robot_srdf;
+    w.robot_origin = "robot named by the scene file " + scene_file;
+  } else {
+    files.urdf = default_path("models/ur5e.urdf");
+    w.robot_origin = "default robot";
+  }
+  if (a.robot.empty() && (!a.side.empty() || !a.srdf.empty()))
+    w.robot_origin += given_by.empty() ? ", --side/--srdf" : ", " + given_by;
+  w.robot = RobotModel::load(files);
   w.robot.base_pose = w.scene.base_pose;
   return w;
+}
+
+std::string robot_files_text(const RobotModel& r) {
+  return "urdf " + r.files.urdf + ", side " + r.files.side + ", srdf " +
+         (r.files.srdf.empty() ? std::string("none") : r.files.srdf);
+}
+
+nlohmann::json world_json(const World& w) {
+  const RobotFiles& f = w.robot.files;
+  return {{"robot",
+           {{"urdf", f.urdf},
+            {"side", f.side},
+            {"srdf", f.srdf.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.srdf)},
+            {"origin", w.robot_origin}}},
+          {"scene", {{"path", w.scene.file}, {"origin", w.scene_origin}}}};
 }
 
 void TaskArgs::add(CLI::App& app) {

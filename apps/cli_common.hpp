@@ -1,6 +1,7 @@
 #pragma once
 // What every subcommand shares: loading the robot, scene and task from the command line, and output helpers.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "planner/problem/problem_options.hpp"
@@ -14,19 +15,28 @@ namespace knotspan::cli {
 // Default data files ship with the source tree; the build records where it is.
 std::string default_path(const std::string& relative);
 
+// Empty means "not given": load_world resolves the defaults, so a command can tell what the user chose.
 struct ModelArgs {
-  std::string robot = default_path("models/ur5e.urdf");
-  std::string side, srdf;
-  std::string scene = default_path("scenes/kitchen.yaml");
+  std::string robot, side, srdf, scene;
   void add(CLI::App& app);
+  bool robot_given() const { return !robot.empty() || !side.empty() || !srdf.empty(); }
 };
 
 struct World {
-  RobotModel robot;
+  RobotModel robot;  // robot.files: the URDF, side file and SRDF actually loaded
   Scene scene;
+  std::string robot_origin, scene_origin;  // why these files, e.g. "robot named by the scene file"
 };
-// Loads both and stands the robot on the scene's base pose.
-World load_world(const ModelArgs& args);
+// The scene is --scene or scenes/kitchen.yaml. The robot is --robot if given, else the robot the scene
+// names, else models/ur5e.urdf; --side/--srdf override the side file and SRDF of whichever it is. A --robot
+// that is not the robot the scene names is bad input naming both. `given_by` describes explicit paths in
+// World's origins (default: the command-line flags). Stands the robot on the scene's base pose.
+World load_world(const ModelArgs& args, const std::string& given_by = "");
+
+// "urdf <path>, side <path>, srdf <path or none>" of a loaded robot.
+std::string robot_files_text(const RobotModel& robot);
+// The robot and scene files a command ran with, for --json summaries.
+nlohmann::json world_json(const World& world);
 
 struct TaskArgs {
   std::string tasks = default_path("scenes/kitchen_tasks.yaml");

@@ -1,5 +1,6 @@
 // `knotspan plan` (plan only) and `knotspan plan-and-verify` (plan, verify in MuJoCo, render).
 #include <cstdio>
+#include <memory>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -17,6 +18,7 @@ int report_plan(const PlanRun& run, const PlanArgs& a, const char* command, cons
   r.task_label = run.label;
   r.method = a.solver.method;
   r.plan = &run.plan;
+  r.world = &run.world;
   r.outputs = run.outputs;
   r.out_dir = run.out_dir;
   if (sim) {
@@ -52,13 +54,18 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
   pva->add(*pv);
   sim->add(*pv);
   pv->callback([pva, sim, &exit_code] {
-    auto run = run_plan(*pva);
+    sim->resolve(false);  // bad verifier options fail before planning
+    // The sim model is built before anything is written: a robot MuJoCo cannot take is bad input, and
+    // must not leave trajectory files behind.
+    std::unique_ptr<SimModel> model;
+    auto run = run_plan(*pva, [&](const World& w) {
+      model = std::make_unique<SimModel>(build_sim_model(w.robot, w.scene, *sim));
+    });
     if (!run->plan.success) {
       exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);
       return;
     }
-    SimOutcome outcome =
-        verify_and_render(run->world.robot, run->world.scene, run->plan.trajectory, run->out_dir, *sim);
+    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, run->out_dir, *sim);
     exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);
   });
 }

@@ -19,13 +19,16 @@ void PlanArgs::add(CLI::App& app) {
   app.add_option("--csv-rate", csv_rate_hz, "sampling rate of trajectory.csv (Hz)")->capture_default_str();
 }
 
-std::unique_ptr<PlanRun> run_plan(const PlanArgs& a) {
+std::unique_ptr<PlanRun> run_plan(const PlanArgs& a, const std::function<void(const World&)>& check_world) {
   auto run = std::make_unique<PlanRun>();
   const PlanOptions options = a.solver.resolve();
   if (!(a.csv_rate_hz > 0.0)) throw_input_error("", "--csv-rate", "must be positive");
   run->world = load_world(a.models);
+  // Hashed before planning: the record names the files as they were when the plan was made from them.
+  const ModelProvenance provenance = provenance_of(run->world.robot.files, run->world.scene.file);
   run->task = resolve_task(a.task, run->world.robot);
   check_collision_free(run->world.robot, run->world.scene, run->task);
+  if (check_world) check_world(run->world);
   run->problem = std::make_unique<TrajectoryProblem>(run->world.robot, run->world.scene, run->task.start,
                                                      run->task.goal, a.problem.resolve());
   const bool custom = !a.task.start.empty();
@@ -39,9 +42,13 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& a) {
   run->plan = plan(*run->problem, options);
   if (!run->plan.success) return run;
   std::filesystem::create_directories(run->out_dir);
-  TrajectoryRecord rec{
-      run->plan.trajectory, run->world.robot.joint_names(), run->task.start,       run->task.goal,
-      a.solver.method,      run->world.robot.files.urdf,    run->world.scene.file, run->label};
+  TrajectoryRecord rec{run->plan.trajectory,
+                       run->world.robot.joint_names(),
+                       run->task.start,
+                       run->task.goal,
+                       a.solver.method,
+                       provenance,
+                       run->label};
   const std::string json_path = run->out_dir + "/trajectory.json",
                     csv_path = run->out_dir + "/trajectory.csv";
   write_trajectory_json(json_path, rec, &run->plan);

@@ -1,6 +1,7 @@
 #pragma once
 // Planning as the commands do it: parse, load, check, plan, and write trajectory files only for a feasible
 // plan.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -30,7 +31,9 @@ struct PlanRun {
   std::vector<std::string> outputs;
 };
 
-// Throws InputError for bad input. Never writes anything unless the plan is feasible.
-std::unique_ptr<PlanRun> run_plan(const PlanArgs& args);
+// Throws InputError for bad input. Never writes anything unless the plan is feasible. `check_world` runs
+// on the loaded robot and scene before planning (e.g. to build the sim model); it may throw InputError.
+std::unique_ptr<PlanRun> run_plan(const PlanArgs& args,
+                                  const std::function<void(const World&)>& check_world = {});
 
 }  // namespace knotspan::cli

@@ -33,6 +33,11 @@ nlohmann::json plan_json(const Plan& p) {
 void print_human(const RunReport& r) {
   const Plan& p = *r.plan;
   std::printf("knotspan %s: %s, method %s\n", r.command.c_str(), r.task_label.c_str(), r.method.c_str());
+  if (r.world) {
+    std::printf("  robot            %s (%s)\n", robot_files_text(r.world->robot).c_str(),
+                r.world->robot_origin.c_str());
+    std::printf("  scene            %s (%s)\n", r.world->scene.file.c_str(), r.world->scene_origin.c_str());
+  }
   std::printf("  duration T       %.4f s\n", p.trajectory.duration);
   std::printf(
       "  compute time     %.4f s (constraints %.4f, gradients %.4f, solver %.4f), N_eval %ld, attempts %d\n",
@@ -62,6 +67,7 @@ void print_json(const RunReport& r) {
                       {"method", r.method},
                       {"plan", plan_json(*r.plan)},
                       {"outputs", r.outputs}};
+  if (r.world) j["models"] = world_json(*r.world);
   if (!r.verification.is_null()) j["verification"] = r.verification;
   std::printf("%s\n", j.dump(2).c_str());
 }

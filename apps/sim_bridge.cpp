@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "planner/util/errors.hpp"
@@ -19,6 +20,39 @@ void SimArgs::add(CLI::App& app) {
   app.add_option("--height", height, "video height (pixels)")->capture_default_str();
   app.add_option("--fps", fps, "video frame rate")->capture_default_str();
   app.add_flag("!--no-tcp-path", tcp_path, "do not draw the planned TCP path in the video");
+  app.add_flag("--no-plot", no_plot, "skip verify.png (gnuplot is most of the verification's wall time)");
+  app.add_option("--limit-tolerance", limit_tolerance,
+                 "relative tolerance on torque, position, velocity, acceleration and TCP speed limits "
+                 "(default 1e-3 for knotspan's plans, 1e-6 for --csv)");
+  app.add_option("--max-tcp-tracking-error", verify.max_tcp_tracking_error, "TCP tracking bound (m)")
+      ->capture_default_str();
+  app.add_option("--max-joint-tracking-error", verify.max_joint_tracking_error, "joint tracking bound (rad)")
+      ->capture_default_str();
+  app.add_option(
+         "--max-torque-model-error", verify.max_torque_model_error,
+         "bound on |tau_sim - tau_plan| per joint (N m): the PD feedback for the allowed tracking error")
+      ->capture_default_str();
+  app.add_option("--penetration-tolerance", verify.penetration_tolerance,
+                 "contacts deeper than this count as collisions (m)")
+      ->capture_default_str();
+}
+
+VerifyOptions SimArgs::resolve(bool foreign) const {
+  VerifyOptions o = verify;
+  o.limit_tolerance =
+      std::isnan(limit_tolerance) ? (foreign ? kForeignLimitTolerance : o.limit_tolerance) : limit_tolerance;
+  auto non_negative = [](double v, const char* flag) {
+    if (!(v >= 0.0) || !std::isfinite(v)) throw_input_error("", flag, "must be a finite number >= 0");
+  };
+  auto positive = [](double v, const char* flag) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw_input_error("", flag, "must be a finite number > 0");
+  };
+  non_negative(o.limit_tolerance, "--limit-tolerance");
+  non_negative(o.penetration_tolerance, "--penetration-tolerance");
+  positive(o.max_tcp_tracking_error, "--max-tcp-tracking-error");
+  positive(o.max_joint_tracking_error, "--max-joint-tracking-error");
+  positive(o.max_torque_model_error, "--max-torque-model-error");
+  return o;
 }
 
 namespace {
@@ -28,8 +62,8 @@ std::string headline(const VerifyReport& r) {
   os.precision(4);
   if (r.passed) {
     os << "PASSED in MuJoCo (max TCP tracking error " << r.max_tcp_tracking_error * 1e3
-       << " mm, max |tau_sim - tau_plan| " << r.max_torque_model_error << " N m, min contact distance "
-       << r.min_contact_distance * 1e3 << " mm)";
+       << " mm, max |tau_sim - tau_plan| " << r.max_torque_model_error << " N m (bound "
+       << r.torque_model_error_bound << "), min contact distance " << r.min_contact_distance * 1e3 << " mm)";
     return os.str();
   }
   os << "FAILED in MuJoCo: " << r.violations.size() << " violated check(s)";
@@ -45,28 +79,47 @@ std::string headline(const VerifyReport& r) {
 
 }  // namespace
 
-SimOutcome verify_and_render(const RobotModel& robot, const Scene& scene, const SplineTrajectory& traj,
-                             const std::string& out_dir, const SimArgs& args) {
+SimModel build_sim_model(const RobotModel& robot, const Scene& scene, const SimArgs& args) {
   if (!(args.timestep_s > 0.0 && args.timestep_s <= 0.002))
     throw_input_error("", "--timestep", "must be in (0, 0.002] s");
   SimOptions so;
   so.timestep = args.timestep_s;
-  std::fprintf(stderr, "knotspan: executing in MuJoCo at %.1f kHz ...\n", 1e-3 / args.timestep_s);
-  SimModel model = SimModel::build(robot, scene, so);
-  VerifyReport report = execute_and_verify(model, traj, out_dir);
+  try {
+    return SimModel::build(robot, scene, so);
+  } catch (const SimError& e) {
+    throw_input_error(robot.files.urdf, "", std::string("cannot build the MuJoCo model: ") + e.what());
+  }
+}
+
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const std::string& out_dir,
+                             const SimArgs& args, bool foreign, const std::vector<std::string>& notes) {
+  const VerifyOptions vo = args.resolve(foreign);
+  std::fprintf(stderr, "knotspan: executing in MuJoCo at %.1f kHz ...\n", 1e-3 / model.timestep());
+  VerifyReport report = verify(model, traj, ExecutionOptions{}, vo);
+  report.notes = notes;
+  std::filesystem::create_directories(out_dir);
   SimOutcome out;
+  out.outputs = {out_dir + "/model.xml", out_dir + "/verify.json", out_dir + "/verify.csv"};
+  model.write_xml(out.outputs[0]);
+  write_verify_json(report, out.outputs[1]);
+  write_verify_csv(report, out.outputs[2]);
+  if (!args.no_plot) {
+    out.outputs.push_back(out_dir + "/verify.png");
+    write_verify_plot(report, out.outputs.back());
+  }
   out.passed = report.passed;
   out.headline = headline(report);
-  out.outputs = {out_dir + "/model.xml", out_dir + "/verify.json", out_dir + "/verify.csv",
-                 out_dir + "/verify.png"};
   out.summary = {{"passed", report.passed},
                  {"violations", report.violations.size()},
                  {"max_tcp_speed", report.max_tcp_speed},
                  {"max_tcp_tracking_error_m", report.max_tcp_tracking_error},
                  {"max_torque_model_error", report.max_torque_model_error},
+                 {"torque_model_error_bound", report.torque_model_error_bound},
+                 {"limit_tolerance", report.limit_tolerance},
+                 {"notes", report.notes},
                  {"min_contact_distance_m", report.min_contact_distance},
                  {"goal_reached", report.execution.goal_reached},
-                 {"sim_wall_s", report.execution.wall_time}};
+                 {"physics_wall_s", report.execution.wall_time}};
   if (!args.no_video) {
     std::fprintf(stderr, "knotspan: rendering %dx%d at %.0f fps (OSMesa) ...\n", args.width, args.height,
                  args.fps);

@@ -1,23 +1,31 @@
 #pragma once
 // The commands' view of the simulator: execute + verify a trajectory, render it, and say what came out.
 #include <CLI/CLI.hpp>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/spline/trajectory.hpp"
+#include "planner/spline/joint_trajectory.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/verifier.hpp"
 
 namespace knotspan::cli {
 
 struct SimArgs {
-  bool no_video = false;
+  bool no_video = false, no_plot = false;
+  // Verifier bounds; limit_tolerance NaN = not given: 1e-3 for knotspan's plans, 1e-6 for foreign ones.
+  VerifyOptions verify;
+  double limit_tolerance = std::numeric_limits<double>::quiet_NaN();
   double timestep_s = 0.001;
   int width = 800, height = 450;
   double fps = 30.0;
   bool tcp_path = true;
   void add(CLI::App& app);
+  // The options the verifier runs with; `foreign`: a trajectory knotspan did not plan. Throws InputError.
+  VerifyOptions resolve(bool foreign) const;
 };
 
 struct SimOutcome {
@@ -27,7 +35,13 @@ struct SimOutcome {
   std::vector<std::string> outputs;
 };
 
-SimOutcome verify_and_render(const RobotModel& robot, const Scene& scene, const SplineTrajectory& traj,
-                             const std::string& out_dir, const SimArgs& args);
+// Builds the sim model (SimError -> InputError naming the robot: a model MuJoCo cannot build is bad input).
+SimModel build_sim_model(const RobotModel& robot, const Scene& scene, const SimArgs& args);
+
+// Executes and verifies, writes model.xml, verify.json, verify.csv, verify.png (unless --no-plot) and the
+// video (unless --no-video). `notes` go into verify.json and the summary.
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const std::string& out_dir,
+                             const SimArgs& args, bool foreign = false,
+                             const std::vector<std::string>& notes = {});
 
 }  // namespace knotspan::cli

@@ -2,7 +2,6 @@
 # Format: see scenes/README.md. Door rotations are proper rotations (the published ones were not).
 name: kitchen
 robot:
-  urdf: ../models/ur5e.urdf
   # Pose of the URDF root (base_link) in the world: the arm faces the cupboard and counter (paper Fig. 2).
   base:
     position: [-0.5, -0.3, 0.35]

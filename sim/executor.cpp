@@ -29,7 +29,7 @@ std::vector<std::string> warning_counts(const mjData* d) {
 
 }  // namespace
 
-ExecutionResult execute(const SimModel& sim, const SplineTrajectory& traj, const ExecutionOptions& options,
+ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const ExecutionOptions& options,
                         const StepObserver& observer) {
   install_mujoco_handlers();
   const RobotModel& robot = sim.robot();
@@ -37,7 +37,7 @@ ExecutionResult execute(const SimModel& sim, const SplineTrajectory& traj, const
   if (traj.dof() != n)
     throw SimError("trajectory has " + std::to_string(traj.dof()) + " joints, the sim model " +
                    std::to_string(n));
-  if (!(traj.duration > 0.0)) throw SimError("trajectory duration must be positive");
+  if (!(traj.duration_s() > 0.0)) throw SimError("trajectory duration must be positive");
   const mjModel* m = sim.model();
   SimData data(sim);
   mjData* d = data.get();
@@ -50,13 +50,13 @@ ExecutionResult execute(const SimModel& sim, const SplineTrajectory& traj, const
     v->setZero(n);
   JointVector q_goal(n), error(n), feedback(n);
   traj.evaluate(0.0, r.q_des.data(), r.qd_des.data(), nullptr);
-  traj.evaluate(traj.duration, q_goal.data(), nullptr, nullptr);
+  traj.evaluate(traj.duration_s(), q_goal.data(), nullptr, nullptr);
   for (int i = 0; i < n; ++i) {
     d->qpos[sim.qpos_address(i)] = r.q_des[i];
     d->qvel[sim.dof_address(i)] = r.qd_des[i];
   }
   const double dt = m->opt.timestep;
-  const int move_steps = static_cast<int>(std::ceil(traj.duration / dt - 1e-9));
+  const int move_steps = static_cast<int>(std::ceil(traj.duration_s() / dt - 1e-9));
   const int total_steps = move_steps + static_cast<int>(std::ceil(options.settle_time / dt - 1e-9));
   const double kp = options.bandwidth * options.bandwidth;
   const double kd = 2.0 * options.damping_ratio * options.bandwidth;

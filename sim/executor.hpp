@@ -1,6 +1,7 @@
 #pragma once
-// Runs a planned SplineTrajectory on the sim model under torque control, step by step at the physics rate,
-// then holds the goal for a settle time and checks that the goal state was reached.
+// Runs a trajectory (knotspan's spline or another planner's samples) on the sim model under torque control,
+// step by step at the physics rate, then holds the goal for a settle time and checks that the goal state was
+// reached.
 //
 // Controller, evaluated at every physics step from the measured state (q, qd) at time t:
 //   tau_ff  = rnea(q_d, qd_d, qdd_d)                                   (planner dynamics, desired state)
@@ -24,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/spline/trajectory.hpp"
+#include "planner/spline/joint_trajectory.hpp"
 #include "sim/sim_model.hpp"
 
 namespace knotspan {
@@ -61,14 +62,14 @@ struct ExecutionResult {
   JointVector q_final, qd_final;
   int steps = 0;
   double sim_time = 0.0;   // simulated seconds (trajectory + settle)
-  double wall_time = 0.0;  // seconds spent simulating (observer included)
+  double wall_time = 0.0;  // seconds spent simulating, verifier checks (observer) included
   bool diverged = false;   // MuJoCo found a non-finite state and reset it; the run was stopped there
   std::vector<std::string> warnings;  // MuJoCo warnings raised during the run
 };
 
 // Starts from the trajectory's initial state (q(0), qd(0)). Throws SimError if the trajectory does not match
 // the model's joint count or MuJoCo fails.
-ExecutionResult execute(const SimModel& model, const SplineTrajectory& trajectory,
+ExecutionResult execute(const SimModel& model, const JointTrajectory& trajectory,
                         const ExecutionOptions& options = {}, const StepObserver& observer = {});
 
 }  // namespace knotspan

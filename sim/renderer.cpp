@@ -49,12 +49,12 @@ struct MujocoView {
   }
 };
 
-std::vector<Eigen::Vector3d> tcp_path(const RobotModel& robot, const SplineTrajectory& traj) {
+std::vector<Eigen::Vector3d> tcp_path(const RobotModel& robot, const JointTrajectory& traj) {
   std::vector<Eigen::Vector3d> points;
   JointVector q(robot.dof());
   FrameState fs;
   for (int i = 0; i <= kTcpPathPoints; ++i) {
-    traj.evaluate(traj.duration * i / kTcpPathPoints, q.data(), nullptr, nullptr);
+    traj.evaluate(traj.duration_s() * i / kTcpPathPoints, q.data(), nullptr, nullptr);
     forward_kinematics(robot, q.data(), fs);
     points.push_back(tcp_position(robot, fs));
   }
@@ -73,7 +73,7 @@ void add_path(mjvScene& scene, const std::vector<Eigen::Vector3d>& points) {
 }
 
 // Joint positions shown at time t: the executed series (nearest stored step) or the planned spline.
-void pose_at(const SplineTrajectory& traj, const VerifyReport* executed, double t, JointVector& q) {
+void pose_at(const JointTrajectory& traj, const VerifyReport* executed, double t, JointVector& q) {
   if (executed && !executed->series.empty()) {
     const auto& s = executed->series;
     auto it =
@@ -81,13 +81,13 @@ void pose_at(const SplineTrajectory& traj, const VerifyReport* executed, double 
     if (it == s.end()) --it;
     q = it->q;
   } else {
-    traj.evaluate(std::min(t, traj.duration), q.data(), nullptr, nullptr);
+    traj.evaluate(std::min(t, traj.duration_s()), q.data(), nullptr, nullptr);
   }
 }
 
 }  // namespace
 
-RenderStats render(const SimModel& sim, const SplineTrajectory& traj, const RenderOptions& options,
+RenderStats render(const SimModel& sim, const JointTrajectory& traj, const RenderOptions& options,
                    const VerifyReport* executed) {
   install_mujoco_handlers();
   const auto start = std::chrono::steady_clock::now();
@@ -107,7 +107,7 @@ RenderStats render(const SimModel& sim, const SplineTrajectory& traj, const Rend
     if (camera < 0) throw SimError("render camera '" + options.camera + "' is not in the sim model");
   }
   int frames =
-      std::max(1, static_cast<int>(std::lround((traj.duration + options.hold_time) * options.fps)) + 1);
+      std::max(1, static_cast<int>(std::lround((traj.duration_s() + options.hold_time) * options.fps)) + 1);
   if (options.max_frames > 0) frames = std::min(frames, options.max_frames);
 
   std::filesystem::create_directories(options.out_dir);

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/spline/trajectory.hpp"
+#include "planner/spline/joint_trajectory.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verify_report.hpp"
 
@@ -47,7 +47,7 @@ struct RenderStats {
 };
 
 // Throws SimError (bad size, camera not found, OSMesa/GL failure, ffmpeg missing or failing).
-RenderStats render(const SimModel& model, const SplineTrajectory& trajectory,
+RenderStats render(const SimModel& model, const JointTrajectory& trajectory,
                    const RenderOptions& options = {}, const VerifyReport* executed = nullptr);
 
 }  // namespace knotspan

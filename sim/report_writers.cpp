@@ -72,6 +72,10 @@ void write_verify_json(const VerifyReport& r, const std::string& path) {
                    {"max_penetration", r.max_penetration},
                    {"penetrating_steps", r.contact_steps}};
   j["max_torque_model_error"] = r.max_torque_model_error;
+  j["torque_model_error_bound"] = r.torque_model_error_bound;
+  j["limit_tolerance"] = r.limit_tolerance;
+  j["physics_wall_s"] = r.execution.wall_time;
+  j["notes"] = r.notes;
   const ExecutionResult& e = r.execution;
   j["execution"] = {{"trajectory_duration", r.trajectory_duration},
                     {"sim_time", e.sim_time},

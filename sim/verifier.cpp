@@ -20,6 +20,8 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
     : sim_(model), options_(options) {
   const RobotModel& robot = model.robot();
   report_.trajectory_duration = trajectory_duration;
+  report_.torque_model_error_bound = options.max_torque_model_error;
+  report_.limit_tolerance = options.limit_tolerance;
   report_.tcp_speed_limit = robot.tcp_speed_limit;
   report_.min_contact_distance = model.options().contact_margin;
   for (const Body& b : robot.bodies) {
@@ -95,7 +97,10 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     j.max_tracking_error = std::max(j.max_tracking_error, err);
     judge(check::kJointTracking, j.joint, r.t, err, options_.max_joint_tracking_error,
           err / options_.max_joint_tracking_error, judged && err > options_.max_joint_tracking_error);
-    j.max_torque_model_error = std::max(j.max_torque_model_error, std::abs(r.tau_applied[i] - r.tau_ff[i]));
+    const double model_err = std::abs(r.tau_applied[i] - r.tau_ff[i]);
+    j.max_torque_model_error = std::max(j.max_torque_model_error, model_err);
+    judge(check::kTorqueModel, j.joint, r.t, model_err, options_.max_torque_model_error,
+          model_err / options_.max_torque_model_error, judged && model_err > options_.max_torque_model_error);
     report_.max_torque_model_error = std::max(report_.max_torque_model_error, j.max_torque_model_error);
   }
 
@@ -188,14 +193,14 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
   return report_;
 }
 
-VerifyReport verify(const SimModel& model, const SplineTrajectory& trajectory,
+VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
                     const ExecutionOptions& execution, const VerifyOptions& options) {
-  Verifier verifier(model, trajectory.duration, options);
+  Verifier verifier(model, trajectory.duration_s(), options);
   const ExecutionResult result = execute(model, trajectory, execution, verifier.observer());
   return verifier.finish(result);
 }
 
-VerifyReport execute_and_verify(const SimModel& model, const SplineTrajectory& trajectory,
+VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& trajectory,
                                 const std::string& out_dir, const ExecutionOptions& execution,
                                 const VerifyOptions& options, bool write_plot) {
   std::filesystem::create_directories(out_dir);

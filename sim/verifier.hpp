@@ -7,7 +7,7 @@
 //   - every contact MuJoCo reports (robot-scene and SRDF self pairs): dist < 0 is a collision, named by its
 //     two geoms; near contacts within the margin only feed the minimum-distance statistics;
 //   - tracking error, per joint and at the TCP (planner FK of the desired q vs MuJoCo's site position);
-//   - |applied torque - planner rnea(desired state)|, the sim-vs-planner torque discrepancy;
+//   - |applied torque - planner rnea(desired state)|, the sim-vs-planner torque discrepancy, against a bound;
 //   - the goal state at the end of the settle time, and MuJoCo's own health (divergence, warnings).
 // Magnitude limits get a small relative tolerance (limit_tolerance): a plan that rides a limit exactly must
 // not fail on round-off; the maxima in the report always show the untolerated ratios.
@@ -19,13 +19,24 @@
 
 namespace knotspan {
 
+inline constexpr double kForeignLimitTolerance = 1e-6;
+
 struct VerifyOptions {
-  double limit_tolerance = 1e-3;         // relative, for torque, position, velocity, acceleration, TCP speed
-  double penetration_tolerance = 0.0;    // m; contacts deeper than this count
-  double max_tcp_tracking_error = 1e-3;  // m
+  // Relative, for torque, position, velocity, acceleration and TCP speed. 1e-3 suits knotspan's own plans,
+  // which aim at 0.99 x the limits; kForeignLimitTolerance is for trajectories knotspan did not plan.
+  double limit_tolerance = 1e-3;
+  double penetration_tolerance = 0.0;      // m; contacts deeper than this count
+  double max_tcp_tracking_error = 1e-3;    // m
   double max_joint_tracking_error = 2e-3;  // rad
-  bool check_settle_phase = true;          // also judge the goal-holding steps
-  int csv_stride = 1;                      // keep every n-th step in the series
+  // Bound on |tau_applied - tau_plan| per joint, N m (check torque_model). What separates the two is the
+  // controller's feedback (executor.hpp), tau_fb = M(q) (Kp e + Kd e'), Kp = w^2 = 3948 s^-2 at the default
+  // 10 Hz. The TCP tracking check allows 1 mm, i.e. ~1 mrad at the shoulder and elbow of a ~1 m arm, whose
+  // inertia is up to ~3 kg m^2 on the UR5e: M Kp e = 3 * 3948 * 1e-3 ~ 12 N m. A larger gap means the
+  // planner's dynamics or the clipping, not tracking, make the difference, so the planned torques are
+  // not what the robot needs. knotspan's kitchen plans stay under ~1 N m.
+  double max_torque_model_error = 12.0;
+  bool check_settle_phase = true;  // also judge the goal-holding steps
+  int csv_stride = 1;              // keep every n-th step in the series
 };
 
 // Accumulates the checks step by step; pass observer() to execute(). Keeps a reference to `model`.
@@ -49,14 +60,14 @@ class Verifier {
   std::map<std::string, Violation> open_;  // keyed by check + subject
 };
 
-// execute() + Verifier, no files.
-VerifyReport verify(const SimModel& model, const SplineTrajectory& trajectory,
+// execute() + Verifier, no files and no plot: the path for the benchmark and library callers.
+VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
                     const ExecutionOptions& execution = {}, const VerifyOptions& options = {});
 
 // verify(), then writes into out_dir (created if missing): model.xml, verify.json, verify.csv, and
 // verify.png when write_plot (needs gnuplot on PATH; throws SimError naming it otherwise).
 // For the video of the same run: render(model, trajectory, options, &report) with options.out_dir = out_dir.
-VerifyReport execute_and_verify(const SimModel& model, const SplineTrajectory& trajectory,
+VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& trajectory,
                                 const std::string& out_dir, const ExecutionOptions& execution = {},
                                 const VerifyOptions& options = {}, bool write_plot = true);
 

@@ -20,8 +20,9 @@ inline constexpr const char* kCollision = "collision";           // robot vs sce
 inline constexpr const char* kSelfCollision = "self_collision";  // robot vs robot (SRDF pairs)
 inline constexpr const char* kJointTracking = "joint_tracking";
 inline constexpr const char* kTcpTracking = "tcp_tracking";
-inline constexpr const char* kGoal = "goal";              // goal state not reached
-inline constexpr const char* kSimulation = "simulation";  // MuJoCo diverged or warned
+inline constexpr const char* kTorqueModel = "torque_model";  // |tau_applied - tau_plan| over its bound
+inline constexpr const char* kGoal = "goal";                 // goal state not reached
+inline constexpr const char* kSimulation = "simulation";     // MuJoCo diverged or warned
 }  // namespace check
 
 // One violated check on one subject (a joint name, "tcp", "final_state", or "robot/<shape> vs
@@ -71,7 +72,11 @@ struct VerifyReport {
   double max_penetration = 0.0;       // m, >= 0
   int contact_steps = 0;              // steps with at least one penetrating contact
   double max_torque_model_error = 0.0;
+  double torque_model_error_bound = 0.0;  // N m, VerifyOptions::max_torque_model_error
+  double limit_tolerance = 0.0;           // VerifyOptions::limit_tolerance the limits were judged with
   double trajectory_duration = 0.0;
+  // How the caller chose the model and trajectory (e.g. "forced model: ..."); written to verify.json.
+  std::vector<std::string> notes;
   ExecutionResult execution;
   std::vector<VerifySample> series;  // every csv_stride-th step
 

@@ -36,6 +36,11 @@ json state_json(const BoundaryState& s) {
   return {{"q", vec(s.q)}, {"qd", vec(s.qd)}, {"qdd", vec(s.qdd)}};
 }
 
+json file_json(const RecordedFile& f) {
+  if (f.path.empty()) return nullptr;
+  return {{"path", f.path}, {"hash", f.hash}};
+}
+
 }  // namespace
 
 void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, const Plan* plan) {
@@ -56,8 +61,10 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
   j["control_points"] = cps;
   j["boundary"] = {{"start", state_json(r.start)}, {"goal", state_json(r.goal)}};
   j["method"] = r.method;
-  j["robot"] = r.robot_urdf;
-  j["scene"] = r.scene_file;
+  j["robot"] = {{"urdf", file_json(r.models.urdf)},
+                {"side", file_json(r.models.side)},
+                {"srdf", file_json(r.models.srdf)}};
+  j["scene"] = file_json(r.models.scene);
   j["task"] = r.task_name;
   if (plan) {
     j["solver"] = {{"status", plan->stats.solver_status},      {"n_eval", plan->stats.n_eval},
@@ -116,6 +123,42 @@ std::vector<double> numbers(const std::string& file, const std::string& name, co
   for (std::size_t i = 0; i < j.size(); ++i)
     out.push_back(number(file, name + "[" + std::to_string(i) + "]", j[i]));
   return out;
+}
+
+// {path, hash} or null (a robot without SRDF); both strings required.
+RecordedFile recorded(const std::string& file, const std::string& name, const json& j, bool nullable) {
+  if (j.is_null() && nullable) return {};
+  if (!j.is_object()) throw_input_error(file, name, "expected {path, hash}");
+  RecordedFile f;
+  for (const char* key : {"path", "hash"}) {
+    const json& v = field(file, j, key);
+    if (!v.is_string() || v.get<std::string>().empty())
+      throw_input_error(file, name + "." + key, "expected a non-empty string");
+    (std::string(key) == "path" ? f.path : f.hash) = v.get<std::string>();
+  }
+  return f;
+}
+
+ModelProvenance read_provenance(const std::string& file, const json& j) {
+  ModelProvenance p;
+  const bool has_robot = j.contains("robot"), has_scene = j.contains("scene");
+  const bool robot_object = has_robot && j["robot"].is_object();
+  const bool scene_object = has_scene && j["scene"].is_object();
+  if (robot_object != scene_object && has_robot && has_scene)
+    throw_input_error(file, robot_object ? "scene" : "robot", "expected {path, hash} like the other");
+  if (!robot_object) {
+    // Older files: plain paths without hashes, which prove nothing about the files on disk today.
+    if (has_robot && j["robot"].is_string()) p.legacy_robot = j["robot"].get<std::string>();
+    if (has_scene && j["scene"].is_string()) p.legacy_scene = j["scene"].get<std::string>();
+    return p;
+  }
+  const json& robot = j["robot"];
+  p.urdf = recorded(file, "robot.urdf", field(file, robot, "urdf"), false);
+  p.side = recorded(file, "robot.side", field(file, robot, "side"), false);
+  p.srdf = recorded(file, "robot.srdf", robot.contains("srdf") ? robot["srdf"] : json(nullptr), true);
+  p.scene = recorded(file, "scene", j["scene"], false);
+  p.recorded = true;
+  return p;
 }
 
 JointVector joint_vector(const std::string& file, const std::string& name, const json& j, int n) {
@@ -198,8 +241,7 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
   };
   r.method = text("method");
-  r.robot_urdf = text("robot");
-  r.scene_file = text("scene");
+  r.models = read_provenance(path, j);
   r.task_name = text("task");
   return r;
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/model_provenance.hpp"
 #include "planner/solve/plan.hpp"
 
 namespace knotspan {
@@ -12,7 +13,9 @@ struct TrajectoryRecord {
   SplineTrajectory trajectory;
   std::vector<std::string> joint_names;
   BoundaryState start, goal;
-  std::string method, robot_urdf, scene_file, task_name;
+  std::string method;
+  ModelProvenance models;  // written as `robot` {urdf, side, srdf} and `scene`, each {path, hash}
+  std::string task_name;
 };
 
 // Writes atomically (temporary file + rename) so that a failure leaves nothing half-written.

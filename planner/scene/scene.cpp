@@ -58,12 +58,18 @@ Scene Scene::load(const std::string& file) {
   scene.name = root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
   if (root.has("robot")) {
     YamlField robot = root["robot"];
-    if (robot.has("urdf")) {
-      std::filesystem::path p(robot["urdf"].as_string());
-      scene.robot_urdf = p.is_absolute()
-                             ? p.string()
+    auto resolve = [&](const char* key) -> std::string {
+      if (!robot.has(key)) return "";
+      std::filesystem::path p(robot[key].as_string());
+      if (p.empty()) robot[key].fail("must not be empty");
+      return p.is_absolute() ? p.string()
                              : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
-    }
+    };
+    scene.robot_urdf = resolve("urdf");
+    scene.robot_side = resolve("side");
+    scene.robot_srdf = resolve("srdf");
+    if (scene.robot_urdf.empty() && !(scene.robot_side.empty() && scene.robot_srdf.empty()))
+      robot[scene.robot_side.empty() ? "srdf" : "side"].fail("needs robot.urdf beside it");
     if (robot.has("base")) {
       YamlField base = robot["base"];
       scene.base_pose.translation() = base["position"].as_vec3();

@@ -23,8 +23,10 @@ struct Obstacle {
 
 struct Scene {
   std::string name;
-  std::string file;        // where it was loaded from
-  std::string robot_urdf;  // resolved path of the robot the scene names (may be empty)
+  std::string file;  // where it was loaded from
+  // The robot the scene was written for (robot: urdf/side/srdf, relative to the scene file), resolved; empty
+  // when the scene names none (then it is robot-agnostic and only gives the base pose).
+  std::string robot_urdf, robot_side, robot_srdf;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
   std::vector<Obstacle> obstacles;
 

@@ -5,17 +5,20 @@
 
 #include "planner/scene/tasks.hpp"
 #include "planner/spline/bspline_basis.hpp"
+#include "planner/spline/joint_trajectory.hpp"
 
 namespace knotspan {
 
-struct SplineTrajectory {
+// final: calls on a SplineTrajectory itself (the planner's hot loops) are not virtual.
+struct SplineTrajectory final : JointTrajectory {
   BSplineBasis basis{5, 16};
   double duration = 1.0;    // T, seconds
   Eigen::MatrixXd control;  // num_control x dof
 
-  int dof() const { return static_cast<int>(control.cols()); }
+  int dof() const override { return static_cast<int>(control.cols()); }
+  double duration_s() const override { return duration; }
   // State at time t in [0, T] (clamped). Any output may be null.
-  void evaluate(double t, double* q, double* qd, double* qdd) const;
+  void evaluate(double t, double* q, double* qd, double* qdd) const override;
 };
 
 // The first three and last three control points of every joint, as functions of T: rows 0..2 are c_0..c_2,

@@ -1,0 +1,133 @@
+#include "recorded_model.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "planner/util/content_hash.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan::cli {
+
+namespace {
+
+// Why the file on disk is not the recorded one; empty when it is.
+std::string file_problem(const RecordedFile& f) {
+  if (f.path.empty()) return "";
+  if (!std::filesystem::exists(f.path)) return "recorded file " + f.path + " is missing";
+  const std::string now = file_content_hash(f.path);
+  if (now != f.hash)
+    return "recorded file " + f.path + " changed since planning (" + f.hash + ", now " + now + ")";
+  return "";
+}
+
+// First difference in joints or limits between two robots; empty when they agree.
+std::string model_difference(const RobotModel& given, const RobotModel& recorded) {
+  if (given.joint_names() != recorded.joint_names()) return "joint names differ";
+  std::ostringstream os;
+  os.precision(10);
+  for (int i = 0; i < given.dof(); ++i) {
+    const JointLimits &a = given.bodies[i].limits, &b = recorded.bodies[i].limits;
+    const std::pair<const char*, std::pair<double, double>> limits[] = {
+        {"lower limit", {a.lower, b.lower}},
+        {"upper limit", {a.upper, b.upper}},
+        {"velocity limit", {a.velocity, b.velocity}},
+        {"acceleration limit", {a.acceleration, b.acceleration}},
+        {"effort limit", {a.effort, b.effort}}};
+    for (const auto& [what, v] : limits)
+      if (v.first != v.second) {
+        os << what << " of " << given.bodies[i].joint_name << " is " << v.first << ", planned with "
+           << v.second;
+        return os.str();
+      }
+  }
+  if (given.tcp_speed_limit != recorded.tcp_speed_limit) {
+    os << "TCP speed limit is " << given.tcp_speed_limit << ", planned with " << recorded.tcp_speed_limit;
+    return os.str();
+  }
+  return "";
+}
+
+std::string hash_difference(const char* what, const std::string& path, const RecordedFile& recorded) {
+  const std::string now = path.empty() ? "" : file_content_hash(path);
+  if (now == recorded.hash) return "";
+  return std::string(what) + " " + (path.empty() ? "none" : path) + " is not the recorded " +
+         (recorded.path.empty() ? "none" : recorded.path) + " (content hash differs)";
+}
+
+}  // namespace
+
+RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryRecord& rec,
+                                   const ModelArgs& args, bool force) {
+  RecordedWorld out;
+  const ModelProvenance& p = rec.models;
+  if (!p.recorded) {
+    out.world = load_world(args);
+    out.notes.push_back(file + " records no robot or scene files with hashes (older format): ran on " +
+                        robot_files_text(out.world.robot) + " (" + out.world.robot_origin + ") and scene " +
+                        out.world.scene.file + " (" + out.world.scene_origin + ")");
+    return out;
+  }
+  // Missing or changed recorded files, for the parts the command line leaves to the record.
+  ModelArgs use = args;
+  std::vector<std::pair<std::string, std::string>> problems;  // field, what
+  bool recorded_robot_usable = true, recorded_scene_usable = true;
+  for (const auto& [field, f] : {std::pair<const char*, const RecordedFile*>{"robot.urdf", &p.urdf},
+                                 {"robot.side", &p.side},
+                                 {"robot.srdf", &p.srdf},
+                                 {"scene", &p.scene}}) {
+    const std::string problem = file_problem(*f);
+    if (problem.empty()) continue;
+    const bool is_scene = std::string(field) == "scene";
+    if (is_scene ? !args.scene.empty() : args.robot_given()) continue;  // replaced; compared below
+    problems.emplace_back(field, problem);
+    if (!std::filesystem::exists(f->path)) (is_scene ? recorded_scene_usable : recorded_robot_usable) = false;
+  }
+  if (!problems.empty() && !force)
+    throw_input_error(file, problems.front().first,
+                      problems.front().second + " (give --robot/--scene, or --force-model to run anyway)");
+  for (const auto& pr : problems) out.notes.push_back("forced model: " + pr.second);
+  out.forced = !problems.empty();
+  if (!args.robot_given() && recorded_robot_usable) {
+    use.robot = p.urdf.path;
+    use.side = p.side.path;
+    use.srdf = p.srdf.path;
+  }
+  if (args.scene.empty() && recorded_scene_usable) use.scene = p.scene.path;
+  out.world = load_world(use);
+  if (!args.robot_given())
+    out.world.robot_origin = recorded_robot_usable ? "recorded in " + file : out.world.robot_origin;
+  if (args.scene.empty())
+    out.world.scene_origin = recorded_scene_usable ? "recorded in " + file : out.world.scene_origin;
+
+  // A robot or scene from the command line must be the model the plan was made for.
+  std::vector<std::pair<std::string, std::string>> differences;  // flag, what
+  if (args.robot_given()) {
+    std::string what;
+    if (!file_problem(p.urdf).empty() || !file_problem(p.side).empty() || !file_problem(p.srdf).empty()) {
+      what = "the recorded robot files are missing or changed, so it cannot be compared";
+    } else {
+      const RobotModel recorded = RobotModel::load(RobotFiles{p.urdf.path, p.side.path, p.srdf.path});
+      what = model_difference(out.world.robot, recorded);
+    }
+    const RobotFiles& f = out.world.robot.files;
+    for (const std::string& d :
+         {hash_difference("urdf", f.urdf, p.urdf), hash_difference("side", f.side, p.side),
+          hash_difference("srdf", f.srdf, p.srdf)})
+      if (!d.empty()) what += (what.empty() ? "" : "; ") + d;
+    if (!what.empty())
+      differences.emplace_back(
+          "--robot", "robot " + f.urdf + " is not the robot " + file + " was planned with: " + what);
+  }
+  if (!args.scene.empty()) {
+    const std::string d = hash_difference("scene", out.world.scene.file, p.scene);
+    if (!d.empty()) differences.emplace_back("--scene", d + "; " + file + " was planned in another scene");
+  }
+  if (!differences.empty() && !force)
+    throw_input_error("", differences.front().first,
+                      differences.front().second + " (--force-model runs on it anyway)");
+  for (const auto& d : differences) out.notes.push_back("forced model: " + d.second);
+  out.forced = out.forced || !differences.empty();
+  return out;
+}
+
+}  // namespace knotspan::cli
