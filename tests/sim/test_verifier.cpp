@@ -78,6 +78,24 @@ TEST(Verifier, SlowCollisionFreePlanTracksWithinAMillimetreAndPasses) {
   fs::remove_all(out);
 }
 
+TEST(Verifier, PlannerDynamicsThatAreNotTheRobotsAreFlaggedAsATorqueModelError) {
+  // The sim's bodies come from the URDF; the planner model (feed-forward) gets a 3x heavier upper arm, so
+  // the PD feedback has to carry its missing gravity load on the shoulder.
+  RobotModel wrong = test::kitchen().robot;
+  wrong.bodies[1].mass *= 3.0;
+  const SimModel sim = SimModel::build(wrong, test::kitchen().scene);
+  const VerifyReport r = verify(sim, slow_plan());
+  const Violation* v = r.find(check::kTorqueModel, "shoulder_lift_joint");
+  ASSERT_NE(v, nullptr) << "max |tau_sim - tau_plan| " << r.max_torque_model_error;
+  EXPECT_GT(v->worst_value, VerifyOptions{}.max_torque_model_error);
+  EXPECT_DOUBLE_EQ(v->limit, VerifyOptions{}.max_torque_model_error);
+  EXPECT_DOUBLE_EQ(r.torque_model_error_bound, VerifyOptions{}.max_torque_model_error);
+  // The true model stays well inside the same bound on the same plan.
+  const VerifyReport ok = verify(kitchen_sim(), slow_plan());
+  EXPECT_EQ(ok.find(check::kTorqueModel), nullptr);
+  EXPECT_LT(ok.max_torque_model_error, 0.2 * VerifyOptions{}.max_torque_model_error);
+}
+
 TEST(Verifier, TenTimesFasterPlanIsFlaggedOnTheJointThePlannerDynamicsPredict) {
   SplineTrajectory plan = slow_plan();
   plan.duration *= 0.1;
