@@ -2,6 +2,7 @@
 // needs no <mujoco> element, the verifier's bounds are options, and any planner's CSV can be verified.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -197,6 +198,44 @@ TEST(Trust, CsvOfAKnotspanPlanAt100HzPassesAndTwoPercentFasterFailsNamingTheLimi
   CliResult b = run_knotspan("verify --csv " + out + "/bad.csv" + models);
   EXPECT_EQ(b.code, kBadInput) << b.out;
   EXPECT_TRUE(contains(b.out, "bad.csv: header: column 'elbow' names no joint of the robot")) << b.out;
+}
+
+TEST(Trust, Ros2JointTrajectoryConverterFeedsVerifyCsv) {
+  const std::string dir = temp_dir("trust_ros2");
+  const std::string script = source_path("examples/ros2/joint_trajectory_to_csv.py");
+  const std::string sample = source_path("examples/ros2/kitchen_task0_joint_trajectory.yaml");
+  auto convert = [&](const std::string& in, const std::string& out) {
+    const std::string cmd = "/usr/bin/python3 " + script + " " + in + " " + out + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    CliResult r;
+    std::array<char, 4096> buf;
+    while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+    const int status = pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+  };
+  CliResult c = convert(sample, dir + "/traj.csv");
+  ASSERT_EQ(c.code, 0) << c.out;
+  std::ifstream csv(dir + "/traj.csv");
+  std::string header, first, line, last;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  while (std::getline(csv, line)) last = line;
+  EXPECT_EQ(header.rfind("t,shoulder_pan_joint_q,", 0), 0u) << header;
+  EXPECT_TRUE(contains(header, ",wrist_3_joint_qd,") && contains(header, ",wrist_3_joint_qdd")) << header;
+  EXPECT_EQ(first.rfind("0.0,", 0), 0u) << first;
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), 1.07062213, 1e-9)
+      << last;  // sec 1, nanosec 70622130
+  CliResult v = run_knotspan("verify --csv " + dir + "/traj.csv --no-plot");
+  EXPECT_EQ(v.code, kOk) << v.out;
+  // Bad input: named, exit 2, no output file.
+  std::string text = read_text(sample);
+  text.replace(text.find("    nanosec: 70622130"), 21, "    nanosec: 0");
+  std::ofstream(dir + "/bad.yaml") << text;
+  CliResult b = convert(dir + "/bad.yaml", dir + "/bad.csv");
+  EXPECT_EQ(b.code, kBadInput) << b.out;
+  EXPECT_TRUE(contains(b.out, "bad.yaml: points[11].time_from_start: 1.0 s does not increase")) << b.out;
+  EXPECT_FALSE(fs::exists(dir + "/bad.csv"));
 }
 
 TEST(Trust, VerifierBoundsAreOptionsAndThePhysicsTimeIsReported) {
