@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <random>
 
@@ -15,7 +16,9 @@
 #include "planner/robot/coherent_broad_phase.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
+#include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
+#include "sim/verifier.hpp"
 
 namespace knotspan::cli {
 
@@ -118,6 +121,37 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
     const double tj = median_ns(calls, [&](int) { fn->evaluate(z.data(), values.data(), jac.data()); });
     std::printf("  %-8s values + Jacobian (%5d x %d)       %8.3f ms\n", method_name(m), fn->num_rows(),
                 p.num_z(), tj / 1e6);
+  }
+  // The in-process verification path (benchmark, library callers): no files, no plot. Task 27 is a 2.4 s
+  // plan, near the longest of the kitchen.
+  const SimModel sim = SimModel::build(r, w.scene);
+  for (int index : {0, 27}) {
+    if (index >= static_cast<int>(tasks.tasks.size())) continue;
+    const Task& task = tasks.tasks[index];
+    TrajectoryProblem problem(r, w.scene, task.start, task.goal, po);
+    const Plan planned = plan(problem, PlanOptions{});
+    if (!planned.success) continue;
+    bool passed = true;
+    // Wall time, and this thread's CPU time, which other processes on a shared machine do not inflate.
+    std::vector<double> ms, cpu_ms;
+    auto cpu_now = [] {
+      timespec ts;
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+    };
+    for (int run = 0; run < 5; ++run) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = cpu_now();
+      passed = verify(sim, planned.trajectory).passed && passed;
+      cpu_ms.push_back(cpu_now() - c0);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    std::sort(cpu_ms.begin(), cpu_ms.end());
+    std::printf(
+        "  verify() of task %d (T = %.3f s, in-process, no files), median of 5: %.1f ms wall, %.1f ms CPU "
+        "(%s)\n",
+        index, planned.trajectory.duration, ms[2], cpu_ms[2], passed ? "passed" : "FAILED");
   }
 }
 

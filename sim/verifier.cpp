@@ -22,6 +22,11 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
   report_.trajectory_duration = trajectory_duration;
   report_.torque_model_error_bound = options.max_torque_model_error;
   report_.limit_tolerance = options.limit_tolerance;
+  // The series is most of the verifier's memory traffic; growing it step by step copies it ~12 times.
+  const double settle = ExecutionOptions{}.settle_time;
+  report_.series.reserve(static_cast<std::size_t>((trajectory_duration + settle) / model.timestep()) /
+                             std::max(1, options.csv_stride) +
+                         2);
   report_.tcp_speed_limit = robot.tcp_speed_limit;
   report_.min_contact_distance = model.options().contact_margin;
   for (const Body& b : robot.bodies) {
