@@ -104,6 +104,19 @@ class BrokenFile : public ::testing::Test {
   const std::string box = "  - {name: b, type: box, center: [0, 0, 0], half_extents: [1, 1, 1]}\n";
 };
 
+TEST_F(BrokenFile, SceneRobotFilesResolveBesideTheSceneAndNeedAUrdf) {
+  auto f =
+      write("s.yaml",
+            "robot:\n  urdf: arm/r.urdf\n  side: arm/r.side.yaml\n  srdf: /abs/r.srdf\nobstacles:\n" + box);
+  const Scene s = Scene::load(f);
+  const std::string dir = std::filesystem::path(f).parent_path().string();
+  EXPECT_EQ(s.robot_urdf, dir + "/arm/r.urdf");
+  EXPECT_EQ(s.robot_side, dir + "/arm/r.side.yaml");
+  EXPECT_EQ(s.robot_srdf, "/abs/r.srdf");
+  EXPECT_TRUE(test::kitchen().scene.robot_urdf.empty());  // the kitchen is robot-agnostic
+  auto g = write("s.yaml", "robot:\n  side: r.side.yaml\nobstacles:\n" + box);
+  expect_error([&] { Scene::load(g); }, "robot.side", "needs robot.urdf beside it");
+}
 TEST_F(BrokenFile, MissingScene) {
   expect_error([] { Scene::load("/nonexistent/scene.yaml"); }, "/nonexistent/scene.yaml", "cannot open");
 }
