@@ -87,17 +87,19 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
                       problems.front().second + " (give --robot/--scene, or --force-model to run anyway)");
   for (const auto& pr : problems) out.notes.push_back("forced model: " + pr.second);
   out.forced = !problems.empty();
-  if (!args.robot_given() && recorded_robot_usable) {
+  // --side/--srdf alone replace those files of the recorded robot, not the robot.
+  const bool recorded_urdf =
+      args.robot.empty() && recorded_robot_usable && std::filesystem::exists(p.urdf.path);
+  if (recorded_urdf) {
     use.robot = p.urdf.path;
-    use.side = p.side.path;
-    use.srdf = p.srdf.path;
+    if (args.side.empty()) use.side = p.side.path;
+    if (args.srdf.empty()) use.srdf = p.srdf.path;
   }
   if (args.scene.empty() && recorded_scene_usable) use.scene = p.scene.path;
   out.world = load_world(use);
-  if (!args.robot_given())
-    out.world.robot_origin = recorded_robot_usable ? "recorded in " + file : out.world.robot_origin;
-  if (args.scene.empty())
-    out.world.scene_origin = recorded_scene_usable ? "recorded in " + file : out.world.scene_origin;
+  if (recorded_urdf)
+    out.world.robot_origin = "recorded in " + file + (args.robot_given() ? ", with --side/--srdf" : "");
+  if (args.scene.empty() && recorded_scene_usable) out.world.scene_origin = "recorded in " + file;
 
   // A robot or scene from the command line must be the model the plan was made for.
   std::vector<std::pair<std::string, std::string>> differences;  // flag, what

@@ -131,7 +131,8 @@ RecordedFile recorded(const std::string& file, const std::string& name, const js
   if (!j.is_object()) throw_input_error(file, name, "expected {path, hash}");
   RecordedFile f;
   for (const char* key : {"path", "hash"}) {
-    const json& v = field(file, j, key);
+    if (!j.contains(key)) throw_input_error(file, name + "." + key, "missing required field");
+    const json& v = j.at(key);
     if (!v.is_string() || v.get<std::string>().empty())
       throw_input_error(file, name + "." + key, "expected a non-empty string");
     (std::string(key) == "path" ? f.path : f.hash) = v.get<std::string>();

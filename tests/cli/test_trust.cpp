@@ -121,6 +121,14 @@ TEST(Trust, ASceneNamingItsRobotIsPlannedWithThatRobotAndAConflictingRobotIsRefu
   EXPECT_TRUE(contains(info.out, "20.94 rad/s^2")) << info.out;
   const std::string out = plan_into(dir, "--scene " + dir + "/kitchen.yaml");
   EXPECT_EQ(read_json(out + "/trajectory.json")["robot"]["side"]["path"], dir + "/ur5e.collision.yaml");
+  CliResult j = run_knotspan("plan --task 11 --json --scene " + dir + "/kitchen.yaml --out " + dir + "/json");
+  ASSERT_EQ(j.code, kOk) << j.out;
+  const nlohmann::json summary = nlohmann::json::parse(j.out.substr(j.out.find('{')));
+  EXPECT_EQ(summary["models"]["robot"]["side"], dir + "/ur5e.collision.yaml");
+  EXPECT_EQ(summary["models"]["robot"]["srdf"], dir + "/ur5e.srdf");
+  EXPECT_EQ(summary["models"]["scene"]["path"], dir + "/kitchen.yaml");
+  EXPECT_TRUE(
+      contains(summary["models"]["robot"]["origin"].get<std::string>(), "robot named by the scene file"));
   CliResult c = run_knotspan("plan --scene " + dir + "/kitchen.yaml --robot " +
                              source_path("models/ur5e.urdf") + " --out " + dir + "/never");
   EXPECT_EQ(c.code, kBadInput) << c.out;
