@@ -56,7 +56,8 @@ TEST(TrajectoryProvenance, OlderPlainStringsAreNoProvenanceAndMalformedObjectsAr
     read_trajectory_json(path);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("robot.urdf.hash: missing required field"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("robot.urdf.hash: missing required field"), std::string::npos)
+        << e.what();
   }
 }
 
