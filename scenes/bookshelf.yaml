@@ -4,7 +4,6 @@
 # Used by ur10e (bookshelf_tasks_ur10e.yaml) and ur16e (bookshelf_tasks_ur16e.yaml). Format: see scenes/README.md.
 name: bookshelf
 robot:
-  urdf: ../models/ur10e.urdf
   base:
     position: [0, 0, 0.6]
     rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]

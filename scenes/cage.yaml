@@ -4,7 +4,6 @@
 # Units: metres. Used by ur3e (cage_tasks_ur3e.yaml). Format: see scenes/README.md.
 name: cage
 robot:
-  urdf: ../models/ur3e.urdf
   base:
     position: [0, 0, 0]
     rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]

@@ -4,7 +4,6 @@
 # Used by panda (tabletop_tasks_panda.yaml) and ur5e (tabletop_tasks_ur5e.yaml).
 name: tabletop
 robot:
-  urdf: ../models/panda.urdf
   base:
     position: [0, 0, 0]
     rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]

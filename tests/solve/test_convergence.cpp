@@ -17,7 +17,7 @@ namespace {
 TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
   const auto& k = test::kitchen();
   int converged = 0;
-  for (int task : {0, 5, 11, 19, 33}) {
+  for (int task : {0, 5, 11, 19, 33, 40, 52, 61}) {
     TrajectoryProblem p = test::kitchen_problem(task);
     const std::vector<double> z0 = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 120.0);
     const Plan plan = solve(p, SolverOptions{}, z0);
