@@ -263,11 +263,15 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "
        << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
-  os << "- solver: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
-        "iterations; "
-        "acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver clearance); N_con "
-        "is "
-        "what SLSQP sees (position rows are left to the control-point bounds)\n";
+  if (c.plan.solver.plain)
+    os << "- solver: one SLSQP (NLopt) call per run, stopped by NLopt's own ftol/xtol tests; N_con is every "
+          "row\n";
+  else
+    os << "- solver: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
+          "iterations; "
+          "acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver clearance); N_con "
+          "is "
+          "what SLSQP sees (position rows are left to the control-point bounds)\n";
   os << "\n| | ";
   for (const std::string& m : c.methods) os << m << " | ";
   os << "\n|---|";
