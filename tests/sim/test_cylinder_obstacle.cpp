@@ -1,0 +1,66 @@
+// A cylinder obstacle end to end: the MJCF geom MuJoCo builds from it, and a plan around a can placed on the
+// straight-line path of a kitchen task, executed in MuJoCo without contact.
+#include <gtest/gtest.h>
+
+#include "planner/robot/kinematics.hpp"
+#include "planner/solve/planner.hpp"
+#include "sim/sim_model.hpp"
+#include "sim/verifier.hpp"
+#include "sim_fixture.hpp"
+
+namespace knotspan {
+namespace {
+
+// The kitchen plus a vertical can where the wrist passes halfway along task 0's straight joint-space line.
+Scene kitchen_with_can(const RobotModel& robot, const Task& task) {
+  Scene scene = test::kitchen().scene;
+  const JointVector mid = 0.5 * (task.start.q + task.goal.q);
+  FrameState fs;
+  forward_kinematics(robot, mid.data(), fs);
+  int wrist = 0;
+  while (robot.shapes[wrist].name != "wrist_3") ++wrist;
+  const Capsule c = world_shape(robot, fs, wrist);
+  Obstacle can;
+  can.name = "can";
+  can.kind = ObstacleKind::kCylinder;
+  can.cylinder = Cylinder{0.5 * (c.a + c.b), Eigen::Vector3d::UnitZ(), 0.04, 0.06};
+  update_bound(can);
+  scene.obstacles.push_back(can);
+  return scene;
+}
+
+TEST(CylinderObstacle, BecomesAMujocoCylinderOfTheSameSize) {
+  const auto& k = test::kitchen();
+  const Scene scene = kitchen_with_can(k.robot, k.tasks.tasks[0]);
+  const SimModel sim = SimModel::build(k.robot, scene);
+  const mjModel* m = sim.model();
+  const int g = mj_name2id(m, mjOBJ_GEOM, "scene/can");
+  ASSERT_GE(g, 0);
+  EXPECT_EQ(m->geom_type[g], mjGEOM_CYLINDER);
+  EXPECT_NEAR(m->geom_size[3 * g], 0.04, 1e-12);
+  EXPECT_NEAR(m->geom_size[3 * g + 1], 0.06, 1e-12);
+  const Eigen::Vector3d pos(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2]);
+  EXPECT_LT((pos - scene.obstacles.back().cylinder.center).norm(), 1e-12);
+}
+
+TEST(CylinderObstacle, PlanGoesAroundTheCanAndPassesMujoco) {
+  const auto& k = test::kitchen();
+  const Task& task = k.tasks.tasks[0];
+  const Scene scene = kitchen_with_can(k.robot, task);
+  // The straight line really hits the can, so the plan has to leave it.
+  const SplineTrajectory line = test::line_spline(task.start.q, task.goal.q, 2.0);
+  ASSERT_LT(test::path_clearance(k.robot, scene, line, 2000).min, -0.01);
+  TrajectoryProblem problem(k.robot, scene, task.start, task.goal, ProblemOptions{});
+  const Plan plan = knotspan::plan(problem, PlanOptions{});
+  ASSERT_TRUE(plan.success) << plan.failure_reason;
+  EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
+  const SimModel sim = SimModel::build(k.robot, scene);
+  const VerifyReport r = verify(sim, plan.trajectory);
+  EXPECT_TRUE(r.passed) << (r.violations.empty()
+                                ? ""
+                                : r.violations.front().check + " " + r.violations.front().subject);
+  EXPECT_EQ(r.find(check::kCollision, "scene/can"), nullptr);
+}
+
+}  // namespace
+}  // namespace knotspan
