@@ -46,6 +46,7 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
+include(GNUInstallDirs)  # before the subdirectories: apps/ installs into CMAKE_INSTALL_BINDIR
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(apps)
@@ -53,6 +54,22 @@ add_subdirectory(tools)
 if(KNOTSPAN_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Install: libraries, headers (include/knotspan/{planner,sim}/...), the CMake package, the programs, and the
+# shipped robots and scenes under share/knotspan, where the installed programs look for them.
+include(CMakePackageConfigHelpers)
+set(KNOTSPAN_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/knotspan)
+set(KNOTSPAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/knotspan)
+install(TARGETS knotspan_planner knotspan_sim EXPORT knotspanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/knotspan)
+install(DIRECTORY planner sim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/knotspan FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT knotspanTargets NAMESPACE knotspan:: DESTINATION ${KNOTSPAN_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/knotspanConfig.cmake.in ${PROJECT_BINARY_DIR}/knotspanConfig.cmake
+  INSTALL_DESTINATION ${KNOTSPAN_INSTALL_CMAKEDIR} PATH_VARS KNOTSPAN_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/knotspanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/knotspanConfig.cmake ${PROJECT_BINARY_DIR}/knotspanConfigVersion.cmake
+  DESTINATION ${KNOTSPAN_INSTALL_CMAKEDIR})
+install(DIRECTORY models scenes DESTINATION ${KNOTSPAN_INSTALL_DATADIR})
 
 if(KNOTSPAN_BUILD_TESTS)
   enable_testing()

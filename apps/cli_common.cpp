@@ -10,8 +10,23 @@
 
 namespace knotspan::cli {
 
+std::string data_dir() {
+  // Installed, the data sits in <prefix>/share/knotspan beside <prefix>/bin/knotspan; a build tree uses the
+  // source tree it was built from.
+  static const std::string dir = [] {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (!ec) {
+      const std::filesystem::path share = exe.parent_path().parent_path() / "share" / "knotspan";
+      if (std::filesystem::is_directory(share / "models", ec)) return share.string();
+    }
+    return std::string(KNOTSPAN_SOURCE_DIR);
+  }();
+  return dir;
+}
+
 std::string default_path(const std::string& relative) {
-  return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative;
+  return data_dir() + "/" + relative;
 }
 
 void ModelArgs::add(CLI::App& app) {

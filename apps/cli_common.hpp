@@ -12,7 +12,8 @@
 
 namespace knotspan::cli {
 
-// Default data files ship with the source tree; the build records where it is.
+// The shipped robots and scenes: <prefix>/share/knotspan when installed, else the source tree of the build.
+std::string data_dir();
 std::string default_path(const std::string& relative);
 
 // Empty means "not given": load_world resolves the defaults, so a command can tell what the user chose.
