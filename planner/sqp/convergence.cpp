@@ -1,0 +1,25 @@
+#include "planner/sqp/convergence.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace knotspan::sqp {
+
+KktReport kkt_report(const KktTolerances& tol, const Eigen::VectorXd& cost, const Eigen::VectorXd& z,
+                     const Eigen::VectorXd& g, const Eigen::VectorXd& row_tol, const Eigen::MatrixXd& J,
+                     const Eigen::VectorXd& lambda, const Eigen::VectorXd& mu_lower,
+                     const Eigen::VectorXd& mu_upper) {
+  KktReport r;
+  r.primal = g.size() ? (g.array() / row_tol.array()).maxCoeff() : 0.0;
+  r.primal_ok = r.primal <= 1.0;
+  const Eigen::VectorXd jl = J.transpose() * lambda;
+  const Eigen::VectorXd grad = cost + jl - mu_lower + mu_upper;
+  const double scale =
+      std::max(1e-12, cost.cwiseAbs().maxCoeff() + (jl.size() ? jl.cwiseAbs().maxCoeff() : 0));
+  r.stationarity = grad.cwiseAbs().maxCoeff() / scale;
+  r.complementarity = lambda.dot(g.cwiseAbs()) / std::max(1e-12, std::abs(cost.dot(z)));
+  r.converged = r.primal_ok && r.stationarity <= tol.optimality && r.complementarity <= tol.optimality;
+  return r;
+}
+
+}  // namespace knotspan::sqp

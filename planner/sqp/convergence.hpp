@@ -1,0 +1,32 @@
+#pragma once
+// The SQP's stopping test, on the KKT conditions of the NLP at the current iterate z with the multipliers
+// (λ, μ) of its QP subproblem:
+//   primal:           g_i(z) <= tol_i for every row (the project's per-row acceptance tolerances);
+//   stationarity:     ‖c + Jᵀλ − μ_l + μ_u‖_∞ <= ε · (‖c‖_∞ + ‖Jᵀλ‖_∞), relative because the gradients
+//                     of min T are of order one while the multipliers of the binding rows are not;
+//   complementarity:  Σ λ_i |g_i(z)| <= ε · |cᵀz| (a row with a multiplier must be active: measured in
+//                     objective units, what the slack of such a row could still buy);
+//   dual feasibility: λ, μ >= 0 (the QP guarantees it).
+// The QP residual c + Jᵀλ − μ_l + μ_u = −B d, so stationarity is small exactly when the step is.
+#include <Eigen/Core>
+
+namespace knotspan::sqp {
+
+struct KktTolerances {
+  double optimality = 1e-4;  // ε above
+};
+
+struct KktReport {
+  bool primal_ok = false;
+  double primal = 0.0;           // max_i g_i / tol_i (<= 1 passes)
+  double stationarity = 0.0;     // relative, as above
+  double complementarity = 0.0;  // relative to |cᵀz|
+  bool converged = false;
+};
+
+KktReport kkt_report(const KktTolerances& tol, const Eigen::VectorXd& cost, const Eigen::VectorXd& z,
+                     const Eigen::VectorXd& g, const Eigen::VectorXd& row_tol, const Eigen::MatrixXd& J,
+                     const Eigen::VectorXd& lambda, const Eigen::VectorXd& mu_lower,
+                     const Eigen::VectorXd& mu_upper);
+
+}  // namespace knotspan::sqp

@@ -1,0 +1,41 @@
+#include "planner/sqp/elastic.hpp"
+
+namespace knotspan::sqp {
+
+ElasticResult solve_elastic(const QpProblem& qp, const Eigen::VectorXd& g, double rho,
+                            const QpOptions& options) {
+  const int n = static_cast<int>(qp.c.size()), m = static_cast<int>(qp.A.rows());
+  QpProblem e;
+  e.H = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  e.H.topLeftCorner(n, n) = qp.H;
+  e.H(n, n) = rho;
+  e.c.resize(n + 1);
+  e.c << qp.c, rho;
+  e.A.resize(m, n + 1);
+  e.A << qp.A, -g.cwiseMax(0.0);
+  e.b = qp.b;
+  e.lower.resize(n + 1);
+  e.upper.resize(n + 1);
+  e.lower << qp.lower, 0.0;
+  e.upper << qp.upper, 1.0;
+  QpResult r = solve_qp(e, options);
+  ElasticResult out;
+  out.xi = r.d.size() == n + 1 ? r.d[n] : 1.0;
+  out.qp = r;
+  out.qp.d = r.d.head(n);
+  out.qp.mu_lower = r.mu_lower.head(n);
+  out.qp.mu_upper = r.mu_upper.head(n);
+  // active indices of the (n + 1)-variable QP mapped back to the n-variable numbering; ξ's bounds dropped
+  out.qp.active.clear();
+  for (int k : r.active) {
+    if (k < m)
+      out.qp.active.push_back(k);
+    else if (k < m + n)
+      out.qp.active.push_back(k);
+    else if (k > m + n && k < m + 2 * n + 1)
+      out.qp.active.push_back(k - 1);
+  }
+  return out;
+}
+
+}  // namespace knotspan::sqp

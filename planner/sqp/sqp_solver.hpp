@@ -1,0 +1,68 @@
+#pragma once
+// SQP for min cᵀz s.t. g(z) <= 0, bounds: per iteration one QP (qp.hpp) with the damped-BFGS model
+// (quasi_newton.hpp), the ℓ1 merit line search (merit.hpp), elastic mode when the linearisation is
+// infeasible (elastic.hpp), and the KKT stopping test with the problem's per-row tolerances
+// (convergence.hpp).
+//
+// Why no restarts, re-timing or candidate juggling (as the SLSQP driver needs): the model is reset here when
+// a line search fails, the QP's active set is carried from one iteration to the next (and from an earlier
+// solve, see SqpWarmStart), the loop stops on the KKT conditions rather than on a step-length test, and the
+// point it returns is its own iterate, which is monotone in the merit function.
+#include <string>
+#include <vector>
+
+#include "planner/sqp/convergence.hpp"
+#include "planner/sqp/nlp.hpp"
+
+namespace knotspan::sqp {
+
+enum class SqpStatus {
+  kConverged,          // KKT conditions within tolerances
+  kInfeasibleQp,       // linearisation infeasible and elastic mode cannot reduce the violation
+  kLineSearchFailure,  // no sufficient decrease of the merit even after a model reset
+  kIterationLimit,     // iteration or evaluation budget used up
+  kStopped,            // Nlp::should_stop() (time limit or cancellation)
+  kNonFinite,          // g or J not finite at the starting point
+  kQpFailure,          // the QP itself failed (iteration limit or a non-convex model)
+};
+const char* sqp_status_name(SqpStatus s);
+
+// What replan() hands to the next solve: the model and the last active set.
+struct SqpWarmStart {
+  Eigen::MatrixXd hessian;  // empty: start from the scaled identity
+  std::vector<int> active;
+  double penalty = 0.0;
+};
+
+struct SqpOptions {
+  int max_iterations = 200;
+  int max_evaluations = 400;  // calls to Nlp::evaluate (values or values + Jacobian)
+  KktTolerances kkt;
+  double initial_hessian_scale = 1.0;
+  double elastic_penalty = 1e4;  // ρ of elastic mode, times the merit penalty
+  double min_step = 1e-6;        // line search fails below this step length
+};
+
+struct SqpStats {
+  int iterations = 0;
+  int evaluations = 0;
+  int qp_iterations = 0;
+  int elastic_steps = 0;
+  int model_resets = 0;
+  double qp_s = 0.0;  // time inside the QP solver
+};
+
+struct SqpResult {
+  SqpStatus status = SqpStatus::kIterationLimit;
+  Eigen::VectorXd z;                           // final iterate
+  Eigen::VectorXd g;                           // g(z)
+  Eigen::VectorXd lambda, mu_lower, mu_upper;  // multipliers of the last QP
+  KktReport kkt;                               // at z with those multipliers
+  SqpWarmStart warm;                           // for the next solve
+  SqpStats stats;
+};
+
+SqpResult solve_sqp(Nlp& nlp, const Eigen::VectorXd& z0, const SqpOptions& options = {},
+                    const SqpWarmStart* warm = nullptr);
+
+}  // namespace knotspan::sqp
