@@ -38,7 +38,7 @@ std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& t
         }
         TrajectoryProblem moved(world.robot, world.scene, t.start, goal, c.problem);
         const Plan cold = plan(moved, options);
-        const Plan warm = replan(moved, options, previous.trajectory);
+        const Plan warm = replan(moved, options, previous);  // with sqp: its model and active set too
         rows.push_back({task, run, cold.success, warm.success, cold.stats.compute_s, warm.stats.compute_s,
                         cold.stats.n_eval, warm.stats.n_eval, cold.trajectory.duration,
                         warm.trajectory.duration});

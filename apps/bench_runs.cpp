@@ -31,11 +31,13 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
   struct Job {
     std::string method;
     int task, run;
+    std::string solver;
   };
   std::vector<Job> jobs;
-  for (const std::string& m : c.methods)
-    for (int t : c.tasks)
-      for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r});
+  for (const std::string& s : c.solvers)
+    for (const std::string& m : c.methods)
+      for (int t : c.tasks)
+        for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r, s});
   std::vector<BenchRow> rows(jobs.size());
   std::unique_ptr<SimModel> sim;
   if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));
@@ -49,6 +51,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
       TrajectoryProblem problem(world.robot, world.scene, task.start, task.goal, c.problem);
       PlanOptions o = c.plan;
       o.solver.method = parse_method(j.method);
+      o.solver.solver = parse_solver(j.solver);
       o.guess = c.guess;
       o.seed = run_seed(c.seed, j.task, j.run);
       Plan p = plan(problem, o);
@@ -72,7 +75,9 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
                  ? problem.num_spans() * problem.rows_per_sample()
                  : problem.num_samples() * problem.rows_per_sample(),
              -1,
-             {}};
+             {},
+             j.solver,
+             p.stats.qp_s};
       if (sim && p.success) {
         const VerifyReport report = verify(*sim, p.trajectory);  // one mjData per call: thread-safe
         row.verified = report.passed ? 1 : 0;
@@ -99,13 +104,13 @@ void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) 
   std::ostringstream os;
   os << "method,task,run,seed,success,success_paper,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
         "duration_s,"
-        "max_violation,min_clearance_m\n";
+        "max_violation,min_clearance_m,solver,qp_s\n";
   os.precision(9);
   for (const BenchRow& r : rows)
     os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
        << r.success_paper << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
        << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
-       << r.min_clearance_m << "\n";
+       << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "\n";
   write_file_atomically(path, os.str());
 }
 
@@ -119,7 +124,9 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
     std::stringstream ss(line);
     std::vector<std::string> c;
     for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-    if (c.size() != 14) throw_input_error(path, "line " + std::to_string(n), "expected 14 columns");
+    // 14 columns before the solver choice existed (those runs are SLSQP), 16 since
+    if (c.size() != 14 && c.size() != 16)
+      throw_input_error(path, "line " + std::to_string(n), "expected 14 or 16 columns");
     try {
       BenchRow r;
       r.method = c[0];
@@ -136,6 +143,10 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
       r.duration_s = std::stod(c[11]);
       r.max_violation = std::stod(c[12]);
       r.min_clearance_m = std::stod(c[13]);
+      if (c.size() == 16) {
+        r.solver = c[14];
+        r.qp_s = std::stod(c[15]);
+      }
       rows.push_back(r);
     } catch (const std::exception&) {
       throw_input_error(path, "line " + std::to_string(n), "malformed number");
@@ -167,14 +178,15 @@ namespace {
 
 struct MethodStats {
   std::vector<double> compute, duration_ok;
-  double gradient = 0, constraint = 0, solver = 0, n_eval = 0;
+  double gradient = 0, constraint = 0, solver = 0, qp = 0, n_eval = 0;
   int n = 0, ok = 0, ok_paper = 0, rows = 0, executed = 0, passed = 0;
 };
 
-std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows) {
+std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows, const BenchConfig& c) {
   std::map<std::string, MethodStats> s;
   for (const BenchRow& r : rows) {
-    MethodStats& m = s[r.method];
+    MethodStats& m = s[column_label(c, r.method, r.solver)];
+    m.qp += r.qp_s;
     m.compute.push_back(r.compute_s);
     if (r.success) m.duration_ok.push_back(r.duration_s);
     m.gradient += r.gradient_s;
@@ -204,8 +216,20 @@ std::string machine_description() {
   return model + ", " + std::to_string(cores) + " logical cores";
 }
 
+std::string column_label(const BenchConfig& c, const std::string& method, const std::string& solver) {
+  return c.solvers.size() > 1 ? method + " (" + solver + ")" : method;
+}
+
+std::vector<std::string> column_labels(const BenchConfig& c) {
+  std::vector<std::string> out;
+  for (const std::string& s : c.solvers)
+    for (const std::string& m : c.methods) out.push_back(column_label(c, m, s));
+  return out;
+}
+
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c, const World& world) {
-  auto stats = collect(rows);
+  auto stats = collect(rows, c);
+  const std::vector<std::string> labels = column_labels(c);
   std::ostringstream os;
   os.precision(3);
   os << "# knotspan benchmark\n\n";
@@ -236,14 +260,17 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
         "acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver clearance); N_con "
         "is "
         "what SLSQP sees (position rows are left to the control-point bounds)\n";
+  os << "- sqp (where selected): knotspan's structured SQP (Goldfarb–Idnani QP warm-started from the last "
+        "active set, damped BFGS, l1 merit, KKT stopping test on the same acceptance tolerances); the QP "
+        "share is timed inside it (SLSQP's QP is not separable from NLopt and stays in \"the rest\")\n";
   os << "\n| | ";
-  for (const std::string& m : c.methods) os << m << " | ";
+  for (const std::string& m : labels) os << m << " | ";
   os << "\n|---|";
-  for (std::size_t i = 0; i < c.methods.size(); ++i) os << "---|";
+  for (std::size_t i = 0; i < labels.size(); ++i) os << "---|";
   os << "\n";
   auto row = [&](const std::string& name, auto fn) {
     os << "| " << name << " | ";
-    for (const std::string& m : c.methods) os << fn(stats[m]) << " | ";
+    for (const std::string& m : labels) os << fn(stats[m]) << " | ";
     os << "\n";
   };
   auto share = [](double part, const MethodStats& s) {
@@ -255,7 +282,8 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   };
   row("Gradients", [&](const MethodStats& s) { return share(s.gradient, s); });
   row("Constraints", [&](const MethodStats& s) { return share(s.constraint, s); });
-  row("SQP and the rest", [&](const MethodStats& s) { return share(s.solver, s); });
+  row("QP subproblems (sqp)", [&](const MethodStats& s) { return share(s.qp, s); });
+  row("SQP and the rest", [&](const MethodStats& s) { return share(s.solver - s.qp, s); });
   row("N_eval (mean)", [](const MethodStats& s) {
     return std::to_string(static_cast<int>(s.n_eval / std::max(1, s.n) + 0.5));
   });
@@ -313,18 +341,19 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
 
 std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
                               const BenchConfig& c) {
-  auto stats = collect(rows);
+  auto stats = collect(rows, c);
+  const std::vector<std::string> methods = column_labels(c);
   std::ostringstream data, script;
   const std::string dat = png + ".dat";
   {
     std::ofstream out(dat);
     std::size_t longest = 0;
-    for (const auto& m : c.methods) longest = std::max(longest, stats[m].compute.size());
+    for (const auto& m : methods) longest = std::max(longest, stats[m].compute.size());
     for (std::size_t i = 0; i < longest; ++i) {
-      for (std::size_t k = 0; k < c.methods.size(); ++k) {
-        const auto& v = stats[c.methods[k]].compute;
+      for (std::size_t k = 0; k < methods.size(); ++k) {
+        const auto& v = stats[methods[k]].compute;
         out << (i < v.size() ? std::to_string(v[i]) : std::string("NaN"))
-            << (k + 1 < c.methods.size() ? " " : "\n");
+            << (k + 1 < methods.size() ? " " : "\n");
       }
     }
   }
@@ -335,15 +364,15 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
             "solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nunset key\n"
          << "set xtics (";
-  for (std::size_t k = 0; k < c.methods.size(); ++k) {
-    const MethodStats& s = stats[c.methods[k]];
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    const MethodStats& s = stats[methods[k]];
     char label[128];
-    std::snprintf(label, sizeof label, "%s\\n%.1f%%%% success", c.methods[k].c_str(),
+    std::snprintf(label, sizeof label, "%s\\n%.1f%%%% success", methods[k].c_str(),
                   100.0 * s.ok / std::max(1, s.n));
     script << (k ? ", " : "") << "\"" << label << "\" " << k + 1;
   }
-  script << ")\nset xrange [0.3:" << c.methods.size() + 0.7 << "]\nplot ";
-  for (std::size_t k = 0; k < c.methods.size(); ++k)
+  script << ")\nset xrange [0.3:" << methods.size() + 0.7 << "]\nplot ";
+  for (std::size_t k = 0; k < methods.size(); ++k)
     script << (k ? ", " : "") << "'" << dat << "' using (" << k + 1 << "):" << k + 1 << " lc " << k + 1;
   script << "\n";
   std::string err = run_gnuplot(script.str());

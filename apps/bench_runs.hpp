@@ -21,10 +21,13 @@ struct BenchRow {
   // finding.
   int verified = -1;
   std::string first_violation;
+  std::string solver = "slsqp";
+  double qp_s = 0;  // of solver_s: inside QP subproblems (sqp only; SLSQP's QP is not timed separately)
 };
 
 struct BenchConfig {
   std::vector<std::string> methods;
+  std::vector<std::string> solvers{"slsqp"};  // run back to back, same tasks and seeds
   std::vector<int> tasks;
   int runs = 3;
   std::uint64_t seed = 1;
@@ -53,6 +56,10 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
                               const BenchConfig& config);
 
 std::string machine_description();
+
+// Column label of a row in the summary and the plot: the method, plus the solver when several are compared.
+std::string column_label(const BenchConfig& c, const std::string& method, const std::string& solver);
+std::vector<std::string> column_labels(const BenchConfig& c);
 
 // Linear-interpolated quantile q in [0, 1] of v (0 for an empty v).
 double quantile(std::vector<double> v, double q);

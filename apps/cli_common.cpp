@@ -160,12 +160,15 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--ftol", options.solver.ftol_rel, "SLSQP relative tolerance on T")->capture_default_str();
   app.add_option("--xtol", options.solver.xtol_rel, "SLSQP relative tolerance on z")->capture_default_str();
   if (with_guess) app.add_option("--guess", guess, "initial guess: default or paper")->capture_default_str();
+  app.add_option("--solver", solver, "SQP solver: slsqp (NLopt) or sqp (knotspan's structured SQP)")
+      ->capture_default_str();
 }
 
 PlanOptions SolverArgs::resolve() const {
   PlanOptions o = options;
   o.solver.method = parse_method(method);
   o.guess = parse_guess(guess);
+  o.solver.solver = parse_solver(solver);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");

@@ -50,6 +50,7 @@ struct SolverArgs {
   PlanOptions options;
   std::string method = "spdup3";
   std::string guess = "default";
+  std::string solver = "slsqp";
   void add(CLI::App& app, bool with_guess);
   PlanOptions resolve() const;  // parses method and guess names
 };

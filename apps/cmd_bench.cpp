@@ -130,7 +130,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     ModelArgs models;
     std::string tasks_file = default_path("scenes/kitchen_tasks.yaml");
     std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "0-63", guess = "paper",
-                out = "renders/bench";
+                out = "renders/bench", solvers = "slsqp";
     int runs = 3, threads = 1;
     std::uint64_t seed = 1;
     ProblemArgs problem;
@@ -144,6 +144,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   a->problem.add(*cmd);
   cmd->add_option("--tasks-file", a->tasks_file, "task YAML")->capture_default_str();
   cmd->add_option("--methods", a->methods, "comma-separated strategies")->capture_default_str();
+  cmd->add_option("--solver", a->solvers,
+                  "slsqp, sqp, or both comma-separated (run back to back on the same tasks and seeds)")
+      ->capture_default_str();
   cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12")->capture_default_str();
   cmd->add_option("--runs", a->runs, "runs per task (random guesses)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "seed of the guesses")->capture_default_str();
@@ -182,6 +185,10 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     BenchConfig c;
     std::stringstream ss(a->methods);
     for (std::string m; std::getline(ss, m, ',');) c.methods.push_back(method_name(parse_method(m)));
+    c.solvers.clear();
+    std::stringstream sv(a->solvers);
+    for (std::string s; std::getline(sv, s, ',');) c.solvers.push_back(solver_name(parse_solver(s)));
+    if (c.solvers.empty()) throw_input_error("", "--solver", "names no solver");
     c.tasks = parse_index_list(a->tasks, static_cast<int>(tasks.tasks.size()), "--tasks");
     if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
     if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
@@ -192,6 +199,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.guess = parse_guess(a->guess);
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
+    c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first
     c.verify = a->verify;
     if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");
     if (a->replan_offset > 0.0) {

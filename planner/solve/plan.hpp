@@ -2,6 +2,7 @@
 // What a planning request asks for and what it returns (the types the CLI, the benchmark and tests share).
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,19 @@ enum class GuessMode { kPaper, kDefault };
 GuessMode parse_guess(const std::string& name);
 const char* guess_name(GuessMode g);
 
+// Which SQP solves the NLP: NLopt's SLSQP (with knotspan's restart rounds and candidate choice) or knotspan's
+// own structured SQP (planner/sqp, driven by planner/solve/sqp_driver.cpp).
+enum class Solver { kSlsqp, kSqp };
+Solver parse_solver(const std::string& name);  // throws InputError naming the value
+const char* solver_name(Solver s);
+
+namespace sqp {
+struct SqpWarmStart;
+}
+
 struct SolverOptions {
   Method method = Method::kSpdup3;
+  Solver solver = Solver::kSlsqp;
   int max_evaluations = 400;   // NLopt maxeval: SQP iterations including line-search points
   double time_limit_s = 20.0;  // per solve
   double ftol_rel = 1e-6;
@@ -48,6 +60,9 @@ struct PlanStats {
   double constraint_s = 0.0;  // computing constraint values
   double gradient_s = 0.0;    // computing Jacobians
   double solver_s = 0.0;      // everything else (SQP, guesses, verdicts)
+  double qp_s = 0.0;          // of solver_s: inside the QP subproblems (sqp only; 0 for slsqp, not separable)
+  int sqp_iterations = 0;     // sqp only
+  int qp_iterations = 0;      // sqp only: active-set changes over all QPs
   int attempts = 0;
   int solver_rows = 0;        // rows SLSQP was given in the last round (of the function's num_rows())
   std::string solver_status;  // NLopt's last result
@@ -62,6 +77,8 @@ struct Plan {
   FeasibilityReport check;
   std::string failure_reason;      // empty on success
   std::vector<std::string> notes;  // e.g. margins reduced because a boundary state is close to an obstacle
+  // sqp only: its quasi-Newton model and last active set, for replan() to warm-start from.
+  std::shared_ptr<const sqp::SqpWarmStart> sqp_warm;
 };
 
 }  // namespace knotspan

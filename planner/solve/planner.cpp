@@ -14,6 +14,7 @@
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/path_search.hpp"
 #include "planner/solve/sqp_callback.hpp"
+#include "planner/solve/sqp_driver.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -75,6 +76,10 @@ void describe_failure(Plan& plan) {
 Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
   Outcome out;
+  if (o.solver == Solver::kSqp) {  // its own loop; none of the SLSQP rounds below
+    out.end = solve_with_sqp(problem, o, std::move(z));
+    return out;
+  }
   const int nz = problem.num_z();
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
 
@@ -242,6 +247,9 @@ void accumulate(PlanStats& total, const PlanStats& s) {
   total.n_eval += s.n_eval;
   total.constraint_s += s.constraint_s;
   total.gradient_s += s.gradient_s;
+  total.qp_s += s.qp_s;
+  total.sqp_iterations += s.sqp_iterations;
+  total.qp_iterations += s.qp_iterations;
   total.attempts += s.attempts;
   total.solver_status = s.solver_status;
   total.solver_rows = std::max(total.solver_rows, s.solver_rows);
@@ -258,7 +266,8 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   Outcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
   SolverOptions remaining = options;  // the re-solves share the one time budget
-  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty() &&
+  // (SLSQP only: the SQP's KKT point is not re-solved.)
+  for (int round = 0; round < 2 && options.solver == Solver::kSlsqp && !p.success && p.check.finite && !p.z.empty() &&
                       !(options.cancel && options.cancel->load());
        ++round) {
     remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
@@ -284,6 +293,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     q.stats.n_eval += p.stats.n_eval;
     q.stats.constraint_s += p.stats.constraint_s;
     q.stats.gradient_s += p.stats.gradient_s;
+    q.stats.qp_s += p.stats.qp_s;
     q.stats.compute_s += p.stats.compute_s;
     q.stats.solver_s += p.stats.solver_s;
     q.notes = problem.notes();
@@ -388,6 +398,15 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
 }
 
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous) {
+  return replan(problem, options, previous, nullptr);
+}
+
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const Plan& previous) {
+  return replan(problem, options, previous.trajectory, previous.sqp_warm.get());
+}
+
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous,
+            const sqp::SqpWarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool compatible =
       previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof();
@@ -405,7 +424,9 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
         z[problem.z_index(j, k)] += (1.0 - g) * d_start[j] + g * d_goal[j];
     }
   }
-  Plan p = solve_refined(problem, options.solver, z);
+  // The SQP also carries over its quasi-Newton model and active set (same z layout: same K and dof).
+  Plan p = options.solver.solver == Solver::kSqp ? solve_with_sqp(problem, options.solver, z, compatible ? warm : nullptr)
+                                                 : solve_refined(problem, options.solver, z);
   if (p.success) return p;
   Plan fallback = plan(problem, options);
   fallback.stats.n_eval += p.stats.n_eval;

@@ -13,5 +13,10 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& options);
 
 // Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous);
+// Same, from a previous plan: with the sqp solver its quasi-Newton model and active set are reused too.
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const Plan& previous);
+// Same, with an explicit SQP warm start (null: from z only).
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous,
+            const sqp::SqpWarmStart* warm);
 
 }  // namespace knotspan

@@ -1,0 +1,62 @@
+#include "planner/solve/sqp_driver.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "planner/solve/sqp_nlp.hpp"
+#include "planner/sqp/sqp_solver.hpp"
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+
+Solver parse_solver(const std::string& name) {
+  if (name == "slsqp") return Solver::kSlsqp;
+  if (name == "sqp") return Solver::kSqp;
+  throw_input_error("", "solver", "unknown solver '" + name + "' (slsqp or sqp)");
+}
+
+const char* solver_name(Solver s) {
+  return s == Solver::kSqp ? "sqp" : "slsqp";
+}
+
+Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
+                    const sqp::SqpWarmStart* warm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
+  KnotspanNlp nlp(*fn, problem, o);
+  Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(z0.data(), static_cast<Eigen::Index>(z0.size()));
+  for (Eigen::Index i = 0; i < z.size(); ++i)
+    if (!std::isfinite(z[i])) z[i] = 0.0;
+  sqp::SqpOptions so;
+  so.max_evaluations = o.max_evaluations;
+  const sqp::SqpResult r = sqp::solve_sqp(nlp, z, so, warm);
+
+  Plan plan;
+  plan.z.assign(r.z.data(), r.z.data() + r.z.size());
+  plan.trajectory = problem.trajectory(plan.z.data());
+  plan.check = check_feasibility(problem, plan.trajectory);
+  plan.success = plan.check.success;
+  plan.success_paper = plan.check.success_paper;
+  plan.stats.solver_status = sqp::sqp_status_name(r.status);
+  if (!plan.success) {
+    const WorstConstraint& w = plan.check.worst;
+    plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
+                          " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +
+                          " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+  }
+  plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(r.warm);
+  plan.notes = problem.notes();
+  plan.stats.n_eval = fn->timers.evaluations;
+  plan.stats.constraint_s = fn->timers.constraint_s;
+  plan.stats.gradient_s = fn->timers.gradient_s;
+  plan.stats.qp_s = r.stats.qp_s;
+  plan.stats.sqp_iterations = r.stats.iterations;
+  plan.stats.qp_iterations = r.stats.qp_iterations;
+  plan.stats.attempts = 1;
+  plan.stats.solver_rows = nlp.num_rows();
+  plan.stats.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  plan.stats.solver_s = std::max(0.0, plan.stats.compute_s - plan.stats.constraint_s - plan.stats.gradient_s);
+  return plan;
+}
+
+}  // namespace knotspan
