@@ -6,7 +6,11 @@
 //                     of min T are of order one while the multipliers of the binding rows are not;
 //   complementarity:  Σ λ_i |g_i(z)| <= ε · |cᵀz| (a row with a multiplier must be active: measured in
 //                     objective units, what the slack of such a row could still buy);
-//   dual feasibility: λ, μ >= 0 (the QP guarantees it).
+//   dual feasibility: λ, μ >= 0 (the QP guarantees it);
+//   and either stationarity as above or a first-order decrease −cᵀd of the QP step (not cut by a step bound)
+//   below ε · |cᵀz|: the linearised problem cannot shorten T by more than that share. The worst-sample rows
+//   of spdup3 are not smooth, so the multipliers, and with them the stationarity residual, jump between
+//   iterations near the optimum; the predicted decrease of the full QP step stays a sound measure there.
 // The QP residual c + Jᵀλ − μ_l + μ_u = −B d, so stationarity is small exactly when the step is.
 #include <Eigen/Core>
 
@@ -21,12 +25,13 @@ struct KktReport {
   double primal = 0.0;           // max_i g_i / tol_i (<= 1 passes)
   double stationarity = 0.0;     // relative, as above
   double complementarity = 0.0;  // relative to |cᵀz|
+  double decrease = 0.0;         // −cᵀd relative to |cᵀz|
   bool converged = false;
 };
 
 KktReport kkt_report(const KktTolerances& tol, const Eigen::VectorXd& cost, const Eigen::VectorXd& z,
                      const Eigen::VectorXd& g, const Eigen::VectorXd& row_tol, const Eigen::MatrixXd& J,
                      const Eigen::VectorXd& lambda, const Eigen::VectorXd& mu_lower,
-                     const Eigen::VectorXd& mu_upper);
+                     const Eigen::VectorXd& mu_upper, double predicted_decrease);
 
 }  // namespace knotspan::sqp

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 #include "planner/sqp/elastic.hpp"
@@ -37,6 +39,10 @@ namespace {
 // Elastic mode that removes less than this share of the violation is stuck at a (local) minimum of the
 // violation: the linearisation cannot reach the feasible set from here.
 constexpr double kElasticNoProgress = 1e-6;
+// The step bound never shrinks below this (it would stall the iterates rather than protect them).
+constexpr double kMinStepBound = 1e-4;
+// Iterates the non-monotone line search looks back on.
+constexpr int kNonMonotone = 4;
 
 class Loop {
  public:
@@ -57,14 +63,17 @@ class Loop {
       res.warm.hessian = model_.matrix();
       res.warm.active = active_;
       res.warm.penalty = merit_.penalty;
+      res.warm.step_bound = delta_;
       res.stats = stats_;
       return res;
     };
     model_.reset(n_, o_.initial_hessian_scale);
     if (warm && warm->hessian.rows() == n_ && warm->hessian.cols() == n_) model_.assign(warm->hessian);
+    delta_ = o_.initial_step_bound;
     if (warm) {
       active_ = warm->active;
       merit_.penalty = warm->penalty;
+      if (warm->step_bound > 0.0) delta_ = warm->step_bound;
     }
     if (!evaluate(z, g, &J)) return finish(SqpStatus::kNonFinite);
 
@@ -78,8 +87,8 @@ class Loop {
       qp.H = model_.matrix();
       qp.A = J;
       qp.b = -g;
-      qp.lower = lo - z;
-      qp.upper = up - z;
+      qp.lower = (lo - z).cwiseMax(-delta_);
+      qp.upper = (up - z).cwiseMin(delta_);
       double reached = 1.0;  // share of the violation the step's linearisation removes
       const auto t0 = std::chrono::steady_clock::now();
       QpResult step = solve_qp(qp, {}, &active_);
@@ -95,9 +104,23 @@ class Loop {
       if (step.status != QpStatus::kOptimal) return finish(SqpStatus::kQpFailure);
       active_ = step.active;
       res.lambda = step.lambda;
+      // Multipliers of the step bound are not the NLP's: a point where it binds is not a KKT point.
       res.mu_lower = step.mu_lower;
       res.mu_upper = step.mu_upper;
-      res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), J, step.lambda, step.mu_lower, step.mu_upper);
+      for (int i = 0; i < n_; ++i) {
+        if (lo[i] - z[i] < -delta_) res.mu_lower[i] = 0.0;
+        if (up[i] - z[i] > delta_) res.mu_upper[i] = 0.0;
+      }
+      res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), J, step.lambda, res.mu_lower, res.mu_upper,
+                           step_bound_active(step.d) ? 1.0 : -c.dot(step.d));
+      static const bool trace = std::getenv("KNOTSPAN_DEBUG_SQP") != nullptr;  // iterations on stderr
+      if (trace)
+        std::fprintf(stderr,
+                     "sqp it %d f=%.6f primal=%.3g stat=%.3g comp=%.3g |d|=%.3g cd=%.3g qp_it=%d active=%zu "
+                     "reached=%.3g nu=%.3g evals=%d\n",
+                     stats_.iterations, c.dot(z), res.kkt.primal, res.kkt.stationarity,
+                     res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
+                     step.active.size(), reached, merit_.penalty, stats_.evaluations);
       if (res.kkt.converged) return finish(SqpStatus::kConverged);
       if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok)
         return finish(SqpStatus::kInfeasibleQp);
@@ -106,6 +129,10 @@ class Loop {
       merit_.update(step.lambda);
       const double cd = c.dot(d);
       const double phi0 = merit_.value(c.dot(z), g);
+      // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
+      // step over a kink of the worst-sample rows (spdup3) is not cut back to nothing.
+      double phi_ref = phi0;
+      for (const auto& [f, v] : history_) phi_ref = std::max(phi_ref, f + merit_.penalty * v);
       double dphi = merit_.derivative(cd, g, reached);
       if (!(dphi < 0.0) && Merit::violation(g) > 0.0 && reached > 0.0) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
@@ -123,19 +150,28 @@ class Loop {
         with_jacobian = alpha == 1.0;
         const bool finite = evaluate(zt, gt, with_jacobian ? &Jt : nullptr);
         const double phi = finite ? merit_.value(c.dot(zt), gt) : std::numeric_limits<double>::infinity();
-        if (finite && sufficient_decrease(phi0, dphi, alpha, phi)) {
+        if (finite && sufficient_decrease(phi_ref, dphi, alpha, phi)) {
           accepted = true;
           break;
         }
         alpha = finite ? backtrack(phi0, dphi, alpha, phi) : 0.5 * alpha;
       }
+      if (trace) std::fprintf(stderr, "  alpha=%.3g accepted=%d\n", alpha, accepted);
       if (!accepted) {
         // A stale model gives steps the merit cannot follow: start the model afresh once before giving up.
         if (model_.updates() == 0) return finish(SqpStatus::kLineSearchFailure);
         model_.reset();
         ++stats_.model_resets;
+        delta_ = std::max(kMinStepBound, 0.1 * delta_);
         continue;
       }
+      const double reach = d.cwiseAbs().maxCoeff();
+      if (alpha < 1.0)
+        delta_ = std::max({kMinStepBound, alpha * reach, 0.5 * delta_});
+      else if (reach >= 0.5 * delta_)
+        delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
+      history_.push_back({c.dot(z), Merit::violation(g)});
+      if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
       const Eigen::VectorXd zt = (z + alpha * d).cwiseMax(lo).cwiseMin(up);
       if (!with_jacobian && !evaluate(zt, gt, &Jt)) return finish(SqpStatus::kNonFinite);
       // The objective is linear: the Lagrangian's gradient change is the constraints' alone.
@@ -148,6 +184,7 @@ class Loop {
   }
 
  private:
+  bool step_bound_active(const Eigen::VectorXd& d) const { return d.cwiseAbs().maxCoeff() >= 0.999 * delta_; }
   bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd* J) {
     ++stats_.evaluations;
     return nlp_.evaluate(z, g, J) && g.allFinite() && (!J || J->allFinite());
@@ -160,6 +197,8 @@ class Loop {
   Merit merit_;
   std::vector<int> active_;
   SqpStats stats_;
+  double delta_ = 1.0;                              // step bound
+  std::vector<std::pair<double, double>> history_;  // (objective, violation) of the last iterates
 };
 
 }  // namespace

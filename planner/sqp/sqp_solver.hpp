@@ -32,6 +32,7 @@ struct SqpWarmStart {
   Eigen::MatrixXd hessian;  // empty: start from the scaled identity
   std::vector<int> active;
   double penalty = 0.0;
+  double step_bound = 0.0;  // 0: SqpOptions::initial_step_bound
 };
 
 struct SqpOptions {
@@ -41,6 +42,12 @@ struct SqpOptions {
   double initial_hessian_scale = 1.0;
   double elastic_penalty = 1e4;  // ρ of elastic mode, times the merit penalty
   double min_step = 1e-6;        // line search fails below this step length
+  // Step bound |d_i| <= Δ added to the QP's bounds (Δ adapts: doubled after a full step that reached it,
+  // shrunk to the accepted step after a backtrack). Why: until the quasi-Newton model has curvature, the QP
+  // of a min-T problem is nearly an LP and proposes steps of radians that the line search must cut back
+  // evaluation by evaluation; a remembered step length costs nothing and removes those trials.
+  double initial_step_bound = 0.3;
+  double max_step_bound = 2.0;
 };
 
 struct SqpStats {
