@@ -7,7 +7,10 @@ namespace knotspan::sqp {
 
 void Merit::update(const Eigen::VectorXd& lambda) {
   const double top = lambda.size() ? lambda.cwiseAbs().maxCoeff() : 0.0;
-  if (penalty < 1.1 * top) penalty = std::max(1.5 * top, 1e-3);
+  // Powell's rule: at least 1.5 x the largest multiplier, and half-way down towards it when larger (a penalty
+  // kept at a transient peak would make the line search blind to the objective).
+  const double target = std::max(1.5 * top, 1e-3);
+  penalty = penalty < target ? target : 0.5 * (penalty + target);
 }
 
 double backtrack(double phi0, double dphi0, double alpha, double phi) {

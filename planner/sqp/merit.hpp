@@ -5,8 +5,8 @@
 // derivative along a QP step is available in closed form (cᵀd − ν‖g⁺‖₁ when the step satisfies the
 // linearisation), so Armijo backtracking is cheap: one constraint evaluation (values only) per trial. A
 // filter would accept more steps but needs more bookkeeping; the worst-sample rows of spdup3 are not smooth
-// anyway, which hurts both equally. The penalty only grows inside one solve (monotone, so the line search
-// cannot cycle), to 1.5 × the largest multiplier.
+// anyway, which hurts both equally. The penalty follows Powell's rule: 1.5 × the largest multiplier, decaying
+// half-way towards it when it was larger (the line search is non-monotone anyway, see sqp_solver.cpp).
 #include <Eigen/Core>
 
 namespace knotspan::sqp {

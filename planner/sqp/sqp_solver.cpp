@@ -18,6 +18,8 @@ const char* sqp_status_name(SqpStatus s) {
   switch (s) {
     case SqpStatus::kConverged:
       return "CONVERGED";
+    case SqpStatus::kStalled:
+      return "STALLED_FEASIBLE";
     case SqpStatus::kInfeasibleQp:
       return "INFEASIBLE_QP";
     case SqpStatus::kLineSearchFailure:
@@ -111,8 +113,24 @@ class Loop {
         if (lo[i] - z[i] < -delta_) res.mu_lower[i] = 0.0;
         if (up[i] - z[i] > delta_) res.mu_upper[i] = 0.0;
       }
+      double decrease = -c.dot(step.d);
+      if (step_bound_active(step.d)) {
+        // The bounded step says nothing about optimality: the first-order decrease is that of the QP
+        // without the step bound (one more QP, only near feasibility, where the test can pass).
+        decrease = 1.0;
+        if ((g.array() <= nlp_.tolerances().array()).all()) {
+          const auto t1 = std::chrono::steady_clock::now();
+          QpProblem full = qp;
+          full.lower = lo - z;
+          full.upper = up - z;
+          const QpResult r = solve_qp(full, {}, &step.active);
+          stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+          stats_.qp_iterations += r.iterations;
+          if (r.status == QpStatus::kOptimal) decrease = -c.dot(r.d);
+        }
+      }
       res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), J, step.lambda, res.mu_lower, res.mu_upper,
-                           step_bound_active(step.d) ? 1.0 : -c.dot(step.d));
+                           decrease);
       static const bool trace = std::getenv("KNOTSPAN_DEBUG_SQP") != nullptr;  // iterations on stderr
       if (trace)
         std::fprintf(stderr,
@@ -122,11 +140,21 @@ class Loop {
                      res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
                      step.active.size(), reached, merit_.penalty, stats_.evaluations);
       if (res.kkt.converged) return finish(SqpStatus::kConverged);
+      if (res.kkt.primal_ok) {
+        const double f = c.dot(z);
+        if (f < best_feasible_ * (1.0 - o_.kkt.optimality)) {
+          best_feasible_ = f;
+          stalled_ = 0;
+        } else if (++stalled_ >= o_.stall_iterations) {
+          return finish(SqpStatus::kStalled);
+        }
+      }
       if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok)
         return finish(SqpStatus::kInfeasibleQp);
 
       const Eigen::VectorXd& d = step.d;
-      merit_.update(step.lambda);
+      // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.
+      if (reached == 1.0) merit_.update(step.lambda);
       const double cd = c.dot(d);
       const double phi0 = merit_.value(c.dot(z), g);
       // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
@@ -136,8 +164,7 @@ class Loop {
       double dphi = merit_.derivative(cd, g, reached);
       if (!(dphi < 0.0) && Merit::violation(g) > 0.0 && reached > 0.0) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
-        merit_.penalty =
-            std::max(merit_.penalty * 10.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
+        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
         dphi = merit_.derivative(cd, g, reached);
       }
       double alpha = 1.0;
@@ -197,7 +224,9 @@ class Loop {
   Merit merit_;
   std::vector<int> active_;
   SqpStats stats_;
-  double delta_ = 1.0;                              // step bound
+  double delta_ = 1.0;  // step bound
+  double best_feasible_ = std::numeric_limits<double>::infinity();
+  int stalled_ = 0;
   std::vector<std::pair<double, double>> history_;  // (objective, violation) of the last iterates
 };
 

@@ -18,6 +18,9 @@ namespace knotspan::sqp {
 
 enum class SqpStatus {
   kConverged,          // KKT conditions within tolerances
+  kStalled,            // feasible, but the objective has not improved by the KKT tolerance (relative) for
+                       // SqpOptions::stall_iterations iterations while the KKT test still fails (the
+                       // worst-sample rows of spdup3 are not smooth; the point is judged by the caller)
   kInfeasibleQp,       // linearisation infeasible and elastic mode cannot reduce the violation
   kLineSearchFailure,  // no sufficient decrease of the merit even after a model reset
   kIterationLimit,     // iteration or evaluation budget used up
@@ -46,8 +49,9 @@ struct SqpOptions {
   // shrunk to the accepted step after a backtrack). Why: until the quasi-Newton model has curvature, the QP
   // of a min-T problem is nearly an LP and proposes steps of radians that the line search must cut back
   // evaluation by evaluation; a remembered step length costs nothing and removes those trials.
-  double initial_step_bound = 0.3;
-  double max_step_bound = 2.0;
+  double initial_step_bound = 0.1;
+  double max_step_bound = 1.0;
+  int stall_iterations = 6;
 };
 
 struct SqpStats {
