@@ -190,12 +190,15 @@ class DualActiveSet {
     for (int i = 0; i < q_; ++i) u_[i] = std::max(u_[i], 0.0);
   }
 
-  int most_violated() const {
+  // One matrix-vector product for all rows (column-major A: a row-by-row dot would stride through memory).
+  int most_violated() {
+    Ax_.noalias() = qp_.A * x_;
     int p = -1;
     double worst = -tol_;
     for (int k = 0; k < total(); ++k) {
       if (in_active_[k] || !exists(k)) continue;
-      const double v = slack(k) / normal_norm(k);
+      const double s = k < m_ ? qp_.b[k] - Ax_[k] : slack(k);
+      const double v = s / normal_norm(k);
       if (v < worst) {
         worst = v;
         p = k;
@@ -272,7 +275,7 @@ class DualActiveSet {
   int max_iter_ = 0;
   Eigen::VectorXd row_norm_;
   Eigen::MatrixXd J_, R_;
-  Eigen::VectorXd u_, x_, x0_;
+  Eigen::VectorXd u_, x_, x0_, Ax_;
   std::vector<int> active_;
   std::vector<bool> in_active_;
   int q_ = 0;

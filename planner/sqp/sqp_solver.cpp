@@ -156,17 +156,17 @@ class Loop {
       // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.
       if (reached == 1.0) merit_.update(step.lambda);
       const double cd = c.dot(d);
-      const double phi0 = merit_.value(c.dot(z), g);
-      // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
-      // step over a kink of the worst-sample rows (spdup3) is not cut back to nothing.
-      double phi_ref = phi0;
-      for (const auto& [f, v] : history_) phi_ref = std::max(phi_ref, f + merit_.penalty * v);
       double dphi = merit_.derivative(cd, g, reached);
       if (!(dphi < 0.0) && Merit::violation(g) > 0.0 && reached > 0.0) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
         merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
         dphi = merit_.derivative(cd, g, reached);
       }
+      const double phi0 = merit_.value(c.dot(z), g);
+      // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
+      // step over a kink of the worst-sample rows (spdup3) is not cut back to nothing.
+      double phi_ref = phi0;
+      for (const auto& [f, v] : history_) phi_ref = std::max(phi_ref, f + merit_.penalty * v);
       double alpha = 1.0;
       bool accepted = false, with_jacobian = false;
       while (dphi < 0.0 && alpha >= o_.min_step) {
