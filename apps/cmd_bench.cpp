@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <random>
 
+#include "bench_qp.hpp"
 #include "bench_replan.hpp"
 #include "bench_runs.hpp"
 #include "commands.hpp"
@@ -179,6 +180,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     TaskSet tasks = TaskSet::load(a->tasks_file, w.robot);
     if (a->micro) {
       micro_benchmark(w, tasks, a->problem.resolve());
+      micro_qp_benchmark(w, tasks, a->problem.resolve());
       exit_code = kOk;
       return;
     }

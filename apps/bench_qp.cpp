@@ -1,0 +1,78 @@
+#include "bench_qp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "planner/solve/initial_guess.hpp"
+#include "planner/solve/planner.hpp"
+#include "planner/solve/sqp_nlp.hpp"
+#include "planner/sqp/qp.hpp"
+#include "planner/sqp/sqp_solver.hpp"
+
+namespace knotspan::cli {
+
+namespace {
+template <typename F>
+double median_us(int calls, F fn) {
+  std::vector<double> t;
+  for (int b = 0; b < 21; ++b) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i) fn();
+    t.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+                calls);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+}  // namespace
+
+void micro_qp_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions& po) {
+  const Task& t = tasks.tasks[0];
+  TrajectoryProblem p(w.robot, w.scene, t.start, t.goal, po);
+  // The linearisation where the sqp plan of task 0 ends, with the model and active set it reached: the QP of
+  // a late iteration (the typical one: most iterations are near the optimum).
+  PlanOptions po_sqp;
+  po_sqp.solver.solver = Solver::kSqp;
+  const Plan planned = plan(p, po_sqp);
+  auto fn = make_constraint_function(po_sqp.solver.method, p, p.solver_limits());
+  KnotspanNlp nlp(*fn, p, po_sqp.solver);
+  const Eigen::VectorXd z =
+      Eigen::Map<const Eigen::VectorXd>(planned.z.data(), static_cast<Eigen::Index>(planned.z.size()));
+  const sqp::SqpWarmStart& warm_start = *planned.sqp_warm;
+  sqp::QpProblem qp;
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  nlp.evaluate(z, g, &J);
+  qp.H = warm_start.hessian;
+  qp.c = nlp.cost();
+  qp.A = J;
+  qp.b = -g;
+  qp.lower = nlp.lower() - z;
+  qp.upper = nlp.upper() - z;
+  sqp::QpResult cold_r, warm_r;
+  const double cold = median_us(20, [&] { cold_r = sqp::solve_qp(qp); });
+  const double warm = median_us(20, [&] { warm_r = sqp::solve_qp(qp, {}, &warm_start.active); });
+  std::printf(
+      "  one QP at K = %d (%d rows x %d variables, %zu active; end of the sqp plan of task 0, %s, %s):\n",
+      p.basis().num_control(), nlp.num_rows(), nlp.num_variables(), cold_r.active.size(),
+      planned.stats.solver_status.c_str(), sqp::qp_status_name(cold_r.status));
+  std::printf(
+      "    sqp (Goldfarb-Idnani)  cold %8.1f us (%d active-set changes), warm from the last active set "
+      "%8.1f us (%d)\n",
+      cold, cold_r.iterations, warm, warm_r.iterations);
+  // SLSQP's LSQ subproblem runs inside nlopt_optimize and cannot be timed alone: its time outside the
+  // constraint function per evaluation, planning the same task, is an upper bound (it includes the driver).
+  const Plan s = plan(p, PlanOptions{});
+  const double outside = std::max(0.0, s.stats.compute_s - s.stats.constraint_s - s.stats.gradient_s);
+  std::printf(
+      "    slsqp (NLopt)          not separable; its plan's time outside the constraint function per "
+      "evaluation (upper bound: includes guesses, verdicts, driver) %8.1f us over %ld evaluations\n",
+      1e6 * outside / std::max(1L, s.stats.n_eval), s.stats.n_eval);
+  std::printf(
+      "    sqp plan of the same task: QP %.1f us per iteration (%d iterations, %d active-set changes)\n",
+      1e6 * planned.stats.qp_s / std::max(1, planned.stats.sqp_iterations), planned.stats.sqp_iterations,
+      planned.stats.qp_iterations);
+}
+
+}  // namespace knotspan::cli
