@@ -21,7 +21,8 @@ KktReport kkt_report(const KktTolerances& tol, const Eigen::VectorXd& cost, cons
   const double f = std::max(1e-12, std::abs(cost.dot(z)));
   r.decrease = predicted_decrease / f;
   r.converged = r.primal_ok && r.complementarity <= tol.optimality &&
-                (r.stationarity <= tol.optimality || r.decrease <= tol.optimality);
+                (r.stationarity <= tol.optimality ||
+                 (r.decrease <= tol.optimality && r.stationarity <= tol.loose_stationarity));
   return r;
 }
 

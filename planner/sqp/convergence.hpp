@@ -10,7 +10,8 @@
 //   and either stationarity as above or a first-order decrease −cᵀd of the QP step (not cut by a step bound)
 //   below ε · |cᵀz|: the linearised problem cannot shorten T by more than that share. The worst-sample rows
 //   of spdup3 are not smooth, so the multipliers, and with them the stationarity residual, jump between
-//   iterations near the optimum; the predicted decrease of the full QP step stays a sound measure there.
+//   iterations near the optimum; the predicted decrease of the full QP step stays a sound measure there,
+//   provided the stationarity residual is at least loosely small (see loose_stationarity).
 // The QP residual c + Jᵀλ − μ_l + μ_u = −B d, so stationarity is small exactly when the step is.
 #include <Eigen/Core>
 
@@ -18,6 +19,9 @@ namespace knotspan::sqp {
 
 struct KktTolerances {
   double optimality = 1e-4;  // ε above
+  // With the decrease criterion the multipliers must still explain most of the objective's gradient: a tiny
+  // step can also come from an over-curved model (a huge B), which says nothing about optimality.
+  double loose_stationarity = 0.3;
 };
 
 struct KktReport {

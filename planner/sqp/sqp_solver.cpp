@@ -140,7 +140,14 @@ class Loop {
                      res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
                      step.active.size(), reached, merit_.penalty, stats_.evaluations);
       if (res.kkt.converged) return finish(SqpStatus::kConverged);
-      if (res.kkt.primal_ok) {
+      if (res.kkt.decrease <= o_.kkt.optimality && res.kkt.stationarity > o_.kkt.loose_stationarity &&
+          model_.updates() > 0) {
+        // A step too short to matter at a point that is not stationary: the model is over-curved.
+        model_.reset();
+        ++stats_.model_resets;
+        continue;
+      }
+      if (res.kkt.primal_ok && res.kkt.stationarity <= o_.kkt.loose_stationarity) {
         const double f = c.dot(z);
         if (f < best_feasible_ * (1.0 - o_.kkt.optimality)) {
           best_feasible_ = f;
@@ -203,7 +210,8 @@ class Loop {
       if (!with_jacobian && !evaluate(zt, gt, &Jt)) return finish(SqpStatus::kNonFinite);
       // The objective is linear: the Lagrangian's gradient change is the constraints' alone.
       const Eigen::VectorXd y = (Jt - J).transpose() * step.lambda;
-      model_.update(zt - z, y);
+      // Elastic multipliers carry the elastic penalty ρ: their curvature pairs would wreck the model.
+      if (reached == 1.0) model_.update(zt - z, y);
       z = zt;
       g.swap(gt);
       J.swap(Jt);

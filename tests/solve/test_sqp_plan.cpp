@@ -1,0 +1,109 @@
+// The structured SQP (--solver sqp) on kitchen tasks: every returned plan passes the verdict and satisfies
+// the KKT conditions (re-checked here from scratch at the plan's z), SLSQP's optimum as a reference duration,
+// identical results for any attempt-thread count, the warm start, and named failures.
+#include <gtest/gtest.h>
+
+#include "planner/solve/planner.hpp"
+#include "planner/solve/sqp_driver.hpp"
+#include "planner/solve/sqp_nlp.hpp"
+#include "planner/sqp/qp.hpp"
+#include "planner/sqp/sqp_solver.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan {
+namespace {
+
+PlanOptions sqp_options() {
+  PlanOptions o;
+  o.solver.solver = Solver::kSqp;
+  return o;
+}
+
+class SqpTasks : public ::testing::TestWithParam<int> {};
+
+TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
+  const TrajectoryProblem problem = test::kitchen_problem(GetParam());
+  const Plan p = plan(problem, sqp_options());
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  EXPECT_TRUE(p.stats.solver_status == "CONVERGED" || p.stats.solver_status == "STALLED_FEASIBLE")
+      << p.stats.solver_status;
+  ASSERT_TRUE(p.sqp_warm);
+  // KKT at the returned z, recomputed independently of the solver's own report: the rows, and the QP at z
+  // with the final model, whose multipliers are the NLP's estimate and whose first-order decrease −cᵀd bounds
+  // what the linearisation can still gain.
+  auto fn = make_constraint_function(Method::kSpdup3, problem, problem.solver_limits());
+  SolverOptions so;
+  KnotspanNlp nlp(*fn, problem, so);
+  const Eigen::VectorXd z =
+      Eigen::Map<const Eigen::VectorXd>(p.z.data(), static_cast<Eigen::Index>(p.z.size()));
+  Eigen::VectorXd g;
+  Eigen::MatrixXd J;
+  nlp.evaluate(z, g, &J);
+  sqp::QpProblem qp{p.sqp_warm->hessian, nlp.cost(), J, -g, nlp.lower() - z, nlp.upper() - z};
+  const sqp::QpResult r = sqp::solve_qp(qp);
+  ASSERT_EQ(r.status, sqp::QpStatus::kOptimal) << sqp::qp_status_name(r.status);
+  const sqp::KktResiduals qp_kkt = sqp::kkt_residuals(qp, r);
+  EXPECT_LE(qp_kkt.stationarity, 1e-8 * (1.0 + r.lambda.sum()));
+  const sqp::KktReport k = sqp::kkt_report({}, nlp.cost(), z, g, nlp.tolerances(), J, r.lambda, r.mu_lower,
+                                           r.mu_upper, -nlp.cost().dot(r.d));
+  EXPECT_TRUE(k.primal_ok) << "worst row / tolerance " << k.primal;
+  EXPECT_LE(k.complementarity, 1e-3);
+  EXPECT_LE(k.decrease, 1e-2);  // the model cannot promise more than 1% shorter from here
+  // and the multipliers explain the objective's gradient (a tiny step from an over-curved model would not)
+  EXPECT_LE(k.stationarity, sqp::KktTolerances{}.loose_stationarity);
+  EXPECT_GE(r.lambda.minCoeff(), 0.0);
+
+  PlanOptions slsqp;
+  const Plan s = plan(problem, slsqp);
+  ASSERT_TRUE(s.success);
+  EXPECT_LE(p.trajectory.duration, 1.02 * s.trajectory.duration);
+}
+
+INSTANTIATE_TEST_SUITE_P(KitchenTasks, SqpTasks, ::testing::Values(1, 2, 7, 15));
+
+TEST(SqpPlanner, SameResultForAnyAttemptThreadCount) {
+  const TrajectoryProblem problem = test::kitchen_problem(5);
+  PlanOptions one = sqp_options(), two = sqp_options();
+  two.threads = 2;
+  const Plan a = plan(problem, one), b = plan(problem, two), c = plan(problem, one);
+  ASSERT_EQ(a.z.size(), b.z.size());
+  EXPECT_EQ(a.z, b.z);  // bit for bit
+  EXPECT_EQ(a.z, c.z);
+  EXPECT_EQ(a.stats.solver_status, b.stats.solver_status);
+}
+
+TEST(SqpPlanner, WarmStartFromPreviousPlanNeedsFewerEvaluations) {
+  const auto& k = test::kitchen();
+  const Task& task = k.tasks.tasks[11];
+  TrajectoryProblem first(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
+  const Plan p0 = plan(first, sqp_options());
+  ASSERT_TRUE(p0.success) << p0.failure_reason;
+  BoundaryState goal = task.goal;
+  goal.q[0] += 0.02;
+  TrajectoryProblem second(k.robot, k.scene, task.start, goal, ProblemOptions{});
+  const Plan cold = plan(second, sqp_options());
+  const Plan warm = replan(second, sqp_options(), p0);
+  ASSERT_TRUE(warm.success) << warm.failure_reason;
+  EXPECT_LT(warm.stats.n_eval, cold.stats.n_eval);
+  EXPECT_NEAR(warm.trajectory.duration, cold.trajectory.duration, 0.02 * cold.trajectory.duration);
+}
+
+TEST(SqpPlanner, EvaluationBudgetIsANamedFailure) {
+  const TrajectoryProblem problem = test::kitchen_problem(4);
+  SolverOptions o;
+  o.solver = Solver::kSqp;
+  o.max_evaluations = 3;
+  const Plan p = solve(problem, o, problem.z_from(plan(problem, PlanOptions{}).trajectory));
+  EXPECT_EQ(p.stats.solver_status, "ITERATION_LIMIT");
+  EXPECT_LE(p.stats.n_eval, 3);
+}
+
+TEST(SqpPlanner, SolverNamesParse) {
+  EXPECT_EQ(parse_solver("sqp"), Solver::kSqp);
+  EXPECT_EQ(parse_solver("slsqp"), Solver::kSlsqp);
+  EXPECT_STREQ(solver_name(Solver::kSqp), "sqp");
+  EXPECT_ANY_THROW(parse_solver("ipopt"));
+}
+
+}  // namespace
+}  // namespace knotspan
