@@ -266,8 +266,8 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   Outcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
   SolverOptions remaining = options;  // the re-solves share the one time budget
-  // (SLSQP only: the SQP's KKT point is not re-solved.)
-  for (int round = 0; round < 2 && options.solver == Solver::kSlsqp && !p.success && p.check.finite && !p.z.empty() &&
+  // (Both solvers: the rows hold at the samples only, so either can end slightly over a limit between them.)
+  for (int round = 0; round < 2 && !p.success && p.check.finite && !p.z.empty() &&
                       !(options.cancel && options.cancel->load());
        ++round) {
     remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
@@ -425,8 +425,9 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
     }
   }
   // The SQP also carries over its quasi-Newton model and active set (same z layout: same K and dof).
-  Plan p = options.solver.solver == Solver::kSqp ? solve_with_sqp(problem, options.solver, z, compatible ? warm : nullptr)
-                                                 : solve_refined(problem, options.solver, z);
+  Plan p = options.solver.solver == Solver::kSqp
+               ? solve_with_sqp(problem, options.solver, z, compatible ? warm : nullptr)
+               : solve_refined(problem, options.solver, z);
   if (p.success) return p;
   Plan fallback = plan(problem, options);
   fallback.stats.n_eval += p.stats.n_eval;

@@ -1,5 +1,7 @@
 #include "planner/sqp/elastic.hpp"
 
+#include <limits>
+
 namespace knotspan::sqp {
 
 ElasticResult solve_elastic(const QpProblem& qp, const Eigen::VectorXd& g, double rho,
@@ -14,6 +16,14 @@ ElasticResult solve_elastic(const QpProblem& qp, const Eigen::VectorXd& g, doubl
   e.A.resize(m, n + 1);
   e.A << qp.A, -g.cwiseMax(0.0);
   e.b = qp.b;
+  // A violated row with a zero gradient cannot be moved by any step and would pin ξ at 1 (no progress on
+  // the others): it is left out here (seen with spdup3 when a span's worst sample sits on fixed boundary
+  // control points). It still counts in the merit and in the KKT test.
+  for (int i = 0; i < m; ++i)
+    if (g[i] > 0.0 && qp.A.row(i).cwiseAbs().maxCoeff() == 0.0) {
+      e.A(i, n) = 0.0;
+      e.b[i] = std::numeric_limits<double>::max();
+    }
   e.lower.resize(n + 1);
   e.upper.resize(n + 1);
   e.lower << qp.lower, 0.0;

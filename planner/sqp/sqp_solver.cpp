@@ -156,8 +156,15 @@ class Loop {
           return finish(SqpStatus::kStalled);
         }
       }
-      if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok)
+      if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok) {
+        // Blocked inside the step bound (often only T can repair a far-off guess, and only by a long step):
+        // widen it before calling the linearisation infeasible.
+        if (delta_ < o_.max_step_bound) {
+          delta_ = std::min(o_.max_step_bound, 4.0 * delta_);
+          continue;
+        }
         return finish(SqpStatus::kInfeasibleQp);
+      }
 
       const Eigen::VectorXd& d = step.d;
       // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.

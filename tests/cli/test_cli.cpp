@@ -179,7 +179,7 @@ TEST(Cli, VerifyOfASpedUpTrajectoryFailsAndKeepsTheEvidence) {
 
 namespace {
 
-// runs.csv without the timing columns (compute_s, gradient_s, constraint_s, solver_s).
+// runs.csv without the timing columns (compute_s, gradient_s, constraint_s, solver_s, and qp_s when present).
 std::vector<std::string> results_without_timing(const std::string& csv) {
   std::ifstream in(csv);
   std::vector<std::string> rows;
@@ -189,7 +189,7 @@ std::vector<std::string> results_without_timing(const std::string& csv) {
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
     std::string kept;
     for (std::size_t i = 0; i < cells.size(); ++i)
-      if (i < 6 || i > 9) kept += cells[i] + ",";
+      if ((i < 6 || i > 9) && !(i == 15 && cells.size() == 16)) kept += cells[i] + ",";
     rows.push_back(kept);
   }
   return rows;
@@ -206,6 +206,21 @@ TEST(Cli, BenchResultsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(a, b);
   EXPECT_TRUE(fs::exists(dir + "/t1/summary.md"));
   EXPECT_TRUE(fs::exists(dir + "/t1/compute_time.png"));
+}
+
+TEST(Cli, SqpBenchResultsDoNotDependOnTheThreadCount) {
+  const std::string dir = temp_dir("cli_bench_sqp");
+  const std::string common =
+      "bench --methods spdup3 --tasks 8,40 --runs 2 --seed 5 --guess default --solver slsqp,sqp";
+  ASSERT_EQ(run(common + " --threads 1 --out " + dir + "/t1").code, 0);
+  ASSERT_EQ(run(common + " --threads 2 --out " + dir + "/t2").code, 0);
+  const auto a = results_without_timing(dir + "/t1/runs.csv"),
+             b = results_without_timing(dir + "/t2/runs.csv");
+  ASSERT_EQ(a.size(), 9u);  // header + 2 solvers x 2 tasks x 2 runs
+  EXPECT_EQ(a, b);
+  int sqp_rows = 0;
+  for (const std::string& row : a) sqp_rows += row.find(",sqp,") != std::string::npos;
+  EXPECT_EQ(sqp_rows, 4);
 }
 
 TEST(Cli, ReplanBenchmarkComparesColdAndWarmStarts) {
