@@ -99,7 +99,9 @@ class Loop {
         stats_.qp_iterations += step.iterations;
         ElasticResult e = solve_elastic(qp, g, o_.elastic_penalty * std::max(1.0, merit_.penalty));
         step = std::move(e.qp);
-        reached = 1.0 - e.xi;
+        // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out).
+        const double before = Merit::violation(g);
+        reached = before > 0.0 ? 1.0 - Merit::violation(g + J * step.d) / before : 1.0;
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
