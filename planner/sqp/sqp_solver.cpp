@@ -93,11 +93,12 @@ class Loop {
       qp.upper = (up - z).cwiseMin(delta_);
       double reached = 1.0;  // share of the violation the step's linearisation removes
       const auto t0 = std::chrono::steady_clock::now();
-      QpResult step = solve_qp(qp, {}, &active_);
+      QpResult step = solve_qp(qp, qp_options(), &active_);
       if (step.status == QpStatus::kInfeasible) {
         ++stats_.elastic_steps;
         stats_.qp_iterations += step.iterations;
-        ElasticResult e = solve_elastic(qp, g, o_.elastic_penalty * std::max(1.0, merit_.penalty));
+        ElasticResult e =
+            solve_elastic(qp, g, o_.elastic_penalty * std::max(1.0, merit_.penalty), qp_options());
         step = std::move(e.qp);
         // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out).
         const double before = Merit::violation(g);
@@ -125,7 +126,7 @@ class Loop {
           QpProblem full = qp;
           full.lower = lo - z;
           full.upper = up - z;
-          const QpResult r = solve_qp(full, {}, &step.active);
+          const QpResult r = solve_qp(full, qp_options(), &step.active);
           stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
           stats_.qp_iterations += r.iterations;
           if (r.status == QpStatus::kOptimal) decrease = -c.dot(r.d);
@@ -228,6 +229,11 @@ class Loop {
   }
 
  private:
+  QpOptions qp_options() const {
+    QpOptions q;
+    q.feasibility_tol = o_.qp_feasibility_tol;
+    return q;
+  }
   bool step_bound_active(const Eigen::VectorXd& d) const { return d.cwiseAbs().maxCoeff() >= 0.999 * delta_; }
   bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd* J) {
     ++stats_.evaluations;

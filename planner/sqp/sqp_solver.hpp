@@ -52,6 +52,9 @@ struct SqpOptions {
   double initial_step_bound = 0.1;
   double max_step_bound = 1.0;
   int stall_iterations = 6;
+  // Row violation the QP tolerates (normalised rows): far below the NLP's acceptance tolerances (5e-3, 5e-4
+  // m), far above rounding, so near-duplicate worst-sample rows of adjacent spans are not added one by one.
+  double qp_feasibility_tol = 1e-10;
 };
 
 struct SqpStats {
