@@ -174,7 +174,11 @@ class Loop {
       if (reached == 1.0) merit_.update(step.lambda);
       const double cd = c.dot(d);
       double dphi = merit_.derivative(cd, g, reached);
-      if (!(dphi < 0.0) && Merit::violation(g) > 0.0 && reached > 0.0) {
+      // Raise the penalty when the step is no descent for φ, and in elastic mode always so far that the
+      // violation it removes outweighs twice its objective change (there the multipliers cannot set it:
+      // they carry the elastic penalty ρ).
+      if ((!(dphi < 0.0) || reached < 1.0) && Merit::violation(g) > 0.0 && reached > 0.0 &&
+          merit_.penalty * reached * Merit::violation(g) < 2.0 * std::abs(cd)) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
         merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
         dphi = merit_.derivative(cd, g, reached);

@@ -114,6 +114,22 @@ TEST(Sqp, InfeasibleProblemIsNamed) {
   EXPECT_STREQ(sqp_status_name(r.status), "INFEASIBLE_QP");
 }
 
+TEST(Sqp, LineSearchFailureIsNamed) {
+  // A Jacobian with the wrong sign: every QP step climbs the true merit, no step length helps.
+  SmallNlp nlp(Eigen::Vector2d(0, 1), Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5), 1,
+               [](const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd* J) {
+                 g.resize(1);
+                 g[0] = z[0] * z[0] - 1.0;
+                 if (J) {
+                   J->resize(1, 2);
+                   *J << -2.0 * z[0], 0.0;
+                 }
+               });
+  const SqpResult r = solve_sqp(nlp, Eigen::Vector2d(2.0, 0.0));
+  EXPECT_EQ(r.status, SqpStatus::kLineSearchFailure) << sqp_status_name(r.status);
+  EXPECT_STREQ(sqp_status_name(r.status), "LINE_SEARCH_FAILURE");
+}
+
 TEST(Sqp, IterationLimitIsNamed) {
   SmallNlp nlp(Eigen::Vector2d(-1, -1), Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5), 1,
                [](const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd* J) {
