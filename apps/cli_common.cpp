@@ -232,6 +232,8 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
       "--plain", options.solver.plain,
       "with --guess paper: one plain SLSQP call as the paper ran it (no restarts, re-timing, candidate "
       "choice or re-solves; every row; control points unbounded)");
+  app.add_option("--solver", solver, "SQP solver: slsqp (NLopt) or sqp (knotspan's structured SQP)")
+      ->capture_default_str();
 }
 
 PlanOptions SolverArgs::resolve() const {
@@ -240,6 +242,7 @@ PlanOptions SolverArgs::resolve() const {
   o.guess = parse_guess(guess);
   if (o.solver.plain && o.guess != GuessMode::kPaper)
     throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
+  o.solver.solver = parse_solver(solver);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");

@@ -1,0 +1,268 @@
+#include "planner/sqp/sqp_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "planner/sqp/elastic.hpp"
+#include "planner/sqp/merit.hpp"
+#include "planner/sqp/qp.hpp"
+#include "planner/sqp/quasi_newton.hpp"
+
+namespace knotspan::sqp {
+
+const char* sqp_status_name(SqpStatus s) {
+  switch (s) {
+    case SqpStatus::kConverged:
+      return "CONVERGED";
+    case SqpStatus::kStalled:
+      return "STALLED_FEASIBLE";
+    case SqpStatus::kInfeasibleQp:
+      return "INFEASIBLE_QP";
+    case SqpStatus::kLineSearchFailure:
+      return "LINE_SEARCH_FAILURE";
+    case SqpStatus::kIterationLimit:
+      return "ITERATION_LIMIT";
+    case SqpStatus::kStopped:
+      return "STOPPED";
+    case SqpStatus::kNonFinite:
+      return "NON_FINITE";
+    case SqpStatus::kQpFailure:
+      return "QP_FAILURE";
+  }
+  return "?";
+}
+
+namespace {
+
+// Elastic mode that removes less than this share of the violation is stuck at a (local) minimum of the
+// violation: the linearisation cannot reach the feasible set from here.
+constexpr double kElasticNoProgress = 1e-6;
+// The step bound never shrinks below this (it would stall the iterates rather than protect them).
+constexpr double kMinStepBound = 1e-4;
+// Iterates the non-monotone line search looks back on.
+constexpr int kNonMonotone = 4;
+
+class Loop {
+ public:
+  Loop(Nlp& nlp, const SqpOptions& o) : nlp_(nlp), o_(o), n_(nlp.num_variables()), m_(nlp.num_rows()) {}
+
+  SqpResult run(const Eigen::VectorXd& z0, const SqpWarmStart* warm) {
+    const Eigen::VectorXd& lo = nlp_.lower();
+    const Eigen::VectorXd& up = nlp_.upper();
+    const Eigen::VectorXd& c = nlp_.cost();
+    Eigen::VectorXd z = z0.cwiseMax(lo).cwiseMin(up);
+    Eigen::VectorXd g(m_), gt(m_);
+    Eigen::MatrixXd J(m_, n_), Jt(m_, n_);
+    SqpResult res;
+    auto finish = [&](SqpStatus s) {
+      res.status = s;
+      res.z = z;
+      res.g = g;
+      res.warm.hessian = model_.matrix();
+      res.warm.active = active_;
+      res.warm.penalty = merit_.penalty;
+      res.warm.step_bound = delta_;
+      res.stats = stats_;
+      return res;
+    };
+    model_.reset(n_, o_.initial_hessian_scale);
+    if (warm && warm->hessian.rows() == n_ && warm->hessian.cols() == n_) model_.assign(warm->hessian);
+    delta_ = o_.initial_step_bound;
+    if (warm) {
+      active_ = warm->active;
+      merit_.penalty = warm->penalty;
+      if (warm->step_bound > 0.0) delta_ = warm->step_bound;
+    }
+    if (!evaluate(z, g, &J)) return finish(SqpStatus::kNonFinite);
+
+    QpProblem qp;
+    qp.c = c;
+    for (;;) {
+      if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
+      if (stats_.iterations >= o_.max_iterations || stats_.evaluations >= o_.max_evaluations)
+        return finish(SqpStatus::kIterationLimit);
+      ++stats_.iterations;
+      qp.H = model_.matrix();
+      qp.A = J;
+      qp.b = -g;
+      qp.lower = (lo - z).cwiseMax(-delta_);
+      qp.upper = (up - z).cwiseMin(delta_);
+      double reached = 1.0;  // share of the violation the step's linearisation removes
+      const auto t0 = std::chrono::steady_clock::now();
+      QpResult step = solve_qp(qp, qp_options(), &active_);
+      if (step.status == QpStatus::kInfeasible) {
+        ++stats_.elastic_steps;
+        stats_.qp_iterations += step.iterations;
+        ElasticResult e =
+            solve_elastic(qp, g, o_.elastic_penalty * std::max(1.0, merit_.penalty), qp_options());
+        step = std::move(e.qp);
+        // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out).
+        const double before = Merit::violation(g);
+        reached = before > 0.0 ? 1.0 - Merit::violation(g + J * step.d) / before : 1.0;
+      }
+      stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      stats_.qp_iterations += step.iterations;
+      if (step.status != QpStatus::kOptimal) return finish(SqpStatus::kQpFailure);
+      active_ = step.active;
+      res.lambda = step.lambda;
+      // Multipliers of the step bound are not the NLP's: a point where it binds is not a KKT point.
+      res.mu_lower = step.mu_lower;
+      res.mu_upper = step.mu_upper;
+      for (int i = 0; i < n_; ++i) {
+        if (lo[i] - z[i] < -delta_) res.mu_lower[i] = 0.0;
+        if (up[i] - z[i] > delta_) res.mu_upper[i] = 0.0;
+      }
+      double decrease = -c.dot(step.d);
+      if (step_bound_active(step.d)) {
+        // The bounded step says nothing about optimality: the first-order decrease is that of the QP
+        // without the step bound (one more QP, only near feasibility, where the test can pass).
+        decrease = 1.0;
+        if ((g.array() <= nlp_.tolerances().array()).all()) {
+          const auto t1 = std::chrono::steady_clock::now();
+          QpProblem full = qp;
+          full.lower = lo - z;
+          full.upper = up - z;
+          const QpResult r = solve_qp(full, qp_options(), &step.active);
+          stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+          stats_.qp_iterations += r.iterations;
+          if (r.status == QpStatus::kOptimal) decrease = -c.dot(r.d);
+        }
+      }
+      res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), J, step.lambda, res.mu_lower, res.mu_upper,
+                           decrease);
+      static const bool trace = std::getenv("KNOTSPAN_DEBUG_SQP") != nullptr;  // iterations on stderr
+      if (trace)
+        std::fprintf(stderr,
+                     "sqp it %d f=%.6f primal=%.3g stat=%.3g comp=%.3g |d|=%.3g cd=%.3g qp_it=%d active=%zu "
+                     "reached=%.3g nu=%.3g evals=%d\n",
+                     stats_.iterations, c.dot(z), res.kkt.primal, res.kkt.stationarity,
+                     res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
+                     step.active.size(), reached, merit_.penalty, stats_.evaluations);
+      if (res.kkt.converged) return finish(SqpStatus::kConverged);
+      if (res.kkt.decrease <= o_.kkt.optimality && res.kkt.stationarity > o_.kkt.loose_stationarity &&
+          model_.updates() > 0) {
+        // A step too short to matter at a point that is not stationary: the model is over-curved.
+        model_.reset();
+        ++stats_.model_resets;
+        continue;
+      }
+      if (res.kkt.primal_ok && res.kkt.stationarity <= o_.kkt.loose_stationarity) {
+        const double f = c.dot(z);
+        if (f < best_feasible_ * (1.0 - o_.kkt.optimality)) {
+          best_feasible_ = f;
+          stalled_ = 0;
+        } else if (++stalled_ >= o_.stall_iterations) {
+          return finish(SqpStatus::kStalled);
+        }
+      }
+      if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok) {
+        // Blocked inside the step bound (often only T can repair a far-off guess, and only by a long step):
+        // widen it before calling the linearisation infeasible.
+        if (delta_ < o_.max_step_bound) {
+          delta_ = std::min(o_.max_step_bound, 4.0 * delta_);
+          continue;
+        }
+        return finish(SqpStatus::kInfeasibleQp);
+      }
+
+      const Eigen::VectorXd& d = step.d;
+      // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.
+      if (reached == 1.0) merit_.update(step.lambda);
+      const double cd = c.dot(d);
+      double dphi = merit_.derivative(cd, g, reached);
+      // Raise the penalty when the step is no descent for φ, and in elastic mode always so far that the
+      // violation it removes outweighs twice its objective change (there the multipliers cannot set it:
+      // they carry the elastic penalty ρ).
+      if ((!(dphi < 0.0) || reached < 1.0) && Merit::violation(g) > 0.0 && reached > 0.0 &&
+          merit_.penalty * reached * Merit::violation(g) < 2.0 * std::abs(cd)) {
+        // The step trades objective for feasibility beyond what the penalty values: raise it.
+        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
+        dphi = merit_.derivative(cd, g, reached);
+      }
+      const double phi0 = merit_.value(c.dot(z), g);
+      // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
+      // step over a kink of the worst-sample rows (spdup3) is not cut back to nothing.
+      double phi_ref = phi0;
+      for (const auto& [f, v] : history_) phi_ref = std::max(phi_ref, f + merit_.penalty * v);
+      double alpha = 1.0;
+      bool accepted = false, with_jacobian = false;
+      while (dphi < 0.0 && alpha >= o_.min_step) {
+        if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
+        if (stats_.evaluations >= o_.max_evaluations) return finish(SqpStatus::kIterationLimit);
+        const Eigen::VectorXd zt = (z + alpha * d).cwiseMax(lo).cwiseMin(up);
+        // The full step is accepted most of the time: take its Jacobian with the values (one call).
+        with_jacobian = alpha == 1.0;
+        const bool finite = evaluate(zt, gt, with_jacobian ? &Jt : nullptr);
+        const double phi = finite ? merit_.value(c.dot(zt), gt) : std::numeric_limits<double>::infinity();
+        if (finite && sufficient_decrease(phi_ref, dphi, alpha, phi)) {
+          accepted = true;
+          break;
+        }
+        alpha = finite ? backtrack(phi0, dphi, alpha, phi) : 0.5 * alpha;
+      }
+      if (trace) std::fprintf(stderr, "  alpha=%.3g accepted=%d\n", alpha, accepted);
+      if (!accepted) {
+        // A stale model gives steps the merit cannot follow: start the model afresh once before giving up.
+        if (model_.updates() == 0) return finish(SqpStatus::kLineSearchFailure);
+        model_.reset();
+        ++stats_.model_resets;
+        delta_ = std::max(kMinStepBound, 0.1 * delta_);
+        continue;
+      }
+      const double reach = d.cwiseAbs().maxCoeff();
+      if (alpha < 1.0)
+        delta_ = std::max({kMinStepBound, alpha * reach, 0.5 * delta_});
+      else if (reach >= 0.5 * delta_)
+        delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
+      history_.push_back({c.dot(z), Merit::violation(g)});
+      if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
+      const Eigen::VectorXd zt = (z + alpha * d).cwiseMax(lo).cwiseMin(up);
+      if (!with_jacobian && !evaluate(zt, gt, &Jt)) return finish(SqpStatus::kNonFinite);
+      // The objective is linear: the Lagrangian's gradient change is the constraints' alone.
+      const Eigen::VectorXd y = (Jt - J).transpose() * step.lambda;
+      // Elastic multipliers carry the elastic penalty ρ: their curvature pairs would wreck the model.
+      if (reached == 1.0) model_.update(zt - z, y);
+      z = zt;
+      g.swap(gt);
+      J.swap(Jt);
+    }
+  }
+
+ private:
+  QpOptions qp_options() const {
+    QpOptions q;
+    q.feasibility_tol = o_.qp_feasibility_tol;
+    return q;
+  }
+  bool step_bound_active(const Eigen::VectorXd& d) const { return d.cwiseAbs().maxCoeff() >= 0.999 * delta_; }
+  bool evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd* J) {
+    ++stats_.evaluations;
+    return nlp_.evaluate(z, g, J) && g.allFinite() && (!J || J->allFinite());
+  }
+
+  Nlp& nlp_;
+  const SqpOptions& o_;
+  int n_, m_;
+  QuasiNewton model_;
+  Merit merit_;
+  std::vector<int> active_;
+  SqpStats stats_;
+  double delta_ = 1.0;  // step bound
+  double best_feasible_ = std::numeric_limits<double>::infinity();
+  int stalled_ = 0;
+  std::vector<std::pair<double, double>> history_;  // (objective, violation) of the last iterates
+};
+
+}  // namespace
+
+SqpResult solve_sqp(Nlp& nlp, const Eigen::VectorXd& z0, const SqpOptions& options,
+                    const SqpWarmStart* warm) {
+  Loop loop(nlp, options);
+  return loop.run(z0, warm);
+}
+
+}  // namespace knotspan::sqp
