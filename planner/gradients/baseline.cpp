@@ -1,5 +1,5 @@
-// `baseline`: every row at every sample; the Jacobian by forward differences on every entry of z
-// (N_z + 1 full evaluations per gradient).
+// `baseline`: every row at every sample; the Jacobian by central differences on every entry of z
+// (2 N_z + 1 full evaluations per gradient).
 #include <algorithm>
 
 #include "planner/gradients/pointwise.hpp"
@@ -24,13 +24,17 @@ class Baseline final : public PointwiseConstraints {
     const int m = num_rows(), nz = problem_.num_z();
     std::copy(z, z + nz, z_.begin());
     for (int c = 0; c < nz; ++c) {
-      const double h = kFiniteDifferenceStep;
+      const double h = central_step(z[c]);
       z_[c] = z[c] + h;
       knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+      for (int r = 0; r < m; ++r) jac[static_cast<std::ptrdiff_t>(r) * nz + c] = scratch_.g.data()[r];
+      z_[c] = z[c] - h;
+      knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
       z_[c] = z[c];
-      const double* g1 = scratch_.g.data();
-      const double* g0 = eval_.g.data();
-      for (int r = 0; r < m; ++r) jac[static_cast<std::ptrdiff_t>(r) * nz + c] = (g1[r] - g0[r]) / h;
+      for (int r = 0; r < m; ++r) {
+        double& d = jac[static_cast<std::ptrdiff_t>(r) * nz + c];
+        d = (d - scratch_.g.data()[r]) / (2.0 * h);
+      }
     }
   }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The constraint function the solver sees: values g(z) <= 0 and, on request, the Jacobian dg/dz.
 // One implementation per gradient strategy of the paper (plus `analytic`), all over the same problem.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,7 +48,17 @@ class ConstraintFunction {
 std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& problem,
                                                              const LimitSet& limits);
 
-// Forward-difference step of every finite difference (z entries are radians and seconds of order 1).
+// Forward-difference step of the hybrid rule's differences in q, qd, qdd (spdup2, spdup3; scaled by the size
+// of the perturbed value there).
 constexpr double kFiniteDifferenceStep = 1e-7;
+
+// Relative step of the central differences on z (baseline, spdup1): h = this * max(1, |z_i|). The cube root
+// of the machine epsilon balances the h^2 truncation against the rounding eps/h (both ~4e-11 of g); a forward
+// difference's h |g''| / 2 alone is ~4e-5 of the row scale on TCP-speed rows.
+constexpr double kCentralDifferenceStep = 6.0554544523933395e-06;  // cbrt(2^-52)
+
+inline double central_step(double z) {
+  return kCentralDifferenceStep * std::max(1.0, std::abs(z));
+}
 
 }  // namespace knotspan

@@ -6,12 +6,9 @@
 //   analytic          1e-6 (exact up to rounding; measured worst ~3e-8), except the capsule-box penetration
 //                     rows (see AnalyticPenetrationRows below);
 //   spdup2, spdup3    1e-4 (hybrid: forward differences with h = 1e-7 on q, qd, qdd; measured worst ~5e-5);
-//   baseline, spdup1  1e-6 plus their own forward-difference error, h/2 |g''| + 2 delta / h with h = 1e-7 and
-//                     delta the rounding of g (see kForwardDifferenceNoiseUlps). The plain 1e-6 is not
-//                     reachable by a forward difference with h = 1e-7: h/2 |g''| alone is up to ~4e-5 of the
-//                     row scale on TCP-speed rows, and at the samples next to the clamped ends the spline
-//                     sums lose ~100 ulps to cancellation, i.e. ~2e-7 absolute. The count of entries beyond
-//                     the plain 1e-6 is recorded as a property (baseline_over_1e-6).
+//   baseline, spdup1  1e-6 (central differences, h = cbrt(eps) max(1, |z_i|): truncation h^2 |g'''| / 6 and
+//                     rounding eps |g| / h are both ~1e-10 of the row scale). With the forward differences
+//                     they used before (h = 1e-7), h/2 |g''| alone reached ~4e-5 on TCP-speed rows.
 //
 // What the test is sensitive to: a relative error of 1e-4 (0.01 %) in any entry of the analytic TCP-speed
 // rows (or torque, or distance rows) that is larger than 1 % of its row's largest entry is 100 x the analytic
@@ -30,11 +27,6 @@ namespace knotspan {
 namespace {
 
 using test::ReferenceJacobian;
-
-// Noise of g assumed by the forward-difference error model of baseline/spdup1, in ulps of max(1, |g|). The
-// measured worst is ~125 ulps, in qdd rows at the samples next to the clamped ends, where
-// qdd = sum_k c_k B_k''(u) / T^2 sums terms ~1e2 x larger than the result.
-constexpr double kForwardDifferenceNoiseUlps = 256.0;
 
 // Excluded (non-differentiable or unresolved) entries may be at most this fraction of all entries; measured
 // at most ~3e-4.
@@ -177,17 +169,12 @@ TEST_P(CentralReferenceTest, HybridStrategiesMatchTheReferenceToTheirFiniteDiffe
         [](int, int) { return false; });
 }
 
-TEST_P(CentralReferenceTest, BaselineAndSpdup1MatchTheReferenceToTheirForwardDifferenceError) {
-  const double h = kFiniteDifferenceStep, eps = std::numeric_limits<double>::epsilon();
-  const int R = problem_->rows_per_sample();
-  auto allowed = [&](int r, int c, double t) {
-    const double g = ref_.at.g(r % R, r / R);
-    return relative_allowance(r, c, t) + 0.5 * h * ref_.curvature[ref_.index(r, c)] +
-           2.0 * kForwardDifferenceNoiseUlps * eps * std::max(1.0, std::abs(g)) / h;
-  };
+TEST_P(CentralReferenceTest, BaselineAndSpdup1MatchTheReferenceTo1e6) {
   for (Method m : {Method::kBaseline, Method::kSpdup1}) {
-    const Comparison c = compare(m, 1e-6, allowed, [](int, int) { return false; });
-    RecordProperty(std::string(method_name(m)) + "_over_1e-6", c.over_1e6);
+    const Comparison c = compare(
+        m, 1e-6, [&](int r, int col, double t) { return relative_allowance(r, col, t); },
+        [](int, int) { return false; });
+    EXPECT_EQ(c.over_1e6, 0) << method_name(m);
   }
 }
 
