@@ -8,10 +8,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries are also linked into the Python extension (python/), a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(KNOTSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(KNOTSPAN_BUILD_TESTS "Build the test suite" ON)
 option(KNOTSPAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments everything)" OFF)
+# Off under the sanitizers: an ASan-instrumented extension cannot be loaded into an uninstrumented python3.
+if(KNOTSPAN_SANITIZE OR KNOTSPAN_FUZZ)
+  set(_py_default OFF)
+else()
+  set(_py_default ON)
+endif()
+option(KNOTSPAN_PYTHON "Build the Python module (python/, needs pybind11-dev and python3-dev)" ${_py_default})
 
 add_compile_options(-Wall -Wextra)
 if(KNOTSPAN_SANITIZE)
@@ -75,4 +84,9 @@ if(KNOTSPAN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(): python/ registers its pytest suite with ctest.
+if(KNOTSPAN_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,0 +1,189 @@
+// plan() and knotspan.Plan. The request is assembled exactly as `knotspan plan` does it (apps/plan_run.cpp),
+// so the same seed gives the same trajectory as the CLI.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "planner/io/model_provenance.hpp"
+#include "planner/problem/trajectory_problem.hpp"
+#include "planner/robot/collision.hpp"
+#include "planner/solve/planner.hpp"
+#include "planner/util/errors.hpp"
+#include "python/src/bindings.hpp"
+#include "python/src/numpy_convert.hpp"
+#include "python/src/plan_result.hpp"
+
+namespace py = pybind11;
+
+namespace knotspan::python {
+
+namespace {
+
+struct PlanRequest {
+  InArray start, goal;
+  std::optional<InArray> start_qd, start_qdd, goal_qd, goal_qdd;
+};
+
+BoundaryState boundary(const RobotModel& robot, const InArray& q, const std::optional<InArray>& qd,
+                       const std::optional<InArray>& qdd, const std::string& name) {
+  BoundaryState s = BoundaryState::at_rest(from_array(q, robot.dof(), name));
+  if (qd) s.qd = from_array(*qd, robot.dof(), name + "_qd");
+  if (qdd) s.qdd = from_array(*qdd, robot.dof(), name + "_qdd");
+  check_state(robot, s, "", name);
+  return s;
+}
+
+// The CLI's check (apps/cli_common.cpp): a boundary in collision is bad input, not a failed plan.
+void check_collision_free(const RobotModel& robot, const Scene& scene, const BoundaryState& s,
+                          const std::string& what) {
+  ClearanceReport r = clearance(robot, scene, s.q.data());
+  std::ostringstream os;
+  if (r.min_external < 0.0) {
+    const CollisionShape& shape = robot.shapes[robot.external_shapes[r.min_external_index]];
+    os << "is in collision: " << shape.name << " (link " << shape.link_name << ") penetrates obstacle '"
+       << scene.obstacles[r.external[r.min_external_index].obstacle].name << "' by " << -r.min_external * 1e3
+       << " mm";
+    throw_input_error("", what, os.str());
+  }
+  if (r.self.pair >= 0 && r.self.distance < 0.0) {
+    const auto& [a, b] = robot.self_pairs[r.self.pair];
+    os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name << " overlap by "
+       << -r.self.distance * 1e3 << " mm";
+    throw_input_error("", what, os.str());
+  }
+}
+
+PlanOptions plan_options(const std::string& method, const std::string& solver, const std::string& guess,
+                         std::uint64_t seed, double time_limit, int restarts, int attempt_threads) {
+  PlanOptions o;
+  o.solver.method = parse_method(method);
+  o.solver.solver = parse_solver(solver);
+  o.guess = parse_guess(guess);
+  o.seed = seed;
+  if (!(time_limit > 0.0) || !std::isfinite(time_limit))
+    throw_input_error("", "time_limit", "must be positive");
+  o.time_limit_s = time_limit;
+  if (restarts < 0) throw_input_error("", "restarts", "must not be negative");
+  o.restarts = restarts;
+  if (attempt_threads < 1) throw_input_error("", "attempt_threads", "must be positive");
+  o.threads = attempt_threads;
+  return o;
+}
+
+PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PlanRequest& req,
+                    const PlanOptions& options, const std::string& method) {
+  // Each call plans on its own robot copy standing on this scene's base: concurrent plans share nothing
+  // mutable, and the problem's pointers stay valid for the whole call.
+  RobotModel robot = loaded;
+  robot.base_pose = scene.base_pose;
+  PlanResult r;
+  r.record.start = boundary(robot, req.start, req.start_qd, req.start_qdd, "start");
+  r.record.goal = boundary(robot, req.goal, req.goal_qd, req.goal_qdd, "goal");
+  r.record.models = provenance_of(robot.files, scene.file);
+  r.record.joint_names = robot.joint_names();
+  r.record.method = method;
+  r.record.task_name = "python";
+  py::gil_scoped_release release;  // after the numpy reads, before the long part
+  check_collision_free(robot, scene, r.record.start, "start");
+  check_collision_free(robot, scene, r.record.goal, "goal");
+  const TrajectoryProblem problem(robot, scene, r.record.start, r.record.goal, ProblemOptions{});
+  r.plan = plan(problem, options);
+  r.has_verdict = true;
+  return r;
+}
+
+py::tuple sample(const PlanResult& r, double rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw_input_error("", "rate", "must be positive");
+  const SplineTrajectory& tr = r.plan.trajectory;
+  const double T = tr.duration;
+  // At least both ends; the last sample is exactly T.
+  const auto n = static_cast<py::ssize_t>(std::max(2.0, std::ceil(T * rate_hz) + 1.0));
+  const py::ssize_t dof = tr.dof();
+  py::array_t<double> t(n), q({n, dof}), qd({n, dof}), qdd({n, dof});
+  double* pt = t.mutable_data();
+  double *pq = q.mutable_data(), *pqd = qd.mutable_data(), *pqdd = qdd.mutable_data();
+  {
+    py::gil_scoped_release release;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      pt[i] = i == n - 1 ? T : T * static_cast<double>(i) / static_cast<double>(n - 1);
+      tr.evaluate(pt[i], pq + i * dof, pqd + i * dof, pqdd + i * dof);
+    }
+  }
+  return py::make_tuple(t, q, qd, qdd);
+}
+
+py::dict stats_dict(const PlanStats& s) {
+  py::dict d;
+  d["n_eval"] = s.n_eval;
+  d["compute_s"] = s.compute_s;
+  d["constraint_s"] = s.constraint_s;
+  d["gradient_s"] = s.gradient_s;
+  d["solver_s"] = s.solver_s;
+  d["qp_s"] = s.qp_s;
+  d["sqp_iterations"] = s.sqp_iterations;
+  d["qp_iterations"] = s.qp_iterations;
+  d["attempts"] = s.attempts;
+  d["solver_rows"] = s.solver_rows;
+  d["solver_status"] = s.solver_status;
+  return d;
+}
+
+}  // namespace
+
+void bind_plan(py::module_& m) {
+  py::class_<PlanResult, std::shared_ptr<PlanResult>>(m, "Plan")
+      .def_property_readonly("success", [](const PlanResult& r) { return r.plan.success; })
+      .def_property_readonly("success_loose", [](const PlanResult& r) { return r.plan.success_loose; })
+      .def_property_readonly("duration", [](const PlanResult& r) { return r.plan.trajectory.duration; })
+      .def_property_readonly("dof", [](const PlanResult& r) { return r.plan.trajectory.dof(); })
+      .def_property_readonly("failure_reason", [](const PlanResult& r) { return r.plan.failure_reason; })
+      .def_property_readonly("notes", [](const PlanResult& r) { return r.plan.notes; })
+      .def_property_readonly("worst_margins", [](const PlanResult& r) { return r.plan.check.family_worst; })
+      .def_property_readonly("worst_constraint",
+                             [](const PlanResult& r) {
+                               const WorstConstraint& w = r.plan.check.worst;
+                               py::dict d;
+                               d["name"] = w.name;
+                               d["obstacle"] = w.obstacle;
+                               d["time_s"] = w.time_s;
+                               d["value"] = w.value;
+                               return d;
+                             })
+      .def_property_readonly("stats", [](const PlanResult& r) { return stats_dict(r.plan.stats); })
+      .def_property_readonly("method", [](const PlanResult& r) { return r.record.method; })
+      .def_property_readonly("joint_names", [](const PlanResult& r) { return r.record.joint_names; })
+      .def("sample", &sample, py::arg("rate") = 1000.0,
+           "(t, q, qd, qdd) at `rate` Hz from 0 to duration inclusive; q etc. are (n, dof).")
+      .def("to_json", &to_json, "The trajectory.json text (the CLI's format).")
+      .def_static("from_json", &from_json, py::arg("text"))
+      .def("__repr__", [](const PlanResult& r) {
+        std::ostringstream os;
+        os << "<knotspan.Plan " << (r.plan.success ? "success" : "failed") << ", duration "
+           << r.plan.trajectory.duration << " s>";
+        return os.str();
+      });
+
+  m.def(
+      "plan",
+      [](const RobotModel& robot, const Scene& scene, InArray start, InArray goal, std::optional<InArray> start_qd,
+         std::optional<InArray> start_qdd, std::optional<InArray> goal_qd, std::optional<InArray> goal_qdd,
+         const std::string& method, const std::string& solver, const std::string& guess, std::uint64_t seed,
+         double time_limit, int restarts, int attempt_threads) {
+        const PlanOptions options =
+            plan_options(method, solver, guess, seed, time_limit, restarts, attempt_threads);
+        return std::make_shared<PlanResult>(run_plan(
+            robot, scene, PlanRequest{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, options, method));
+      },
+      py::arg("robot"), py::arg("scene"), py::arg("start"), py::arg("goal"), py::kw_only(),
+      py::arg("start_qd") = py::none(), py::arg("start_qdd") = py::none(), py::arg("goal_qd") = py::none(),
+      py::arg("goal_qdd") = py::none(), py::arg("method") = "spdup3", py::arg("solver") = "slsqp",
+      py::arg("guess") = "default", py::arg("seed") = 1, py::arg("time_limit") = PlanOptions{}.time_limit_s,
+      py::arg("restarts") = PlanOptions{}.restarts, py::arg("attempt_threads") = 1,
+      "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). The GIL is released "
+      "while planning.");
+}
+
+}  // namespace knotspan::python

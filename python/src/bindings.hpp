@@ -1,0 +1,12 @@
+#pragma once
+// The parts of the knotspan Python module, one concept per file; module.cpp calls them in this order.
+#include <pybind11/pybind11.h>
+
+namespace knotspan::python {
+
+void bind_errors(pybind11::module_& m);  // InputError, SimError (module.cpp)
+void bind_models(pybind11::module_& m);  // Robot, Scene, load_tasks, data_path (bind_models.cpp)
+void bind_plan(pybind11::module_& m);    // Plan, plan (bind_plan.cpp)
+void bind_sim(pybind11::module_& m);     // Verdict, verify, render (bind_sim.cpp)
+
+}  // namespace knotspan::python

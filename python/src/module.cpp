@@ -1,0 +1,25 @@
+// The knotspan._knotspan extension; knotspan/__init__.py re-exports it with the pure-Python helpers.
+#include "python/src/bindings.hpp"
+#include "planner/util/errors.hpp"
+#include "sim/sim_error.hpp"
+
+namespace py = pybind11;
+
+namespace knotspan::python {
+
+void bind_errors(py::module_& m) {
+  // ValueError / RuntimeError bases: callers that do not know knotspan still catch them sensibly. The
+  // message is e.what(), the same text the CLI prints.
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<SimError>(m, "SimError", PyExc_RuntimeError);
+}
+
+}  // namespace knotspan::python
+
+PYBIND11_MODULE(_knotspan, m) {
+  m.doc() = "knotspan: time-optimal robot arm trajectories (B-spline + SQP), verified in MuJoCo";
+  knotspan::python::bind_errors(m);
+  knotspan::python::bind_models(m);
+  knotspan::python::bind_plan(m);
+  knotspan::python::bind_sim(m);
+}
