@@ -28,7 +28,8 @@ py::dict state_dict(const BoundaryState& s) {
 
 void bind_models(py::module_& m) {
   m.def(
-      "data_path", [](const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; },
+      "data_path",
+      [](const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; },
       py::arg("relative") = "", "Path of a shipped file (models/..., scenes/...) in the source tree.");
 
   py::class_<RobotModel, std::shared_ptr<RobotModel>>(m, "Robot")
@@ -45,7 +46,8 @@ void bind_models(py::module_& m) {
       .def_property_readonly("srdf", [](const RobotModel& r) { return r.files.srdf; })
       .def_property_readonly("lower", [](const RobotModel& r) { return to_array(r.lower()); })
       .def_property_readonly("upper", [](const RobotModel& r) { return to_array(r.upper()); })
-      .def_property_readonly("velocity_limit", [](const RobotModel& r) { return to_array(r.velocity_limit()); })
+      .def_property_readonly("velocity_limit",
+                             [](const RobotModel& r) { return to_array(r.velocity_limit()); })
       .def_property_readonly("acceleration_limit",
                              [](const RobotModel& r) { return to_array(r.acceleration_limit()); })
       .def_property_readonly("effort_limit", [](const RobotModel& r) { return to_array(r.effort_limit()); })
@@ -61,8 +63,9 @@ void bind_models(py::module_& m) {
            py::arg("path"))
       .def_readonly("name", &Scene::name)
       .def_readonly("file", &Scene::file)
-      .def_property_readonly("robot_files",
-                             [](const Scene& s) { return py::make_tuple(s.robot_urdf, s.robot_side, s.robot_srdf); })
+      .def_property_readonly(
+          "robot_files",
+          [](const Scene& s) { return py::make_tuple(s.robot_urdf, s.robot_side, s.robot_srdf); })
       .def_property_readonly("obstacles",
                              [](const Scene& s) {
                                std::vector<std::string> names;

@@ -50,8 +50,8 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Bou
   }
   if (r.self.pair >= 0 && r.self.distance < 0.0) {
     const auto& [a, b] = robot.self_pairs[r.self.pair];
-    os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name << " overlap by "
-       << -r.self.distance * 1e3 << " mm";
+    os << "is in self-collision: " << robot.shapes[a].name << " and " << robot.shapes[b].name
+       << " overlap by " << -r.self.distance * 1e3 << " mm";
     throw_input_error("", what, os.str());
   }
 }
@@ -168,10 +168,10 @@ void bind_plan(py::module_& m) {
 
   m.def(
       "plan",
-      [](const RobotModel& robot, const Scene& scene, InArray start, InArray goal, std::optional<InArray> start_qd,
-         std::optional<InArray> start_qdd, std::optional<InArray> goal_qd, std::optional<InArray> goal_qdd,
-         const std::string& method, const std::string& solver, const std::string& guess, std::uint64_t seed,
-         double time_limit, int restarts, int attempt_threads) {
+      [](const RobotModel& robot, const Scene& scene, InArray start, InArray goal,
+         std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
+         std::optional<InArray> goal_qdd, const std::string& method, const std::string& solver,
+         const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads) {
         const PlanOptions options =
             plan_options(method, solver, guess, seed, time_limit, restarts, attempt_threads);
         return std::make_shared<PlanResult>(run_plan(

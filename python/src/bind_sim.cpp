@@ -84,8 +84,8 @@ void bind_sim(py::module_& m) {
 
   m.def(
       "render",
-      [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& path, int width,
-         int height, double fps) {
+      [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& path,
+         int width, int height, double fps) {
         py::gil_scoped_release release;
         const SimModel model = build_model(robot, scene);
         RenderOptions ro;

@@ -1,6 +1,6 @@
 // The knotspan._knotspan extension; knotspan/__init__.py re-exports it with the pure-Python helpers.
-#include "python/src/bindings.hpp"
 #include "planner/util/errors.hpp"
+#include "python/src/bindings.hpp"
 #include "sim/sim_error.hpp"
 
 namespace py = pybind11;

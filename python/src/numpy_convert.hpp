@@ -23,8 +23,8 @@ inline JointVector from_array(const InArray& a, int dof, const std::string& fiel
   if (a.ndim() != 1 || a.size() != dof)
     throw_input_error("", field,
                       "expected " + std::to_string(dof) + " values, got " +
-                          (a.ndim() == 1 ? std::to_string(a.size()) : "an array of " + std::to_string(a.ndim()) +
-                                                                           " dimensions"));
+                          (a.ndim() == 1 ? std::to_string(a.size())
+                                         : "an array of " + std::to_string(a.ndim()) + " dimensions"));
   JointVector v(dof);
   for (int i = 0; i < dof; ++i) {
     v[i] = a.at(i);

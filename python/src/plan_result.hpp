@@ -8,8 +8,8 @@
 namespace knotspan::python {
 
 struct PlanResult {
-  Plan plan;                // plan.trajectory is the trajectory; verdict fields as planned or as recorded
-  TrajectoryRecord record;  // joint names, boundary states, method, model provenance (trajectory unused)
+  Plan plan;                 // plan.trajectory is the trajectory; verdict fields as planned or as recorded
+  TrajectoryRecord record;   // joint names, boundary states, method, model provenance (trajectory unused)
   bool has_verdict = false;  // false: loaded from a trajectory.json without the planner's fields
 };
 

@@ -114,3 +114,12 @@ def test_concurrent_plans_match_sequential(robot, scene):
         assert (a.success, a.duration) == (b.success, b.duration)
         for x, y in zip(a.sample(50.0), b.sample(50.0)):
             np.testing.assert_array_equal(x, y)
+
+
+def test_render_writes_the_video(robot, scene, plan0, tmp_path):
+    if not any(os.access(os.path.join(d, "ffmpeg"), os.X_OK) for d in os.environ.get("PATH", "").split(":")):
+        pytest.skip("ffmpeg is not on PATH")
+    path = knotspan.render(robot, scene, plan0, str(tmp_path / "clip.mp4"), width=160, height=120, fps=10.0)
+    assert path.endswith("clip.mp4") and os.path.getsize(path) > 0
+    with pytest.raises(knotspan.SimError):
+        knotspan.render(robot, scene, plan0, str(tmp_path / "odd.mp4"), width=161, height=120)
