@@ -123,3 +123,16 @@ def test_render_writes_the_video(robot, scene, plan0, tmp_path):
     assert path.endswith("clip.mp4") and os.path.getsize(path) > 0
     with pytest.raises(knotspan.SimError):
         knotspan.render(robot, scene, plan0, str(tmp_path / "odd.mp4"), width=161, height=120)
+
+
+def test_gil_is_released_while_planning(robot, scene, task0):
+    # With the GIL held, this thread could not run a single iteration until plan() returned.
+    done = threading.Event()
+    worker = threading.Thread(
+        target=lambda: (knotspan.plan(robot, scene, task0["start"]["q"], task0["goal"]["q"]), done.set()))
+    ticks = 0
+    worker.start()
+    while not done.is_set() and worker.is_alive():
+        ticks += 1
+    worker.join()
+    assert ticks > 1000
