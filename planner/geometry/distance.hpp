@@ -8,11 +8,14 @@
 //   capsule-box:     min over the segment of the point-box signed distance, minus r
 //   capsule-cylinder: min over the segment of the point-cylinder signed distance, minus r
 //   (cylinder_distance.cpp)
+//   capsule-mesh: exact segment-triangle minimum when apart; min over the segment of the point-mesh signed
+//   distance, minus r, once touching (mesh_distance.cpp)
 // The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
 // convention), which is continuous across contact and has the right sign; it is not the minimum separating
 // translation.
 #include <Eigen/Core>
 
+#include "planner/geometry/mesh.hpp"
 #include "planner/geometry/shapes.hpp"
 
 namespace knotspan {
@@ -37,12 +40,14 @@ DistanceResult distance(const Capsule& a, const Capsule& b);
 DistanceResult distance(const Capsule& a, const Sphere& b);
 DistanceResult distance(const Capsule& a, const Box& b);
 DistanceResult distance(const Capsule& a, const Cylinder& b);
+DistanceResult distance(const Capsule& a, const Mesh& b);  // mesh_distance.cpp
 
 // Distance-only variants for the hot path (same values, no witnesses).
 double distance_value(const Capsule& a, const Capsule& b);
 double distance_value(const Capsule& a, const Sphere& b);
 double distance_value(const Capsule& a, const Box& b);
 double distance_value(const Capsule& a, const Cylinder& b);
+double distance_value(const Capsule& a, const Mesh& b);
 
 // Signed distance of a point to a solid cylinder (exact, closed form), with the nearest surface point and the
 // outward unit normal there when wanted.

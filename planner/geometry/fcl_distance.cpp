@@ -1,5 +1,6 @@
 #include "planner/geometry/fcl_distance.hpp"
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -10,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
+#include <vector>
 
 namespace knotspan {
 namespace {
@@ -72,6 +74,19 @@ FclShape to_fcl(const Cylinder& c) {
   return s;
 }
 
+// The triangles in world coordinates, so the pose is the identity.
+FclShape to_fcl(const Mesh& m) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> triangles;
+  for (const auto& t : m.triangles) triangles.emplace_back(t[0], t[1], t[2]);
+  model->beginModel();
+  model->addSubModel(m.vertices, triangles);
+  model->endModel();
+  FclShape s;
+  s.geometry = model;
+  return s;
+}
+
 fcl::DistanceResultd fcl_query(const FclShape& a, const FclShape& b, bool signed_distance) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
@@ -92,10 +107,11 @@ fcl::DistanceResultd fcl_query(const FclShape& a, const FclShape& b, bool signed
   return result;
 }
 
-DistanceResult run_distance(const FclShape& a, const FclShape& b) {
+// A mesh is a surface to FCL, with no inside to be signed against, so it skips the signed retry.
+DistanceResult run_distance(const FclShape& a, const FclShape& b, bool signed_retry = true) {
   fcl::DistanceResultd result = fcl_query(a, b, false);
   // Without the signed flag FCL reports overlap as an implementation-defined value <= 0.
-  if (!(result.min_distance > 0.0)) result = fcl_query(a, b, true);
+  if (signed_retry && !(result.min_distance > 0.0)) result = fcl_query(a, b, true);
   DistanceResult out;
   out.distance = result.min_distance;
   out.point_a = result.nearest_points[0];
@@ -130,6 +146,10 @@ DistanceResult fcl_distance(const Capsule& a, const Cylinder& b) {
   return run_distance(to_fcl(a), to_fcl(b));
 }
 
+DistanceResult fcl_distance(const Capsule& a, const Mesh& b) {
+  return run_distance(to_fcl(a), to_fcl(b), false);
+}
+
 bool fcl_collide(const Capsule& a, const Capsule& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
@@ -140,6 +160,9 @@ bool fcl_collide(const Capsule& a, const Box& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 bool fcl_collide(const Capsule& a, const Cylinder& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Capsule& a, const Mesh& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 

@@ -14,11 +14,15 @@ DistanceResult fcl_distance(const Capsule& a, const Capsule& b);
 DistanceResult fcl_distance(const Capsule& a, const Sphere& b);
 DistanceResult fcl_distance(const Capsule& a, const Box& b);
 DistanceResult fcl_distance(const Capsule& a, const Cylinder& b);
+// The mesh as a BVHModel<OBBRSSd> of its triangles (built per call): a surface, so only the separated
+// distance is meaningful; FCL reports touching or crossing the surface as <= 0.
+DistanceResult fcl_distance(const Capsule& a, const Mesh& b);
 
 // fcl::collide: true when the shapes overlap (touching counts as FCL decides).
 bool fcl_collide(const Capsule& a, const Capsule& b);
 bool fcl_collide(const Capsule& a, const Sphere& b);
 bool fcl_collide(const Capsule& a, const Box& b);
 bool fcl_collide(const Capsule& a, const Cylinder& b);
+bool fcl_collide(const Capsule& a, const Mesh& b);
 
 }  // namespace knotspan
