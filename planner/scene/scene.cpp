@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "planner/scene/mesh_loader.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -19,6 +20,8 @@ const char* kind_name(ObstacleKind k) {
       return "capsule";
     case ObstacleKind::kCylinder:
       return "cylinder";
+    case ObstacleKind::kMesh:
+      return "mesh";
   }
   return "?";
 }
@@ -40,6 +43,10 @@ void update_bound(Obstacle& o) {
     case ObstacleKind::kCylinder:
       o.bound_center = o.cylinder.center;
       o.bound_radius = std::hypot(o.cylinder.radius, o.cylinder.half_length);
+      break;
+    case ObstacleKind::kMesh:
+      o.bound_center = o.mesh.bounds.center;
+      o.bound_radius = o.mesh.bounds.half_extents.norm();
       break;
   }
 }
@@ -121,8 +128,26 @@ Scene Scene::load(const std::string& file) {
       } else {
         o.cylinder.axis = f["rotation"].as_rotation().col(2);
       }
+    } else if (type == "mesh") {
+      o.kind = ObstacleKind::kMesh;
+      std::filesystem::path p(f["file"].as_string());
+      if (p.empty()) f["file"].fail("must not be empty");
+      o.mesh_file = p.is_absolute()
+                        ? p.string()
+                        : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+      // scale: one number for all axes or one per axis (of the file's frame, before the rotation).
+      Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+      if (f.has("scale")) {
+        const YamlField s = f["scale"];
+        scale = s.is_sequence() ? s.as_vec3() : Eigen::Vector3d::Constant(s.as_number());
+        if (!(scale.cwiseAbs().minCoeff() > 0.0)) s.fail("must not be zero");
+      }
+      const Eigen::Vector3d center = f.has("center") ? f["center"].as_vec3() : Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d rotation =
+          f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
+      o.mesh = load_mesh(o.mesh_file, scale, rotation, center, f["file"].file(), f["file"].path());
     } else {
-      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule or cylinder)");
+      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule, cylinder or mesh)");
     }
     update_bound(o);
     scene.obstacles.push_back(o);

@@ -4,11 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "planner/geometry/mesh.hpp"
 #include "planner/geometry/shapes.hpp"
 
 namespace knotspan {
 
-enum class ObstacleKind { kBox, kSphere, kCapsule, kCylinder };
+enum class ObstacleKind { kBox, kSphere, kCapsule, kCylinder, kMesh };
 
 struct Obstacle {
   std::string name;
@@ -17,6 +18,8 @@ struct Obstacle {
   Sphere sphere;
   Capsule capsule;
   Cylinder cylinder;
+  Mesh mesh;              // in the world frame
+  std::string mesh_file;  // resolved path it was read from
   // Bounding sphere for the broad phase.
   Eigen::Vector3d bound_center = Eigen::Vector3d::Zero();
   double bound_radius = 0.0;
