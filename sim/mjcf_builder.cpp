@@ -91,6 +91,8 @@ Bounds scene_bounds(const RobotModel& robot, const Scene& scene) {
       b.add(o.box.center, o.box.rotation.cwiseAbs() * o.box.half_extents);
     } else if (o.kind == ObstacleKind::kSphere) {
       b.add(o.sphere.center, Eigen::Vector3d::Constant(o.sphere.radius));
+    } else if (o.kind == ObstacleKind::kMesh) {
+      b.add(o.mesh.bounds.center, o.mesh.bounds.rotation.cwiseAbs() * o.mesh.bounds.half_extents);
     } else if (o.kind == ObstacleKind::kCylinder) {
       const Cylinder& c = o.cylinder;
       const Eigen::Vector3d axis = c.half_length * c.axis;
@@ -181,7 +183,24 @@ void add_camera_and_lights(XMLElement* world, const RobotModel& robot, const Sce
   floor->SetAttribute("group", kSceneGeomGroup);
 }
 
-void add_obstacles(XMLElement* world, const Scene& scene, const SimOptions& options) {
+// The mesh's world-frame vertices and faces inline, so the MJCF needs no file next to it and MuJoCo sees
+// exactly the triangles the planner does (MuJoCo moves the mesh to its own inertial frame and places the
+// geom to compensate). MuJoCo collides with the mesh's convex hull: a concave mesh is checked as its hull.
+void add_mesh_geom(XMLElement* asset, XMLElement* g, const std::string& name, const Mesh& m) {
+  std::string vertices, faces;
+  for (const Eigen::Vector3d& v : m.vertices) vertices += (vertices.empty() ? "" : " ") + vec(v);
+  for (const auto& t : m.triangles)
+    faces += (faces.empty() ? "" : " ") + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
+             std::to_string(t[2]);
+  XMLElement* mesh = add(asset, "mesh");
+  mesh->SetAttribute("name", name.c_str());
+  mesh->SetAttribute("vertex", vertices.c_str());
+  mesh->SetAttribute("face", faces.c_str());
+  g->SetAttribute("type", "mesh");
+  g->SetAttribute("mesh", name.c_str());
+}
+
+void add_obstacles(XMLElement* root, XMLElement* world, const Scene& scene, const SimOptions& options) {
   for (const Obstacle& o : scene.obstacles) {
     XMLElement* g = add(world, "geom");
     g->SetAttribute("name", (std::string(kSceneGeomPrefix) + o.name).c_str());
@@ -192,6 +211,8 @@ void add_obstacles(XMLElement* world, const Scene& scene, const SimOptions& opti
       g->SetAttribute("size", vec(o.box.half_extents).c_str());
     } else if (o.kind == ObstacleKind::kSphere) {
       set_capsule(g, o.sphere.center, o.sphere.center, o.sphere.radius);
+    } else if (o.kind == ObstacleKind::kMesh) {
+      add_mesh_geom(child(root, "asset"), g, std::string(kSceneGeomPrefix) + o.name, o.mesh);
     } else if (o.kind == ObstacleKind::kCylinder) {
       const Cylinder& c = o.cylinder;
       g->SetAttribute("type", "cylinder");
@@ -294,7 +315,7 @@ std::string build_mjcf(const RobotModel& robot, const Scene& scene, const SimOpt
   mount->SetAttribute("quat", quat(scene.base_pose.linear()).c_str());
   mount->InsertEndChild(robot_root);  // moves the imported tree under the mount
   add_robot_shapes(root, world, robot, options);
-  add_obstacles(world, scene, options);
+  add_obstacles(root, world, scene, options);
   add_camera_and_lights(world, robot, scene);
   add_actuators(root, robot);
 
