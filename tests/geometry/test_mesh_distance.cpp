@@ -114,6 +114,49 @@ TEST(MeshDistance, AgreesWithFclAndBruteForceOnRandomSeparatedPairs) {
             << brute << " of them by brute force (max " << worst_brute << " m)\n";
 }
 
+// Brute force for penetrating pairs: the exact point-mesh signed distance minimised along the segment on a
+// dense grid, zoomed around the best cell.
+double brute_force_signed(const Capsule& a, const Mesh& m) {
+  auto f = [&](double t) { return point_mesh_distance(a.a + t * (a.b - a.a), m); };
+  const int n = 2000;
+  int best = 0;
+  for (int i = 1; i <= n; ++i)
+    if (f(double(i) / n) < f(double(best) / n)) best = i;
+  double t_best = double(best) / n, v = f(t_best);
+  double lo = std::max(0.0, t_best - 1.0 / n), hi = std::min(1.0, t_best + 1.0 / n);
+  for (int k = 0; k < 60; ++k) {
+    const double step = (hi - lo) / 20.0;
+    for (int i = 0; i <= 20; ++i) {
+      const double t = lo + step * i, fi = f(t);
+      if (fi < v) v = fi, t_best = t;
+    }
+    lo = std::max(0.0, t_best - step);
+    hi = std::min(1.0, t_best + step);
+  }
+  return v - a.radius;
+}
+
+TEST(MeshDistance, PenetrationDepthAgreesWithBruteForce) {
+  test::ShapeSampler sampler(23);
+  double worst[2] = {0.0, 0.0};
+  int count[2] = {0, 0}, attempts = 0;
+  while ((count[0] < 500 || count[1] < 500) && ++attempts < 100000) {
+    const bool dented = sampler.chance(0.5);
+    Mesh m = test::random_icosahedron(sampler, 0.0, dented);
+    Capsule a = sampler.capsule(0.3);
+    if (distance_value(Capsule{a.a, a.b, 0.0}, m) > 0.0 || count[dented] >= 500) continue;  // segment inside
+    ++count[dented];
+    const double ours = distance_value(a, m), brute = brute_force_signed(a, m);
+    // Never shallower than the sampled minimum's basin allows, and exact for the convex shape.
+    const double err = std::abs(ours - brute);
+    worst[dented] = std::max(worst[dented], err);
+    EXPECT_LT(err, dented ? (a.b - a.a).norm() / 64.0 + 1e-9 : 1e-9) << "attempt " << attempts;
+  }
+  EXPECT_EQ(count[0] + count[1], 1000);
+  std::cout << "[ mesh inside ] max |ours - brute force|: convex " << worst[0] << " m, dented " << worst[1]
+            << " m\n";
+}
+
 // A unit cube mesh (half extent 0.5 at the origin).
 Mesh cube() {
   return box_mesh(Box{Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), {0.5, 0.5, 0.5}});
