@@ -135,9 +135,11 @@ double point_mesh_distance(const Eigen::Vector3d& p, const Mesh& m, Eigen::Vecto
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d q = Eigen::Vector3d::Zero(), pseudo = Eigen::Vector3d::UnitZ();
   for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const double reach = (p - m.triangle_centers[f]).norm() - m.triangle_radii[f];
-    if (reach > 0.0 && reach * reach >= best) continue;  // this triangle cannot be nearer
+    // Lower bounds on this triangle's distance: the gap to its bounding sphere and to its plane.
     const auto& t = m.triangles[f];
+    const double gap = std::max((p - m.triangle_centers[f]).norm() - m.triangle_radii[f],
+                                std::abs(m.face_normals[f].dot(p - m.vertices[t[0]])));
+    if (gap > 0.0 && gap * gap >= best) continue;
     int feature;
     const Eigen::Vector3d x =
         closest_point_triangle(p, m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]], &feature);

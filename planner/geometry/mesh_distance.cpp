@@ -8,8 +8,10 @@
 // deepest point of the best sample's basin, at most |b - a| / (2 kSamples) shallower than the true one.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "planner/geometry/distance.hpp"
 #include "planner/geometry/mesh.hpp"
@@ -58,17 +60,40 @@ void segment_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const 
   }
 }
 
+// Each triangle's distance is bounded below by the gap between the two bounding spheres and by the
+// segment's distance to the triangle's plane when it stays on one side of it; the triangle with the smallest
+// bound goes first, and the rest are skipped once their bound reaches the best distance so far (on a box
+// mesh this leaves about one triangle in four, the planner's hot path).
 Closest segment_mesh(const Capsule& c, const Mesh& m) {
-  Closest best;
+  const std::size_t n = m.triangles.size();
+  std::array<double, 64> small;
+  std::vector<double> large;
+  double* bound = small.data();
+  if (n > small.size()) {
+    large.resize(n);
+    bound = large.data();
+  }
   const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
   const double half = 0.5 * (c.b - c.a).norm();
-  for (std::size_t f = 0; f < m.triangles.size(); ++f) {
-    const double gap = (centre - m.triangle_centers[f]).norm() - m.triangle_radii[f] - half;
-    if (gap > 0.0 && gap * gap >= best.d2) continue;  // a true lower bound on this triangle's distance
+  std::size_t first = 0;
+  for (std::size_t f = 0; f < n; ++f) {
+    const Eigen::Vector3d& normal = m.face_normals[f];
+    const Eigen::Vector3d& v0 = m.vertices[m.triangles[f][0]];
+    const double da = normal.dot(c.a - v0), db = normal.dot(c.b - v0);
+    const double plane = (da > 0.0) == (db > 0.0) ? std::min(std::abs(da), std::abs(db)) : 0.0;
+    const double sphere = (centre - m.triangle_centers[f]).norm() - m.triangle_radii[f] - half;
+    bound[f] = std::max(plane, sphere);
+    if (bound[f] < bound[first]) first = f;
+  }
+  Closest best;
+  auto visit = [&](std::size_t f) {
     const auto& t = m.triangles[f];
     const Eigen::Vector3d v[3] = {m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]};
     segment_triangle(c.a, c.b, v, static_cast<int>(f), best);
-  }
+  };
+  visit(first);
+  for (std::size_t f = 0; f < n; ++f)
+    if (f != first && !(bound[f] > 0.0 && bound[f] * bound[f] >= best.d2)) visit(f);
   return best;
 }
 
