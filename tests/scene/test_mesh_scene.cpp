@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "planner/geometry/distance.hpp"
 #include "planner/robot/collision.hpp"
@@ -94,6 +95,34 @@ TEST_F(MeshScene, BadMeshInputIsNamed) {
   // One triangle: read fine, but not a closed surface.
   std::ofstream(dir + "/meshes/open.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
   expect_error([&] { Scene::load(scene("file: meshes/open.obj")); }, "open.obj", "not a closed surface");
+}
+
+}  // namespace
+}  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+// The shipped mesh kitchen is the box kitchen: the same distances everywhere, inside and out.
+TEST(MeshKitchen, HasTheBoxKitchensDistances) {
+  const Scene boxes = Scene::load(std::string(KNOTSPAN_SOURCE_DIR) + "/scenes/kitchen.yaml");
+  const Scene meshes = Scene::load(std::string(KNOTSPAN_SOURCE_DIR) + "/scenes/kitchen_mesh.yaml");
+  ASSERT_EQ(meshes.obstacles.size(), boxes.obstacles.size());
+  EXPECT_LT((meshes.base_pose.matrix() - boxes.base_pose.matrix()).norm(), 1e-15);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  double worst = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    const Eigen::Vector3d a(u(rng), u(rng), u(rng) + 0.5),
+        b = a + 0.2 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const Capsule c{a, b, 0.05};
+    for (std::size_t k = 0; k < boxes.obstacles.size(); ++k) {
+      ASSERT_EQ(meshes.obstacles[k].name, boxes.obstacles[k].name);
+      worst = std::max(worst, std::abs(obstacle_distance(c, meshes.obstacles[k]) -
+                                       obstacle_distance(c, boxes.obstacles[k])));
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
 }
 
 }  // namespace
