@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "planner/io/model_provenance.hpp"
 #include "planner/util/content_hash.hpp"
 #include "planner/util/errors.hpp"
 
@@ -11,10 +12,11 @@ namespace knotspan::cli {
 namespace {
 
 // Why the file on disk is not the recorded one; empty when it is.
-std::string file_problem(const RecordedFile& f) {
+// A scene's hash covers its mesh files too.
+std::string file_problem(const RecordedFile& f, bool scene = false) {
   if (f.path.empty()) return "";
   if (!std::filesystem::exists(f.path)) return "recorded file " + f.path + " is missing";
-  const std::string now = file_content_hash(f.path);
+  const std::string now = scene ? scene_content_hash(f.path) : file_content_hash(f.path);
   if (now != f.hash)
     return "recorded file " + f.path + " changed since planning (" + f.hash + ", now " + now + ")";
   return "";
@@ -47,8 +49,9 @@ std::string model_difference(const RobotModel& given, const RobotModel& recorded
   return "";
 }
 
-std::string hash_difference(const char* what, const std::string& path, const RecordedFile& recorded) {
-  const std::string now = path.empty() ? "" : file_content_hash(path);
+std::string hash_difference(const char* what, const std::string& path, const RecordedFile& recorded,
+                            bool scene = false) {
+  const std::string now = path.empty() ? "" : scene ? scene_content_hash(path) : file_content_hash(path);
   if (now == recorded.hash) return "";
   return std::string(what) + " " + (path.empty() ? "none" : path) + " is not the recorded " +
          (recorded.path.empty() ? "none" : recorded.path) + " (content hash differs)";
@@ -75,9 +78,9 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
                                  {"robot.side", &p.side},
                                  {"robot.srdf", &p.srdf},
                                  {"scene", &p.scene}}) {
-    const std::string problem = file_problem(*f);
-    if (problem.empty()) continue;
     const bool is_scene = std::string(field) == "scene";
+    const std::string problem = file_problem(*f, is_scene);
+    if (problem.empty()) continue;
     if (is_scene ? !args.scene.empty() : args.robot_given()) continue;  // replaced; compared below
     problems.emplace_back(field, problem);
     if (!std::filesystem::exists(f->path)) (is_scene ? recorded_scene_usable : recorded_robot_usable) = false;
@@ -121,7 +124,7 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
           "--robot", "robot " + f.urdf + " is not the robot " + file + " was planned with: " + what);
   }
   if (!args.scene.empty()) {
-    const std::string d = hash_difference("scene", out.world.scene.file, p.scene);
+    const std::string d = hash_difference("scene", out.world.scene.file, p.scene, true);
     if (!d.empty()) differences.emplace_back("--scene", d + "; " + file + " was planned in another scene");
   }
   if (!differences.empty() && !force)

@@ -2,13 +2,26 @@
 
 #include <filesystem>
 
+#include "planner/scene/scene.hpp"
 #include "planner/util/content_hash.hpp"
+#include "planner/util/errors.hpp"
 
 namespace knotspan {
 
 RecordedFile recorded_file(const std::string& path) {
   if (path.empty()) return {};
   return {std::filesystem::absolute(path).lexically_normal().string(), file_content_hash(path)};
+}
+
+std::string scene_content_hash(const std::string& scene_file) {
+  std::string hash = file_content_hash(scene_file);
+  try {
+    for (const Obstacle& o : Scene::load(scene_file).obstacles)
+      if (o.kind == ObstacleKind::kMesh) hash += "+" + file_content_hash(o.mesh_file);
+  } catch (const InputError&) {
+    // A scene that no longer loads keeps the YAML's hash: it then differs from a record with meshes.
+  }
+  return hash;
 }
 
 ModelProvenance provenance_of(const RobotFiles& f, const std::string& scene_file) {
@@ -18,6 +31,7 @@ ModelProvenance provenance_of(const RobotFiles& f, const std::string& scene_file
   p.side = recorded_file(f.side);
   p.srdf = recorded_file(f.srdf);
   p.scene = recorded_file(scene_file);
+  if (!scene_file.empty()) p.scene.hash = scene_content_hash(scene_file);
   return p;
 }
 
