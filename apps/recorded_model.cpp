@@ -18,7 +18,8 @@ std::string file_problem(const RecordedFile& f, bool scene = false) {
   if (!std::filesystem::exists(f.path)) return "recorded file " + f.path + " is missing";
   const std::string now = scene ? scene_content_hash(f.path) : file_content_hash(f.path);
   if (now != f.hash)
-    return "recorded file " + f.path + " changed since planning (" + f.hash + ", now " + now + ")";
+    return "recorded file " + f.path + (scene ? " (or a mesh it names)" : "") + " changed since planning (" +
+           f.hash + ", now " + now + ")";
   return "";
 }
 

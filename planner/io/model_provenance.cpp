@@ -1,6 +1,7 @@
 #include "planner/io/model_provenance.hpp"
 
 #include <filesystem>
+#include <set>
 
 #include "planner/scene/scene.hpp"
 #include "planner/util/content_hash.hpp"
@@ -16,8 +17,10 @@ RecordedFile recorded_file(const std::string& path) {
 std::string scene_content_hash(const std::string& scene_file) {
   std::string hash = file_content_hash(scene_file);
   try {
+    std::set<std::string> seen;  // each mesh file once, in the order the scene first names it
     for (const Obstacle& o : Scene::load(scene_file).obstacles)
-      if (o.kind == ObstacleKind::kMesh) hash += "+" + file_content_hash(o.mesh_file);
+      if (o.kind == ObstacleKind::kMesh && seen.insert(o.mesh_file).second)
+        hash += "+" + file_content_hash(o.mesh_file);
   } catch (const InputError&) {
     // A scene that no longer loads keeps the YAML's hash: it then differs from a record with meshes.
   }
