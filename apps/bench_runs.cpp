@@ -82,7 +82,10 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
              p.stats.qp_s};
       row.timing_margin = p.timing.value;
       if (sim && p.success) {
-        const VerifyReport report = verify(*sim, p.trajectory);  // one mjData per call: thread-safe
+        VerifyOptions vo;
+        vo.keep_series = false;  // no verify.csv here
+        const VerifyReport report =
+            verify(*sim, p.trajectory, ExecutionOptions{}, vo);  // one mjData per call: thread-safe
         row.verified = report.passed ? 1 : 0;
         if (!report.violations.empty())
           row.first_violation = report.violations.front().check + " " + report.violations.front().subject;

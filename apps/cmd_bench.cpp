@@ -143,7 +143,9 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
     for (int run = 0; run < 5; ++run) {
       const auto t0 = std::chrono::steady_clock::now();
       const double c0 = cpu_now();
-      passed = verify(sim, planned.trajectory).passed && passed;
+      VerifyOptions vo;
+      vo.keep_series = false;
+      passed = verify(sim, planned.trajectory, ExecutionOptions{}, vo).passed && passed;
       cpu_ms.push_back(cpu_now() - c0);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }

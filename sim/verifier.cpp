@@ -24,9 +24,10 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
   report_.limit_tolerance = options.limit_tolerance;
   // The series is most of the verifier's memory traffic; growing it step by step copies it ~12 times.
   const double settle = ExecutionOptions{}.settle_time;
-  report_.series.reserve(static_cast<std::size_t>((trajectory_duration + settle) / model.timestep()) /
-                             std::max(1, options.csv_stride) +
-                         2);
+  if (options.keep_series)
+    report_.series.reserve(static_cast<std::size_t>((trajectory_duration + settle) / model.timestep()) /
+                               std::max(1, options.csv_stride) +
+                           2);
   report_.tcp_speed_limit = robot.tcp_speed_limit;
   report_.min_contact_distance = model.options().contact_margin;
   for (const Body& b : robot.bodies) {
@@ -144,7 +145,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   if (penetrating) ++report_.contact_steps;
   report_.min_contact_distance = std::min(report_.min_contact_distance, min_dist);
 
-  if (r.step % std::max(1, options_.csv_stride) == 0) {
+  if (options_.keep_series && r.step % std::max(1, options_.csv_stride) == 0) {
     VerifySample s;
     s.t = r.t;
     s.q = r.q;

@@ -37,6 +37,9 @@ struct VerifyOptions {
   double max_torque_model_error = 12.0;
   bool check_settle_phase = true;  // also judge the goal-holding steps
   int csv_stride = 1;              // keep every n-th step in the series
+  // The per-step series only feeds verify.csv and the plot; a caller that writes neither (the benchmark)
+  // skips it: about a third of a verification's time goes into storing it.
+  bool keep_series = true;
 };
 
 // Accumulates the checks step by step; pass observer() to execute(). Keeps a reference to `model`.
