@@ -89,4 +89,12 @@ struct Plan {
   std::shared_ptr<const sqp::SqpWarmStart> sqp_warm;
 };
 
+// failure_reason of a plan that missed the verdict: the worst constraint, where, and how the solver ended.
+inline void describe_failure(Plan& plan) {
+  const WorstConstraint& w = plan.check.worst;
+  plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
+                        " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +
+                        " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
+}
+
 }  // namespace knotspan

@@ -70,13 +70,6 @@ constexpr double kFallbackSlack = 1.02;
 // Re-timings of a successful plan whose duration-dependent rows are all slack (each solves on from there).
 constexpr int kMaxSlackRetimings = 2;
 
-void describe_failure(Plan& plan) {
-  const WorstConstraint& w = plan.check.worst;
-  plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
-                        " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +
-                        " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
-}
-
 Outcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
   Outcome out;

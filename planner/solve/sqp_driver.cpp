@@ -39,12 +39,7 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
   plan.success = plan.check.success;
   plan.success_loose = plan.check.success_loose;
   plan.stats.solver_status = sqp::sqp_status_name(r.status);
-  if (!plan.success) {
-    const WorstConstraint& w = plan.check.worst;
-    plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
-                          " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +
-                          " at t = " + std::to_string(w.time_s) + " s; solver " + plan.stats.solver_status;
-  }
+  if (!plan.success) describe_failure(plan);
   plan.timing = timing_margin(problem, plan.z.data());
   plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(r.warm);
   plan.notes = problem.notes();
