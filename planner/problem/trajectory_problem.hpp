@@ -1,7 +1,8 @@
 #pragma once
 // One time-optimal planning problem, immutable once built: robot, scene, spline basis tables at the samples,
 // boundary states and the limits (true and tightened). The optimisation vector z is
-//   z[j * (K - 6) + (k - 3)] = c_{k, j} for the mutable control points k = 3 .. K - 4 of joint j,
+//   z[j * (K - 6) + (k - 3)] = c_{k, j} for the mutable control points k = 3 .. K - 4 of joint j
+//   (mutable_controls(); 3 = kBoundaryControls),
 //   z[N_z - 1] = T.
 #include <Eigen/Core>
 #include <array>
@@ -11,6 +12,7 @@
 #include "planner/problem/problem_options.hpp"
 #include "planner/problem/sample_evaluation.hpp"
 #include "planner/scene/tasks.hpp"
+#include "planner/spline/control_range.hpp"
 #include "planner/spline/trajectory.hpp"
 
 namespace knotspan {
@@ -50,11 +52,12 @@ class TrajectoryProblem {
   const RowLayout& layout() const { return context_.layout; }
 
   int dof() const { return robot_->dof(); }
-  int num_mutable() const { return basis_.num_control() - 6; }
+  ControlRange mutable_controls() const { return knotspan::mutable_controls(basis_.num_control()); }
+  int num_mutable() const { return mutable_controls().size(); }
   int num_z() const { return num_mutable() * dof() + 1; }
   int t_index() const { return num_z() - 1; }
-  int z_index(int joint, int control) const { return joint * num_mutable() + (control - 3); }
-  bool is_mutable(int control) const { return control >= 3 && control <= basis_.num_control() - 4; }
+  int z_index(int joint, int control) const { return joint * num_mutable() + (control - kBoundaryControls); }
+  bool is_mutable(int control) const { return mutable_controls().contains(control); }
   int num_samples() const { return static_cast<int>(samples_.size()); }
   int num_spans() const { return basis_.num_spans(); }
   int rows_per_sample() const { return layout().rows(); }
