@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/util/errors.hpp"
 #include "robot_names.hpp"
 

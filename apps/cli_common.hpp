@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "planner/problem/problem_options.hpp"
+#include "planner/request/problem_options.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/solve/plan.hpp"
 
 namespace knotspan::cli {

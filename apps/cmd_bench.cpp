@@ -14,7 +14,7 @@
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/io/trajectory_io.hpp"
-#include "planner/robot/coherent_broad_phase.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"

@@ -4,7 +4,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/robot/kinematics.hpp"
 
 namespace knotspan::cli {

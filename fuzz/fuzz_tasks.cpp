@@ -4,7 +4,7 @@
 
 #include "fuzz/fuzz_support.hpp"
 #include "planner/robot/robot_model.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Loaded once: the robot is fixed input here, and reloading it per input would dominate the run time.

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/scene/scene.hpp"
 #include "planner/util/errors.hpp"

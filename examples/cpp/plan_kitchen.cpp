@@ -5,7 +5,7 @@
 
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/solve/planner.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verifier.hpp"

@@ -8,14 +8,9 @@
 #include <vector>
 
 #include "planner/problem/evaluation.hpp"
+#include "planner/request/plan_options.hpp"
 
 namespace knotspan {
-
-enum class Method { kBaseline, kSpdup1, kSpdup2, kSpdup3, kAnalytic };
-
-Method parse_method(const std::string& name);  // throws InputError naming the value
-const char* method_name(Method m);
-std::vector<Method> all_methods();
 
 struct ConstraintTimers {
   double constraint_s = 0.0;  // computing values

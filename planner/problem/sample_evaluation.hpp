@@ -5,8 +5,8 @@
 #include <array>
 
 #include "planner/problem/limits.hpp"
-#include "planner/robot/coherent_broad_phase.hpp"
-#include "planner/robot/collision.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
+#include "planner/world/clearance.hpp"
 
 namespace knotspan {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/problem/problem_options.hpp"
+#include "planner/request/problem_options.hpp"
 #include "planner/problem/sample_evaluation.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/boundary_state.hpp"
 #include "planner/spline/control_range.hpp"
 #include "planner/spline/trajectory.hpp"
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 
 namespace knotspan {
 

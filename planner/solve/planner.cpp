@@ -20,16 +20,6 @@
 
 namespace knotspan {
 
-GuessMode parse_guess(const std::string& name) {
-  if (name == "paper") return GuessMode::kPaper;
-  if (name == "default") return GuessMode::kDefault;
-  throw_input_error("", "guess", "unknown initial-guess mode '" + name + "' (paper or default)");
-}
-
-const char* guess_name(GuessMode g) {
-  return g == GuessMode::kPaper ? "paper" : "default";
-}
-
 namespace {
 
 // Violation of the solver rows below which a round counts as feasible (normalised rows; metres for

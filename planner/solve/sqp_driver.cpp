@@ -10,16 +10,6 @@
 
 namespace knotspan {
 
-Solver parse_solver(const std::string& name) {
-  if (name == "slsqp") return Solver::kSlsqp;
-  if (name == "sqp") return Solver::kSqp;
-  throw_input_error("", "solver", "unknown solver '" + name + "' (slsqp or sqp)");
-}
-
-const char* solver_name(Solver s) {
-  return s == Solver::kSqp ? "sqp" : "slsqp";
-}
-
 Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
                     const sqp::SqpWarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -3,7 +3,7 @@
 // at both ends.
 #include <Eigen/Core>
 
-#include "planner/scene/tasks.hpp"
+#include "planner/request/boundary_state.hpp"
 #include "planner/spline/bspline_basis.hpp"
 #include "planner/spline/joint_trajectory.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/numpy_convert.hpp"
 

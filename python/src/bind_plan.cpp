@@ -9,7 +9,7 @@
 
 #include "planner/io/model_provenance.hpp"
 #include "planner/problem/trajectory_problem.hpp"
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"

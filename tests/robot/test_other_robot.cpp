@@ -5,7 +5,7 @@
 #include <fstream>
 #include <random>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/solve/planner.hpp"

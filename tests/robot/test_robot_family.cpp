@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <random>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/util/errors.hpp"
 #include "robot/mujoco_fixture.hpp"
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "planner/geometry/distance.hpp"
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/scene/scene.hpp"
 #include "planner/util/errors.hpp"
 #include "support/test_paths.hpp"

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/util/errors.hpp"
 #include "support/kitchen.hpp"

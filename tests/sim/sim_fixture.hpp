@@ -3,9 +3,9 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/spline/trajectory.hpp"
 #include "support/kitchen.hpp"
 #include "support/test_paths.hpp"

@@ -3,7 +3,7 @@
 #include "planner/problem/trajectory_problem.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/scene/tasks.hpp"
+#include "planner/request/task_set.hpp"
 #include "support/test_paths.hpp"
 
 namespace knotspan::test {

@@ -1,6 +1,6 @@
 #pragma once
 // Options that define one trajectory problem (what is optimised and against which limits).
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 
 namespace knotspan {
 

@@ -1,15 +1,13 @@
 #pragma once
-// Robot clearance queries: world capsules from FK, worst self-collision distance over the SRDF-enabled pairs,
-// and per-shape distance to the nearest obstacle with a bounding-sphere broad phase.
+// The robot against the scene: signed distances from its capsules to obstacles, the nearest obstacle per
+// capsule (pruned by 1-Lipschitz lower bounds), and every clearance at one configuration. This layer sits
+// above robot/ and scene/, which know nothing of each other.
 #include <array>
 
-#include "planner/geometry/distance.hpp"
-#include "planner/robot/kinematics.hpp"
+#include "planner/robot/self_collision.hpp"
 #include "planner/scene/scene.hpp"
 
 namespace knotspan {
-
-using ShapeArray = std::array<Capsule, kMaxShapes>;
 
 enum class DistanceBackend { kFast, kFcl };
 
@@ -17,9 +15,6 @@ struct NearestObstacle {
   double distance = 0.0;
   int obstacle = -1;
 };
-
-void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out);
-Capsule world_shape(const RobotModel& model, const FrameState& fs, int shape);
 
 // Signed distance between a capsule and one obstacle (exact; witnesses when `result` is wanted).
 double obstacle_distance(const Capsule& c, const Obstacle& o,
@@ -35,12 +30,6 @@ double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, do
 // found are skipped (the bound is a true lower bound, so the answer is exact).
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene,
                                  DistanceBackend backend = DistanceBackend::kFast);
-
-struct SelfDistance {
-  double distance = 1e9;
-  int pair = -1;  // index into model.self_pairs
-};
-SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes);
 
 // Everything at one configuration, for reports and boundary checks.
 struct ClearanceReport {

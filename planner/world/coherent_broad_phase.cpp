@@ -1,4 +1,4 @@
-#include "planner/robot/coherent_broad_phase.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 
 namespace knotspan {
 

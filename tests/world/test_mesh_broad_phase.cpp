@@ -6,7 +6,7 @@
 #include <random>
 
 #include "geometry/random_meshes.hpp"
-#include "planner/robot/coherent_broad_phase.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 #include "support/kitchen.hpp"
 
 namespace knotspan {

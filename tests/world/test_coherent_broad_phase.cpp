@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "planner/robot/coherent_broad_phase.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 #include "support/kitchen.hpp"
 
 namespace knotspan {

@@ -6,7 +6,7 @@
 // nearest_obstacle()'s (same exact distances; on an exact tie either obstacle may be named).
 #include <vector>
 
-#include "planner/robot/collision.hpp"
+#include "planner/world/clearance.hpp"
 
 namespace knotspan {
 

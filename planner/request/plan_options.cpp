@@ -1,0 +1,50 @@
+#include "planner/request/plan_options.hpp"
+
+#include "planner/util/errors.hpp"
+
+namespace knotspan {
+
+std::vector<Method> all_methods() {
+  return {Method::kBaseline, Method::kSpdup1, Method::kSpdup2, Method::kSpdup3, Method::kAnalytic};
+}
+
+const char* method_name(Method m) {
+  switch (m) {
+    case Method::kBaseline:
+      return "baseline";
+    case Method::kSpdup1:
+      return "spdup1";
+    case Method::kSpdup2:
+      return "spdup2";
+    case Method::kSpdup3:
+      return "spdup3";
+    case Method::kAnalytic:
+      return "analytic";
+  }
+  return "?";
+}
+
+Method parse_method(const std::string& name) {
+  for (Method m : all_methods())
+    if (name == method_name(m)) return m;
+  throw_input_error("", "method",
+                    "unknown method '" + name + "' (baseline, spdup1, spdup2, spdup3, analytic)");
+}
+
+GuessMode parse_guess(const std::string& name) {
+  if (name == "paper") return GuessMode::kPaper;
+  if (name == "default") return GuessMode::kDefault;
+  throw_input_error("", "guess", "unknown initial-guess mode '" + name + "' (paper or default)");
+}
+
+Solver parse_solver(const std::string& name) {
+  if (name == "slsqp") return Solver::kSlsqp;
+  if (name == "sqp") return Solver::kSqp;
+  throw_input_error("", "solver", "unknown solver '" + name + "' (slsqp or sqp)");
+}
+
+const char* solver_name(Solver s) {
+  return s == Solver::kSqp ? "sqp" : "slsqp";
+}
+
+}  // namespace knotspan
