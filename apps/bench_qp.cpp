@@ -27,9 +27,9 @@ double median_us(int calls, F fn) {
 }
 }  // namespace
 
-void micro_qp_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions& po) {
+void micro_qp_benchmark(const LoadedWorld& w, const TaskSet& tasks, const ProblemOptions& po) {
   const Task& t = tasks.tasks[0];
-  TrajectoryProblem p(w.robot, w.scene, t.start, t.goal, po);
+  TrajectoryProblem p(w.robot(), w.scene(), t.start, t.goal, po);
   // The linearisation where the sqp plan of task 0 ends, with the model and active set it reached: the QP of
   // a late iteration (the typical one: most iterations are near the optimum).
   PlanOptions po_sqp;

@@ -5,6 +5,6 @@
 
 namespace knotspan::cli {
 
-void micro_qp_benchmark(const World& world, const TaskSet& tasks, const ProblemOptions& options);
+void micro_qp_benchmark(const LoadedWorld& world, const TaskSet& tasks, const ProblemOptions& options);
 
 }  // namespace knotspan::cli

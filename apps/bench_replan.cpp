@@ -11,8 +11,8 @@
 
 namespace knotspan::cli {
 
-std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c,
-                                            double offset_rad) {
+std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const TaskSet& tasks,
+                                            const BenchConfig& c, double offset_rad) {
   std::vector<ReplanRow> rows;
   PlanOptions options = c.plan;
   options.guess = GuessMode::kDefault;
@@ -23,7 +23,7 @@ std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& t
     for (int run = 0; run < c.runs; ++run) {
       const Task& t = tasks.tasks[task];
       options.seed = run_seed(c.seed, task, run);
-      TrajectoryProblem first(world.robot, world.scene, t.start, t.goal, c.problem);
+      TrajectoryProblem first(world.robot(), world.scene(), t.start, t.goal, c.problem);
       const Plan previous = plan(first, options);
       if (previous.success) {
         std::mt19937_64 rng(options.seed ^ 0x5DEECE66DULL);
@@ -31,12 +31,12 @@ std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& t
         BoundaryState goal = t.goal;
         for (int draw = 0; draw < 20; ++draw) {
           goal = t.goal;
-          for (int j = 0; j < world.robot.dof(); ++j)
-            goal.q[j] = std::clamp(goal.q[j] + offset(rng), world.robot.bodies[j].limits.lower,
-                                   world.robot.bodies[j].limits.upper);
+          for (int j = 0; j < world.robot().dof(); ++j)
+            goal.q[j] = std::clamp(goal.q[j] + offset(rng), world.robot().bodies[j].limits.lower,
+                                   world.robot().bodies[j].limits.upper);
           if (configuration_is_clear(first, goal.q)) break;
         }
-        TrajectoryProblem moved(world.robot, world.scene, t.start, goal, c.problem);
+        TrajectoryProblem moved(world.robot(), world.scene(), t.start, goal, c.problem);
         const Plan cold = plan(moved, options);
         const Plan warm = replan(moved, options, previous);  // with sqp: its model and active set too
         rows.push_back({task, run, cold.success, warm.success, cold.stats.compute_s, warm.stats.compute_s,

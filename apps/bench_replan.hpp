@@ -17,7 +17,7 @@ struct ReplanRow {
   double cold_T = 0, warm_T = 0;
 };
 
-std::vector<ReplanRow> run_replan_benchmark(const World& world, const TaskSet& tasks,
+std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const TaskSet& tasks,
                                             const BenchConfig& config, double offset_rad);
 void write_replan_csv(const std::string& path, const std::vector<ReplanRow>& rows);
 std::string replan_markdown(const std::vector<ReplanRow>& rows, const BenchConfig& config, double offset_rad);

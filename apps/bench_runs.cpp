@@ -29,7 +29,7 @@ std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
   return x ^ (x >> 31);
 }
 
-std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c) {
+std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tasks, const BenchConfig& c) {
   struct Job {
     std::string method;
     int task, run;
@@ -42,7 +42,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
         for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r, s});
   std::vector<BenchRow> rows(jobs.size());
   std::unique_ptr<SimModel> sim;
-  if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));
+  if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.world));
   std::atomic<std::size_t> next{0};
   std::mutex progress;
   std::size_t done = 0;
@@ -50,7 +50,7 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const Job& j = jobs[i];
       const Task& task = tasks.tasks[j.task];
-      TrajectoryProblem problem(world.robot, world.scene, task.start, task.goal, c.problem);
+      TrajectoryProblem problem(world.robot(), world.scene(), task.start, task.goal, c.problem);
       PlanOptions o = c.plan;
       o.solver.method = parse_method(j.method);
       o.solver.solver = parse_solver(j.solver);
@@ -241,7 +241,8 @@ std::vector<std::string> column_labels(const BenchConfig& c) {
   return out;
 }
 
-std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c, const World& world) {
+std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c,
+                             const LoadedWorld& world) {
   auto stats = collect(rows, c);
   const std::vector<std::string> labels = column_labels(c);
   std::ostringstream os;
@@ -253,8 +254,8 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   else
     os << "single-threaded";
   os << "; Release build\n";
-  os << "- scene: " << world.scene.name << ", robot: " << world.robot.name << ", tasks: " << c.tasks.size()
-     << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
+  os << "- scene: " << world.scene().name << ", robot: " << world.robot().name
+     << ", tasks: " << c.tasks.size() << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
   os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
      << c.problem.samples_per_span << " samples per span\n";
   if (c.guess == GuessMode::kPaper && c.plan.solver.plain)

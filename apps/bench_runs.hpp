@@ -44,7 +44,8 @@ struct BenchConfig {
 std::uint64_t run_seed(std::uint64_t seed, int task, int run);
 
 // Rows in (method, task, run) order whatever the thread count. Progress on stderr.
-std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& config);
+std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tasks,
+                                    const BenchConfig& config);
 
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows);
 // method,task,run,verified,first_violation for the runs that were executed in MuJoCo.
@@ -52,7 +53,7 @@ void write_verified_csv(const std::string& path, const std::vector<BenchRow>& ro
 // Reads a runs.csv back (N_con is not stored: rows stay 0 and the summary fills it from the problem).
 std::vector<BenchRow> read_runs_csv(const std::string& path);
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config,
-                             const World& world);
+                             const LoadedWorld& world);
 // Box plot of compute time per method with success rates (Fig. 4). Returns "" or the failure reason.
 std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
                               const BenchConfig& config);

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "planner/world/clearance.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/world/clearance.hpp"
 #include "robot_names.hpp"
 
 namespace knotspan::cli {
@@ -50,15 +50,15 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-World load_world(const ModelArgs& a, const std::string& given_by) {
-  World w;
+LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
+  LoadedWorld w;
   const std::string scene_file = a.scene.empty() ? default_path("scenes/kitchen.yaml") : a.scene;
-  w.scene = Scene::load(scene_file);
+  Scene scene = Scene::load(scene_file);
   w.scene_origin = a.scene.empty() ? "default scene" : given_by.empty() ? "--scene" : given_by;
   // A bare shipped name ("ur10e") stands for models/<name>.urdf.
   const std::string robot = a.robot.empty() ? "" : resolve_robot_name(a.robot);
   RobotFiles files{robot, a.side, a.srdf};
-  const Scene& s = w.scene;
+  const Scene& s = scene;
   if (!robot.empty()) {
     if (!s.robot_urdf.empty() && !same_file(robot, s.robot_urdf))
       throw_input_error(
@@ -76,8 +76,7 @@ World load_world(const ModelArgs& a, const std::string& given_by) {
   }
   if (a.robot.empty() && (!a.side.empty() || !a.srdf.empty()))
     w.robot_origin += given_by.empty() ? ", --side/--srdf" : ", " + given_by;
-  w.robot = RobotModel::load(files);
-  w.robot.base_pose = w.scene.base_pose;
+  w.world = World(RobotModel::load(files), std::move(scene));
   return w;
 }
 
@@ -86,14 +85,14 @@ std::string robot_files_text(const RobotModel& r) {
          (r.files.srdf.empty() ? std::string("none") : r.files.srdf);
 }
 
-nlohmann::json world_json(const World& w) {
-  const RobotFiles& f = w.robot.files;
+nlohmann::json world_json(const LoadedWorld& w) {
+  const RobotFiles& f = w.robot().files;
   return {{"robot",
            {{"urdf", f.urdf},
             {"side", f.side},
             {"srdf", f.srdf.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.srdf)},
             {"origin", w.robot_origin}}},
-          {"scene", {{"path", w.scene.file}, {"origin", w.scene_origin}}}};
+          {"scene", {{"path", w.scene().file}, {"origin", w.scene_origin}}}};
 }
 
 void TaskArgs::add(CLI::App& app) {

@@ -5,10 +5,11 @@
 #include <string>
 
 #include "planner/request/problem_options.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/request/task_set.hpp"
 #include "planner/solve/plan.hpp"
+#include "planner/world/world.hpp"
 
 namespace knotspan::cli {
 
@@ -23,21 +24,23 @@ struct ModelArgs {
   bool robot_given() const { return !robot.empty() || !side.empty() || !srdf.empty(); }
 };
 
-struct World {
-  RobotModel robot;  // robot.files: the URDF, side file and SRDF actually loaded
-  Scene scene;
+// The world a command runs in, and why those files.
+struct LoadedWorld {
+  World world;  // world.robot().files: the URDF, side file and SRDF actually loaded
   std::string robot_origin, scene_origin;  // why these files, e.g. "robot named by the scene file"
+  const RobotModel& robot() const { return world.robot(); }
+  const Scene& scene() const { return world.scene(); }
 };
 // The scene is --scene or scenes/kitchen.yaml. The robot is --robot if given, else the robot the scene
 // names, else models/ur5e.urdf; --side/--srdf override the side file and SRDF of whichever it is. A --robot
 // that is not the robot the scene names is bad input naming both. `given_by` describes explicit paths in
-// World's origins (default: the command-line flags). Stands the robot on the scene's base pose.
-World load_world(const ModelArgs& args, const std::string& given_by = "");
+// the origins (default: the command-line flags). The World stands the robot on the scene's base pose.
+LoadedWorld load_world(const ModelArgs& args, const std::string& given_by = "");
 
 // "urdf <path>, side <path>, srdf <path or none>" of a loaded robot.
 std::string robot_files_text(const RobotModel& robot);
 // The robot and scene files a command ran with, for --json summaries.
-nlohmann::json world_json(const World& world);
+nlohmann::json world_json(const LoadedWorld& world);
 
 struct TaskArgs {
   std::string tasks = default_path("scenes/kitchen_tasks.yaml");

@@ -14,11 +14,11 @@
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/io/trajectory_io.hpp"
-#include "planner/world/coherent_broad_phase.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 #include "sim/verifier.hpp"
 
 namespace knotspan::cli {
@@ -39,8 +39,8 @@ double median_ns(int calls_per_batch, F fn) {
   return t[t.size() / 2];
 }
 
-void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions& po) {
-  const RobotModel& r = w.robot;
+void micro_benchmark(const LoadedWorld& w, const TaskSet& tasks, const ProblemOptions& po) {
+  const RobotModel& r = w.robot();
   std::mt19937 rng(1);
   std::vector<JointVector> qs;
   for (int i = 0; i < 256; ++i) {
@@ -66,16 +66,16 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
     ShapeArray shapes;
     world_shapes(r, frames[i & 255], shapes);
     double d = self_distance(r, shapes).distance;
-    for (int e : r.external_shapes) d = std::min(d, nearest_obstacle(shapes[e], w.scene).distance);
+    for (int e : r.external_shapes) d = std::min(d, nearest_obstacle(shapes[e], w.scene()).distance);
     sink = sink + d;
   });
   std::printf("micro-benchmark (median of 21 batches, one thread), %s\n", machine_description().c_str());
   std::printf("  forward kinematics (%d joints)               %8.1f ns\n", r.dof(), fk);
   std::printf("  RNEA inverse dynamics                        %8.1f ns\n", rn);
   std::printf("  robot vs scene distances (%zu shapes x %zu obstacles + %zu self pairs) %8.1f ns\n",
-              r.external_shapes.size(), w.scene.obstacles.size(), r.self_pairs.size(), dist);
+              r.external_shapes.size(), w.scene().obstacles.size(), r.self_pairs.size(), dist);
   const Task& t = tasks.tasks[0];
-  TrajectoryProblem p(r, w.scene, t.start, t.goal, po);
+  TrajectoryProblem p(r, w.scene(), t.start, t.goal, po);
   std::mt19937_64 g(3);
   std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), 0.2, g);
   Evaluation ev;
@@ -104,11 +104,11 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
   });
   CoherentBroadPhase broad;
   const double t_obst = median_ns(200, [&](int) {
-    broad.reset(static_cast<int>(r.external_shapes.size()), static_cast<int>(w.scene.obstacles.size()));
+    broad.reset(static_cast<int>(r.external_shapes.size()), static_cast<int>(w.scene().obstacles.size()));
     for (int i = 0; i < ns; ++i)
       for (std::size_t e = 0; e < r.external_shapes.size(); ++e)
         vals[i].external[e] = broad.nearest(static_cast<int>(e), vals[i].shapes[r.external_shapes[e]],
-                                            w.scene, DistanceBackend::kFast);
+                                            w.scene(), DistanceBackend::kFast);
   });
   std::printf(
       "    split: FK %.1f us, RNEA %.1f us, TCP speed %.1f us, shapes + self pairs %.1f us, nearest "
@@ -125,11 +125,11 @@ void micro_benchmark(const World& w, const TaskSet& tasks, const ProblemOptions&
   }
   // The in-process verification path (benchmark, library callers): no files, no plot. Task 27 is a 2.4 s
   // plan, near the longest of the kitchen.
-  const SimModel sim = SimModel::build(r, w.scene);
+  const SimModel sim = SimModel::build(w.world);
   for (int index : {0, 27}) {
     if (index >= static_cast<int>(tasks.tasks.size())) continue;
     const Task& task = tasks.tasks[index];
-    TrajectoryProblem problem(r, w.scene, task.start, task.goal, po);
+    TrajectoryProblem problem(r, w.scene(), task.start, task.goal, po);
     const Plan planned = plan(problem, PlanOptions{});
     if (!planned.success) continue;
     bool passed = true;
@@ -215,8 +215,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
-    World w = load_world(a->models);
-    TaskSet tasks = TaskSet::load(a->tasks_file, w.robot);
+    LoadedWorld w = load_world(a->models);
+    TaskSet tasks = TaskSet::load(a->tasks_file, w.robot());
     if (a->micro) {
       micro_benchmark(w, tasks, a->problem.resolve());
       micro_qp_benchmark(w, tasks, a->problem.resolve());
@@ -257,7 +257,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       exit_code = kOk;
       return;
     }
-    TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
+    TrajectoryProblem check(w.robot(), w.scene(), tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
                             c.problem);
     std::vector<BenchRow> rows =
         a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);

@@ -4,23 +4,23 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "planner/world/clearance.hpp"
 #include "planner/robot/kinematics.hpp"
+#include "planner/world/clearance.hpp"
 
 namespace knotspan::cli {
 
 namespace {
 
-void print_state(const World& w, const char* label, const BoundaryState& s) {
+void print_state(const LoadedWorld& w, const char* label, const BoundaryState& s) {
   FrameState fs;
-  forward_kinematics(w.robot, s.q.data(), fs);
-  const Eigen::Vector3d p = tcp_position(w.robot, fs);
-  ClearanceReport c = clearance(w.robot, w.scene, s.q.data());
+  forward_kinematics(w.robot(), s.q.data(), fs);
+  const Eigen::Vector3d p = tcp_position(w.robot(), fs);
+  ClearanceReport c = clearance(w.robot(), w.scene(), s.q.data());
   const int e = c.min_external_index;
   std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %.1f mm (%s to %s); self %.1f mm\n", label,
               p.x(), p.y(), p.z(), c.min_external * 1e3,
-              w.robot.shapes[w.robot.external_shapes[e]].name.c_str(),
-              w.scene.obstacles[c.external[e].obstacle].name.c_str(), c.self.distance * 1e3);
+              w.robot().shapes[w.robot().external_shapes[e]].name.c_str(),
+              w.scene().obstacles[c.external[e].obstacle].name.c_str(), c.self.distance * 1e3);
 }
 
 }  // namespace
@@ -32,8 +32,8 @@ void add_info_command(CLI::App& root, int& exit_code) {
   models->add(*cmd);
   task->add(*cmd);
   cmd->callback([models, task, &exit_code] {
-    World w = load_world(*models);
-    const RobotModel& r = w.robot;
+    LoadedWorld w = load_world(*models);
+    const RobotModel& r = w.robot();
     std::printf("robot %s (%s): %d joints, %zu links, %zu collision shapes (%zu vs scene), %zu self pairs\n",
                 r.name.c_str(), r.files.urdf.c_str(), r.dof(), r.links.size(), r.shapes.size(),
                 r.external_shapes.size(), r.self_pairs.size());
@@ -43,9 +43,9 @@ void add_info_command(CLI::App& root, int& exit_code) {
                   b.limits.acceleration, b.limits.effort, b.mass);
     std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), w.robot_origin.c_str());
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
-    std::printf("scene %s (%s, %s): %zu obstacles\n", w.scene.name.c_str(), w.scene.file.c_str(),
-                w.scene_origin.c_str(), w.scene.obstacles.size());
-    for (const Obstacle& o : w.scene.obstacles)
+    std::printf("scene %s (%s, %s): %zu obstacles\n", w.scene().name.c_str(), w.scene().file.c_str(),
+                w.scene_origin.c_str(), w.scene().obstacles.size());
+    for (const Obstacle& o : w.scene().obstacles)
       std::printf("  %-24s %s\n", o.name.c_str(), kind_name(o.kind));
     Task t = resolve_task(*task, r);
     std::printf("task %s: %s -> %s\n", t.name.c_str(), t.start_name.c_str(), t.goal_name.c_str());

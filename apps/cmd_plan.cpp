@@ -58,8 +58,8 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
     // The sim model is built before anything is written: a robot MuJoCo cannot take is bad input, and
     // must not leave trajectory files behind.
     std::unique_ptr<SimModel> model;
-    auto run = run_plan(*pva, [&](const World& w) {
-      model = std::make_unique<SimModel>(build_sim_model(w.robot, w.scene, *sim));
+    auto run = run_plan(*pva, [&](const LoadedWorld& w) {
+      model = std::make_unique<SimModel>(build_sim_model(w.world, *sim));
     });
     if (!run->plan.success) {
       exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);

@@ -27,7 +27,7 @@ struct Args {
 
 // A trajectory with the world to run it in, all checked before anything is written.
 struct Loaded {
-  World world;
+  LoadedWorld world;
   std::unique_ptr<JointTrajectory> trajectory;
   std::vector<std::string> notes;
   bool foreign = false;  // not planned by knotspan (--csv)
@@ -42,7 +42,7 @@ Loaded load(const Args& a) {
   if (!a.csv.empty()) {
     if (a.force_model) throw_input_error("", "--force-model", "only applies to a trajectory.json");
     l.world = load_world(a.models);
-    auto t = std::make_unique<SampledTrajectory>(read_trajectory_csv(a.csv, l.world.robot.joint_names()));
+    auto t = std::make_unique<SampledTrajectory>(read_trajectory_csv(a.csv, l.world.robot().joint_names()));
     l.foreign = true;
     l.notes.push_back("trajectory from " + a.csv +
                       " (not planned by knotspan): " + std::to_string(t->samples()) +
@@ -57,10 +57,10 @@ Loaded load(const Args& a) {
     RecordedWorld rw = world_for_trajectory(a.trajectory, rec, a.models, a.force_model);
     l.world = std::move(rw.world);
     l.notes = std::move(rw.notes);
-    if (rec.joint_names != l.world.robot.joint_names())
+    if (rec.joint_names != l.world.robot().joint_names())
       throw_input_error(
           a.trajectory, "joint_names",
-          "do not match the robot's joints (" + std::to_string(l.world.robot.dof()) + " joints)");
+          "do not match the robot's joints (" + std::to_string(l.world.robot().dof()) + " joints)");
     l.trajectory = std::make_unique<SplineTrajectory>(rec.trajectory);
   }
   l.out_dir = a.out.empty() ? std::filesystem::path(l.source).parent_path().string() : a.out;
@@ -93,11 +93,11 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     va->sim.resolve(l.foreign);  // bad verifier options fail before the model is built
     SimArgs sim = va->sim;
     sim.no_video = true;
-    const SimModel model = build_sim_model(l.world.robot, l.world.scene, sim);
+    const SimModel model = build_sim_model(l.world.world, sim);
     // verify.json names the model it ran on; the printed report has its own robot and scene lines.
     std::vector<std::string> notes = l.notes;
-    notes.push_back("robot " + robot_files_text(l.world.robot) + " (" + l.world.robot_origin + "), scene " +
-                    l.world.scene.file + " (" + l.world.scene_origin + ")");
+    notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + l.world.robot_origin + "), scene " +
+                    l.world.scene().file + " (" + l.world.scene_origin + ")");
     SimOutcome o = verify_and_render(model, *l.trajectory, l.out_dir, sim, l.foreign, notes);
     if (va->json) {
       std::printf("%s\n",
@@ -107,9 +107,9 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
                       .c_str());
     } else {
       std::printf("knotspan verify: %s\n", l.source.c_str());
-      std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot).c_str(),
+      std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(),
                   l.world.robot_origin.c_str());
-      std::printf("  scene            %s (%s)\n", l.world.scene.file.c_str(), l.world.scene_origin.c_str());
+      std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
       for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
       std::printf("  %s\n", o.headline.c_str());
       for (const auto& f : o.outputs) std::printf("  output           %s\n", f.c_str());
@@ -125,7 +125,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   render_cmd->add_flag("--pngs", *pngs, "also write every frame as PNG");
   render_cmd->callback([ra, pngs, &exit_code] {
     Loaded l = load(*ra);
-    const SimModel model = build_sim_model(l.world.robot, l.world.scene, ra->sim);
+    const SimModel model = build_sim_model(l.world.world, ra->sim);
     RenderOptions ro;
     ro.out_dir = l.out_dir;
     ro.width = ra->sim.width;
@@ -135,9 +135,9 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     ro.write_pngs = *pngs;
     RenderStats rs = render(model, *l.trajectory, ro);
     std::printf("knotspan render: %s\n", l.source.c_str());
-    std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot).c_str(),
+    std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(),
                 l.world.robot_origin.c_str());
-    std::printf("  scene            %s (%s)\n", l.world.scene.file.c_str(), l.world.scene_origin.c_str());
+    std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
     for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
     std::printf("  %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n", rs.frames, rs.width,
                 rs.height, rs.wall_time, rs.frames_per_second, rs.video_path.c_str());

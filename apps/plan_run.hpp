@@ -23,9 +23,10 @@ struct PlanArgs {
 };
 
 struct PlanRun {
-  World world;
+  LoadedWorld world;
   Task task;
-  std::unique_ptr<TrajectoryProblem> problem;
+  PlanRequest request;                         // on world.world: what was planned, exactly
+  std::unique_ptr<TrajectoryProblem> problem;  // built from request
   Plan plan;
   std::string out_dir, label;
   std::vector<std::string> outputs;
@@ -34,6 +35,6 @@ struct PlanRun {
 // Throws InputError for bad input. Never writes anything unless the plan is feasible. `check_world` runs
 // on the loaded robot and scene before planning (e.g. to build the sim model); it may throw InputError.
 std::unique_ptr<PlanRun> run_plan(const PlanArgs& args,
-                                  const std::function<void(const World&)>& check_world = {});
+                                  const std::function<void(const LoadedWorld&)>& check_world = {});
 
 }  // namespace knotspan::cli

@@ -67,8 +67,8 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
   if (!p.recorded) {
     out.world = load_world(args);
     out.notes.push_back(file + " records no robot or scene files with hashes (older format): ran on " +
-                        robot_files_text(out.world.robot) + " (" + out.world.robot_origin + ") and scene " +
-                        out.world.scene.file + " (" + out.world.scene_origin + ")");
+                        robot_files_text(out.world.robot()) + " (" + out.world.robot_origin + ") and scene " +
+                        out.world.scene().file + " (" + out.world.scene_origin + ")");
     return out;
   }
   // Missing or changed recorded files, for the parts the command line leaves to the record.
@@ -113,9 +113,9 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
       what = "the recorded robot files are missing or changed, so it cannot be compared";
     } else {
       const RobotModel recorded = RobotModel::load(RobotFiles{p.urdf.path, p.side.path, p.srdf.path});
-      what = model_difference(out.world.robot, recorded);
+      what = model_difference(out.world.robot(), recorded);
     }
-    const RobotFiles& f = out.world.robot.files;
+    const RobotFiles& f = out.world.robot().files;
     for (const std::string& d :
          {hash_difference("urdf", f.urdf, p.urdf), hash_difference("side", f.side, p.side),
           hash_difference("srdf", f.srdf, p.srdf)})
@@ -125,7 +125,7 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
           "--robot", "robot " + f.urdf + " is not the robot " + file + " was planned with: " + what);
   }
   if (!args.scene.empty()) {
-    const std::string d = hash_difference("scene", out.world.scene.file, p.scene, true);
+    const std::string d = hash_difference("scene", out.world.scene().file, p.scene, true);
     if (!d.empty()) differences.emplace_back("--scene", d + "; " + file + " was planned in another scene");
   }
   if (!differences.empty() && !force)

@@ -11,7 +11,7 @@
 namespace knotspan::cli {
 
 struct RecordedWorld {
-  World world;
+  LoadedWorld world;
   std::vector<std::string> notes;  // how the model was chosen; "forced model: ..." lines when forced
   bool forced = false;
 };

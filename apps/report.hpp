@@ -10,7 +10,7 @@ namespace knotspan::cli {
 struct RunReport {
   std::string command, task_label, method, out_dir;
   const Plan* plan = nullptr;
-  const World* world = nullptr;  // the robot and scene files planned with
+  const LoadedWorld* world = nullptr;  // the robot and scene files planned with
   std::vector<std::string> outputs;
   nlohmann::json verification;  // null when not verified
   std::string verification_summary;

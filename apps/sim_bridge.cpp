@@ -79,15 +79,16 @@ std::string headline(const VerifyReport& r) {
 
 }  // namespace
 
-SimModel build_sim_model(const RobotModel& robot, const Scene& scene, const SimArgs& args) {
+SimModel build_sim_model(const World& world, const SimArgs& args) {
   if (!(args.timestep_s > 0.0 && args.timestep_s <= 0.002))
     throw_input_error("", "--timestep", "must be in (0, 0.002] s");
   SimOptions so;
   so.timestep = args.timestep_s;
   try {
-    return SimModel::build(robot, scene, so);
+    return SimModel::build(world, so);
   } catch (const SimError& e) {
-    throw_input_error(robot.files.urdf, "", std::string("cannot build the MuJoCo model: ") + e.what());
+    throw_input_error(world.robot().files.urdf, "",
+                      std::string("cannot build the MuJoCo model: ") + e.what());
   }
 }
 

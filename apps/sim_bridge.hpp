@@ -36,7 +36,7 @@ struct SimOutcome {
 };
 
 // Builds the sim model (SimError -> InputError naming the robot: a model MuJoCo cannot build is bad input).
-SimModel build_sim_model(const RobotModel& robot, const Scene& scene, const SimArgs& args);
+SimModel build_sim_model(const World& world, const SimArgs& args);
 
 // Executes and verifies, writes model.xml, verify.json, verify.csv, verify.png (unless --no-plot) and the
 // video (unless --no-video). `notes` go into verify.json and the summary.

@@ -104,12 +104,10 @@ Bounds scene_bounds(const RobotModel& robot, const Scene& scene) {
     }
   }
   // Reach: base-to-TCP distance of the stretched-out zero pose, a fair bound for a serial arm.
-  RobotModel placed = robot;
-  placed.base_pose = Eigen::Isometry3d::Identity();
   FrameState fs;
   const JointVector zero = JointVector::Zero(robot.dof());
-  forward_kinematics(placed, zero.data(), fs);
-  const double reach = tcp_position(placed, fs).norm();
+  forward_kinematics(robot, zero.data(), fs);
+  const double reach = (tcp_position(robot, fs) - robot.base_pose.translation()).norm();
   b.add(scene.base_pose.translation(), Eigen::Vector3d(reach, reach, reach * 0.5));
   return b;
 }
@@ -284,7 +282,9 @@ void add_actuators(XMLElement* root, const RobotModel& robot) {
 
 }  // namespace
 
-std::string build_mjcf(const RobotModel& robot, const Scene& scene, const SimOptions& options) {
+std::string build_mjcf(const World& w, const SimOptions& options) {
+  const RobotModel& robot = w.robot();
+  const Scene& scene = w.scene();
   if (!(options.timestep > 0.0 && options.timestep <= 2e-3))
     throw SimError("sim timestep must be in (0, 0.002] s, got " + format_number(options.timestep));
   if (!(options.contact_margin >= 0.0)) throw SimError("contact margin must not be negative");

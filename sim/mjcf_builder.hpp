@@ -16,8 +16,7 @@
 // equal the URDF's to round-off, and the written file reproduces them when loaded on its own.
 #include <string>
 
-#include "planner/robot/robot_model.hpp"
-#include "planner/scene/scene.hpp"
+#include "planner/world/world.hpp"
 #include "sim/sim_options.hpp"
 
 namespace knotspan {
@@ -32,8 +31,8 @@ inline constexpr int kSceneGeomGroup = 0;
 inline constexpr int kRobotVisualGroup = 1;
 inline constexpr int kRobotCollisionGroup = 3;
 
-// The robot's base pose is taken from scene.base_pose (robot.base_pose is ignored). Throws SimError when
-// MuJoCo cannot import the URDF or a link named by a collision shape has no body in it.
-std::string build_mjcf(const RobotModel& robot, const Scene& scene, const SimOptions& options);
+// The robot stands on the world's base pose (the scene's). Throws SimError when MuJoCo cannot import the URDF
+// or a link named by a collision shape has no body in it.
+std::string build_mjcf(const World& world, const SimOptions& options);
 
 }  // namespace knotspan

@@ -35,14 +35,13 @@ mjModel* compile(const std::string& xml) {
 
 }  // namespace
 
-SimModel SimModel::build(const RobotModel& robot, const Scene& scene, const SimOptions& options) {
+SimModel SimModel::build(const World& world, const SimOptions& options) {
   install_mujoco_handlers();
   SimModel s;
-  s.robot_ = robot;
-  s.robot_.base_pose = scene.base_pose;
-  s.scene_ = scene;
+  s.world_ = world;
   s.options_ = options;
-  s.xml_ = build_mjcf(s.robot_, scene, options);
+  s.xml_ = build_mjcf(world, options);
+  const RobotModel& robot = world.robot();
   s.model_.reset(compile(s.xml_));
   const mjModel* m = s.model_.get();
   if (m->nu != robot.dof())

@@ -8,8 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/robot/robot_model.hpp"
-#include "planner/scene/scene.hpp"
+#include "planner/world/world.hpp"
 #include "sim/mjcf_builder.hpp"
 #include "sim/sim_error.hpp"
 #include "sim/sim_options.hpp"
@@ -18,16 +17,17 @@ namespace knotspan {
 
 class SimModel {
  public:
-  // Builds the MJCF (see mjcf_builder.hpp) and compiles it. The stored robot copy gets
-  // base_pose = scene.base_pose so planner kinematics and the sim agree. Throws SimError.
-  static SimModel build(const RobotModel& robot, const Scene& scene, const SimOptions& options = {});
+  // Builds the MJCF (see mjcf_builder.hpp) and compiles it; keeps a copy of the world, so planner kinematics
+  // and the sim share its one base pose. Throws SimError.
+  static SimModel build(const World& world, const SimOptions& options = {});
 
   const mjModel* model() const { return model_.get(); }
-  const RobotModel& robot() const { return robot_; }
-  const Scene& scene() const { return scene_; }
+  const World& world() const { return world_; }
+  const RobotModel& robot() const { return world_.robot(); }
+  const Scene& scene() const { return world_.scene(); }
   const SimOptions& options() const { return options_; }
   double timestep() const { return model_->opt.timestep; }
-  int dof() const { return robot_.dof(); }
+  int dof() const { return world_.robot().dof(); }
 
   // The MJCF that was compiled; write_xml saves it (e.g. <out>/model.xml), loadable by any MuJoCo >= 2.2.
   const std::string& xml() const { return xml_; }
@@ -49,8 +49,7 @@ class SimModel {
     void operator()(mjModel* m) const { mj_deleteModel(m); }
   };
   std::unique_ptr<mjModel, ModelDeleter> model_;
-  RobotModel robot_;
-  Scene scene_;
+  World world_;
   SimOptions options_;
   std::string xml_;
   std::vector<int> qpos_adr_, dof_adr_, actuator_;

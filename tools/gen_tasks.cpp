@@ -18,10 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "planner/world/clearance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/scene/scene.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/world/clearance.hpp"
+#include "planner/world/world.hpp"
 
 namespace knotspan {
 namespace {
@@ -199,9 +200,9 @@ int run(int argc, char** argv) {
   app.add_option("--step", step, "joint-space step of the walk towards contact (rad)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  RobotModel robot = RobotModel::load(robot_path);
-  Scene scene = Scene::load(scene_path);
-  robot.base_pose = scene.base_pose;
+  const World world = World::load(RobotFiles{robot_path, "", ""}, scene_path);
+  const RobotModel& robot = world.robot();
+  const Scene& scene = world.scene();
   const Region start_region = parse_region(start_region_s, "--start-region");
   const Region goal_region = parse_region(goal_region_s, "--goal-region");
   const std::vector<double> gc = parse_numbers(goal_clear_s, 2, "--goal-clearance");

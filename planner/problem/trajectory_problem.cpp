@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "planner/robot/dynamics.hpp"
 #include "planner/util/errors.hpp"
@@ -30,6 +31,14 @@ BSplineBasis make_basis(const ProblemOptions& o) {
 
 }  // namespace
 
+TrajectoryProblem::TrajectoryProblem(const World& world, const BoundaryState& start,
+                                     const BoundaryState& goal, const ProblemOptions& options)
+    : TrajectoryProblem(world.robot(), world.scene(), start, goal, options) {}
+
+TrajectoryProblem::TrajectoryProblem(const PlanRequest& r)
+    : TrajectoryProblem((r.world ? *r.world : throw std::invalid_argument("PlanRequest without a world")),
+                        r.start, r.goal, r.problem) {}
+
 TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start,
                                      const BoundaryState& goal, const ProblemOptions& options)
     : robot_(&robot),
@@ -38,6 +47,10 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
       basis_(make_basis(options)),
       start_(start),
       goal_(goal) {
+  if (!stands_on(robot, scene))
+    throw std::invalid_argument("TrajectoryProblem: robot " + robot.name +
+                                " does not stand on the base pose of scene " + scene.file +
+                                " (load them as a World)");
   const int n = robot.dof();
   if (start.q.size() != n || start.qd.size() != n || start.qdd.size() != n)
     throw_input_error("", "start", "expected " + std::to_string(n) + " joint values");

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "planner/request/problem_options.hpp"
 #include "planner/problem/sample_evaluation.hpp"
 #include "planner/request/boundary_state.hpp"
+#include "planner/request/plan_request.hpp"
+#include "planner/request/problem_options.hpp"
 #include "planner/spline/control_range.hpp"
 #include "planner/spline/trajectory.hpp"
 
@@ -39,6 +40,12 @@ struct SampleBasis {
 class TrajectoryProblem {
  public:
   // Throws InputError for K too small for the degree, non-positive sample counts, or bad boundary states.
+  // The world (or robot and scene) must outlive the problem.
+  TrajectoryProblem(const World& world, const BoundaryState& start, const BoundaryState& goal,
+                    const ProblemOptions& options);
+  explicit TrajectoryProblem(const PlanRequest& request);
+  // For a robot and scene held apart (e.g. a re-solve of another problem's): the robot must stand on the
+  // scene's base pose as a World puts it (std::invalid_argument otherwise — two sources of truth otherwise).
   TrajectoryProblem(const RobotModel& robot, const Scene& scene, const BoundaryState& start,
                     const BoundaryState& goal, const ProblemOptions& options);
 

@@ -73,8 +73,9 @@ class RobotModel {
   std::string name;
   RobotFiles files;  // as resolved
   std::string base_link, tip_link;
-  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();  // world <- base link; set from the scene
-  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);       // world frame
+  // world <- base link: identity as loaded; a World (planner/world/world.hpp) stands the robot on its scene.
+  Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  // world frame
   std::vector<Body> bodies;
   std::vector<LinkFrame> links;
   int tcp_link = -1;

@@ -10,6 +10,9 @@ Plan solve(const TrajectoryProblem& problem, const SolverOptions& options, std::
 // The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from
 // perturbed guesses until one succeeds (the first success is returned; see README).
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& options);
+// The same for a request: builds its problem (request.problem on request.world) and plans it with
+// request.plan. The Plan holds no reference to the problem.
+Plan plan(const PlanRequest& request);
 
 // Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous);

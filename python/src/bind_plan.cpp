@@ -9,9 +9,9 @@
 
 #include "planner/io/model_provenance.hpp"
 #include "planner/problem/trajectory_problem.hpp"
-#include "planner/world/clearance.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/world/clearance.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/numpy_convert.hpp"
 #include "python/src/plan_result.hpp"
@@ -22,7 +22,7 @@ namespace knotspan::python {
 
 namespace {
 
-struct PlanRequest {
+struct PyPlanArrays {
   InArray start, goal;
   std::optional<InArray> start_qd, start_qdd, goal_qd, goal_qdd;
 };
@@ -73,12 +73,12 @@ PlanOptions plan_options(const std::string& method, const std::string& solver, c
   return o;
 }
 
-PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PlanRequest& req,
+PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PyPlanArrays& req,
                     const PlanOptions& options, const std::string& method) {
-  // Each call plans on its own robot copy standing on this scene's base: concurrent plans share nothing
-  // mutable, and the problem's pointers stay valid for the whole call.
-  RobotModel robot = loaded;
-  robot.base_pose = scene.base_pose;
+  // Each call plans in its own World (robot and scene copies, the robot standing on the scene's base):
+  // concurrent plans share nothing mutable, and the problem's pointers stay valid for the whole call.
+  const World world(loaded, scene);
+  const RobotModel& robot = world.robot();
   PlanResult r;
   r.record.start = boundary(robot, req.start, req.start_qd, req.start_qdd, "start");
   r.record.goal = boundary(robot, req.goal, req.goal_qd, req.goal_qdd, "goal");
@@ -89,8 +89,7 @@ PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PlanRequ
   py::gil_scoped_release release;  // after the numpy reads, before the long part
   check_collision_free(robot, scene, r.record.start, "start");
   check_collision_free(robot, scene, r.record.goal, "goal");
-  const TrajectoryProblem problem(robot, scene, r.record.start, r.record.goal, ProblemOptions{});
-  r.plan = plan(problem, options);
+  r.plan = plan(knotspan::PlanRequest(world, r.record.start, r.record.goal, ProblemOptions{}, options));
   r.has_verdict = true;
   return r;
 }
@@ -174,8 +173,9 @@ void bind_plan(py::module_& m) {
          const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads) {
         const PlanOptions options =
             plan_options(method, solver, guess, seed, time_limit, restarts, attempt_threads);
-        return std::make_shared<PlanResult>(run_plan(
-            robot, scene, PlanRequest{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, options, method));
+        return std::make_shared<PlanResult>(
+            run_plan(robot, scene, PyPlanArrays{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, options,
+                     method));
       },
       py::arg("robot"), py::arg("scene"), py::arg("start"), py::arg("goal"), py::kw_only(),
       py::arg("start_qd") = py::none(), py::arg("start_qdd") = py::none(), py::arg("goal_qd") = py::none(),

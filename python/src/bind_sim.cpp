@@ -21,7 +21,7 @@ namespace {
 // As `knotspan sim`: a model MuJoCo cannot build is bad input naming the robot.
 SimModel build_model(const RobotModel& robot, const Scene& scene) {
   try {
-    return SimModel::build(robot, scene);
+    return SimModel::build(World(robot, scene));
   } catch (const SimError& e) {
     throw_input_error(robot.files.urdf, "", std::string("cannot build the MuJoCo model: ") + e.what());
   }

@@ -7,12 +7,13 @@
 #include <filesystem>
 #include <random>
 
-#include "planner/world/clearance.hpp"
+#include "planner/request/task_set.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/scene/scene.hpp"
-#include "planner/request/task_set.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/world/clearance.hpp"
+#include "planner/world/world.hpp"
 #include "robot/mujoco_fixture.hpp"
 
 namespace knotspan {
@@ -328,9 +329,10 @@ TEST(ShippedTaskSets, EachNamesItsRobotHas16TasksAndCollisionFreeStatesWithTight
     ++sets;
     const std::string scene_name = stem.substr(0, at), robot_name = stem.substr(at + 7);
     SCOPED_TRACE(stem);
-    RobotModel robot = RobotModel::load(urdf_of(robot_name));
-    Scene scene = Scene::load(test::source_path("scenes/" + scene_name + ".yaml"));
-    robot.base_pose = scene.base_pose;
+    const World world = World::load(RobotFiles{urdf_of(robot_name), "", ""},
+                                    test::source_path("scenes/" + scene_name + ".yaml"));
+    const RobotModel& robot = world.robot();
+    const Scene& scene = world.scene();
     TaskSet set = TaskSet::load(f.path().string(), robot);
     EXPECT_GE(set.tasks.size(), 16u);
     for (const Task& t : set.tasks) {

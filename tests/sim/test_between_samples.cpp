@@ -89,7 +89,7 @@ TEST(BetweenSamples, ThinPlateCrossedBetweenTwoFeasibleSamplesIsCaughtOnlyByTheS
   const double dense = test::path_clearance(robot, scene, plan, 20000).min;
   ASSERT_LT(dense, -0.02);
 
-  const SimModel sim = SimModel::build(robot, scene);
+  const SimModel sim = SimModel::build(World(robot, scene));
   const VerifyReport r = verify(sim, plan);
   EXPECT_FALSE(r.passed);
   const Violation* hit = r.find(check::kCollision, "scene/thin_plate");

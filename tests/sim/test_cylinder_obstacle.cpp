@@ -32,7 +32,7 @@ Scene kitchen_with_can(const RobotModel& robot, const Task& task) {
 TEST(CylinderObstacle, BecomesAMujocoCylinderOfTheSameSize) {
   const auto& k = test::kitchen();
   const Scene scene = kitchen_with_can(k.robot, k.tasks.tasks[0]);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const mjModel* m = sim.model();
   const int g = mj_name2id(m, mjOBJ_GEOM, "scene/can");
   ASSERT_GE(g, 0);
@@ -54,7 +54,7 @@ TEST(CylinderObstacle, PlanGoesAroundTheCanAndPassesMujoco) {
   const Plan plan = knotspan::plan(problem, PlanOptions{});
   ASSERT_TRUE(plan.success) << plan.failure_reason;
   EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const VerifyReport r = verify(sim, plan.trajectory);
   EXPECT_TRUE(r.passed) << (r.violations.empty()
                                 ? ""

@@ -46,7 +46,7 @@ Scene kitchen_with_block(const RobotModel& robot, const Task& task) {
 TEST(MeshObstacle, BecomesAMujocoMeshWithTheSameVertices) {
   const auto& k = test::kitchen();
   const Scene scene = kitchen_with_block(k.robot, k.tasks.tasks[0]);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const mjModel* m = sim.model();
   const int g = mj_name2id(m, mjOBJ_GEOM, "scene/block");
   ASSERT_GE(g, 0);
@@ -83,7 +83,7 @@ TEST(MeshObstacle, PlanGoesAroundTheBlockAndPassesMujoco) {
   const Plan plan = knotspan::plan(problem, PlanOptions{});
   ASSERT_TRUE(plan.success) << plan.failure_reason;
   EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const VerifyReport r = verify(sim, plan.trajectory);
   EXPECT_TRUE(r.passed) << (r.violations.empty()
                                 ? ""

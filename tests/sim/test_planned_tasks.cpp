@@ -30,7 +30,7 @@ class PlannedTask : public ::testing::TestWithParam<int> {};
 TEST_P(PlannedTask, ExecutesAndPassesWithZeroContactsAndNoSaturation) {
   const Planned& p = planned_task(GetParam());
   ASSERT_TRUE(p.success);
-  static const SimModel sim = SimModel::build(test::kitchen().robot, test::kitchen().scene);
+  static const SimModel sim = SimModel::build(test::kitchen().world);
   VerifyReport r = verify(sim, p.trajectory);
   for (const Violation& v : r.violations)
     ADD_FAILURE() << v.check << " " << v.subject << " at " << v.first_time << " s, worst " << v.worst_value;
@@ -70,7 +70,7 @@ TEST_P(PlannedTask, ReplayedSixtyPercentFasterIsFlaggedOnThePredictedJointAndTim
     }
   }
   ASSERT_GE(joint, 0) << "the scaled plan breaks no torque or velocity limit";
-  static const SimModel sim = SimModel::build(k.robot, k.scene);
+  static const SimModel sim = SimModel::build(k.world);
   VerifyReport r = verify(sim, fast);
   EXPECT_FALSE(r.passed);
   // The verifier's first torque or speed violation is the predicted one (afterwards saturation makes the

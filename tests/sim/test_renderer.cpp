@@ -14,7 +14,7 @@ namespace knotspan {
 namespace {
 
 const SimModel& kitchen_sim() {
-  static const SimModel s = SimModel::build(test::kitchen().robot, test::kitchen().scene);
+  static const SimModel s = SimModel::build(test::kitchen().world);
   return s;
 }
 

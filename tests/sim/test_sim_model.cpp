@@ -15,7 +15,7 @@ namespace knotspan {
 namespace {
 
 const SimModel& sim() {
-  static const SimModel s = SimModel::build(test::kitchen().robot, test::kitchen().scene);
+  static const SimModel s = SimModel::build(test::kitchen().world);
   return s;
 }
 
@@ -184,7 +184,7 @@ TEST(SimModel, UrdfWithoutOrWithContraryMujocoCompilerElementBuildsTheSameModel)
        {std::string(""), std::string("<mujoco><compiler fusestatic=\"true\" discardvisual=\"true\" "
                                      "angle=\"degree\"/></mujoco>")}) {
     RobotModel robot = RobotModel::load(ur5e_urdf_with_mujoco_element(element));
-    SimModel s = SimModel::build(robot, test::kitchen().scene);
+    SimModel s = SimModel::build(World(robot, test::kitchen().scene));
     const mjModel* m = s.model();
     EXPECT_EQ(m->nbody, sim().model()->nbody) << element;
     EXPECT_EQ(m->ngeom, sim().model()->ngeom) << element;
@@ -200,7 +200,7 @@ TEST(SimModel, UrdfWithoutOrWithContraryMujocoCompilerElementBuildsTheSameModel)
 TEST(SimModel, RejectsTimestepAboveTwoMilliseconds) {
   SimOptions o;
   o.timestep = 5e-3;
-  EXPECT_THROW(SimModel::build(test::kitchen().robot, test::kitchen().scene, o), SimError);
+  EXPECT_THROW(SimModel::build(test::kitchen().world, o), SimError);
 }
 
 TEST(SimModel, MujocoErrorsThrowInsteadOfWaitingForEnter) {

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const SimModel& kitchen_sim() {
-  static const SimModel s = SimModel::build(test::kitchen().robot, test::kitchen().scene);
+  static const SimModel s = SimModel::build(test::kitchen().world);
   return s;
 }
 
@@ -83,7 +83,7 @@ TEST(Verifier, PlannerDynamicsThatAreNotTheRobotsAreFlaggedAsATorqueModelError) 
   // the PD feedback has to carry its missing gravity load on the shoulder.
   RobotModel wrong = test::kitchen().robot;
   wrong.bodies[1].mass *= 3.0;
-  const SimModel sim = SimModel::build(wrong, test::kitchen().scene);
+  const SimModel sim = SimModel::build(World(wrong, test::kitchen().scene));
   const VerifyReport r = verify(sim, slow_plan());
   const Violation* v = r.find(check::kTorqueModel, "shoulder_lift_joint");
   ASSERT_NE(v, nullptr) << "max |tau_sim - tau_plan| " << r.max_torque_model_error;
@@ -168,7 +168,7 @@ TEST(Verifier, StraightLineThroughTheKitchenIsFlaggedWithTheShapesThatCollide) {
 TEST(Verifier, TwoMillisecondStepStillTracksWithinAMillimetre) {
   SimOptions options;
   options.timestep = 2e-3;
-  const SimModel sim = SimModel::build(test::kitchen().robot, test::kitchen().scene, options);
+  const SimModel sim = SimModel::build(test::kitchen().world, options);
   const VerifyReport r = verify(sim, slow_plan());
   EXPECT_TRUE(r.passed);
   EXPECT_LT(r.max_tcp_tracking_error, 1e-3);
@@ -189,7 +189,7 @@ TEST(Verifier, SelfCollisionIsReportedForAnSrdfPairOnly) {
   }
   ASSERT_LT(self.distance, -0.01);
   const auto [a, b] = robot.self_pairs[self.pair];
-  const SimModel sim = SimModel::build(robot, empty);
+  const SimModel sim = SimModel::build(World(robot, empty));
   ExecutionOptions hold;
   hold.settle_time = 0.0;
   const VerifyReport r = verify(sim, test::line_spline(q, q, 0.05), hold);
