@@ -32,7 +32,7 @@ double duration_estimate(const TrajectoryProblem& problem) {
 std::vector<double> straight_line_guess(const TrajectoryProblem& problem, double T) {
   const BSplineBasis& basis = problem.basis();
   std::vector<double> z(problem.num_z());
-  for (int k = 3; k <= basis.num_control() - 4; ++k) {
+  for (int k : problem.mutable_controls()) {
     const double greville = basis.greville(k);
     for (int j = 0; j < problem.dof(); ++j)
       z[problem.z_index(j, k)] =
@@ -48,7 +48,7 @@ std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std:
   std::vector<double> z = base;
   const RobotModel& robot = problem.robot();
   for (int j = 0; j < problem.dof(); ++j)
-    for (int k = 3; k <= problem.basis().num_control() - 4; ++k) {
+    for (int k : problem.mutable_controls()) {
       double& c = z[problem.z_index(j, k)];
       c = std::clamp(c + noise(rng), robot.bodies[j].limits.lower, robot.bodies[j].limits.upper);
     }

@@ -131,7 +131,7 @@ std::vector<double> path_guess(const TrajectoryProblem& p, const std::vector<Joi
   };
   const BSplineBasis& basis = p.basis();
   std::vector<double> z(p.num_z());
-  for (int k = 3; k <= basis.num_control() - 4; ++k) {
+  for (int k : p.mutable_controls()) {
     const JointVector q = at(basis.greville(k));
     for (int j = 0; j < p.dof(); ++j) z[p.z_index(j, k)] = q[j];
   }

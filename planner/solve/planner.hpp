@@ -1,5 +1,7 @@
 #pragma once
-// Time-optimal planning by SQP (NLopt's SLSQP): min T s.t. g(z) <= 0.
+// Time-optimal planning by SQP (NLopt's SLSQP): min T s.t. g(z) <= 0. The public entry of planner/solve; the
+// pieces behind it: slsqp_rounds (one solve), refinement (re-solves after a miss, binding re-timing),
+// multistart + attempt_choice (plan()), warm_start (replan()); their fixed choices are in driver_policy.hpp.
 #include "planner/solve/plan.hpp"
 
 namespace knotspan {

@@ -1,8 +1,8 @@
 #include "planner/solve/sqp_driver.hpp"
 
-#include <algorithm>
 #include <chrono>
 
+#include "planner/solve/plan_stats.hpp"
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/solve/time_optimality.hpp"
 #include "planner/sqp/sqp_solver.hpp"
@@ -41,8 +41,7 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
   plan.stats.qp_iterations = r.stats.qp_iterations;
   plan.stats.attempts = 1;
   plan.stats.solver_rows = nlp.num_rows();
-  plan.stats.compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  plan.stats.solver_s = std::max(0.0, plan.stats.compute_s - plan.stats.constraint_s - plan.stats.gradient_s);
+  set_wall_time(plan.stats, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return plan;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // One solve of a knotspan problem by the structured SQP (planner/sqp): the same rows, bounds and verdict as
-// the SLSQP path (planner.cpp), none of its restart rounds, re-timing or candidate choice.
+// the SLSQP path (slsqp_rounds.cpp), none of its restart rounds, re-timing or candidate choice.
 #include <vector>
 
 #include "planner/solve/plan.hpp"

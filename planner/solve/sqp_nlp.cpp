@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "planner/solve/solver_bounds.hpp"
 #include "planner/solve/sqp_callback.hpp"
 
 namespace knotspan {
@@ -20,17 +21,10 @@ KnotspanNlp::KnotspanNlp(ConstraintFunction& fn, const TrajectoryProblem& proble
   }
   tolerances_ = Eigen::Map<const Eigen::VectorXd>(tol.data(), static_cast<Eigen::Index>(tol.size()));
   cost_ = Eigen::VectorXd::Unit(nz, problem.t_index());
-  // Same bounds as the SLSQP path: control points within the solver's joint limits, T within its range.
-  lower_ = Eigen::VectorXd::Constant(nz, -HUGE_VAL);
-  upper_ = Eigen::VectorXd::Constant(nz, HUGE_VAL);
-  if (o.bound_control_points)
-    for (int j = 0; j < problem.dof(); ++j)
-      for (int k = 3; k <= problem.basis().num_control() - 4; ++k) {
-        lower_[problem.z_index(j, k)] = problem.solver_limits().q_lower[j];
-        upper_[problem.z_index(j, k)] = problem.solver_limits().q_upper[j];
-      }
-  lower_[problem.t_index()] = o.min_duration_s;
-  upper_[problem.t_index()] = o.max_duration_s;
+  // Same bounds as the SLSQP path.
+  const SolverBounds b = solver_bounds(problem, o, o.bound_control_points);
+  lower_ = Eigen::Map<const Eigen::VectorXd>(b.lower.data(), nz);
+  upper_ = Eigen::Map<const Eigen::VectorXd>(b.upper.data(), nz);
   values_.resize(m);
   jacobian_.resize(static_cast<std::size_t>(m) * nz);
 }

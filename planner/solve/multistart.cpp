@@ -1,0 +1,104 @@
+// plan(): the initial guess of the request, and for the default mode a multi-start over new guesses (see
+// attempt_choice.hpp for which attempt wins).
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <thread>
+
+#include "planner/solve/attempt_choice.hpp"
+#include "planner/solve/driver_policy.hpp"
+#include "planner/solve/elapsed.hpp"
+#include "planner/solve/initial_guess.hpp"
+#include "planner/solve/path_search.hpp"
+#include "planner/solve/plan_stats.hpp"
+#include "planner/solve/planner.hpp"
+#include "planner/solve/refinement.hpp"
+
+namespace knotspan {
+
+namespace {
+
+// Independent random stream per attempt (splitmix64 of the seed and the attempt index).
+std::uint64_t attempt_seed(std::uint64_t seed, int attempt) {
+  std::uint64_t x = seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(attempt + 1);
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DriverPolicy& policy = kDriverPolicy;
+  PlanOptions options = given;
+  // Each attempt may use what is left of the overall budget, so no request outlives its time limit.
+  auto budget = [&] {
+    SolverOptions s = options.solver;
+    s.time_limit_s = std::min(s.time_limit_s, options.time_limit_s - seconds_since(t0));
+    return s;
+  };
+  if (options.guess == GuessMode::kPaper) {
+    Plan p = solve_refined(problem, budget(), paper_guess(problem, options.seed));  // one attempt
+    set_wall_time(p.stats, seconds_since(t0));
+    return p;
+  }
+
+  // Attempts in a fixed order, each from its own random stream: 0 is the straight line when it is
+  // collision-free, else an RRT-Connect path; later ones are new RRT-Connect paths (perturbed lines when the
+  // line is clear or no path is found). With threads > 1, attempts run in batches of that size; the choice
+  // still walks them in attempt order, so the result does not depend on the thread count (only the work done
+  // after a winner does).
+  const double T0 = duration_estimate(problem);
+  // Every default guess starts at the duration its shape needs (with head room), so SQP begins inside the
+  // dynamic limits instead of spending its first iterations finding the time scale.
+  auto timed = [&](std::vector<double> z) {
+    return time_scaled_guess(problem, std::move(z), policy.guess_limit_fraction,
+                             options.solver.min_duration_s, options.solver.max_duration_s);
+  };
+  const std::vector<double> line = timed(straight_line_guess(problem, T0));
+  auto attempt = [&](int a, const std::atomic<bool>* cancel) {
+    std::mt19937_64 rng(attempt_seed(options.seed, a));
+    const std::vector<JointVector> path = find_path(problem, rng);
+    std::vector<double> z;
+    if (path.size() > 2)
+      z = timed(path_guess(problem, path));
+    else if (a == 0)
+      z = line;  // clear (or no path found): the straight line
+    else         // not the same line again
+      z = timed(perturbed_guess(problem, line, policy.perturbation_step * a, rng));
+    SolverOptions so = budget();
+    so.cancel = cancel;
+    return solve_refined(problem, so, z);
+  };
+  AttemptChoice choice(policy.good_enough_factor * T0);
+  const int attempts = 1 + std::max(0, options.restarts);
+  const int threads = std::clamp(options.threads, 1, attempts);
+  for (int first = 0; first < attempts && !choice.decided(); first += threads) {
+    if (first > 0 && seconds_since(t0) >= options.time_limit_s) break;
+    const int count = std::min(threads, attempts - first);
+    std::vector<Plan> batch(count);
+    if (count == 1) {
+      batch[0] = attempt(first, nullptr);
+    } else {
+      // An attempt that is good enough makes every later one of its batch irrelevant (the choice walks in
+      // attempt order): those are cancelled, which cannot change the result.
+      std::vector<std::atomic<bool>> cancel(count);
+      for (auto& c : cancel) c = false;
+      std::vector<std::thread> workers;
+      for (int i = 0; i < count; ++i)
+        workers.emplace_back([&, i] {
+          batch[i] = attempt(first + i, &cancel[i]);
+          if (choice.good_enough(batch[i]))
+            for (int j = i + 1; j < count; ++j) cancel[j] = true;
+        });
+      for (std::thread& w : workers) w.join();
+    }
+    for (Plan& next : batch) choice.offer(std::move(next));
+  }
+  return choice.take(seconds_since(t0));
+}
+
+}  // namespace knotspan

@@ -1,0 +1,120 @@
+#include "planner/solve/refinement.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "planner/solve/elapsed.hpp"
+#include "planner/solve/initial_guess.hpp"
+#include "planner/solve/plan_stats.hpp"
+#include "planner/solve/planner.hpp"
+#include "planner/solve/slsqp_rounds.hpp"
+#include "planner/solve/sqp_callback.hpp"
+#include "planner/solve/time_optimality.hpp"
+
+namespace knotspan {
+
+std::optional<ProblemOptions> tightened_options(const ProblemOptions& base, const WorstConstraint& w,
+                                                const DriverPolicy& policy) {
+  ProblemOptions tight = base;
+  if (w.is_clearance) {
+    const double deficit = base.safety_margin_m - w.value;
+    if (!(w.value > -policy.refine_max_penetration_m)) return std::nullopt;
+    tight.solver_clearance_margin_m += policy.refine_miss_factor * std::max(deficit, 0.0) +
+                                       policy.refine_clearance_extra_m + kAcceptClearance_m;
+  } else {
+    if (!(w.value > 0.0 && w.value < policy.refine_max_overshoot)) return std::nullopt;
+    // Tighter by more than the acceptance slack, or the re-solve lands where it was.
+    tight.solver_limit_scale =
+        std::max(policy.refine_min_limit_scale,
+                 tight.solver_limit_scale * (1.0 - policy.refine_miss_factor * w.value - kAcceptNormalised) -
+                     policy.refine_scale_extra);
+  }
+  return tight;
+}
+
+namespace {
+
+// The same path, faster: when the re-timed point passes it replaces the plan (a plan in its own right).
+// Returns the re-timed point, or nothing when re-timing would not shorten the plan.
+std::vector<double> retime_to_binding(const TrajectoryProblem& problem, const SolverOptions& options,
+                                      const DriverPolicy& policy, Plan& plan) {
+  const int t = problem.t_index();
+  std::vector<double> z =
+      time_scaled_guess(problem, plan.z, 1.0 - policy.binding_accept_share * kAcceptNormalised,
+                        options.min_duration_s, options.max_duration_s);
+  if (!(z[t] < plan.z[t] * (1.0 - policy.retime_min_shortening))) return {};
+  SplineTrajectory traj = problem.trajectory(z.data());
+  FeasibilityReport check = check_feasibility(problem, traj);
+  if (check.success) {
+    plan.z = z;
+    plan.trajectory = std::move(traj);
+    plan.check = std::move(check);
+    plan.success_loose = plan.check.success_loose;
+    plan.timing = timing_margin(problem, z.data());
+  }
+  return z;
+}
+
+// A time-optimal plan has a binding duration-dependent row (time_optimality.hpp). A successful plan without
+// one (SLSQP stalled, or only a slow candidate passed) is re-timed to the binding limit, just inside the
+// acceptance slack, and solved on from there; the result replaces it only if it passes and is shorter.
+Plan bind_timing(const TrajectoryProblem& problem, const SolverOptions& options, Plan p) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DriverPolicy& policy = kDriverPolicy;
+  auto slack = [&](const Plan& plan) { return plan.success && !is_binding(plan.timing, kAcceptNormalised); };
+  for (int k = 0; k < policy.max_slack_retimings && slack(p); ++k) {
+    SolverOptions remaining = options;
+    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s <= 0.0 || (options.cancel && options.cancel->load())) break;
+    std::vector<double> z = retime_to_binding(problem, options, policy, p);
+    if (z.empty()) break;
+    // Solving on from there may find a shorter plan (a different path).
+    Plan q = solve(problem, remaining, std::move(z));
+    PlanStats work = p.stats;
+    add_solve(work, q.stats);
+    add_wall_time(work, q.stats);
+    const bool better = q.success && q.trajectory.duration < p.trajectory.duration;
+    if (better) p = std::move(q);
+    p.stats = work;
+    if (!better) break;
+  }
+  if (slack(p)) retime_to_binding(problem, options, policy, p);  // the last re-solve may have ended slack too
+  return p;
+}
+
+}  // namespace
+
+Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DriverPolicy& policy = kDriverPolicy;
+  SolveOutcome first = solve_outcome(problem, options, std::move(z0));
+  Plan p = std::move(first.end);
+  SolverOptions remaining = options;  // the re-solves share the one time budget
+  // (Both solvers: the rows hold at the samples only, so either can end slightly over a limit between them.)
+  for (int round = 0; round < policy.refinement_rounds && !options.plain && !p.success && p.check.finite &&
+                      !p.z.empty() && !(options.cancel && options.cancel->load());
+       ++round) {
+    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s <= 0.0) break;
+    const std::optional<ProblemOptions> tight = tightened_options(problem.options(), p.check.worst, policy);
+    if (!tight) break;
+    TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), *tight);
+    Plan q = solve(tighter, remaining, p.z);
+    q.check = check_feasibility(problem, q.trajectory);
+    q.success = q.check.success;
+    q.success_loose = q.check.success_loose;
+    if (q.success) q.failure_reason.clear();
+    add_earlier_work(q.stats, p.stats);
+    q.notes = problem.notes();
+    p = std::move(q);
+  }
+  if (first.has_fallback && !(p.success && p.trajectory.duration < first.fallback.trajectory.duration)) {
+    first.fallback.stats = p.stats;  // all the work done
+    p = std::move(first.fallback);
+  }
+  if (options.plain) return p;
+  remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+  return bind_timing(problem, remaining, std::move(p));
+}
+
+}  // namespace knotspan
