@@ -5,6 +5,8 @@
 #include <random>
 #include <sstream>
 
+#include "bench_runner.hpp"
+#include "bench_summary.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/solve/path_search.hpp"
 #include "planner/solve/planner.hpp"

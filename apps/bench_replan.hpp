@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "bench_runs.hpp"
+#include "bench_config.hpp"
 
 namespace knotspan::cli {
 

@@ -9,7 +9,10 @@
 
 #include "bench_qp.hpp"
 #include "bench_replan.hpp"
-#include "bench_runs.hpp"
+#include "bench_csv.hpp"
+#include "bench_outputs.hpp"
+#include "bench_runner.hpp"
+#include "bench_summary.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
@@ -191,7 +194,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
   cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")
       ->capture_default_str();
-  cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")
+  cmd->add_option("--out", a->out,
+                  std::string("output folder for ") + bench_files::kRuns + ", " + bench_files::kSummary + ", " +
+                      bench_files::kComputeTimePlot)
       ->capture_default_str();
   cmd->add_option("--attempt-threads", a->solver.options.threads,
                   "default guess: attempts of one run in parallel (results do not depend on it)")
@@ -206,12 +211,15 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--plain", a->solver.options.solver.plain,
                 "with --guess paper: one plain SLSQP call per run, as the paper ran it (no knotspan driver)");
   cmd->add_option("--from-csv", a->from_csv,
-                  "re-summarise and re-plot an earlier runs.csv instead of running");
-  cmd->add_flag("--verify", a->verify, "execute every successful plan in MuJoCo (writes verified.csv)");
+                  std::string("re-summarise and re-plot an earlier ") + bench_files::kRuns +
+                      " instead of running");
+  cmd->add_flag("--verify", a->verify,
+                std::string("execute every successful plan in MuJoCo (writes ") + bench_files::kVerified + ")");
   cmd->add_option(
       "--replan", a->replan_offset,
-      "warm-start benchmark instead: re-plan each task to a goal moved by up to this many rad per "
-      "joint, cold and warm (first method only; writes replan.csv, replan.md)");
+      std::string("warm-start benchmark instead: re-plan each task to a goal moved by up to this many rad per "
+                  "joint, cold and warm (first method only; writes ") +
+          bench_files::kReplanRuns + ", " + bench_files::kReplanSummary + ")");
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
@@ -250,10 +258,12 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     if (a->replan_offset > 0.0) {
       std::vector<ReplanRow> rows = run_replan_benchmark(w, tasks, c, a->replan_offset);
       std::filesystem::create_directories(a->out);
-      write_replan_csv(a->out + "/replan.csv", rows);
+      const std::string csv_path = a->out + "/" + bench_files::kReplanRuns,
+                        md_path = a->out + "/" + bench_files::kReplanSummary;
+      write_replan_csv(csv_path, rows);
       const std::string md = replan_markdown(rows, c, a->replan_offset);
-      write_file_atomically(a->out + "/replan.md", md);
-      std::printf("%s\nwrote %s/replan.csv, %s/replan.md\n", md.c_str(), a->out.c_str(), a->out.c_str());
+      write_file_atomically(md_path, md);
+      std::printf("%s\nwrote %s, %s\n", md.c_str(), csv_path.c_str(), md_path.c_str());
       exit_code = kOk;
       return;
     }
@@ -266,15 +276,17 @@ void add_bench_command(CLI::App& root, int& exit_code) {
         r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
                  check.rows_per_sample();
     std::filesystem::create_directories(a->out);
-    write_runs_csv(a->out + "/runs.csv", rows);
-    if (c.verify) write_verified_csv(a->out + "/verified.csv", rows);
+    const std::string runs_path = a->out + "/" + bench_files::kRuns,
+                      summary_path = a->out + "/" + bench_files::kSummary,
+                      plot_path = a->out + "/" + bench_files::kComputeTimePlot;
+    write_runs_csv(runs_path, rows);
+    if (c.verify) write_verified_csv(a->out + "/" + bench_files::kVerified, rows);
     const std::string md = summary_markdown(rows, c, w);
-    write_file_atomically(a->out + "/summary.md", md);
-    std::string err = plot_compute_time(a->out + "/compute_time.png", rows, c);
+    write_file_atomically(summary_path, md);
+    std::string err = plot_compute_time(plot_path, rows, c);
     std::printf("%s\n", md.c_str());
-    std::printf(
-        "wrote %s/runs.csv, %s/summary.md%s\n", a->out.c_str(), a->out.c_str(),
-        err.empty() ? (", " + a->out + "/compute_time.png").c_str() : (" (no plot: " + err + ")").c_str());
+    std::printf("wrote %s, %s%s\n", runs_path.c_str(), summary_path.c_str(),
+                err.empty() ? (", " + plot_path).c_str() : (" (no plot: " + err + ")").c_str());
     exit_code = kOk;
   });
 }

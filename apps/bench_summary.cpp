@@ -1,176 +1,15 @@
-#include "bench_runs.hpp"
+#include "bench_summary.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <limits>
 #include <map>
-#include <mutex>
 #include <sstream>
-#include <thread>
 
-#include "planner/io/trajectory_io.hpp"
-#include "planner/solve/planner.hpp"
-#include "planner/util/errors.hpp"
 #include "plot.hpp"
-#include "sim/verifier.hpp"
 
 namespace knotspan::cli {
-
-std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
-  // splitmix64 of a packed key: independent streams per (task, run), reproducible from the one seed.
-  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(task) * 1000003ULL +
-                    static_cast<std::uint64_t>(run);
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-
-std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c) {
-  struct Job {
-    std::string method;
-    int task, run;
-    std::string solver;
-  };
-  std::vector<Job> jobs;
-  for (const std::string& s : c.solvers)
-    for (const std::string& m : c.methods)
-      for (int t : c.tasks)
-        for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r, s});
-  std::vector<BenchRow> rows(jobs.size());
-  std::unique_ptr<SimModel> sim;
-  if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));
-  std::atomic<std::size_t> next{0};
-  std::mutex progress;
-  std::size_t done = 0;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      const Job& j = jobs[i];
-      const Task& task = tasks.tasks[j.task];
-      TrajectoryProblem problem(world.robot, world.scene, task.start, task.goal, c.problem);
-      PlanOptions o = c.plan;
-      o.solver.method = parse_method(j.method);
-      o.solver.solver = parse_solver(j.solver);
-      o.guess = c.guess;
-      o.seed = run_seed(c.seed, j.task, j.run);
-      Plan p = plan(problem, o);
-      BenchRow& row = rows[i];
-      row = {j.method,
-             j.task,
-             j.run,
-             o.seed,
-             p.success,
-             p.success_loose,
-             p.stats.compute_s,
-             p.stats.gradient_s,
-             p.stats.constraint_s,
-             p.stats.solver_s,
-             p.stats.n_eval,
-             p.trajectory.duration,
-             p.check.max_violation,
-             p.check.min_clearance_m,
-             p.stats.solver_rows > 0 ? p.stats.solver_rows
-             : o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
-                 ? problem.num_spans() * problem.rows_per_sample()
-                 : problem.num_samples() * problem.rows_per_sample(),
-             -1,
-             {},
-             j.solver,
-             p.stats.qp_s};
-      row.timing_margin = p.timing.value;
-      if (sim && p.success) {
-        VerifyOptions vo;
-        vo.keep_series = false;  // no verify.csv here
-        const VerifyReport report =
-            verify(*sim, p.trajectory, ExecutionOptions{}, vo);  // one mjData per call: thread-safe
-        row.verified = report.passed ? 1 : 0;
-        if (!report.violations.empty())
-          row.first_violation = report.violations.front().check + " " + report.violations.front().subject;
-      }
-      std::lock_guard<std::mutex> lock(progress);
-      ++done;
-      const int width = 40, filled = static_cast<int>(width * done / jobs.size());
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ",
-                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done,
-                   jobs.size(), j.method.c_str(), j.task, j.run, p.success ? "ok" : "fail",
-                   p.stats.compute_s);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, c.threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  std::fprintf(stderr, "\n");
-  return rows;
-}
-
-void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
-  std::ostringstream os;
-  os << "method,task,run,seed,success,success_loose,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
-        "duration_s,"
-        "max_violation,min_clearance_m,solver,qp_s,timing_margin\n";
-  os.precision(9);
-  for (const BenchRow& r : rows)
-    os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
-       << r.success_loose << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
-       << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
-       << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "," << r.timing_margin << "\n";
-  write_file_atomically(path, os.str());
-}
-
-std::vector<BenchRow> read_runs_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, "", "cannot open for reading");
-  std::vector<BenchRow> rows;
-  std::string line;
-  std::getline(in, line);  // header
-  for (int n = 2; std::getline(in, line); ++n) {
-    std::stringstream ss(line);
-    std::vector<std::string> c;
-    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-    // 14 columns before the solver choice existed (those runs are SLSQP), 16 before timing_margin, 17 since.
-    if (c.size() != 14 && c.size() != 16 && c.size() != 17)
-      throw_input_error(path, "line " + std::to_string(n), "expected 14, 16 or 17 columns");
-    try {
-      BenchRow r;
-      r.method = c[0];
-      r.task = std::stoi(c[1]);
-      r.run = std::stoi(c[2]);
-      r.seed = std::stoull(c[3]);
-      r.success = c[4] == "1";
-      r.success_loose = c[5] == "1";
-      r.compute_s = std::stod(c[6]);
-      r.gradient_s = std::stod(c[7]);
-      r.constraint_s = std::stod(c[8]);
-      r.solver_s = std::stod(c[9]);
-      r.n_eval = std::stol(c[10]);
-      r.duration_s = std::stod(c[11]);
-      r.max_violation = std::stod(c[12]);
-      r.min_clearance_m = std::stod(c[13]);
-      if (c.size() >= 16) {
-        r.solver = c[14];
-        r.qp_s = std::stod(c[15]);
-      }
-      r.timing_margin = c.size() >= 17 ? std::stod(c[16]) : std::numeric_limits<double>::quiet_NaN();
-      rows.push_back(r);
-    } catch (const std::exception&) {
-      throw_input_error(path, "line " + std::to_string(n), "malformed number");
-    }
-  }
-  return rows;
-}
-
-void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows) {
-  std::ostringstream os;
-  os << "method,task,run,verified,first_violation\n";
-  for (const BenchRow& r : rows)
-    if (r.verified >= 0)
-      os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation
-         << "\n";
-  write_file_atomically(path, os.str());
-}
 
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -228,17 +67,6 @@ std::string machine_description() {
     if (line.rfind("processor", 0) == 0) ++cores;
   }
   return model + ", " + std::to_string(cores) + " logical cores";
-}
-
-std::string column_label(const BenchConfig& c, const std::string& method, const std::string& solver) {
-  return c.solvers.size() > 1 ? method + " (" + solver + ")" : method;
-}
-
-std::vector<std::string> column_labels(const BenchConfig& c) {
-  std::vector<std::string> out;
-  for (const std::string& s : c.solvers)
-    for (const std::string& m : c.methods) out.push_back(column_label(c, m, s));
-  return out;
 }
 
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c, const World& world) {

@@ -1,0 +1,28 @@
+#pragma once
+// What a benchmark runs: methods x solvers x tasks x runs, with one set of problem and plan options.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+
+namespace knotspan::cli {
+
+struct BenchConfig {
+  std::vector<std::string> methods;
+  std::vector<std::string> solvers{"slsqp"};  // run back to back, same tasks and seeds
+  std::vector<int> tasks;
+  int runs = 3;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  GuessMode guess = GuessMode::kPaper;
+  ProblemOptions problem;
+  PlanOptions plan;
+  bool verify = false;  // execute every successful plan in MuJoCo
+};
+
+// Column label of a row in the summary and the plot: the method, plus the solver when several are compared.
+std::string column_label(const BenchConfig& c, const std::string& method, const std::string& solver);
+std::vector<std::string> column_labels(const BenchConfig& c);
+
+}  // namespace knotspan::cli

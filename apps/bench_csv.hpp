@@ -1,0 +1,16 @@
+#pragma once
+// The benchmark's per-run tables on disk: runs.csv (written and read back) and verified.csv.
+#include <string>
+#include <vector>
+
+#include "bench_row.hpp"
+
+namespace knotspan::cli {
+
+void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows);
+// Reads a runs.csv back (N_con is not stored: rows stay 0 and the summary fills it from the problem).
+std::vector<BenchRow> read_runs_csv(const std::string& path);
+// method,task,run,verified,first_violation for the runs that were executed in MuJoCo.
+void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows);
+
+}  // namespace knotspan::cli

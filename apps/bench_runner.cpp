@@ -1,0 +1,102 @@
+#include "bench_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "planner/solve/planner.hpp"
+#include "sim/verifier.hpp"
+
+namespace knotspan::cli {
+
+std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
+  // splitmix64 of a packed key: independent streams per (task, run), reproducible from the one seed.
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(task) * 1000003ULL +
+                    static_cast<std::uint64_t>(run);
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c) {
+  struct Job {
+    std::string method;
+    int task, run;
+    std::string solver;
+  };
+  std::vector<Job> jobs;
+  for (const std::string& s : c.solvers)
+    for (const std::string& m : c.methods)
+      for (int t : c.tasks)
+        for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r, s});
+  std::vector<BenchRow> rows(jobs.size());
+  std::unique_ptr<SimModel> sim;
+  if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));
+  std::atomic<std::size_t> next{0};
+  std::mutex progress;
+  std::size_t done = 0;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+      const Job& j = jobs[i];
+      const Task& task = tasks.tasks[j.task];
+      TrajectoryProblem problem(world.robot, world.scene, task.start, task.goal, c.problem);
+      PlanOptions o = c.plan;
+      o.solver.method = parse_method(j.method);
+      o.solver.solver = parse_solver(j.solver);
+      o.guess = c.guess;
+      o.seed = run_seed(c.seed, j.task, j.run);
+      Plan p = plan(problem, o);
+      BenchRow& row = rows[i];
+      row = {j.method,
+             j.task,
+             j.run,
+             o.seed,
+             p.success,
+             p.success_loose,
+             p.stats.compute_s,
+             p.stats.gradient_s,
+             p.stats.constraint_s,
+             p.stats.solver_s,
+             p.stats.n_eval,
+             p.trajectory.duration,
+             p.check.max_violation,
+             p.check.min_clearance_m,
+             p.stats.solver_rows > 0 ? p.stats.solver_rows
+             : o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
+                 ? problem.num_spans() * problem.rows_per_sample()
+                 : problem.num_samples() * problem.rows_per_sample(),
+             -1,
+             {},
+             j.solver,
+             p.stats.qp_s};
+      row.timing_margin = p.timing.value;
+      if (sim && p.success) {
+        VerifyOptions vo;
+        vo.keep_series = false;  // no verify.csv here
+        const VerifyReport report =
+            verify(*sim, p.trajectory, ExecutionOptions{}, vo);  // one mjData per call: thread-safe
+        row.verified = report.passed ? 1 : 0;
+        if (!report.violations.empty())
+          row.first_violation = report.violations.front().check + " " + report.violations.front().subject;
+      }
+      std::lock_guard<std::mutex> lock(progress);
+      ++done;
+      const int width = 40, filled = static_cast<int>(width * done / jobs.size());
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ",
+                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done,
+                   jobs.size(), j.method.c_str(), j.task, j.run, p.success ? "ok" : "fail",
+                   p.stats.compute_s);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, c.threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::fprintf(stderr, "\n");
+  return rows;
+}
+
+}  // namespace knotspan::cli

@@ -1,0 +1,18 @@
+#pragma once
+// Runs the Table I / Fig. 4 benchmark: tasks x runs x methods, optionally on several threads.
+#include <cstdint>
+#include <vector>
+
+#include "bench_config.hpp"
+#include "bench_row.hpp"
+#include "cli_common.hpp"
+
+namespace knotspan::cli {
+
+// The seed of one (task, run): shared by every method so that they start from the same guess.
+std::uint64_t run_seed(std::uint64_t seed, int task, int run);
+
+// Rows in (method, task, run) order whatever the thread count. Progress on stderr.
+std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& config);
+
+}  // namespace knotspan::cli
