@@ -22,7 +22,8 @@ std::uint64_t run_seed(std::uint64_t seed, int task, int run) {
   return x ^ (x >> 31);
 }
 
-std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c) {
+std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, const BenchConfig& c,
+                                    const Shard& shard) {
   struct Job {
     std::string method;
     int task, run;
@@ -31,8 +32,9 @@ std::vector<BenchRow> run_benchmark(const World& world, const TaskSet& tasks, co
   std::vector<Job> jobs;
   for (const std::string& s : c.solvers)
     for (const std::string& m : c.methods)
-      for (int t : c.tasks)
-        for (int r = 0; r < c.runs; ++r) jobs.push_back({m, t, r, s});
+      for (std::size_t t = 0; t < c.tasks.size(); ++t)
+        for (int r = 0; r < c.runs; ++r)
+          if (in_shard(shard, static_cast<int>(t) * c.runs + r)) jobs.push_back({m, c.tasks[t], r, s});
   std::vector<BenchRow> rows(jobs.size());
   std::unique_ptr<SimModel> sim;
   if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.robot, world.scene));

@@ -12,6 +12,7 @@
 #include "bench_csv.hpp"
 #include "bench_outputs.hpp"
 #include "bench_runner.hpp"
+#include "bench_shard.hpp"
 #include "bench_summary.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -176,7 +177,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     ProblemArgs problem;
     SolverArgs solver;
     bool micro = false, verify = false;
-    std::string from_csv;
+    std::string from_csv, shard;
+    std::vector<std::string> merge;
     double replan_offset = 0.0;
   };
   auto a = std::make_shared<Args>();
@@ -213,6 +215,13 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--from-csv", a->from_csv,
                   std::string("re-summarise and re-plot an earlier ") + bench_files::kRuns +
                       " instead of running");
+  cmd->add_option("--shard", a->shard,
+                  "I/N: run only the (task, run) pairs whose position in the full run is I mod N, with the full "
+                  "run's seeds (job arrays; merge the output folders with --merge)");
+  cmd->add_option("--merge", a->merge,
+                  "output folders of the shards of this same configuration: merge them into --out instead of "
+                  "running")
+      ->expected(1, -1);
   cmd->add_flag("--verify", a->verify,
                 std::string("execute every successful plan in MuJoCo (writes ") + bench_files::kVerified + ")");
   cmd->add_option(
@@ -255,6 +264,12 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first
     c.verify = a->verify;
     if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");
+    if (!a->merge.empty() + !a->from_csv.empty() + !a->shard.empty() > 1)
+      throw_input_error("", a->merge.empty() ? "--shard" : "--merge",
+                        "--shard, --merge and --from-csv exclude one another");
+    const Shard shard = a->shard.empty() ? Shard{} : parse_shard(a->shard, "--shard");
+    if (a->replan_offset > 0.0 && (!a->merge.empty() || !a->shard.empty()))
+      throw_input_error("", "--replan", "has no --shard or --merge");
     if (a->replan_offset > 0.0) {
       std::vector<ReplanRow> rows = run_replan_benchmark(w, tasks, c, a->replan_offset);
       std::filesystem::create_directories(a->out);
@@ -269,8 +284,10 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     }
     TrajectoryProblem check(w.robot, w.scene, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
                             c.problem);
-    std::vector<BenchRow> rows =
-        a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
+    const nlohmann::json configuration = bench_configuration(c, w, a->tasks_file);
+    std::vector<BenchRow> rows = !a->merge.empty()      ? merge_shards(a->merge, configuration, c)
+                                 : !a->from_csv.empty() ? read_runs_csv(a->from_csv)
+                                                        : run_benchmark(w, tasks, c, shard);
     for (BenchRow& r : rows)
       if (r.rows == 0)
         r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
@@ -281,7 +298,12 @@ void add_bench_command(CLI::App& root, int& exit_code) {
                       plot_path = a->out + "/" + bench_files::kComputeTimePlot;
     write_runs_csv(runs_path, rows);
     if (c.verify) write_verified_csv(a->out + "/" + bench_files::kVerified, rows);
-    const std::string md = summary_markdown(rows, c, w);
+    // A re-summarised CSV is not known to come from this configuration: no record for it.
+    if (a->from_csv.empty()) write_bench_configuration(a->out, configuration, shard);
+    std::string md = summary_markdown(rows, c, w);
+    if (shard.count > 1)
+      md += "\nShard " + a->shard + ": " + std::to_string(rows.size()) +
+            " runs of the configuration; `bench --merge` joins the shards.\n";
     write_file_atomically(summary_path, md);
     std::string err = plot_compute_time(plot_path, rows, c);
     std::printf("%s\n", md.c_str());
