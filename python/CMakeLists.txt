@@ -16,7 +16,8 @@ set_target_properties(_knotspan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KNOTSPAN_P
 # The pure-Python part and the stub, copied next to the extension on every build.
 add_custom_command(TARGET _knotspan POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/__init__.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/__init__.pyi ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/py.typed
+    ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/__init__.pyi ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/batch.py
+    ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/py.typed
     ${KNOTSPAN_PY_DIR})
 
 if(KNOTSPAN_BUILD_TESTS)

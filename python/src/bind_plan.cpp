@@ -141,6 +141,9 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("dof", [](const PlanResult& r) { return r.plan.trajectory.dof(); })
       .def_property_readonly("failure_reason", [](const PlanResult& r) { return r.plan.failure_reason; })
       .def_property_readonly("notes", [](const PlanResult& r) { return r.plan.notes; })
+      .def_property_readonly("max_violation", [](const PlanResult& r) { return r.plan.check.max_violation; })
+      .def_property_readonly("min_clearance", [](const PlanResult& r) { return r.plan.check.min_clearance_m; })
+      .def_property_readonly("timing_margin", [](const PlanResult& r) { return r.plan.timing.value; })
       .def_property_readonly("worst_margins", [](const PlanResult& r) { return r.plan.check.family_worst; })
       .def_property_readonly("worst_constraint",
                              [](const PlanResult& r) {

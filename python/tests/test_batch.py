@@ -1,0 +1,85 @@
+"""knotspan.batch on a LocalCluster of 2 worker processes against plain knotspan.plan calls and the CLI bench."""
+import csv
+import os
+import subprocess
+
+import pytest
+
+import knotspan
+import knotspan.batch as batch
+
+distributed = pytest.importorskip("distributed")
+
+TASKS, RUNS, SEED = [8, 11, 40], 2, 5
+
+
+@pytest.fixture(scope="module")
+def client():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, distributed.Client(cluster) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def problems():
+    ps = batch.problems_from_tasks(tasks=TASKS, runs=RUNS, seed=SEED, methods=["spdup3"])
+    # A bad problem in the middle: a start of 5 joints for a 6-joint robot.
+    bad = batch.Problem(start=[0.0] * 5, goal=ps[0].goal, task=TASKS[0], run=RUNS)
+    return ps[:3] + [bad] + ps[3:]
+
+
+@pytest.fixture(scope="module")
+def batch_rows(client, problems, tmp_path_factory):
+    path = str(tmp_path_factory.mktemp("batch") / "rows.csv")
+    return batch.plan_many(problems, client, csv_path=path, progress=False), path
+
+
+def test_run_seed_is_the_bench_seed():
+    # Values from a `knotspan bench --seed 5` runs.csv (apps/bench_runner.cpp).
+    assert batch.run_seed(5, 8, 0) == 8391827581572701894
+    assert batch.run_seed(5, 40, 1) == 13460361736382499415
+
+
+def test_batch_equals_sequential_plans(robot, scene, problems, batch_rows):
+    rows, _ = batch_rows
+    assert [r["index"] for r in rows] == list(range(len(problems)))
+    for p, r in zip(problems, rows):
+        if len(p.start) != robot.dof:
+            continue
+        plan = knotspan.plan(robot, scene, p.start, p.goal, method=p.method, seed=p.seed)
+        assert r["error"] == ""
+        assert (r["success"], r["n_eval"], r["duration_s"]) == (plan.success, plan.stats["n_eval"], plan.duration)
+        assert r["max_violation"] == plan.max_violation and r["timing_margin"] == plan.timing_margin
+    assert sum(bool(r["success"]) for r in rows) >= len(problems) - 2
+
+
+def test_failure_is_a_row(batch_rows):
+    rows, path = batch_rows
+    bad = rows[3]
+    assert bad["error"].startswith("InputError: start: expected 6 values, got 5"), bad["error"]
+    assert bad["success"] is None and (bad["task"], bad["run"]) == (TASKS[0], RUNS)
+    on_disk = batch.read_rows(path)
+    assert len(on_disk) == len(rows) and on_disk[3]["error"] == bad["error"] and on_disk[3]["success"] == ""
+
+
+def test_csv_has_the_bench_columns_and_every_row(batch_rows):
+    rows, path = batch_rows
+    with open(path, newline="") as f:
+        header = next(csv.reader(f))
+    assert tuple(header) == batch.COLUMNS and tuple(header[:17]) == batch.BENCH_COLUMNS
+    assert sorted(int(r["index"]) for r in batch.read_rows(path)) == list(range(len(rows)))
+
+
+@pytest.mark.skipif(not os.environ.get("KNOTSPAN_CLI"), reason="KNOTSPAN_CLI names the knotspan program")
+def test_batch_rows_equal_the_cli_bench(batch_rows, tmp_path):
+    # The same problems through `knotspan bench --guess default`: every non-time column of runs.csv.
+    subprocess.run([os.environ["KNOTSPAN_CLI"], "bench", "--guess", "default", "--methods", "spdup3", "--tasks",
+                    ",".join(map(str, TASKS)), "--runs", str(RUNS), "--seed", str(SEED), "--out", str(tmp_path)],
+                   check=True, capture_output=True)
+    with open(tmp_path / "runs.csv", newline="") as f:
+        cli = list(csv.DictReader(f))
+    rows = [r for r in batch.read_rows(batch_rows[1]) if not r["error"]]
+    assert len(rows) == len(cli)
+    timed = {"compute_s", "gradient_s", "constraint_s", "solver_s", "qp_s"}
+    for a, b in zip(rows, cli):
+        assert {k: a[k] for k in b if k not in timed} == {k: v for k, v in b.items() if k not in timed}
