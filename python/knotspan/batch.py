@@ -213,9 +213,10 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
         client = Client(client)
         owned = [client]
     rows: list = [None] * len(problems)
-    out = open(csv_path, "w", newline="") if csv_path else None
+    out = None
     bar = _Progress(len(problems), progress)
     try:
+        out = open(csv_path, "w", newline="") if csv_path else None
         writer = csv.writer(out, lineterminator="\n") if out else None
         if writer:
             writer.writerow(COLUMNS)
