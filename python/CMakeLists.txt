@@ -13,12 +13,11 @@ target_compile_definitions(_knotspan PRIVATE KNOTSPAN_SOURCE_DIR="${PROJECT_SOUR
 target_link_libraries(_knotspan PRIVATE knotspan_planner knotspan_sim)
 set_target_properties(_knotspan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KNOTSPAN_PY_DIR})
 
-# The pure-Python part and the stub, copied next to the extension on every build.
-add_custom_command(TARGET _knotspan POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/__init__.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/__init__.pyi ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/batch.py
-    ${CMAKE_CURRENT_SOURCE_DIR}/knotspan/py.typed
-    ${KNOTSPAN_PY_DIR})
+# The pure-Python part and the stub, copied next to the extension; configure_file re-copies a file whenever it
+# changes (a POST_BUILD copy missed edits that did not relink the extension).
+foreach(f __init__.py __init__.pyi batch.py py.typed)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/knotspan/${f} ${KNOTSPAN_PY_DIR}/${f} COPYONLY)
+endforeach()
 
 if(KNOTSPAN_BUILD_TESTS)
   add_test(NAME python_tests
