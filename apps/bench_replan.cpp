@@ -5,6 +5,8 @@
 #include <random>
 #include <sstream>
 
+#include "bench_runner.hpp"
+#include "bench_summary.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/solve/path_search.hpp"
 #include "planner/solve/planner.hpp"
@@ -23,7 +25,7 @@ std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const Task
     for (int run = 0; run < c.runs; ++run) {
       const Task& t = tasks.tasks[task];
       options.seed = run_seed(c.seed, task, run);
-      TrajectoryProblem first(world.robot(), world.scene(), t.start, t.goal, c.problem);
+      TrajectoryProblem first(world.world, t.start, t.goal, c.problem);
       const Plan previous = plan(first, options);
       if (previous.success) {
         std::mt19937_64 rng(options.seed ^ 0x5DEECE66DULL);
@@ -36,7 +38,7 @@ std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const Task
                                    world.robot().bodies[j].limits.upper);
           if (configuration_is_clear(first, goal.q)) break;
         }
-        TrajectoryProblem moved(world.robot(), world.scene(), t.start, goal, c.problem);
+        TrajectoryProblem moved(world.world, t.start, goal, c.problem);
         const Plan cold = plan(moved, options);
         const Plan warm = replan(moved, options, previous);  // with sqp: its model and active set too
         rows.push_back({task, run, cold.success, warm.success, cold.stats.compute_s, warm.stats.compute_s,

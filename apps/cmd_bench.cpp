@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <random>
 
+#include "bench_csv.hpp"
+#include "bench_outputs.hpp"
 #include "bench_qp.hpp"
 #include "bench_replan.hpp"
-#include "bench_runs.hpp"
+#include "bench_runner.hpp"
+#include "bench_shard.hpp"
+#include "bench_summary.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
@@ -75,7 +79,7 @@ void micro_benchmark(const LoadedWorld& w, const TaskSet& tasks, const ProblemOp
   std::printf("  robot vs scene distances (%zu shapes x %zu obstacles + %zu self pairs) %8.1f ns\n",
               r.external_shapes.size(), w.scene().obstacles.size(), r.self_pairs.size(), dist);
   const Task& t = tasks.tasks[0];
-  TrajectoryProblem p(r, w.scene(), t.start, t.goal, po);
+  TrajectoryProblem p(w.world, t.start, t.goal, po);
   std::mt19937_64 g(3);
   std::vector<double> z = perturbed_guess(p, straight_line_guess(p, duration_estimate(p)), 0.2, g);
   Evaluation ev;
@@ -129,7 +133,7 @@ void micro_benchmark(const LoadedWorld& w, const TaskSet& tasks, const ProblemOp
   for (int index : {0, 27}) {
     if (index >= static_cast<int>(tasks.tasks.size())) continue;
     const Task& task = tasks.tasks[index];
-    TrajectoryProblem problem(r, w.scene(), task.start, task.goal, po);
+    TrajectoryProblem problem(w.world, task.start, task.goal, po);
     const Plan planned = plan(problem, PlanOptions{});
     if (!planned.success) continue;
     bool passed = true;
@@ -173,7 +177,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     ProblemArgs problem;
     SolverArgs solver;
     bool micro = false, verify = false;
-    std::string from_csv;
+    std::string from_csv, shard;
+    std::vector<std::string> merge;
     double replan_offset = 0.0;
   };
   auto a = std::make_shared<Args>();
@@ -191,7 +196,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
   cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")
       ->capture_default_str();
-  cmd->add_option("--out", a->out, "output folder for runs.csv, summary.md, compute_time.png")
+  cmd->add_option("--out", a->out,
+                  std::string("output folder for ") + bench_files::kRuns + ", " + bench_files::kSummary +
+                      ", " + bench_files::kComputeTimePlot)
       ->capture_default_str();
   cmd->add_option("--attempt-threads", a->solver.options.threads,
                   "default guess: attempts of one run in parallel (results do not depend on it)")
@@ -205,13 +212,26 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--plain", a->solver.options.solver.plain,
                 "with --guess paper: one plain SLSQP call per run, as the paper ran it (no knotspan driver)");
-  cmd->add_option("--from-csv", a->from_csv,
-                  "re-summarise and re-plot an earlier runs.csv instead of running");
-  cmd->add_flag("--verify", a->verify, "execute every successful plan in MuJoCo (writes verified.csv)");
+  cmd->add_option(
+      "--from-csv", a->from_csv,
+      std::string("re-summarise and re-plot an earlier ") + bench_files::kRuns + " instead of running");
+  cmd->add_option(
+      "--shard", a->shard,
+      "I/N: run only the (task, run) pairs whose position in the full run is I mod N, with the full "
+      "run's seeds (job arrays; merge the output folders with --merge)");
+  cmd->add_option("--merge", a->merge,
+                  "output folders of the shards of this same configuration: merge them into --out instead of "
+                  "running")
+      ->expected(1, -1);
+  cmd->add_flag(
+      "--verify", a->verify,
+      std::string("execute every successful plan in MuJoCo (writes ") + bench_files::kVerified + ")");
   cmd->add_option(
       "--replan", a->replan_offset,
-      "warm-start benchmark instead: re-plan each task to a goal moved by up to this many rad per "
-      "joint, cold and warm (first method only; writes replan.csv, replan.md)");
+      std::string(
+          "warm-start benchmark instead: re-plan each task to a goal moved by up to this many rad per "
+          "joint, cold and warm (first method only; writes ") +
+          bench_files::kReplanRuns + ", " + bench_files::kReplanSummary + ")");
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
@@ -247,34 +267,50 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first
     c.verify = a->verify;
     if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");
+    if (!a->merge.empty() + !a->from_csv.empty() + !a->shard.empty() > 1)
+      throw_input_error("", a->merge.empty() ? "--shard" : "--merge",
+                        "--shard, --merge and --from-csv exclude one another");
+    const Shard shard = a->shard.empty() ? Shard{} : parse_shard(a->shard, "--shard");
+    if (a->replan_offset > 0.0 && (!a->merge.empty() || !a->shard.empty()))
+      throw_input_error("", "--replan", "has no --shard or --merge");
     if (a->replan_offset > 0.0) {
       std::vector<ReplanRow> rows = run_replan_benchmark(w, tasks, c, a->replan_offset);
       std::filesystem::create_directories(a->out);
-      write_replan_csv(a->out + "/replan.csv", rows);
+      const std::string csv_path = a->out + "/" + bench_files::kReplanRuns,
+                        md_path = a->out + "/" + bench_files::kReplanSummary;
+      write_replan_csv(csv_path, rows);
       const std::string md = replan_markdown(rows, c, a->replan_offset);
-      write_file_atomically(a->out + "/replan.md", md);
-      std::printf("%s\nwrote %s/replan.csv, %s/replan.md\n", md.c_str(), a->out.c_str(), a->out.c_str());
+      write_file_atomically(md_path, md);
+      std::printf("%s\nwrote %s, %s\n", md.c_str(), csv_path.c_str(), md_path.c_str());
       exit_code = kOk;
       return;
     }
-    TrajectoryProblem check(w.robot(), w.scene(), tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
-                            c.problem);
-    std::vector<BenchRow> rows =
-        a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
+    TrajectoryProblem check(w.world, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal, c.problem);
+    const nlohmann::json configuration = bench_configuration(c, w, a->tasks_file);
+    std::vector<BenchRow> rows = !a->merge.empty()      ? merge_shards(a->merge, configuration, c)
+                                 : !a->from_csv.empty() ? read_runs_csv(a->from_csv)
+                                                        : run_benchmark(w, tasks, c, shard);
     for (BenchRow& r : rows)
       if (r.rows == 0)
         r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
                  check.rows_per_sample();
     std::filesystem::create_directories(a->out);
-    write_runs_csv(a->out + "/runs.csv", rows);
-    if (c.verify) write_verified_csv(a->out + "/verified.csv", rows);
-    const std::string md = summary_markdown(rows, c, w);
-    write_file_atomically(a->out + "/summary.md", md);
-    std::string err = plot_compute_time(a->out + "/compute_time.png", rows, c);
+    const std::string runs_path = a->out + "/" + bench_files::kRuns,
+                      summary_path = a->out + "/" + bench_files::kSummary,
+                      plot_path = a->out + "/" + bench_files::kComputeTimePlot;
+    write_runs_csv(runs_path, rows);
+    if (c.verify) write_verified_csv(a->out + "/" + bench_files::kVerified, rows);
+    // A re-summarised CSV is not known to come from this configuration: no record for it.
+    if (a->from_csv.empty()) write_bench_configuration(a->out, configuration, shard);
+    std::string md = summary_markdown(rows, c, w);
+    if (shard.count > 1)
+      md += "\nShard " + a->shard + ": " + std::to_string(rows.size()) +
+            " runs of the configuration; `bench --merge` joins the shards.\n";
+    write_file_atomically(summary_path, md);
+    std::string err = plot_compute_time(plot_path, rows, c);
     std::printf("%s\n", md.c_str());
-    std::printf(
-        "wrote %s/runs.csv, %s/summary.md%s\n", a->out.c_str(), a->out.c_str(),
-        err.empty() ? (", " + a->out + "/compute_time.png").c_str() : (" (no plot: " + err + ")").c_str());
+    std::printf("wrote %s, %s%s\n", runs_path.c_str(), summary_path.c_str(),
+                err.empty() ? (", " + plot_path).c_str() : (" (no plot: " + err + ")").c_str());
     exit_code = kOk;
   });
 }
