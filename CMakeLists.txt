@@ -43,6 +43,7 @@ find_package(NLopt REQUIRED CONFIG NAMES NLopt PATHS /usr/lib/${CMAKE_LIBRARY_AR
 find_package(urdfdom REQUIRED)
 find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)  # mesh obstacles (libassimp-dev)
+find_package(octomap REQUIRED)  # occupancy-map obstacles (liboctomap-dev; Debian's FCL is built with it)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyxml2 REQUIRED)

@@ -12,13 +12,13 @@ namespace knotspan::cli {
 namespace {
 
 // Why the file on disk is not the recorded one; empty when it is.
-// A scene's hash covers its mesh files too.
+// A scene's hash covers its mesh and occupancy-map files too.
 std::string file_problem(const RecordedFile& f, bool scene = false) {
   if (f.path.empty()) return "";
   if (!std::filesystem::exists(f.path)) return "recorded file " + f.path + " is missing";
   const std::string now = scene ? scene_content_hash(f.path) : file_content_hash(f.path);
   if (now != f.hash)
-    return "recorded file " + f.path + (scene ? " (or a mesh it names)" : "") + " changed since planning (" +
+    return "recorded file " + f.path + (scene ? " (or a mesh or map file it names)" : "") + " changed since planning (" +
            f.hash + ", now " + now + ")";
   return "";
 }

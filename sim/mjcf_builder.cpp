@@ -93,6 +93,8 @@ Bounds scene_bounds(const RobotModel& robot, const Scene& scene) {
       b.add(o.sphere.center, Eigen::Vector3d::Constant(o.sphere.radius));
     } else if (o.kind == ObstacleKind::kMesh) {
       b.add(o.mesh.bounds.center, o.mesh.bounds.rotation.cwiseAbs() * o.mesh.bounds.half_extents);
+    } else if (o.kind == ObstacleKind::kOccupancy) {
+      b.add(o.voxels.bounds.center, o.voxels.bounds.rotation.cwiseAbs() * o.voxels.bounds.half_extents);
     } else if (o.kind == ObstacleKind::kCylinder) {
       const Cylinder& c = o.cylinder;
       const Eigen::Vector3d axis = c.half_length * c.axis;
@@ -200,8 +202,37 @@ void add_mesh_geom(XMLElement* asset, XMLElement* g, const std::string& name, co
   g->SetAttribute("mesh", name.c_str());
 }
 
+void set_scene_contact(XMLElement* g, const SimOptions& options) {
+  g->SetAttribute("contype", kSceneBit);
+  g->SetAttribute("conaffinity", kRobotBit);
+  g->SetAttribute("group", kSceneGeomGroup);
+  set_margin(g, options);
+}
+
+// One box geom per merged box of the map ("scene/<name>/<k>", so the verifier still names the obstacle), the
+// boxes the planner measures against. Merged boxes rather than voxels keep MuJoCo's broad phase and the
+// renderer to a few hundred geoms for a scanned table top instead of thousands.
+void add_occupancy_geoms(XMLElement* world, const Obstacle& o, const SimOptions& options) {
+  const VoxelMap& m = o.voxels;
+  const std::string q = quat(m.rotation);
+  for (std::size_t k = 0; k < m.boxes.size(); ++k) {
+    XMLElement* g = add(world, "geom");
+    g->SetAttribute("name", (std::string(kSceneGeomPrefix) + o.name + "/" + std::to_string(k)).c_str());
+    g->SetAttribute("type", "box");
+    g->SetAttribute("pos", vec(m.rotation * m.boxes[k].center + m.position).c_str());
+    g->SetAttribute("quat", q.c_str());
+    g->SetAttribute("size", vec(m.boxes[k].half).c_str());
+    g->SetAttribute("rgba", "0.45 0.62 0.78 0.7");
+    set_scene_contact(g, options);
+  }
+}
+
 void add_obstacles(XMLElement* root, XMLElement* world, const Scene& scene, const SimOptions& options) {
   for (const Obstacle& o : scene.obstacles) {
+    if (o.kind == ObstacleKind::kOccupancy) {
+      add_occupancy_geoms(world, o, options);
+      continue;
+    }
     XMLElement* g = add(world, "geom");
     g->SetAttribute("name", (std::string(kSceneGeomPrefix) + o.name).c_str());
     if (o.kind == ObstacleKind::kBox) {
@@ -223,11 +254,8 @@ void add_obstacles(XMLElement* root, XMLElement* world, const Scene& scene, cons
     } else {
       set_capsule(g, o.capsule.a, o.capsule.b, o.capsule.radius);
     }
-    g->SetAttribute("contype", kSceneBit);
-    g->SetAttribute("conaffinity", kRobotBit);
-    g->SetAttribute("group", kSceneGeomGroup);
     g->SetAttribute("rgba", "0.78 0.62 0.45 0.55");
-    set_margin(g, options);
+    set_scene_contact(g, options);
   }
 }
 

@@ -10,6 +10,7 @@
 //   (cylinder_distance.cpp)
 //   capsule-mesh: exact segment-triangle minimum when apart; min over the segment of the point-mesh signed
 //   distance, minus r, once touching (mesh_distance.cpp)
+//   capsule-occupancy map: min over the map's merged voxel boxes of capsule-box (voxel_distance.cpp)
 // The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
 // convention), which is continuous across contact and has the right sign; it is not the minimum separating
 // translation.
@@ -17,6 +18,7 @@
 
 #include "planner/geometry/mesh.hpp"
 #include "planner/geometry/shapes.hpp"
+#include "planner/geometry/voxel_map.hpp"
 
 namespace knotspan {
 
@@ -41,6 +43,7 @@ DistanceResult distance(const Capsule& a, const Sphere& b);
 DistanceResult distance(const Capsule& a, const Box& b);
 DistanceResult distance(const Capsule& a, const Cylinder& b);
 DistanceResult distance(const Capsule& a, const Mesh& b);  // mesh_distance.cpp
+DistanceResult distance(const Capsule& a, const VoxelMap& b);  // voxel_distance.cpp
 
 // Distance-only variants for the hot path (same values, no witnesses).
 double distance_value(const Capsule& a, const Capsule& b);
@@ -48,6 +51,7 @@ double distance_value(const Capsule& a, const Sphere& b);
 double distance_value(const Capsule& a, const Box& b);
 double distance_value(const Capsule& a, const Cylinder& b);
 double distance_value(const Capsule& a, const Mesh& b);
+double distance_value(const Capsule& a, const VoxelMap& b);
 
 // Signed distance of a point to a solid cylinder (exact, closed form), with the nearest surface point and the
 // outward unit normal there when wanted.

@@ -1,6 +1,7 @@
 #include "planner/geometry/fcl_distance.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
@@ -11,9 +12,22 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <memory>
+#include <mutex>
+#include <octomap/OcTree.h>
 #include <vector>
 
 namespace knotspan {
+
+// FCL's octree of a voxel map, made once per map (copies of the map share it) and then only read.
+struct FclOccupancyCache {
+  std::once_flag once;
+  std::shared_ptr<fcl::OcTreed> tree;
+};
+
+std::shared_ptr<FclOccupancyCache> make_fcl_occupancy_cache() {
+  return std::make_shared<FclOccupancyCache>();
+}
+
 namespace {
 
 struct FclShape {
@@ -87,6 +101,31 @@ FclShape to_fcl(const Mesh& m) {
   return s;
 }
 
+// Every voxel of every box as an occupied OctoMap leaf at the map's resolution (voxel index i is OctoMap key
+// i + 2^15), in the map frame; the pose places it. The octree is rebuilt from the merged boxes, so a
+// reference distance also checks the merge.
+FclShape to_fcl(const VoxelMap& m) {
+  std::call_once(m.fcl->once, [&m] {
+    auto tree = std::make_shared<octomap::OcTree>(m.resolution);
+    constexpr int kKeyOffset = 1 << 15;
+    for (const VoxelBox& b : m.boxes)
+      for (int z = 0; z < b.size.z(); ++z)
+        for (int y = 0; y < b.size.y(); ++y)
+          for (int x = 0; x < b.size.x(); ++x) {
+            const Eigen::Vector3i i = b.lo + Eigen::Vector3i(x, y, z);
+            const auto key = [](int v) { return static_cast<octomap::key_type>(v + kKeyOffset); };
+            tree->updateNode(octomap::OcTreeKey(key(i.x()), key(i.y()), key(i.z())), true, true);
+          }
+    tree->updateInnerOccupancy();
+    m.fcl->tree = std::make_shared<fcl::OcTreed>(std::shared_ptr<const octomap::OcTree>(tree));
+  });
+  FclShape s;
+  s.geometry = m.fcl->tree;
+  s.pose.linear() = m.rotation;
+  s.pose.translation() = m.position;
+  return s;
+}
+
 fcl::DistanceResultd fcl_query(const FclShape& a, const FclShape& b, bool signed_distance) {
   fcl::DistanceRequestd request;
   request.enable_nearest_points = true;
@@ -150,6 +189,10 @@ DistanceResult fcl_distance(const Capsule& a, const Mesh& b) {
   return run_distance(to_fcl(a), to_fcl(b), false);
 }
 
+DistanceResult fcl_distance(const Capsule& a, const VoxelMap& b) {
+  return run_distance(to_fcl(a), to_fcl(b), false);
+}
+
 bool fcl_collide(const Capsule& a, const Capsule& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
@@ -163,6 +206,9 @@ bool fcl_collide(const Capsule& a, const Cylinder& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 bool fcl_collide(const Capsule& a, const Mesh& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Capsule& a, const VoxelMap& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 

@@ -4,6 +4,7 @@
 // so users do not inherit its include paths.
 #include "planner/geometry/distance.hpp"
 #include "planner/geometry/shapes.hpp"
+#include "planner/geometry/voxel_map.hpp"
 
 namespace knotspan {
 
@@ -17,6 +18,9 @@ DistanceResult fcl_distance(const Capsule& a, const Cylinder& b);
 // The mesh as a BVHModel<OBBRSSd> of its triangles (built per call): a surface, so only the separated
 // distance is meaningful; FCL reports touching or crossing the surface as <= 0.
 DistanceResult fcl_distance(const Capsule& a, const Mesh& b);
+// The map's voxels as an fcl::OcTree (built from the voxels on first use, kept in the map's cache): exact
+// when apart; FCL's octree query reports overlap as a value <= 0 without a depth.
+DistanceResult fcl_distance(const Capsule& a, const VoxelMap& b);
 
 // fcl::collide: true when the shapes overlap (touching counts as FCL decides).
 bool fcl_collide(const Capsule& a, const Capsule& b);
@@ -24,5 +28,9 @@ bool fcl_collide(const Capsule& a, const Sphere& b);
 bool fcl_collide(const Capsule& a, const Box& b);
 bool fcl_collide(const Capsule& a, const Cylinder& b);
 bool fcl_collide(const Capsule& a, const Mesh& b);
+bool fcl_collide(const Capsule& a, const VoxelMap& b);
+
+// An empty cache for VoxelMap::fcl (make_voxel_map).
+std::shared_ptr<FclOccupancyCache> make_fcl_occupancy_cache();
 
 }  // namespace knotspan

@@ -17,10 +17,13 @@ RecordedFile recorded_file(const std::string& path) {
 std::string scene_content_hash(const std::string& scene_file) {
   std::string hash = file_content_hash(scene_file);
   try {
-    std::set<std::string> seen;  // each mesh file once, in the order the scene first names it
-    for (const Obstacle& o : Scene::load(scene_file).obstacles)
-      if (o.kind == ObstacleKind::kMesh && seen.insert(o.mesh_file).second)
-        hash += "+" + file_content_hash(o.mesh_file);
+    std::set<std::string> seen;  // each mesh or map file once, in the order the scene first names it
+    for (const Obstacle& o : Scene::load(scene_file).obstacles) {
+      const std::string& named = o.kind == ObstacleKind::kMesh        ? o.mesh_file
+                                 : o.kind == ObstacleKind::kOccupancy ? o.occupancy_file
+                                                                      : std::string();
+      if (!named.empty() && seen.insert(named).second) hash += "+" + file_content_hash(named);
+    }
   } catch (const InputError&) {
     // A scene that no longer loads keeps the YAML's hash: it then differs from a record with meshes.
   }

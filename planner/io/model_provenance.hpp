@@ -24,9 +24,9 @@ struct ModelProvenance {
 ModelProvenance provenance_of(const RobotFiles& robot_files, const std::string& scene_file);
 RecordedFile recorded_file(const std::string& path);  // empty path: empty record
 
-// A scene's content hash: its YAML's, then each distinct mesh file's it names ("+"-joined), so an edited mesh
-// is an edited scene. A scene without meshes (or one that no longer loads) has the plain file hash, as
-// recorded before meshes existed.
+// A scene's content hash: its YAML's, then each distinct mesh or occupancy-map file's it names ("+"-joined),
+// so an edited mesh or map is an edited scene. A scene without such files (or one that no longer loads) has
+// the plain file hash, as recorded before meshes existed.
 std::string scene_content_hash(const std::string& scene_file);
 
 }  // namespace knotspan

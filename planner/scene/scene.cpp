@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "planner/scene/mesh_loader.hpp"
+#include "planner/scene/occupancy_loader.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -22,6 +24,8 @@ const char* kind_name(ObstacleKind k) {
       return "cylinder";
     case ObstacleKind::kMesh:
       return "mesh";
+    case ObstacleKind::kOccupancy:
+      return "occupancy";
   }
   return "?";
 }
@@ -48,6 +52,10 @@ void update_bound(Obstacle& o) {
       o.bound_center = o.mesh.bounds.center;
       o.bound_radius = o.mesh.bounds.half_extents.norm();
       break;
+    case ObstacleKind::kOccupancy:
+      o.bound_center = o.voxels.bounds.center;
+      o.bound_radius = o.voxels.bounds.half_extents.norm();
+      break;
   }
 }
 
@@ -62,6 +70,13 @@ double non_negative(const YamlField& f) {
   double v = f.as_number();
   if (v < 0.0) f.fail("must not be negative (got " + std::to_string(v) + ")");
   return v;
+}
+
+std::string resolve_path(const YamlField& f, const std::string& scene_file) {
+  std::filesystem::path p(f.as_string());
+  if (p.empty()) f.fail("must not be empty");
+  return p.is_absolute() ? p.string()
+                         : (std::filesystem::path(scene_file).parent_path() / p).lexically_normal().string();
 }
 }  // namespace
 
@@ -130,11 +145,7 @@ Scene Scene::load(const std::string& file) {
       }
     } else if (type == "mesh") {
       o.kind = ObstacleKind::kMesh;
-      std::filesystem::path p(f["file"].as_string());
-      if (p.empty()) f["file"].fail("must not be empty");
-      o.mesh_file = p.is_absolute()
-                        ? p.string()
-                        : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+      o.mesh_file = resolve_path(f["file"], file);
       // scale: one number for all axes or one per axis (of the file's frame, before the rotation).
       Eigen::Vector3d scale = Eigen::Vector3d::Ones();
       if (f.has("scale")) {
@@ -146,8 +157,21 @@ Scene Scene::load(const std::string& file) {
       const Eigen::Matrix3d rotation =
           f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
       o.mesh = load_mesh(o.mesh_file, scale, rotation, center, f["file"].file(), f["file"].path());
+    } else if (type == "occupancy") {
+      // One obstacle for the whole map rather than one box obstacle per voxel: the scene-level broad phase
+      // then tests one bounding box, and the map's own hierarchy prunes the voxels (thousands of box
+      // obstacles would each cost a bound per sample). The map frame is posed like robot.base.
+      o.kind = ObstacleKind::kOccupancy;
+      o.occupancy_file = resolve_path(f["file"], file);
+      std::optional<double> voxel_size;
+      if (f.has("voxel_size")) voxel_size = f["voxel_size"].as_number();
+      const Eigen::Vector3d position = f.has("position") ? f["position"].as_vec3() : Eigen::Vector3d::Zero();
+      const Eigen::Matrix3d rotation =
+          f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
+      o.voxels = load_occupancy(o.occupancy_file, voxel_size, rotation, position, f["file"].file(),
+                                f["file"].path(), f.path() + ".voxel_size");
     } else {
-      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule, cylinder or mesh)");
+      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule, cylinder, mesh or occupancy)");
     }
     update_bound(o);
     scene.obstacles.push_back(o);

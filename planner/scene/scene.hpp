@@ -6,10 +6,11 @@
 
 #include "planner/geometry/mesh.hpp"
 #include "planner/geometry/shapes.hpp"
+#include "planner/geometry/voxel_map.hpp"
 
 namespace knotspan {
 
-enum class ObstacleKind { kBox, kSphere, kCapsule, kCylinder, kMesh };
+enum class ObstacleKind { kBox, kSphere, kCapsule, kCylinder, kMesh, kOccupancy };
 
 struct Obstacle {
   std::string name;
@@ -20,6 +21,10 @@ struct Obstacle {
   Cylinder cylinder;
   Mesh mesh;              // in the world frame
   std::string mesh_file;  // resolved path it was read from
+  // Occupied voxels of an OctoMap or a binned point cloud (one obstacle, however many voxels: the hierarchy
+  // inside finds the nearest, and the scene's broad phase sees one bounding box).
+  VoxelMap voxels;
+  std::string occupancy_file;  // resolved path it was read from
   // Bounding sphere for the broad phase.
   Eigen::Vector3d bound_center = Eigen::Vector3d::Zero();
   double bound_radius = 0.0;

@@ -20,6 +20,8 @@ double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend ba
         return fcl_distance(c, o.cylinder).distance;
       case ObstacleKind::kMesh:  // FCL has no inside for a mesh: its value is only right when apart
         return fcl_distance(c, o.mesh).distance;
+      case ObstacleKind::kOccupancy:  // likewise: FCL's octree reports overlap without a depth
+        return fcl_distance(c, o.voxels).distance;
     }
   }
   switch (o.kind) {
@@ -33,6 +35,8 @@ double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend ba
       return distance_value(c, o.cylinder);
     case ObstacleKind::kMesh:
       return distance_value(c, o.mesh);
+    case ObstacleKind::kOccupancy:
+      return distance_value(c, o.voxels);
   }
   return std::numeric_limits<double>::infinity();
 }
@@ -47,6 +51,8 @@ DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
       return distance(c, o.cylinder);
     case ObstacleKind::kMesh:
       return distance(c, o.mesh);
+    case ObstacleKind::kOccupancy:
+      return distance(c, o.voxels);
     case ObstacleKind::kCapsule:
       break;
   }
@@ -67,12 +73,14 @@ double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, do
       return (centre - o.sphere.center).norm() - o.sphere.radius - reach;
     case ObstacleKind::kCylinder:  // signed, so it stays a lower bound (and 1-Lipschitz) inside too
       return point_cylinder_distance(centre, o.cylinder) - reach;
-    case ObstacleKind::kMesh: {
-      // Signed distance to the mesh's oriented bounding box. The solid lies inside the box, so outside it
-      // is nearer than the mesh, and inside it the box's boundary is farther than the mesh's: in both
-      // cases box <= mesh, and the capsule is within `reach` of its centre. 1-Lipschitz like any signed
-      // distance to a convex set.
-      const Box& b = o.mesh.bounds;
+    case ObstacleKind::kMesh:
+    case ObstacleKind::kOccupancy: {
+      // Signed distance to the mesh's (the map's) oriented bounding box. The solid lies inside the box, so
+      // outside it is nearer than the solid, and inside it the box's boundary is farther than the solid's:
+      // in both cases box <= solid, and the capsule is within `reach` of its centre. 1-Lipschitz like any
+      // signed distance to a convex set. (For a map "solid" is its union of boxes, whose penetration value
+      // is a minimum of per-box signed distances, each >= the bounding box's.)
+      const Box& b = o.kind == ObstacleKind::kMesh ? o.mesh.bounds : o.voxels.bounds;
       const Eigen::Vector3d q = (b.rotation.transpose() * (centre - b.center)).cwiseAbs() - b.half_extents;
       const double inside = std::min(q.maxCoeff(), 0.0);
       return q.cwiseMax(0.0).norm() + inside - reach;

@@ -1,0 +1,105 @@
+// Capsule-occupancy distance: the minimum over the map's boxes of the exact capsule-box value (distance.cpp),
+// found by branch and bound over the hierarchy. A node's bound is the same capsule-box value against the
+// node's own bounds: the swept-sphere value is the minimum along the segment of the signed distance to the
+// box, and the signed distance to a set never exceeds that to a subset, so the bound holds apart and
+// penetrating alike, and a node whose bound is not below the best box so far holds nothing nearer. Depth
+// first, nearer child first, so a tight best is found after one descent.
+//
+// Apart, the minimum over the disjoint boxes is the exact distance to the occupied space. Penetrating, it is
+// the deepest of the per-box swept-sphere depths, i.e. exactly the value the same boxes would give as box
+// obstacles: negative, continuous through contact, with the deepest box's face normal, which points out of
+// that box. Where two merged boxes meet inside the occupied space (a seam) that face is not on the surface
+// and the depth there is shallower than the true one; the sign is still right, and the planner's guesses
+// and iterates stay outside in practice (scenes/README.md).
+#include <array>
+#include <limits>
+
+#include "planner/geometry/distance.hpp"
+#include "planner/geometry/voxel_map.hpp"
+
+namespace knotspan {
+namespace {
+
+// Depth first holds at most one pending sibling per level, and the median split halves every node, so an
+// int-indexed tree (depth <= 31) needs at most 32 entries.
+constexpr int kMaxStack = 64;
+
+inline double aligned_value(const Capsule& local, const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
+  Box b;
+  b.center = center;
+  b.half_extents = half;
+  return distance_value(local, b);
+}
+
+struct NearestBox {
+  double value = std::numeric_limits<double>::infinity();
+  int box = -1;
+};
+
+NearestBox nearest_box(const Capsule& local, const VoxelMap& m) {
+  NearestBox best;
+  if (m.nodes.empty()) return best;
+  struct Entry {
+    int node;
+    double bound;
+  };
+  std::array<Entry, kMaxStack> stack;
+  int top = 0;
+  stack[top++] = {0, aligned_value(local, m.nodes[0].center, m.nodes[0].half)};
+  while (top > 0) {
+    const Entry e = stack[--top];
+    if (e.bound >= best.value) continue;
+    const VoxelNode& n = m.nodes[e.node];
+    if (n.count > 0) {
+      for (int i = n.first; i < n.first + n.count; ++i) {
+        const double d = aligned_value(local, m.boxes[i].center, m.boxes[i].half);
+        if (d < best.value) best = {d, i};
+      }
+      continue;
+    }
+    const VoxelNode &l = m.nodes[n.child], &r = m.nodes[n.child + 1];
+    Entry near{n.child, aligned_value(local, l.center, l.half)};
+    Entry far{n.child + 1, aligned_value(local, r.center, r.half)};
+    if (far.bound < near.bound) std::swap(near, far);
+    if (far.bound < best.value) stack[top++] = far;
+    if (near.bound < best.value) stack[top++] = near;
+  }
+  return best;
+}
+
+Capsule to_map(const Capsule& c, const VoxelMap& m) {
+  Capsule local;
+  local.a = m.rotation.transpose() * (c.a - m.position);
+  local.b = m.rotation.transpose() * (c.b - m.position);
+  local.radius = c.radius;
+  return local;
+}
+
+}  // namespace
+
+DistanceResult distance(const Capsule& a, const VoxelMap& b) {
+  const Capsule local = to_map(a, b);
+  const NearestBox k = nearest_box(local, b);
+  DistanceResult r;
+  if (k.box < 0) {
+    r.distance = std::numeric_limits<double>::infinity();
+    r.point_a = a.a;
+    r.point_b = a.a;
+    r.normal = Eigen::Vector3d::UnitZ();
+    return r;
+  }
+  Box box;
+  box.center = b.boxes[k.box].center;
+  box.half_extents = b.boxes[k.box].half;
+  r = distance(local, box);
+  r.point_a = b.rotation * r.point_a + b.position;
+  r.point_b = b.rotation * r.point_b + b.position;
+  r.normal = b.rotation * r.normal;
+  return r;
+}
+
+double distance_value(const Capsule& a, const VoxelMap& b) {
+  return nearest_box(to_map(a, b), b).value;
+}
+
+}  // namespace knotspan
