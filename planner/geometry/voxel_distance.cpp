@@ -31,6 +31,16 @@ inline double aligned_value(const Capsule& local, const Eigen::Vector3d& center,
   return distance_value(local, b);
 }
 
+// The capsule within `reach` of its centre: distance from the centre to the box minus the reach is a lower
+// bound on the exact value at a tenth of its cost, tried first everywhere.
+struct Reach {
+  Eigen::Vector3d centre;
+  double reach;
+  double bound(const Eigen::Vector3d& center, const Eigen::Vector3d& half) const {
+    return ((centre - center).cwiseAbs() - half).cwiseMax(0.0).norm() - reach;
+  }
+};
+
 struct NearestBox {
   double value = std::numeric_limits<double>::infinity();
   int box = -1;
@@ -45,6 +55,12 @@ NearestBox nearest_box(const Capsule& local, const VoxelMap& m) {
   };
   std::array<Entry, kMaxStack> stack;
   int top = 0;
+  const Reach quick{0.5 * (local.a + local.b), 0.5 * (local.b - local.a).norm() + local.radius};
+  // The exact node bound, or +inf once the quick one shows the node cannot beat the best.
+  auto bound = [&](const VoxelNode& n) {
+    return quick.bound(n.center, n.half) >= best.value ? std::numeric_limits<double>::infinity()
+                                                       : aligned_value(local, n.center, n.half);
+  };
   stack[top++] = {0, aligned_value(local, m.nodes[0].center, m.nodes[0].half)};
   while (top > 0) {
     const Entry e = stack[--top];
@@ -52,14 +68,15 @@ NearestBox nearest_box(const Capsule& local, const VoxelMap& m) {
     const VoxelNode& n = m.nodes[e.node];
     if (n.count > 0) {
       for (int i = n.first; i < n.first + n.count; ++i) {
+        if (quick.bound(m.boxes[i].center, m.boxes[i].half) >= best.value) continue;
         const double d = aligned_value(local, m.boxes[i].center, m.boxes[i].half);
         if (d < best.value) best = {d, i};
       }
       continue;
     }
     const VoxelNode &l = m.nodes[n.child], &r = m.nodes[n.child + 1];
-    Entry near{n.child, aligned_value(local, l.center, l.half)};
-    Entry far{n.child + 1, aligned_value(local, r.center, r.half)};
+    Entry near{n.child, bound(l)};
+    Entry far{n.child + 1, bound(r)};
     if (far.bound < near.bound) std::swap(near, far);
     if (far.bound < best.value) stack[top++] = far;
     if (near.bound < best.value) stack[top++] = near;
