@@ -13,6 +13,8 @@ $G --robot models/panda.urdf --scene scenes/tabletop.yaml "${COMMON[@]}" \
   --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_tasks_panda.yaml
 $G --robot models/ur5e.urdf --scene scenes/tabletop.yaml "${COMMON[@]}" "${UP[@]}" \
   --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_tasks_ur5e.yaml
+$G --robot models/ur5e.urdf --scene scenes/tabletop_cloud.yaml "${COMMON[@]}" "${UP[@]}" \
+  --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_cloud_tasks_ur5e.yaml
 for r in ur10e ur16e; do
   $G --robot models/$r.urdf --scene scenes/bookshelf.yaml "${COMMON[@]}" --range shoulder_lift_joint=-3.1416:0.8 \
     --start-region -0.2,0.45,-0.6,0.6,0.7,1.4 --goal-region 0.56,0.88,-0.56,0.56,0.47,1.62 \
