@@ -46,7 +46,7 @@ TEST(OccupancyObstacle, OneMujocoBoxPerMergedBoxAtThePlannersPlace) {
   const Scene scene = kitchen_with_voxel_block(k.robot, k.tasks.tasks[0]);
   const VoxelMap& map = scene.obstacles.back().voxels;
   ASSERT_GT(map.boxes.size(), 1u);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const mjModel* m = sim.model();
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
@@ -71,7 +71,7 @@ TEST(OccupancyObstacle, LineHitsTheVoxelsInMujocoAndThePlanGoesAround) {
   const auto& k = test::kitchen();
   const Task& task = k.tasks.tasks[0];
   const Scene scene = kitchen_with_voxel_block(k.robot, task);
-  const SimModel sim = SimModel::build(k.robot, scene);
+  const SimModel sim = SimModel::build(World(k.robot, scene));
   const SplineTrajectory line = test::line_spline(task.start.q, task.goal.q, 2.0);
   ASSERT_LT(test::path_clearance(k.robot, scene, line, 2000).min, -0.01);
   EXPECT_NE(verify(sim, line).find(check::kCollision, "scene/block/"), nullptr);
