@@ -3,6 +3,8 @@
 #include <array>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "planner/geometry/axis_rotation.hpp"
+
 namespace knotspan {
 
 namespace {
@@ -24,18 +26,6 @@ Scalar variable(double value, int direction) {
   return Scalar(value, d);
 }
 
-// Rodrigues with a differentiated angle (the axis is a constant of the model).
-Mat3 rotation(const Eigen::Vector3d& k, const Scalar& angle) {
-  using std::cos;
-  using std::sin;
-  const Scalar c = cos(angle), s = sin(angle), v = Scalar(1.0) - c;
-  Mat3 r;
-  r << c + k.x() * k.x() * v, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,  //
-      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,   //
-      k.z() * k.x() * v - k.y() * s, k.z() * k.y() * v + k.x() * s, c + k.z() * k.z() * v;
-  return r;
-}
-
 }  // namespace
 
 void rnea_derivatives(const RobotModel& model, const double* q, const double* qd, const double* qdd,
@@ -49,7 +39,7 @@ void rnea_derivatives(const RobotModel& model, const double* q, const double* qd
     const Body& b = model.bodies[i];
     const Scalar qi = variable(q[i], i), qdi = variable(qd[i], kMaxJoints + i),
                  qddi = variable(qdd[i], 2 * kMaxJoints + i);
-    R[i] = b.origin_rotation.cast<Scalar>() * rotation(b.axis, qi);
+    R[i] = b.origin_rotation.cast<Scalar>() * axis_rotation(b.axis, qi);
     const Mat3 Rt = R[i].transpose();
     const Vec3 r = lift(b.origin_translation), axis = lift(b.axis), com = lift(b.com);
     const Vec3 w_in = Rt * w_prev;

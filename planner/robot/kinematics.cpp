@@ -4,15 +4,6 @@
 
 namespace knotspan {
 
-Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& k, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle), v = 1.0 - c;
-  Eigen::Matrix3d r;
-  r << c + k.x() * k.x() * v, k.x() * k.y() * v - k.z() * s, k.x() * k.z() * v + k.y() * s,  //
-      k.y() * k.x() * v + k.z() * s, c + k.y() * k.y() * v, k.y() * k.z() * v - k.x() * s,   //
-      k.z() * k.x() * v - k.y() * s, k.z() * k.y() * v + k.x() * s, c + k.z() * k.z() * v;
-  return r;
-}
-
 void forward_kinematics(const RobotModel& model, const double* q, FrameState& out) {
   out.dof = model.dof();
   out.base_R = model.base_pose.linear();

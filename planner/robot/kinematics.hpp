@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "planner/geometry/axis_rotation.hpp"
 #include "planner/robot/robot_model.hpp"
 
 namespace knotspan {
@@ -25,9 +26,6 @@ struct FrameState {
 };
 
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
-
-// Rotation by angle about a unit axis (Rodrigues), cheaper than AngleAxis for the hot loop.
-Eigen::Matrix3d axis_rotation(const Eigen::Vector3d& unit_axis, double angle);
 
 void forward_kinematics(const RobotModel& model, const double* q, FrameState& out);
 
