@@ -1,14 +1,11 @@
 #include "planner/gradients/analytic_sensitivity.hpp"
 
+#include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics_derivatives.hpp"
 
 namespace knotspan {
 
 namespace {
-
-inline double sign(double x) {
-  return (x > 0.0) - (x < 0.0);
-}
 
 // d(distance)/dq of a witness point p on a shape fixed to `body`, along the unit normal n (towards that
 // shape).
@@ -27,13 +24,14 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
   const int n = L.dof;
   const RobotModel& robot = problem.robot();
   const int stride = static_cast<int>(out.dq.rows());  // column-major: next joint is one column on
+  const double dg_dd = family::kClearanceDerivative;   // clearance rows: g = required - distance
 
   if (need.torque) {
     JointMatrix dq, dqd, dqdd;
     std::array<double, kMaxJoints> tau;
     rnea_derivatives(robot, s.q.data(), s.qd.data(), s.qdd.data(), tau.data(), dq, dqd, dqdd);
     for (int i = 0; i < n; ++i) {
-      const double f = sign(v.tau[i]) / lim.tau_max[i];
+      const double f = family::torque_derivative(lim, i, v.tau[i]);
       out.dq.row(L.tau(i)) = f * dq.row(i);
       out.dqd.row(L.tau(i)) = f * dqd.row(i);
       out.dqdd.row(L.tau(i)) = f * dqdd.row(i);
@@ -47,7 +45,7 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
     point_jacobian(robot, fs, body, x, J);
     const Eigen::Vector3d vel = J * Eigen::Map<const JointVector>(s.qd.data(), n);
     const Eigen::Vector3d dir = vel / v.tcp_speed;
-    const double f = 1.0 / lim.tcp_max;
+    const double f = family::tcp_speed_derivative(lim);
     Eigen::Vector3d inner = Eigen::Vector3d::Zero();  // sum_{i<k} qd_i z_i
     for (int k = 0; k < n; ++k) {
       out.dqd(L.tcp(), k) = f * dir.dot(J.col(k));
@@ -62,9 +60,9 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
     const auto& [a, b] = robot.self_pairs[v.self.pair];
     const DistanceResult d = distance(v.shapes[a], v.shapes[b]);
     double* row = out.dq.data() + L.self();
-    // g = min - d: dg/dq = -(n^T J_a(p_a) - n^T J_b(p_b)).
-    distance_gradient(v.fs, robot.shapes[a].body, d.point_a, d.normal, -1.0, n, row, stride);
-    distance_gradient(v.fs, robot.shapes[b].body, d.point_b, d.normal, 1.0, n, row, stride);
+    // dg/dq = dg/dd (n^T J_a(p_a) - n^T J_b(p_b)).
+    distance_gradient(v.fs, robot.shapes[a].body, d.point_a, d.normal, dg_dd, n, row, stride);
+    distance_gradient(v.fs, robot.shapes[b].body, d.point_b, d.normal, -dg_dd, n, row, stride);
   }
   if (need.external) {
     for (int e = 0; e < L.n_external; ++e) {
@@ -72,7 +70,7 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
       if (k < 0) continue;
       const int shape = robot.external_shapes[e];
       const DistanceResult d = obstacle_distance_result(v.shapes[shape], problem.scene().obstacles[k]);
-      distance_gradient(v.fs, robot.shapes[shape].body, d.point_a, d.normal, -1.0, n,
+      distance_gradient(v.fs, robot.shapes[shape].body, d.point_a, d.normal, dg_dd, n,
                         out.dq.data() + L.external(e), stride);
     }
   }

@@ -4,15 +4,10 @@
 #include <cmath>
 
 #include "planner/gradients/constraint_function.hpp"
+#include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics.hpp"
 
 namespace knotspan {
-
-namespace {
-inline double sign(double x) {
-  return (x > 0.0) - (x < 0.0);
-}
-}  // namespace
 
 void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
                            RowSensitivity& out) {
@@ -23,11 +18,9 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
   out.dqdd.setZero(R, n);
   // Closed form for the decoupled rows (eqs. 14-16).
   for (int j = 0; j < n; ++j) {
-    out.dq(L.q(j), j) =
-        2.0 * sign(s.q[j] - 0.5 * (lim.q_lower[j] + lim.q_upper[j])) / (lim.q_upper[j] - lim.q_lower[j]);
-    if (!std::isfinite(lim.q_lower[j]) || !std::isfinite(lim.q_upper[j])) out.dq(L.q(j), j) = 0.0;
-    out.dqd(L.qd(j), j) = sign(s.qd[j]) / lim.qd_max[j];
-    out.dqdd(L.qdd(j), j) = sign(s.qdd[j]) / lim.qdd_max[j];
+    out.dq(L.q(j), j) = family::position_derivative(lim, j, s.q[j]);
+    out.dqd(L.qd(j), j) = family::velocity_derivative(lim, j, s.qd[j]);
+    out.dqdd(L.qdd(j), j) = family::acceleration_derivative(lim, j, s.qdd[j]);
   }
 }
 
@@ -42,8 +35,8 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
 
   // dg/dy of the coupled rows: the differences are taken on the physical values y, which are smooth.
   std::array<double, kMaxJoints> dg_dtau;
-  for (int i = 0; i < n; ++i) dg_dtau[i] = sign(v.tau[i]) / lim.tau_max[i];
-  const double dg_dtcp = 1.0 / lim.tcp_max;
+  for (int i = 0; i < n; ++i) dg_dtau[i] = family::torque_derivative(lim, i, v.tau[i]);
+  const double dg_dtcp = family::tcp_speed_derivative(lim), dg_dd = family::kClearanceDerivative;
   const double h = kFiniteDifferenceStep, inv_h = 1.0 / h;
 
   SampleState p = s;
@@ -58,11 +51,12 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
     if (need.torque)
       for (int i = 0; i < n; ++i) out.dq(L.tau(i), j) = dg_dtau[i] * (w.tau[i] - v.tau[i]) * inv_h;
     if (need.tcp) out.dq(L.tcp(), j) = dg_dtcp * (w.tcp_speed - v.tcp_speed) * inv_h;
-    if (need.self && v.self.pair >= 0) out.dq(L.self(), j) = -(w.self.distance - v.self.distance) * inv_h;
+    if (need.self && v.self.pair >= 0)
+      out.dq(L.self(), j) = dg_dd * (w.self.distance - v.self.distance) * inv_h;
     if (need.external)
       for (int e = 0; e < L.n_external; ++e)
         if (v.external[e].obstacle >= 0)
-          out.dq(L.external(e), j) = -(w.external[e].distance - v.external[e].distance) * inv_h;
+          out.dq(L.external(e), j) = dg_dd * (w.external[e].distance - v.external[e].distance) * inv_h;
     // qd_j: torque (Coriolis) and TCP speed; FK is unchanged so it is reused. The steps on qd and qdd scale
     // with their size: at short T they reach 1e2..1e4 (rad/s, rad/s^2), where an absolute 1e-7 is ~1e-10
     // relative and the difference is rounding (eps |tau| / h, up to ~2e-4 of a torque row's scale).

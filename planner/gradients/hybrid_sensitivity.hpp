@@ -8,8 +8,6 @@
 
 namespace knotspan {
 
-constexpr int kMaxRowsPerSample = 4 * kMaxJoints + 2 + kMaxShapes;
-
 struct RowSensitivity {
   using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRowsPerSample, kMaxJoints>;
   Mat dq, dqd, dqdd;  // rows_per_sample x dof

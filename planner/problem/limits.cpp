@@ -1,35 +1,39 @@
 #include "planner/problem/limits.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "planner/robot/dynamics.hpp"
+
 namespace knotspan {
 
-RowFamily row_family(const RowLayout& l, int r) {
-  if (r < l.dof) return RowFamily::kPosition;
-  if (r < 2 * l.dof) return RowFamily::kVelocity;
-  if (r < 3 * l.dof) return RowFamily::kAcceleration;
-  if (r < 4 * l.dof) return RowFamily::kTorque;
-  if (r == l.tcp()) return RowFamily::kTcpSpeed;
-  if (r == l.self()) return RowFamily::kSelfCollision;
-  return RowFamily::kCollision;
+LimitSet true_limits(const RobotModel& robot, double clearance_m) {
+  LimitSet t;
+  t.q_lower = robot.lower();
+  t.q_upper = robot.upper();
+  t.qd_max = robot.velocity_limit();
+  t.qdd_max = robot.acceleration_limit();
+  t.tau_max = robot.effort_limit();
+  t.tcp_max = robot.tcp_speed_limit;
+  t.self_min_m = clearance_m;
+  t.external_min_m.fill(clearance_m);
+  return t;
 }
 
-const char* family_name(RowFamily f) {
-  switch (f) {
-    case RowFamily::kPosition:
-      return "position";
-    case RowFamily::kVelocity:
-      return "velocity";
-    case RowFamily::kAcceleration:
-      return "acceleration";
-    case RowFamily::kTorque:
-      return "torque";
-    case RowFamily::kTcpSpeed:
-      return "tcp_speed";
-    case RowFamily::kSelfCollision:
-      return "self_collision";
-    case RowFamily::kCollision:
-      return "collision";
+LimitSet tightened_limits(const RobotModel& robot, const LimitSet& t, double k, const BoundaryState& start,
+                          const BoundaryState& goal) {
+  const int n = robot.dof();
+  LimitSet s = t;
+  JointVector tau0(n), tau1(n);
+  rnea(robot, start.q.data(), start.qd.data(), start.qdd.data(), tau0.data());
+  rnea(robot, goal.q.data(), goal.qd.data(), goal.qdd.data(), tau1.data());
+  for (int j = 0; j < n; ++j) {
+    s.qd_max[j] = std::max({k * t.qd_max[j], std::abs(start.qd[j]), std::abs(goal.qd[j])});
+    s.qdd_max[j] = std::max({k * t.qdd_max[j], std::abs(start.qdd[j]), std::abs(goal.qdd[j])});
+    s.tau_max[j] = std::max({k * t.tau_max[j], 1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
   }
-  return "?";
+  s.tcp_max = k * t.tcp_max;
+  return s;
 }
 
 }  // namespace knotspan

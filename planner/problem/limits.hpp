@@ -1,7 +1,9 @@
 #pragma once
-// The bounds every constraint row is normalised against (eq. 6 of the paper), and their names.
+// The bounds every constraint row is normalised against (eq. 6 of the paper): the robot's true limits and
+// the solver's tightened copy.
 #include <array>
 
+#include "planner/request/boundary_state.hpp"
 #include "planner/robot/robot_model.hpp"
 
 namespace knotspan {
@@ -13,22 +15,13 @@ struct LimitSet {
   std::array<double, kMaxShapes> external_min_m{};  // required clearance per external shape
 };
 
-// Row layout within one sample: [q (n) | qd (n) | qdd (n) | tau (n) | tcp | self | external (n_ext)].
-struct RowLayout {
-  int dof = 0, n_external = 0;
-  int q(int j) const { return j; }
-  int qd(int j) const { return dof + j; }
-  int qdd(int j) const { return 2 * dof + j; }
-  int tau(int j) const { return 3 * dof + j; }
-  int tcp() const { return 4 * dof; }
-  int self() const { return 4 * dof + 1; }
-  int external(int e) const { return 4 * dof + 2 + e; }
-  int rows() const { return 4 * dof + 2 + n_external; }
-  bool is_collision(int r) const { return r >= self(); }
-};
+// The robot's joint, effort and TCP-speed limits, and `clearance_m` required of every clearance row.
+LimitSet true_limits(const RobotModel& robot, double clearance_m);
 
-enum class RowFamily { kPosition, kVelocity, kAcceleration, kTorque, kTcpSpeed, kSelfCollision, kCollision };
-RowFamily row_family(const RowLayout& layout, int row);
-const char* family_name(RowFamily f);
+// `scale` x the true velocity, acceleration, torque and TCP-speed limits, but never tighter than the
+// boundary states already need (their velocity and acceleration; their torque with a 1e-4 allowance).
+// Position limits and clearances are copied unchanged (the problem fits the clearances to the boundary).
+LimitSet tightened_limits(const RobotModel& robot, const LimitSet& true_limits, double scale,
+                          const BoundaryState& start, const BoundaryState& goal);
 
 }  // namespace knotspan

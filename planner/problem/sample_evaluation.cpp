@@ -1,29 +1,9 @@
 #include "planner/problem/sample_evaluation.hpp"
 
-#include <cmath>
-
+#include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics.hpp"
 
 namespace knotspan {
-
-namespace {
-
-// Eq. (6): 2 |y - m| / r - 1, with m the midpoint and r the range. Infinite ranges never bind.
-inline double bound_row(double y, double lower, double upper) {
-  if (!std::isfinite(lower) || !std::isfinite(upper)) return -1.0;
-  return 2.0 * std::abs(y - 0.5 * (lower + upper)) / (upper - lower) - 1.0;
-}
-
-inline double sign(double x) {
-  return (x > 0.0) - (x < 0.0);
-}
-
-}  // namespace
-
-double bound_row_derivative(double y, double lower, double upper) {
-  if (!std::isfinite(lower) || !std::isfinite(upper)) return 0.0;
-  return 2.0 * sign(y - 0.5 * (lower + upper)) / (upper - lower);
-}
 
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
                      CoherentBroadPhase* broad) {
@@ -65,17 +45,16 @@ void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const Sample
                      const SampleValues& v, double* g) {
   const RowLayout& L = ctx.layout;
   for (int j = 0; j < L.dof; ++j) {
-    g[L.q(j)] = bound_row(s.q[j], lim.q_lower[j], lim.q_upper[j]);
-    g[L.qd(j)] = std::abs(s.qd[j]) / lim.qd_max[j] - 1.0;
-    g[L.qdd(j)] = std::abs(s.qdd[j]) / lim.qdd_max[j] - 1.0;
-    g[L.tau(j)] = std::abs(v.tau[j]) / lim.tau_max[j] - 1.0;
+    g[L.q(j)] = family::position_row(lim, j, s.q[j]);
+    g[L.qd(j)] = family::velocity_row(lim, j, s.qd[j]);
+    g[L.qdd(j)] = family::acceleration_row(lim, j, s.qdd[j]);
+    g[L.tau(j)] = family::torque_row(lim, j, v.tau[j]);
   }
-  // Eq. (6) over [-v_max, v_max] rather than the paper's [0, v_max]: identical at the upper bound, but a
-  // standstill (the ends of every trajectory) is not reported as an active row with a meaningless gradient.
-  g[L.tcp()] = v.tcp_speed / lim.tcp_max - 1.0;
-  g[L.self()] = ctx.robot->self_pairs.empty() ? -1.0 : lim.self_min_m - v.self.distance;
+  g[L.tcp()] = family::tcp_speed_row(lim, v.tcp_speed);
+  g[L.self()] = family::clearance_row(lim.self_min_m, v.self.distance, !ctx.robot->self_pairs.empty());
   for (int e = 0; e < L.n_external; ++e)
-    g[L.external(e)] = v.external[e].obstacle < 0 ? -1.0 : lim.external_min_m[e] - v.external[e].distance;
+    g[L.external(e)] =
+        family::clearance_row(lim.external_min_m[e], v.external[e].distance, v.external[e].obstacle >= 0);
 }
 
 }  // namespace knotspan

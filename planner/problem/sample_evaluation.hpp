@@ -5,6 +5,7 @@
 #include <array>
 
 #include "planner/problem/limits.hpp"
+#include "planner/problem/row_layout.hpp"
 #include "planner/world/coherent_broad_phase.hpp"
 #include "planner/world/clearance.hpp"
 
@@ -42,16 +43,19 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
 struct Families {
   bool torque = false, tcp = false, self = false, external = false;
   bool any() const { return torque || tcp || self || external; }
+  // Selects the coupled family a row of `f` needs (the kinematic families need no re-evaluation).
+  void add(RowFamily f) {
+    torque |= f == RowFamily::kTorque;
+    tcp |= f == RowFamily::kTcpSpeed;
+    self |= f == RowFamily::kSelfCollision;
+    external |= f == RowFamily::kCollision;
+  }
 };
 void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& reference,
                           const Families& which, SampleValues& v);
 
-// g rows (layout.rows() values) from the values and limits.
+// g rows (layout.rows() values) from the values and limits, by the rules of constraint_families.hpp.
 void constraint_rows(const SampleContext& ctx, const LimitSet& limits, const SampleState& s,
                      const SampleValues& v, double* g);
-
-// Derivative dg/dy of each row with respect to its own physical quantity (eq. 13; sign(0) = 0 as in the
-// paper).
-double bound_row_derivative(double y, double lower, double upper);
 
 }  // namespace knotspan

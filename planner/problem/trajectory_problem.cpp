@@ -1,10 +1,8 @@
 #include "planner/problem/trajectory_problem.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <sstream>
 
-#include "planner/robot/dynamics.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -52,30 +50,11 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
   for (int s = 0; s < spans; ++s)
     for (int k = 0; k < per; ++k) samples_.push_back(basis_at((s + (k + 0.5) / per) / spans));
 
-  // True limits.
+  // The true limits, and the solver's: tightened, never tighter than what the boundary states already need.
   LimitSet& t = true_limits_;
-  t.q_lower = robot.lower();
-  t.q_upper = robot.upper();
-  t.qd_max = robot.velocity_limit();
-  t.qdd_max = robot.acceleration_limit();
-  t.tau_max = robot.effort_limit();
-  t.tcp_max = robot.tcp_speed_limit;
-  t.self_min_m = options.safety_margin_m;
-  t.external_min_m.fill(options.safety_margin_m);
-
-  // Solver limits: tightened, but never tighter than what the boundary states already need.
+  t = knotspan::true_limits(robot, options.safety_margin_m);
   LimitSet& s = solver_limits_;
-  s = t;
-  const double k = options.solver_limit_scale;
-  JointVector tau0(n), tau1(n);
-  rnea(robot, start.q.data(), start.qd.data(), start.qdd.data(), tau0.data());
-  rnea(robot, goal.q.data(), goal.qd.data(), goal.qdd.data(), tau1.data());
-  for (int j = 0; j < n; ++j) {
-    s.qd_max[j] = std::max({k * t.qd_max[j], std::abs(start.qd[j]), std::abs(goal.qd[j])});
-    s.qdd_max[j] = std::max({k * t.qdd_max[j], std::abs(start.qdd[j]), std::abs(goal.qdd[j])});
-    s.tau_max[j] = std::max({k * t.tau_max[j], 1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
-  }
-  s.tcp_max = k * t.tcp_max;
+  s = tightened_limits(robot, t, options.solver_limit_scale, start, goal);
   const ClearanceReport c0 = clearance(robot, scene, start.q.data(), options.backend);
   const ClearanceReport c1 = clearance(robot, scene, goal.q.data(), options.backend);
   auto fit = [&](double boundary, double& solver_min, double& true_min, const std::string& what) {
@@ -118,19 +97,20 @@ void TrajectoryProblem::control_points(const double* z, Eigen::MatrixXd& C, Eige
   const double T = z[t_index()];
   BoundaryControl bc = boundary_control(basis_, start_, goal_, T);
   C.resize(K, n);
+  const int B = kBoundaryControls;
   for (int j = 0; j < n; ++j) {
-    for (int r = 0; r < 3; ++r) {
+    for (int r = 0; r < B; ++r) {
       C(r, j) = bc.value(r, j);
-      C(K - 3 + r, j) = bc.value(3 + r, j);
+      C(K - B + r, j) = bc.value(B + r, j);
     }
-    for (int k = 3; k <= K - 4; ++k) C(k, j) = z[z_index(j, k)];
+    for (int k : mutable_controls()) C(k, j) = z[z_index(j, k)];
   }
   if (dC_dT) {
     dC_dT->setZero(K, n);
     for (int j = 0; j < n; ++j)
-      for (int r = 0; r < 3; ++r) {
+      for (int r = 0; r < B; ++r) {
         (*dC_dT)(r, j) = bc.d_dT(r, j);
-        (*dC_dT)(K - 3 + r, j) = bc.d_dT(3 + r, j);
+        (*dC_dT)(K - B + r, j) = bc.d_dT(B + r, j);
       }
   }
 }
@@ -146,7 +126,7 @@ SplineTrajectory TrajectoryProblem::trajectory(const double* z) const {
 std::vector<double> TrajectoryProblem::z_from(const SplineTrajectory& traj) const {
   std::vector<double> z(num_z());
   for (int j = 0; j < dof(); ++j)
-    for (int k = 3; k <= basis_.num_control() - 4; ++k) z[z_index(j, k)] = traj.control(k, j);
+    for (int k : mutable_controls()) z[z_index(j, k)] = traj.control(k, j);
   z[t_index()] = traj.duration;
   return z;
 }
@@ -165,25 +145,13 @@ void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const S
 }
 
 std::string TrajectoryProblem::row_name(int row) const {
-  const RowLayout& L = layout();
-  const RowFamily f = row_family(L, row);
-  std::string name = family_name(f);
-  switch (f) {
-    case RowFamily::kPosition:
-      return name + "[" + robot_->bodies[row].joint_name + "]";
-    case RowFamily::kVelocity:
-      return name + "[" + robot_->bodies[row - L.dof].joint_name + "]";
-    case RowFamily::kAcceleration:
-      return name + "[" + robot_->bodies[row - 2 * L.dof].joint_name + "]";
-    case RowFamily::kTorque:
-      return name + "[" + robot_->bodies[row - 3 * L.dof].joint_name + "]";
-    case RowFamily::kTcpSpeed:
-    case RowFamily::kSelfCollision:
-      return name;
-    case RowFamily::kCollision:
-      return name + "[" + robot_->shapes[robot_->external_shapes[row - L.self() - 1]].name + "]";
-  }
-  return name;
+  const RowFamily f = row_family(layout(), row);
+  const int member = family_member(layout(), row);
+  const std::string name = family_name(f);
+  if (member < 0) return name;  // TCP speed, self collision: one row each
+  if (f == RowFamily::kCollision)
+    return name + "[" + robot_->shapes[robot_->external_shapes[member]].name + "]";
+  return name + "[" + robot_->bodies[member].joint_name + "]";
 }
 
 }  // namespace knotspan

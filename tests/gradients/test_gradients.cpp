@@ -88,21 +88,23 @@ TEST(GradientStructure, Spdup1ComputesOnlyTheNonZeroBlocksOfEq9) {
   TrajectoryProblem p = test::kitchen_problem(5);
   Jacobian base = compute(Method::kBaseline, p, test_point(p, 7));
   const RowLayout& L = p.layout();
+  const int R = p.rows_per_sample(), nz = p.num_z(), degree = p.basis().degree();
+  auto entry = [&](int sample, int row, int col) {
+    return base.jac[static_cast<std::size_t>(sample * R + row) * nz + col];
+  };
   for (int i = 0; i < p.num_samples(); ++i)
-    for (int j = 0; j < 6; ++j)
-      for (int kk = 3; kk <= 12; ++kk) {
+    for (int j = 0; j < p.dof(); ++j)
+      for (int kk : p.mutable_controls()) {
         const int col = p.z_index(j, kk);
-        const bool support = kk >= p.samples()[i].first && kk <= p.samples()[i].first + 5;
-        for (int jj = 0; jj < 6; ++jj)
+        const bool support = kk >= p.samples()[i].first && kk <= p.samples()[i].first + degree;
+        for (int jj = 0; jj < p.dof(); ++jj)
           for (int r : {L.q(jj), L.qd(jj), L.qdd(jj)}) {
-            const double v = base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col];
             if (!support || jj != j) {
-              EXPECT_EQ(v, 0.0);
+              EXPECT_EQ(entry(i, r, col), 0.0);
             }
           }
         if (!support) {
-          for (int r = L.tau(0); r < 33; ++r)
-            EXPECT_EQ(base.jac[static_cast<std::size_t>(i * 33 + r) * 61 + col], 0.0);
+          for (int r = L.tau(0); r < R; ++r) EXPECT_EQ(entry(i, r, col), 0.0);
         }
       }
 }
