@@ -262,9 +262,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     std::vector<BenchRow> rows =
         a->from_csv.empty() ? run_benchmark(w, tasks, c) : read_runs_csv(a->from_csv);
     for (BenchRow& r : rows)
-      if (r.rows == 0)
-        r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
-                 check.rows_per_sample();
+      if (r.rows == 0) r.rows = num_constraint_rows(parse_method(r.method), check);
     std::filesystem::create_directories(a->out);
     write_runs_csv(a->out + "/runs.csv", rows);
     if (c.verify) write_verified_csv(a->out + "/verified.csv", rows);

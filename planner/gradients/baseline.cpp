@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "planner/gradients/pointwise.hpp"
-#include "planner/gradients/stopwatch.hpp"
 #include "planner/gradients/strategies.hpp"
 
 namespace knotspan {
@@ -16,11 +15,7 @@ class Baseline final : public PointwiseConstraints {
     scratch_.resize(p);
   }
 
-  void evaluate(const double* z, double* values, double* jac) override {
-    ++timers.evaluations;
-    evaluate_values_only(z, values);
-    if (!jac) return;
-    ScopedTimer t(timers.gradient_s);
+  void write_jacobian(const double* z, double* jac) override {
     const int m = num_rows(), nz = problem_.num_z();
     std::copy(z, z + nz, z_.begin());
     for (int c = 0; c < nz; ++c) {

@@ -1,8 +1,23 @@
 #include "planner/gradients/constraint_function.hpp"
 
+#include "planner/gradients/per_span.hpp"
+#include "planner/gradients/pointwise.hpp"
+#include "planner/gradients/stopwatch.hpp"
 #include "planner/gradients/strategies.hpp"
 
 namespace knotspan {
+
+void ConstraintFunction::evaluate(const double* z, double* values, double* jacobian) {
+  ++timers.evaluations;
+  {
+    ScopedTimer t(timers.constraint_s);
+    knotspan::evaluate(problem_, limits_, z, eval_);
+    write_values(values);
+  }
+  if (!jacobian) return;
+  ScopedTimer t(timers.gradient_s);
+  write_jacobian(z, jacobian);
+}
 
 std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& p,
                                                              const LimitSet& l) {
@@ -19,6 +34,19 @@ std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const Tra
       return make_analytic(p, l);
   }
   return nullptr;
+}
+
+int num_constraint_rows(Method m, const TrajectoryProblem& p) {
+  switch (m) {
+    case Method::kBaseline:
+    case Method::kSpdup1:
+    case Method::kSpdup2:
+      return PointwiseConstraints::rows_for(p);
+    case Method::kSpdup3:
+    case Method::kAnalytic:
+      return PerSpan::rows_for(p);
+  }
+  return 0;
 }
 
 }  // namespace knotspan

@@ -22,12 +22,13 @@ class ConstraintFunction {
  public:
   virtual ~ConstraintFunction() = default;
   virtual int num_rows() const = 0;
-  // values: num_rows(); jacobian: num_rows() x N_z row-major, or null for values only.
-  virtual void evaluate(const double* z, double* values, double* jacobian) = 0;
+  // values: num_rows(); jacobian: num_rows() x N_z row-major, or null for values only. The same for every
+  // strategy: one full evaluation of z (counted, and timed with the values as constraint time), then the
+  // strategy's Jacobian (timed as gradient time).
+  void evaluate(const double* z, double* values, double* jacobian);
   // For a row of the solver's vector: which sample and which row within the sample it stands for at the last
   // evaluation (used to report the worst constraint).
   virtual void locate(int row, int& sample, int& row_in_sample) const = 0;
-  const Evaluation& last() const { return eval_; }
   ConstraintTimers timers;
 
  protected:
@@ -35,6 +36,10 @@ class ConstraintFunction {
       : problem_(problem), limits_(limits) {
     eval_.resize(problem);
   }
+  // The strategy's num_rows() values from eval_, which holds the evaluation of z.
+  virtual void write_values(double* values) = 0;
+  // The Jacobian at z (num_rows() x N_z, row-major), with eval_ still holding z's evaluation.
+  virtual void write_jacobian(const double* z, double* jacobian) = 0;
   const TrajectoryProblem& problem_;
   const LimitSet& limits_;
   Evaluation eval_;
@@ -42,6 +47,9 @@ class ConstraintFunction {
 
 std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& problem,
                                                              const LimitSet& limits);
+
+// N_con of method m's constraint function over `problem` (its num_rows()), without building one.
+int num_constraint_rows(Method m, const TrajectoryProblem& problem);
 
 // Forward-difference step of the hybrid rule's differences in q, qd, qdd (spdup2, spdup3; scaled by the size
 // of the perturbed value there).

@@ -2,13 +2,9 @@
 
 #include <algorithm>
 
-#include "planner/gradients/stopwatch.hpp"
-
 namespace knotspan {
 
-void PointwiseConstraints::evaluate_values_only(const double* z, double* values) {
-  ScopedTimer t(timers.constraint_s);
-  knotspan::evaluate(problem_, limits_, z, eval_);
+void PointwiseConstraints::write_values(double* values) {
   std::copy(eval_.g.data(), eval_.g.data() + eval_.g.size(), values);
 }
 

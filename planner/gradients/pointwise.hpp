@@ -7,7 +7,8 @@ namespace knotspan {
 
 class PointwiseConstraints : public ConstraintFunction {
  public:
-  int num_rows() const override { return problem_.num_samples() * problem_.rows_per_sample(); }
+  static int rows_for(const TrajectoryProblem& p) { return p.num_samples() * p.rows_per_sample(); }
+  int num_rows() const override { return rows_for(problem_); }
   void locate(int row, int& sample, int& row_in_sample) const override {
     sample = row / problem_.rows_per_sample();
     row_in_sample = row % problem_.rows_per_sample();
@@ -15,8 +16,8 @@ class PointwiseConstraints : public ConstraintFunction {
 
  protected:
   using ConstraintFunction::ConstraintFunction;
-  // Evaluates z into eval_ and copies all rows to `values`.
-  void evaluate_values_only(const double* z, double* values);
+  // Copies all rows of eval_ to `values`.
+  void write_values(double* values) override;
 };
 
 }  // namespace knotspan

@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "planner/gradients/pointwise.hpp"
-#include "planner/gradients/stopwatch.hpp"
 #include "planner/gradients/strategies.hpp"
 
 namespace knotspan {
@@ -18,11 +17,7 @@ class Spdup1 final : public PointwiseConstraints {
     g1_.resize(p.rows_per_sample());
   }
 
-  void evaluate(const double* z, double* values, double* jac) override {
-    ++timers.evaluations;
-    evaluate_values_only(z, values);
-    if (!jac) return;
-    ScopedTimer t(timers.gradient_s);
+  void write_jacobian(const double* z, double* jac) override {
     const int m = num_rows(), nz = problem_.num_z(), R = problem_.rows_per_sample(), n = problem_.dof();
     const int p = problem_.basis().degree();
     const RowLayout& L = problem_.layout();
@@ -48,12 +43,12 @@ class Spdup1 final : public PointwiseConstraints {
     SampleState s;
     SampleValues v;
     for (int j = 0; j < n; ++j) {
-      for (int k = 3; k <= problem_.basis().num_control() - 4; ++k) {
+      for (int k : problem_.mutable_controls()) {
         const int col = problem_.z_index(j, k);
         const double saved = C(k, j);
         const double h = central_step(saved);  // the same step as the baseline's on this z entry
-        for (const double sign : {1.0, -1.0}) {
-          C(k, j) = saved + sign * h;
+        for (const double side : {1.0, -1.0}) {
+          C(k, j) = saved + side * h;
           // The samples of one control point's support are consecutive: one coherent broad-phase sequence.
           broad_.reset(L.n_external, static_cast<int>(problem_.scene().obstacles.size()));
           for (int i = 0; i < problem_.num_samples(); ++i) {
@@ -65,7 +60,7 @@ class Spdup1 final : public PointwiseConstraints {
             // First pass: g(z + h); second: (g(z + h) - g(z - h)) / 2h, in the baseline's operation order.
             auto set = [&](int r) {
               double& d = at(i, r, col);
-              d = sign > 0.0 ? g1_[r] : (d - g1_[r]) / (2.0 * h);
+              d = side > 0.0 ? g1_[r] : (d - g1_[r]) / (2.0 * h);
             };
             for (int r : {L.q(j), L.qd(j), L.qdd(j)}) set(r);
             for (int r = L.tau(0); r < R; ++r) set(r);

@@ -4,7 +4,6 @@
 
 #include "planner/gradients/hybrid_sensitivity.hpp"
 #include "planner/gradients/pointwise.hpp"
-#include "planner/gradients/stopwatch.hpp"
 #include "planner/gradients/strategies.hpp"
 
 namespace knotspan {
@@ -15,11 +14,7 @@ class Spdup2 final : public PointwiseConstraints {
  public:
   Spdup2(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l) {}
 
-  void evaluate(const double* z, double* values, double* jac) override {
-    ++timers.evaluations;
-    evaluate_values_only(z, values);
-    if (!jac) return;
-    ScopedTimer t(timers.gradient_s);
+  void write_jacobian(const double*, double* jac) override {
     const int m = num_rows(), nz = problem_.num_z(), R = problem_.rows_per_sample();
     std::fill(jac, jac + static_cast<std::ptrdiff_t>(m) * nz, 0.0);
     const Families all{true, true, true, true};

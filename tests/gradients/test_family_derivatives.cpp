@@ -1,0 +1,64 @@
+// The strategies over the constraint families' one home: the closed-form kinematic rows are the families'
+// derivatives, every strategy's row count is known without building it, and the shared opening of evaluate()
+// counts and times every call the same way.
+#include <gtest/gtest.h>
+
+#include "gradients/gradient_points.hpp"
+#include "planner/gradients/constraint_function.hpp"
+#include "planner/gradients/hybrid_sensitivity.hpp"
+#include "planner/problem/constraint_families.hpp"
+
+namespace knotspan {
+namespace {
+
+TEST(FamilyDerivatives, KinematicSensitivityIsTheFamilyDerivatives) {
+  TrajectoryProblem p = test::gradient_problem(9, true);
+  const std::vector<double> z = test::GradientPoint{9, true, test::PointKind::kNearLineFast, 11}.z(p);
+  const LimitSet& l = p.solver_limits();
+  const RowLayout& L = p.layout();
+  Evaluation e;
+  evaluate(p, l, z.data(), e);
+  RowSensitivity sens;
+  int nonzero = 0;
+  for (int i = 0; i < p.num_samples(); ++i) {
+    const SampleState& s = e.states[i];
+    kinematic_sensitivity(p, l, s, sens);
+    for (int j = 0; j < L.dof; ++j) {
+      EXPECT_EQ(sens.dq(L.q(j), j), family::position_derivative(l, j, s.q[j]));
+      EXPECT_EQ(sens.dqd(L.qd(j), j), family::velocity_derivative(l, j, s.qd[j]));
+      EXPECT_EQ(sens.dqdd(L.qdd(j), j), family::acceleration_derivative(l, j, s.qdd[j]));
+      nonzero += sens.dqd(L.qd(j), j) != 0.0;
+    }
+  }
+  EXPECT_GT(nonzero, p.num_samples());
+}
+
+TEST(FamilyDerivatives, RowCountIsKnownWithoutBuildingTheStrategy) {
+  TrajectoryProblem p = test::kitchen_problem(0);
+  for (Method m : all_methods())
+    EXPECT_EQ(num_constraint_rows(m, p), make_constraint_function(m, p, p.solver_limits())->num_rows())
+        << method_name(m);
+  EXPECT_EQ(num_constraint_rows(Method::kSpdup2, p), 110 * 33);
+  EXPECT_EQ(num_constraint_rows(Method::kAnalytic, p), 11 * 33);
+}
+
+TEST(FamilyDerivatives, EveryStrategyCountsAndTimesEvaluationsTheSameWay) {
+  TrajectoryProblem p = test::kitchen_problem(0);
+  const std::vector<double> z = test::GradientPoint{0, false, test::PointKind::kNearLine, 5}.z(p);
+  for (Method m : {Method::kSpdup1, Method::kSpdup2, Method::kSpdup3, Method::kAnalytic}) {
+    auto fn = make_constraint_function(m, p, p.solver_limits());
+    std::vector<double> values(fn->num_rows()), again(fn->num_rows()),
+        jac(static_cast<std::size_t>(fn->num_rows()) * p.num_z());
+    fn->evaluate(z.data(), values.data(), nullptr);
+    EXPECT_EQ(fn->timers.evaluations, 1);
+    EXPECT_GT(fn->timers.constraint_s, 0.0);
+    EXPECT_EQ(fn->timers.gradient_s, 0.0);  // values only: no Jacobian time
+    fn->evaluate(z.data(), again.data(), jac.data());
+    EXPECT_EQ(fn->timers.evaluations, 2);
+    EXPECT_GT(fn->timers.gradient_s, 0.0);
+    EXPECT_EQ(values, again) << method_name(m);
+  }
+}
+
+}  // namespace
+}  // namespace knotspan
