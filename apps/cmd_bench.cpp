@@ -291,9 +291,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
                                  : !a->from_csv.empty() ? read_runs_csv(a->from_csv)
                                                         : run_benchmark(w, tasks, c, shard);
     for (BenchRow& r : rows)
-      if (r.rows == 0)
-        r.rows = (r.method == "spdup3" || r.method == "analytic" ? check.num_spans() : check.num_samples()) *
-                 check.rows_per_sample();
+      if (r.rows == 0) r.rows = num_constraint_rows(parse_method(r.method), check);
     std::filesystem::create_directories(a->out);
     const std::string runs_path = a->out + "/" + bench_files::kRuns,
                       summary_path = a->out + "/" + bench_files::kSummary,
