@@ -68,10 +68,7 @@ std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tas
              p.trajectory.duration,
              p.check.max_violation,
              p.check.min_clearance_m,
-             p.stats.solver_rows > 0 ? p.stats.solver_rows
-             : o.solver.method == Method::kSpdup3 || o.solver.method == Method::kAnalytic
-                 ? problem.num_spans() * problem.rows_per_sample()
-                 : problem.num_samples() * problem.rows_per_sample(),
+             p.stats.solver_rows > 0 ? p.stats.solver_rows : num_constraint_rows(o.solver.method, problem),
              -1,
              {},
              j.solver,

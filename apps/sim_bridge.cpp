@@ -83,7 +83,7 @@ SimModel build_sim_model(const World& world, const SimArgs& args) {
   if (!(args.timestep_s > 0.0 && args.timestep_s <= 0.002))
     throw_input_error("", "--timestep", "must be in (0, 0.002] s");
   SimOptions so;
-  so.timestep = args.timestep_s;
+  so.timestep_s = args.timestep_s;
   try {
     return SimModel::build(world, so);
   } catch (const SimError& e) {

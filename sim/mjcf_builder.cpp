@@ -51,8 +51,8 @@ void set_capsule(XMLElement* g, const Eigen::Vector3d& a, const Eigen::Vector3d&
 }
 
 void set_margin(XMLElement* e, const SimOptions& o) {
-  e->SetAttribute("margin", format_number(o.contact_margin).c_str());
-  e->SetAttribute("gap", format_number(o.contact_margin).c_str());
+  e->SetAttribute("margin", format_number(o.contact_margin_m).c_str());
+  e->SetAttribute("gap", format_number(o.contact_margin_m).c_str());
 }
 
 void make_visual_only(XMLElement* body) {
@@ -313,9 +313,9 @@ void add_actuators(XMLElement* root, const RobotModel& robot) {
 std::string build_mjcf(const World& w, const SimOptions& options) {
   const RobotModel& robot = w.robot();
   const Scene& scene = w.scene();
-  if (!(options.timestep > 0.0 && options.timestep <= 2e-3))
-    throw SimError("sim timestep must be in (0, 0.002] s, got " + format_number(options.timestep));
-  if (!(options.contact_margin >= 0.0)) throw SimError("contact margin must not be negative");
+  if (!(options.timestep_s > 0.0 && options.timestep_s <= 2e-3))
+    throw SimError("sim timestep must be in (0, 0.002] s, got " + format_number(options.timestep_s));
+  if (!(options.contact_margin_m >= 0.0)) throw SimError("contact margin must not be negative");
   tinyxml2::XMLDocument doc;
   const std::string imported = import_urdf_as_mjcf(robot.files.urdf);
   if (doc.Parse(imported.c_str()) != tinyxml2::XML_SUCCESS)
@@ -325,7 +325,7 @@ std::string build_mjcf(const World& w, const SimOptions& options) {
   // Bodies without an <inertial> (frames like tool0) must stay massless, as in the planner.
   child(root, "compiler")->SetAttribute("inertiafromgeom", "false");
   XMLElement* option = child(root, "option");
-  option->SetAttribute("timestep", format_number(options.timestep).c_str());
+  option->SetAttribute("timestep", format_number(options.timestep_s).c_str());
   option->SetAttribute("gravity", vec(robot.gravity).c_str());
   option->SetAttribute("integrator", "Euler");
   XMLElement* global = child(child(root, "visual"), "global");

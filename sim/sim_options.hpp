@@ -3,12 +3,12 @@
 namespace knotspan {
 
 struct SimOptions {
-  // Physics step, seconds; the executor runs its controller at this rate. Must be in (0, 2 ms]: the PD gains
+  // Physics step; the executor runs its controller at this rate. Must be in (0, 2 ms]: the PD gains
   // (executor.hpp) and the between-sample checks assume a step well below the planner's sample spacing.
-  double timestep = 1e-3;
-  // Contact margin, metres, used with an equal gap: contacts closer than this are reported (so the verifier
+  double timestep_s = 1e-3;
+  // Contact margin, used with an equal gap: contacts closer than this are reported (so the verifier
   // sees near misses) but produce force only once the shapes really penetrate.
-  double contact_margin = 0.005;
+  double contact_margin_m = 0.005;
   // Size of MuJoCo's offscreen framebuffer; renders larger than this are refused.
   int offscreen_width = 1280;
   int offscreen_height = 720;

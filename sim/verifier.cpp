@@ -29,7 +29,7 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
                                std::max(1, options.csv_stride) +
                            2);
   report_.tcp_speed_limit = robot.tcp_speed_limit;
-  report_.min_contact_distance = model.options().contact_margin;
+  report_.min_contact_distance = model.options().contact_margin_m;
   for (const Body& b : robot.bodies) {
     JointSummary j;
     j.joint = b.joint_name;
@@ -126,7 +126,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   const double joint_err = (r.q_des - r.q).cwiseAbs().maxCoeff();
   report_.max_joint_tracking_error = std::max(report_.max_joint_tracking_error, joint_err);
 
-  double min_dist = sim_.options().contact_margin;
+  double min_dist = sim_.options().contact_margin_m;
   bool penetrating = false;
   for (int c = 0; c < d.ncon; ++c) {
     const mjContact& con = d.contact[c];

@@ -16,6 +16,7 @@ function(knotspan_test_folder folder)
   gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
 endfunction()
 
+knotspan_test_folder(util)
 knotspan_test_folder(geometry)
 knotspan_test_folder(robot mujoco::mujoco)
 knotspan_test_folder(scene)

@@ -24,6 +24,12 @@ constexpr int kMaxRowsPerSample = 4 * kMaxJoints + 2 + kMaxShapes;
 enum class RowFamily { kPosition, kVelocity, kAcceleration, kTorque, kTcpSpeed, kSelfCollision, kCollision };
 RowFamily row_family(const RowLayout& layout, int row);
 const char* family_name(RowFamily f);
+// Families whose rows change with the duration T for a fixed path (speeds ~ 1/T, accelerations ~ 1/T^2,
+// torques through them): a time-optimal plan has one of these binding (solve/time_optimality).
+inline bool depends_on_duration(RowFamily f) {
+  return f == RowFamily::kVelocity || f == RowFamily::kAcceleration || f == RowFamily::kTorque ||
+         f == RowFamily::kTcpSpeed;
+}
 // Which member of its family a row is: the joint of a joint row, the external shape (index into
 // RobotModel::external_shapes) of a clearance row, -1 for the single TCP-speed and self-collision rows.
 int family_member(const RowLayout& layout, int row);

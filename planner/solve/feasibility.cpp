@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "planner/gradients/hybrid_sensitivity.hpp"
+#include "planner/problem/row_layout.hpp"
 
 namespace knotspan {
 
@@ -40,8 +40,9 @@ struct Check {
       const bool clearance = L.is_collision(r);
       double clear = 0.0, required = 0.0;
       if (clearance) {
-        clear = r == L.self() ? v.self.distance : v.external[r - L.self() - 1].distance;
-        required = r == L.self() ? limits.self_min_m : limits.external_min_m[r - L.self() - 1];
+        const int e = family_member(L, r);  // -1: the self-collision row
+        clear = e < 0 ? v.self.distance : v.external[e].distance;
+        required = e < 0 ? limits.self_min_m : limits.external_min_m[e];
         if (!std::isfinite(clear)) continue;  // no pair / no obstacle
       }
       const double excess = clearance ? (required - clear) - kClearanceTolerance : g[r] - kRowTolerance;

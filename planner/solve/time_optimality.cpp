@@ -13,7 +13,8 @@ TimingMargin timing_margin(const TrajectoryProblem& problem, const double* z) {
   TimingMargin m;
   m.value = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < problem.num_samples(); ++i)
-    for (int r = L.qd(0); r <= L.tcp(); ++r) {  // velocity, acceleration, torque, TCP speed
+    for (int r = 0; r < L.rows(); ++r) {
+      if (!depends_on_duration(row_family(L, r))) continue;
       const double g = e.g(r, i);
       if (g > m.value) {
         m.value = g;

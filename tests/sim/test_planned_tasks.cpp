@@ -19,7 +19,6 @@ const Planned& planned_task(int index) {
   static std::map<int, Planned> cache;
   auto it = cache.find(index);
   if (it != cache.end()) return it->second;
-  const auto& k = test::kitchen();
   TrajectoryProblem problem = test::kitchen_problem(index);
   Plan p = plan(problem, PlanOptions{});
   return cache[index] = Planned{p.trajectory, p.success};

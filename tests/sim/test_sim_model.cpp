@@ -199,7 +199,7 @@ TEST(SimModel, UrdfWithoutOrWithContraryMujocoCompilerElementBuildsTheSameModel)
 
 TEST(SimModel, RejectsTimestepAboveTwoMilliseconds) {
   SimOptions o;
-  o.timestep = 5e-3;
+  o.timestep_s = 5e-3;
   EXPECT_THROW(SimModel::build(test::kitchen().world, o), SimError);
 }
 

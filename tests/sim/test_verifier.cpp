@@ -167,7 +167,7 @@ TEST(Verifier, StraightLineThroughTheKitchenIsFlaggedWithTheShapesThatCollide) {
 
 TEST(Verifier, TwoMillisecondStepStillTracksWithinAMillimetre) {
   SimOptions options;
-  options.timestep = 2e-3;
+  options.timestep_s = 2e-3;
   const SimModel sim = SimModel::build(test::kitchen().world, options);
   const VerifyReport r = verify(sim, slow_plan());
   EXPECT_TRUE(r.passed);

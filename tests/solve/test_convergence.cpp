@@ -15,7 +15,6 @@ namespace knotspan {
 namespace {
 
 TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
-  const auto& k = test::kitchen();
   int converged = 0;
   for (int task : {0, 5, 11, 19, 33, 40, 52, 61}) {
     TrajectoryProblem p = test::kitchen_problem(task);
@@ -38,7 +37,6 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
 }
 
 TEST(Convergence, SolverIsNotGivenPositionRowsWhenControlPointsAreBounded) {
-  const auto& k = test::kitchen();
   TrajectoryProblem p = test::kitchen_problem(0);
   auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());
   SqpCallback bounded(*fn, p, true), all(*fn, p, false);

@@ -78,7 +78,6 @@ namespace knotspan {
 namespace {
 
 TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
-  const auto& k = test::kitchen();
   for (int task : {8, 40}) {  // tasks whose first guess collides: RRT and restarts are exercised
     TrajectoryProblem problem = test::kitchen_problem(task);
     for (GuessMode g : {GuessMode::kDefault, GuessMode::kPaper}) {
@@ -95,7 +94,6 @@ TEST(Planner, SameRequestAndSeedGiveBitIdenticalTrajectories) {
 }
 
 TEST(Planner, ParallelAttemptsGiveTheSameResultAsSequentialOnes) {
-  const auto& k = test::kitchen();
   for (int task : {8, 40}) {
     TrajectoryProblem problem = test::kitchen_problem(task);
     for (bool possible : {true, false}) {  // impossible: every attempt runs and the choice is exercised
@@ -124,7 +122,6 @@ TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
   // Far too little time for a hard task from a random (infeasible) guess: the call must return within its
   // budget plus about one Jacobian (an evaluation is never interrupted) and say why it failed. (Default
   // guesses are timed to the limits and may already be feasible.) The bound scales with this build's speed.
-  const auto& k = test::kitchen();
   TrajectoryProblem problem = test::kitchen_problem(8);
   PlanOptions o;
   o.guess = GuessMode::kPaper;
@@ -144,7 +141,6 @@ TEST(Planner, EndsWithinItsTimeLimitWithANamedReason) {
 }
 
 TEST(Planner, NonFiniteInitialGuessNeverReachesTheSolver) {
-  const auto& k = test::kitchen();
   TrajectoryProblem problem = test::kitchen_problem(11);
   std::vector<double> z(problem.num_z(), std::numeric_limits<double>::quiet_NaN());
   z[problem.t_index()] = std::numeric_limits<double>::infinity();

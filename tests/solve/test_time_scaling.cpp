@@ -28,7 +28,6 @@ double dynamic_usage(const TrajectoryProblem& p, const std::vector<double>& z) {
 }
 
 TEST(TimeScaledGuess, UsesTheRequestedShareOfTheBindingLimit) {
-  const auto& k = test::kitchen();
   for (int task : {0, 5, 17, 40}) {
     TrajectoryProblem p = test::kitchen_problem(task);
     for (double T0 : {0.3, 5.0}) {  // far too fast and far too slow
@@ -42,7 +41,6 @@ TEST(TimeScaledGuess, UsesTheRequestedShareOfTheBindingLimit) {
 }
 
 TEST(TimeScaledGuess, RespectsTheDurationBounds) {
-  const auto& k = test::kitchen();
   TrajectoryProblem p = test::kitchen_problem(3);
   const std::vector<double> z = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 0.1);
   EXPECT_DOUBLE_EQ(z[p.t_index()], 0.1);
