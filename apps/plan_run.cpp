@@ -50,8 +50,8 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& a,
                        a.solver.method,
                        provenance,
                        run->label};
-  const std::string json_path = run->out_dir + "/trajectory.json",
-                    csv_path = run->out_dir + "/trajectory.csv";
+  const std::string json_path = run->out_dir + "/" + kTrajectoryJsonFile,
+                    csv_path = run->out_dir + "/" + kTrajectoryCsvFile;
   write_trajectory_json(json_path, rec, &run->plan);
   write_trajectory_csv(csv_path, run->plan.trajectory, rec.joint_names, a.csv_rate_hz);
   run->outputs = {json_path, csv_path};

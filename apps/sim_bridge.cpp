@@ -100,12 +100,13 @@ SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj,
   report.notes = notes;
   std::filesystem::create_directories(out_dir);
   SimOutcome out;
-  out.outputs = {out_dir + "/model.xml", out_dir + "/verify.json", out_dir + "/verify.csv"};
+  const std::string dir = out_dir + "/";
+  out.outputs = {dir + kModelXmlFile, dir + kVerifyJsonFile, dir + kVerifyCsvFile};
   model.write_xml(out.outputs[0]);
   write_verify_json(report, out.outputs[1]);
   write_verify_csv(report, out.outputs[2]);
   if (!args.no_plot) {
-    out.outputs.push_back(out_dir + "/verify.png");
+    out.outputs.push_back(dir + kVerifyPlotFile);
     write_verify_plot(report, out.outputs.back());
   }
   out.passed = report.passed;

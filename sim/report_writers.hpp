@@ -6,6 +6,12 @@
 
 namespace knotspan {
 
+// The file names of a verification in its output folder (written by execute_and_verify and the CLI).
+inline constexpr const char* kModelXmlFile = "model.xml";
+inline constexpr const char* kVerifyJsonFile = "verify.json";
+inline constexpr const char* kVerifyCsvFile = "verify.csv";
+inline constexpr const char* kVerifyPlotFile = "verify.png";
+
 // Summary: pass/fail, violations, per-joint maxima with limits, TCP/contact/tracking maxima, execution info.
 // NaN ratios are written as null. Throws SimError when the file cannot be written.
 void write_verify_json(const VerifyReport& report, const std::string& path);

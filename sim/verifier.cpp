@@ -211,11 +211,11 @@ VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& tr
                                 const VerifyOptions& options, bool write_plot) {
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
-  model.write_xml((dir / "model.xml").string());
+  model.write_xml((dir / kModelXmlFile).string());
   VerifyReport report = verify(model, trajectory, execution, options);
-  write_verify_json(report, (dir / "verify.json").string());
-  write_verify_csv(report, (dir / "verify.csv").string());
-  if (write_plot) write_verify_plot(report, (dir / "verify.png").string());
+  write_verify_json(report, (dir / kVerifyJsonFile).string());
+  write_verify_csv(report, (dir / kVerifyCsvFile).string());
+  if (write_plot) write_verify_plot(report, (dir / kVerifyPlotFile).string());
   return report;
 }
 

@@ -9,6 +9,10 @@
 
 namespace knotspan {
 
+// The file names of a plan in its output folder.
+inline constexpr const char* kTrajectoryJsonFile = "trajectory.json";
+inline constexpr const char* kTrajectoryCsvFile = "trajectory.csv";
+
 struct TrajectoryRecord {
   SplineTrajectory trajectory;
   std::vector<std::string> joint_names;
