@@ -3,6 +3,8 @@
 // and how to plan — everything plan() needs, in one value that the CLI, the benchmark, the Python module and
 // the tests all build (in the spirit of Ruckig's InputParameter). The World is referenced, not owned: it must
 // outlive the request and every problem built from it.
+#include <utility>
+
 #include "planner/request/boundary_state.hpp"
 #include "planner/request/plan_options.hpp"
 #include "planner/request/problem_options.hpp"

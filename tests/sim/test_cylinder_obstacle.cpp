@@ -2,6 +2,7 @@
 // straight-line path of a kitchen task, executed in MuJoCo without contact.
 #include <gtest/gtest.h>
 
+#include "obstacle_avoidance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/solve/planner.hpp"
 #include "sim/sim_model.hpp"
@@ -14,12 +15,7 @@ namespace {
 // The kitchen plus a vertical can where the wrist passes halfway along task 0's straight joint-space line.
 Scene kitchen_with_can(const RobotModel& robot, const Task& task) {
   Scene scene = test::kitchen().scene;
-  const JointVector mid = 0.5 * (task.start.q + task.goal.q);
-  FrameState fs;
-  forward_kinematics(robot, mid.data(), fs);
-  int wrist = 0;
-  while (robot.shapes[wrist].name != "wrist_3") ++wrist;
-  const Capsule c = world_shape(robot, fs, wrist);
+  const Capsule c = test::wrist_halfway(robot, task);
   Obstacle can;
   can.name = "can";
   can.kind = ObstacleKind::kCylinder;
@@ -47,19 +43,7 @@ TEST(CylinderObstacle, PlanGoesAroundTheCanAndPassesMujoco) {
   const auto& k = test::kitchen();
   const Task& task = k.tasks.tasks[0];
   const Scene scene = kitchen_with_can(k.robot, task);
-  // The straight line really hits the can, so the plan has to leave it.
-  const SplineTrajectory line = test::line_spline(task.start.q, task.goal.q, 2.0);
-  ASSERT_LT(test::path_clearance(k.robot, scene, line, 2000).min, -0.01);
-  TrajectoryProblem problem(k.robot, scene, task.start, task.goal, ProblemOptions{});
-  const Plan plan = knotspan::plan(problem, PlanOptions{});
-  ASSERT_TRUE(plan.success) << plan.failure_reason;
-  EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
-  const SimModel sim = SimModel::build(World(k.robot, scene));
-  const VerifyReport r = verify(sim, plan.trajectory);
-  EXPECT_TRUE(r.passed) << (r.violations.empty()
-                                ? ""
-                                : r.violations.front().check + " " + r.violations.front().subject);
-  EXPECT_EQ(r.find(check::kCollision, "scene/can"), nullptr);
+  test::expect_plan_avoids(k.robot, scene, task, "scene/can");
 }
 
 }  // namespace

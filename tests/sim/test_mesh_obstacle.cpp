@@ -7,6 +7,7 @@
 #include <chrono>
 #include <iostream>
 
+#include "obstacle_avoidance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/solve/planner.hpp"
 #include "sim/sim_model.hpp"
@@ -27,12 +28,7 @@ Obstacle as_mesh(const Obstacle& box_obstacle) {
 // The kitchen plus a rotated block (as a mesh) where the wrist passes halfway along task 0's line.
 Scene kitchen_with_block(const RobotModel& robot, const Task& task) {
   Scene scene = test::kitchen().scene;
-  const JointVector mid = 0.5 * (task.start.q + task.goal.q);
-  FrameState fs;
-  forward_kinematics(robot, mid.data(), fs);
-  int wrist = 0;
-  while (robot.shapes[wrist].name != "wrist_3") ++wrist;
-  const Capsule c = world_shape(robot, fs, wrist);
+  const Capsule c = test::wrist_halfway(robot, task);
   Obstacle block;
   block.name = "block";
   block.kind = ObstacleKind::kBox;
@@ -77,18 +73,7 @@ TEST(MeshObstacle, PlanGoesAroundTheBlockAndPassesMujoco) {
   const auto& k = test::kitchen();
   const Task& task = k.tasks.tasks[0];
   const Scene scene = kitchen_with_block(k.robot, task);
-  const SplineTrajectory line = test::line_spline(task.start.q, task.goal.q, 2.0);
-  ASSERT_LT(test::path_clearance(k.robot, scene, line, 2000).min, -0.01);
-  TrajectoryProblem problem(k.robot, scene, task.start, task.goal, ProblemOptions{});
-  const Plan plan = knotspan::plan(problem, PlanOptions{});
-  ASSERT_TRUE(plan.success) << plan.failure_reason;
-  EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
-  const SimModel sim = SimModel::build(World(k.robot, scene));
-  const VerifyReport r = verify(sim, plan.trajectory);
-  EXPECT_TRUE(r.passed) << (r.violations.empty()
-                                ? ""
-                                : r.violations.front().check + " " + r.violations.front().subject);
-  EXPECT_EQ(r.find(check::kCollision, "scene/block"), nullptr);
+  test::expect_plan_avoids(k.robot, scene, task, "scene/block");
 }
 
 double plan_seconds(const Scene& scene, int tasks, int* successes) {

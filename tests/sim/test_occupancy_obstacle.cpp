@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "obstacle_avoidance.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/solve/planner.hpp"
 #include "sim/sim_model.hpp"
@@ -20,12 +21,7 @@ constexpr double kVoxel = 0.03;
 // wrist halfway along task 0's line, in a map frame rotated about a tilted axis.
 Scene kitchen_with_voxel_block(const RobotModel& robot, const Task& task) {
   Scene scene = test::kitchen().scene;
-  const JointVector mid = 0.5 * (task.start.q + task.goal.q);
-  FrameState fs;
-  forward_kinematics(robot, mid.data(), fs);
-  int wrist = 0;
-  while (robot.shapes[wrist].name != "wrist_3") ++wrist;
-  const Capsule c = world_shape(robot, fs, wrist);
+  const Capsule c = test::wrist_halfway(robot, task);
   std::vector<Eigen::Vector3i> voxels;
   for (int x = -2; x < 2; ++x)
     for (int y = -2; y < 2; ++y)
@@ -73,16 +69,8 @@ TEST(OccupancyObstacle, LineHitsTheVoxelsInMujocoAndThePlanGoesAround) {
   const Scene scene = kitchen_with_voxel_block(k.robot, task);
   const SimModel sim = SimModel::build(World(k.robot, scene));
   const SplineTrajectory line = test::line_spline(task.start.q, task.goal.q, 2.0);
-  ASSERT_LT(test::path_clearance(k.robot, scene, line, 2000).min, -0.01);
   EXPECT_NE(verify(sim, line).find(check::kCollision, "scene/block/"), nullptr);
-  TrajectoryProblem problem(k.robot, scene, task.start, task.goal, ProblemOptions{});
-  const Plan plan = knotspan::plan(problem, PlanOptions{});
-  ASSERT_TRUE(plan.success) << plan.failure_reason;
-  EXPECT_GE(test::path_clearance(k.robot, scene, plan.trajectory, 5000).min, 0.0);
-  const VerifyReport r = verify(sim, plan.trajectory);
-  EXPECT_TRUE(r.passed) << (r.violations.empty() ? ""
-                                                 : r.violations.front().check + " " + r.violations.front().subject);
-  EXPECT_EQ(r.find(check::kCollision, "scene/block"), nullptr);
+  test::expect_plan_avoids(k.robot, scene, task, "scene/block");
 }
 
 }  // namespace
