@@ -67,11 +67,13 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
 
 void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ostringstream os;
-  os << "method,task,run,verified,first_violation\n";
+  // One line per executed run in runs.csv's order; the solver column tells apart the runs of a
+  // --solver slsqp,sqp comparison (same method, task and run).
+  os << "method,task,run,verified,first_violation,solver\n";
   for (const BenchRow& r : rows)
     if (r.verified >= 0)
-      os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation
-         << "\n";
+      os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation << ","
+         << r.solver << "\n";
   write_file_atomically(path, os.str());
 }
 

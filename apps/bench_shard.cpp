@@ -99,7 +99,8 @@ void attach_verified(const std::string& path, std::vector<BenchRow>& rows) {
     for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
     while (next < rows.size() && !rows[next].success) ++next;  // only successful plans were executed
     if (c.size() < 4 || next == rows.size() || c[0] != rows[next].method ||
-        c[1] != std::to_string(rows[next].task) || c[2] != std::to_string(rows[next].run))
+        c[1] != std::to_string(rows[next].task) || c[2] != std::to_string(rows[next].run) ||
+        (c.size() > 5 && c[5] != rows[next].solver))
       throw_input_error(path, "line " + std::to_string(n),
                         "does not match the next successful run of runs.csv");
     rows[next].verified = c[3] == "1" ? 1 : 0;

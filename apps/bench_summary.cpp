@@ -117,18 +117,22 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "
        << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
-  if (c.plan.solver.plain)
-    os << "- solver: one SLSQP (NLopt) call per run, stopped by NLopt's own ftol/xtol tests; N_con is every "
-          "row\n";
-  else
-    os << "- solver: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
-          "iterations; "
-          "acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver clearance); N_con "
-          "is "
-          "what SLSQP sees (position rows are left to the control-point bounds)\n";
-  os << "- sqp (where selected): knotspan's structured SQP (Goldfarb–Idnani QP warm-started from the last "
-        "active set, damped BFGS, l1 merit, KKT stopping test on the same acceptance tolerances); the QP "
-        "share is timed inside it (SLSQP's QP is not separable from NLopt and stays in \"the rest\")\n";
+  const auto runs = [&](const char* name) {
+    return std::find(c.solvers.begin(), c.solvers.end(), name) != c.solvers.end();
+  };
+  if (runs("slsqp") && c.plan.solver.plain)
+    os << "- solver slsqp: one SLSQP (NLopt) call per run, stopped by NLopt's own ftol/xtol tests; N_con is "
+          "every row\n";
+  else if (runs("slsqp"))
+    os << "- solver slsqp: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
+          "iterations; acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver "
+          "clearance); N_con is what SLSQP sees (position rows are left to the control-point bounds)\n";
+  if (runs("sqp"))
+    os << "- solver sqp: knotspan's structured SQP (Goldfarb–Idnani QP warm-started from the last active set, "
+          "partitioned damped BFGS, l1 merit, KKT stopping test on the same acceptance tolerances; a plan whose "
+          "clearance anywhere is under a third of the solver clearance margin is re-solved once with the margin "
+          "raised); the QP share is timed inside it (SLSQP's QP is not separable from NLopt and stays in \"the "
+          "rest\")\n";
   os << "\n| | ";
   for (const std::string& m : labels) os << m << " | ";
   os << "\n|---|";

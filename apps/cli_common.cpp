@@ -233,7 +233,9 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
       "--plain", options.solver.plain,
       "with --guess paper: one plain SLSQP call as the paper ran it (no restarts, re-timing, candidate "
       "choice or re-solves; every row; control points unbounded)");
-  app.add_option("--solver", solver, "SQP solver: slsqp (NLopt) or sqp (knotspan's structured SQP)")
+  app.add_option("--solver", solver,
+                 "SQP solver: slsqp (NLopt), sqp (knotspan's structured SQP) or auto (sqp with --guess default, "
+                 "slsqp with --guess paper)")
       ->capture_default_str();
 }
 

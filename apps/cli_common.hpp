@@ -64,7 +64,7 @@ struct SolverArgs {
   PlanOptions options;
   std::string method = "spdup3";
   std::string guess = "default";
-  std::string solver = "slsqp";
+  std::string solver = "auto";
   void add(CLI::App& app, bool with_guess);
   PlanOptions resolve() const;  // parses method and guess names
 };

@@ -171,7 +171,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     ModelArgs models;
     std::string tasks_file = default_path("scenes/kitchen_tasks.yaml");
     std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "all", guess = "paper",
-                out = "renders/bench", solvers = "slsqp";
+                out = "renders/bench", solvers = "auto";
     int runs = 3, threads = 1;
     std::uint64_t seed = 1;
     ProblemArgs problem;
@@ -187,7 +187,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--tasks-file", a->tasks_file, "task YAML")->capture_default_str();
   cmd->add_option("--methods", a->methods, "comma-separated strategies")->capture_default_str();
   cmd->add_option("--solver", a->solvers,
-                  "slsqp, sqp, or both comma-separated (run back to back on the same tasks and seeds)")
+                  "slsqp, sqp, or both comma-separated (run back to back on the same tasks and seeds); auto: sqp "
+                  "with --guess default, slsqp with --guess paper")
       ->capture_default_str();
   cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12, or all (every task of the file)")
       ->capture_default_str();
@@ -246,9 +247,11 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     BenchConfig c;
     std::stringstream ss(a->methods);
     for (std::string m; std::getline(ss, m, ',');) c.methods.push_back(method_name(parse_method(m)));
+    c.guess = parse_guess(a->guess);
     c.solvers.clear();
     std::stringstream sv(a->solvers);
-    for (std::string s; std::getline(sv, s, ',');) c.solvers.push_back(solver_name(parse_solver(s)));
+    for (std::string s; std::getline(sv, s, ',');)
+      c.solvers.push_back(solver_name(resolved_solver(parse_solver(s), c.guess)));
     if (c.solvers.empty()) throw_input_error("", "--solver", "names no solver");
     const int n_tasks = static_cast<int>(tasks.tasks.size());
     c.tasks = parse_index_list(a->tasks == "all" ? "0-" + std::to_string(n_tasks - 1) : a->tasks, n_tasks,
@@ -259,7 +262,6 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     c.runs = a->runs;
     c.seed = a->seed;
     c.threads = a->threads;
-    c.guess = parse_guess(a->guess);
     if (a->solver.options.solver.plain && c.guess != GuessMode::kPaper)
       throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
     c.problem = a->problem.resolve();

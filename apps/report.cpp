@@ -17,6 +17,7 @@ nlohmann::json plan_json(const Plan& p) {
           {"solver_s", p.stats.solver_s},
           {"n_eval", p.stats.n_eval},
           {"attempts", p.stats.attempts},
+          {"solver", p.stats.solver},
           {"solver_status", p.stats.solver_status},
           {"max_violation", p.check.max_violation},
           {"min_clearance_m", p.check.min_clearance_m},

@@ -68,7 +68,8 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
   j["scene"] = file_json(r.models.scene);
   j["task"] = r.task_name;
   if (plan) {
-    j["solver"] = {{"status", plan->stats.solver_status},      {"n_eval", plan->stats.n_eval},
+    j["solver"] = {{"name", plan->stats.solver},
+                   {"status", plan->stats.solver_status},      {"n_eval", plan->stats.n_eval},
                    {"attempts", plan->stats.attempts},         {"compute_s", plan->stats.compute_s},
                    {"constraint_s", plan->stats.constraint_s}, {"gradient_s", plan->stats.gradient_s},
                    {"solver_s", plan->stats.solver_s}};

@@ -38,13 +38,27 @@ GuessMode parse_guess(const std::string& name) {
 }
 
 Solver parse_solver(const std::string& name) {
+  if (name == "auto") return Solver::kAuto;
   if (name == "slsqp") return Solver::kSlsqp;
   if (name == "sqp") return Solver::kSqp;
-  throw_input_error("", "solver", "unknown solver '" + name + "' (slsqp or sqp)");
+  throw_input_error("", "solver", "unknown solver '" + name + "' (auto, slsqp or sqp)");
 }
 
 const char* solver_name(Solver s) {
-  return s == Solver::kSqp ? "sqp" : "slsqp";
+  switch (s) {
+    case Solver::kAuto:
+      return "auto";
+    case Solver::kSlsqp:
+      return "slsqp";
+    case Solver::kSqp:
+      return "sqp";
+  }
+  return "?";
+}
+
+Solver resolved_solver(Solver s, GuessMode guess) {
+  if (s != Solver::kAuto) return s;
+  return guess == GuessMode::kPaper ? Solver::kSlsqp : Solver::kSqp;
 }
 
 }  // namespace knotspan

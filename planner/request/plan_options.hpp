@@ -19,14 +19,18 @@ enum class GuessMode { kPaper, kDefault };
 GuessMode parse_guess(const std::string& name);
 
 // Which SQP solves the NLP: NLopt's SLSQP (with knotspan's restart rounds and candidate choice) or knotspan's
-// own structured SQP (planner/sqp, driven by planner/solve/sqp_driver.cpp).
-enum class Solver { kSlsqp, kSqp };
-Solver parse_solver(const std::string& name);  // throws InputError naming the value
+// own structured SQP (planner/sqp, driven by planner/solve/sqp_driver.cpp). kAuto: sqp in the default mode,
+// SLSQP with the paper's random guesses (the paper's solver for the paper's protocol; the sqp is as good or
+// better on every axis of the default mode's benchmark, docs/bench/sqp, and worse on random guesses).
+enum class Solver { kAuto, kSlsqp, kSqp };
+Solver parse_solver(const std::string& name);  // "auto", "slsqp", "sqp"; throws InputError naming the value
 const char* solver_name(Solver s);
+// The solver kAuto stands for with this guess mode (kSlsqp and kSqp stand for themselves).
+Solver resolved_solver(Solver s, GuessMode guess);
 
 struct SolverOptions {
   Method method = Method::kSpdup3;
-  Solver solver = Solver::kSlsqp;
+  Solver solver = Solver::kAuto;  // plan()/replan() resolve it by the guess mode (resolved_solver)
   int max_evaluations = 400;   // NLopt maxeval: SQP iterations including line-search points
   double time_limit_s = 20.0;  // per solve
   double ftol_rel = 1e-6;

@@ -52,6 +52,16 @@ struct DriverPolicy {
   // The limit scale is never tightened below this (half the true limits is no longer the same problem).
   double refine_min_limit_scale = 0.5;
 
+  // --- Between-sample clearance of sqp plans (sqp_driver.cpp) ---
+
+  // The sqp converges with many sample rows at the solver margin at once, and a link sweeping past an edge
+  // between two of them can then dip to within a tracking error of it (bookshelf, ur10e: 0.04 mm between
+  // samples kept 1.5 mm, and MuJoCo reported the touch). An sqp plan whose clearance anywhere (10x
+  // re-sampled) is below this share of the solver clearance margin is re-solved once from where it ended,
+  // the margin raised by refine_miss_factor x the shortfall + refine_clearance_extra_m; the re-solve
+  // replaces it only if it passes and keeps more clearance. SLSQP plans are left as they are.
+  double sqp_min_clearance_share = 1.0 / 3.0;
+
   // --- Binding re-timing (refinement.cpp) ---
 
   // Re-timings of a successful plan whose duration-dependent rows are all slack (each solves on from there).

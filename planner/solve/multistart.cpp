@@ -28,12 +28,10 @@ std::uint64_t attempt_seed(std::uint64_t seed, int attempt) {
   return x ^ (x >> 31);
 }
 
-}  // namespace
-
-Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
+// plan() with the solver resolved.
+Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const DriverPolicy& policy = kDriverPolicy;
-  PlanOptions options = given;
   // Each attempt may use what is left of the overall budget, so no request outlives its time limit.
   auto budget = [&] {
     SolverOptions s = options.solver;
@@ -99,6 +97,32 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
     for (Plan& next : batch) choice.offer(std::move(next));
   }
   return choice.take(seconds_since(t0));
+}
+
+}  // namespace
+
+Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanOptions options = given;
+  options.solver.solver = resolved_solver(given.solver.solver, given.guess);
+  Plan p = plan_with(problem, options);
+  // `auto` in the default mode is the sqp, and SLSQP where the sqp's attempts all fail (its restarts and
+  // re-timing recover some problems the sqp does not: kitchen task 11 with the gripper, where the sqp's
+  // samples straddle a box edge the small finger dips past between them). Said in the notes; an explicit
+  // --solver is obeyed as given.
+  if (p.success || given.solver.solver != Solver::kAuto || options.solver.solver != Solver::kSqp) return p;
+  PlanOptions slsqp = options;
+  slsqp.solver.solver = Solver::kSlsqp;
+  slsqp.time_limit_s = given.time_limit_s - seconds_since(t0);
+  if (slsqp.time_limit_s <= 0.0 || (given.solver.cancel && given.solver.cancel->load())) return p;
+  Plan q = plan_with(problem, slsqp);
+  add_earlier_work(q.stats, p.stats);
+  q.stats.attempts += p.stats.attempts;
+  q.stats.sqp_iterations += p.stats.sqp_iterations;
+  q.stats.qp_iterations += p.stats.qp_iterations;
+  set_wall_time(q.stats, seconds_since(t0));
+  q.notes.push_back("solver auto: sqp found no plan (" + p.failure_reason + "); planned with slsqp");
+  return q;
 }
 
 }  // namespace knotspan

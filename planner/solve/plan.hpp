@@ -28,7 +28,8 @@ struct PlanStats {
   int qp_iterations = 0;      // sqp only: active-set changes over all QPs
   int attempts = 0;
   int solver_rows = 0;        // rows SLSQP was given in the last round (of the function's num_rows()); sqp: mean rows of its QPs
-  std::string solver_status;  // NLopt's last result
+  std::string solver;         // the solver of the last solve: "slsqp" or "sqp" (what kAuto stood for)
+  std::string solver_status;  // its last result (NLopt's, or the sqp's named outcome)
 };
 
 struct Plan {

@@ -21,6 +21,7 @@ void add_solve(PlanStats& total, const PlanStats& other) {
   total.sqp_iterations += other.sqp_iterations;
   total.qp_iterations += other.qp_iterations;
   total.attempts += other.attempts;
+  total.solver = other.solver;
   total.solver_status = other.solver_status;
   total.solver_rows = std::max(total.solver_rows, other.solver_rows);
 }

@@ -159,6 +159,7 @@ bool retime_stuck(const TrajectoryProblem& problem, const SolverOptions& o, cons
 void run_rounds(const TrajectoryProblem& problem, const SolverOptions& o, const DriverPolicy& policy,
                 const SolverBounds& bounds, ConstraintFunction& fn, SqpCallback& cb,
                 std::chrono::steady_clock::time_point t0, std::vector<double>& z, PlanStats& stats) {
+  stats.solver = solver_name(Solver::kSlsqp);
   stats.solver_status = "MAXTIME_REACHED";  // unless a round runs
   RoundProgress progress;
   for (int round = 0; round < policy.max_rounds; ++round) {
@@ -190,7 +191,8 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
   const auto t0 = std::chrono::steady_clock::now();
   const DriverPolicy& policy = kDriverPolicy;
   SolveOutcome out;
-  if (o.solver == Solver::kSqp) {  // its own loop; none of the SLSQP rounds
+  // kAuto here (solve() called directly, no guess mode): the default mode's solver.
+  if (resolved_solver(o.solver, GuessMode::kDefault) == Solver::kSqp) {  // its own loop; none of the SLSQP rounds
     out.end = solve_with_sqp(problem, o, std::move(z));
     return out;
   }

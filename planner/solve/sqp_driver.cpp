@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 
+#include "planner/solve/driver_policy.hpp"
+#include "planner/solve/elapsed.hpp"
 #include "planner/solve/plan_stats.hpp"
+#include "planner/solve/refinement.hpp"
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/solve/time_optimality.hpp"
 #include "planner/sqp/sqp_solver.hpp"
@@ -11,8 +15,12 @@
 
 namespace knotspan {
 
-Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
-                    const sqp::SqpWarmStart* warm) {
+namespace {
+
+// One SQP solve of `problem`, judged against `judge`'s true limits (the same problem unless re-solving
+// against a raised margin).
+Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge, const SolverOptions& o,
+                std::vector<double> z0, const sqp::SqpWarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
   KnotspanNlp nlp(problem, o);
   Eigen::VectorXd z = Eigen::Map<const Eigen::VectorXd>(z0.data(), static_cast<Eigen::Index>(z0.size()));
@@ -24,15 +32,16 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
 
   Plan plan;
   plan.z.assign(r.z.data(), r.z.data() + r.z.size());
-  plan.trajectory = problem.trajectory(plan.z.data());
-  plan.check = check_feasibility(problem, plan.trajectory);
+  plan.trajectory = judge.trajectory(plan.z.data());
+  plan.check = check_feasibility(judge, plan.trajectory);
   plan.success = plan.check.success;
   plan.success_loose = plan.check.success_loose;
+  plan.stats.solver = solver_name(Solver::kSqp);
   plan.stats.solver_status = sqp::sqp_status_name(r.status);
   if (!plan.success) describe_failure(plan);
-  plan.timing = timing_margin(problem, plan.z.data());
+  plan.timing = timing_margin(judge, plan.z.data());
   plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(r.warm);
-  plan.notes = problem.notes();
+  plan.notes = judge.notes();
   plan.stats.n_eval = nlp.timers().evaluations;
   plan.stats.constraint_s = nlp.timers().constraint_s;
   plan.stats.gradient_s = nlp.timers().gradient_s;
@@ -43,8 +52,47 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
   // The rows the QPs held on average (the ε-active set), not every sample's rows.
   plan.stats.solver_rows =
       r.stats.iterations > 0 ? static_cast<int>(std::lround(double(r.stats.qp_rows) / r.stats.iterations)) : 0;
-  set_wall_time(plan.stats, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  set_wall_time(plan.stats, seconds_since(t0));
   return plan;
+}
+
+// Clearance beyond the required one, anywhere on the plan (planning samples and the 10x re-sampling).
+double clearance_excess(const TrajectoryProblem& problem, const Plan& p) {
+  return p.check.min_clearance_m - problem.options().safety_margin_m;
+}
+
+}  // namespace
+
+Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
+                    const sqp::SqpWarmStart* warm) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const DriverPolicy& policy = kDriverPolicy;
+  Plan p = solve_once(problem, problem, o, std::move(z0), warm);
+  const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;
+  const double excess = clearance_excess(problem, p);
+  if (!p.success || !(excess < floor)) return p;
+  ProblemOptions tight = problem.options();
+  tight.solver_clearance_margin_m +=
+      policy.refine_miss_factor * (floor - excess) + policy.refine_clearance_extra_m;
+  // The re-solve may in turn miss a limit slightly between samples (the path moved): repaired as
+  // refinement.cpp repairs any solve, on top of the raised margin.
+  Plan last = p;
+  for (int round = 0; round <= policy.refinement_rounds; ++round) {
+    SolverOptions remaining = o;
+    remaining.time_limit_s = o.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s <= 0.0 || (o.cancel && o.cancel->load())) break;
+    const TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
+    Plan q = solve_once(tighter, problem, remaining, last.z, last.sqp_warm.get());
+    add_earlier_work(q.stats, last.stats);
+    last = std::move(q);
+    if (last.success) break;
+    const std::optional<ProblemOptions> next = tightened_options(tight, last.check.worst, policy);
+    if (!next) break;
+    tight = *next;
+  }
+  if (last.success && clearance_excess(problem, last) > excess) return last;
+  p.stats = last.stats;  // all the work done
+  return p;
 }
 
 }  // namespace knotspan

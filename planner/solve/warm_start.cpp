@@ -46,9 +46,10 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
       compatible ? problem.z_from(previous) : straight_line_guess(problem, duration_estimate(problem));
   if (compatible) blend_to_new_ends(problem, previous, z);
   // The SQP also carries over its quasi-Newton model and active set (same z layout: same K and dof).
-  Plan p = options.solver.solver == Solver::kSqp
-               ? solve_with_sqp(problem, options.solver, z, compatible ? warm : nullptr)
-               : solve_refined(problem, options.solver, z);
+  SolverOptions solver = options.solver;
+  solver.solver = resolved_solver(solver.solver, options.guess);
+  Plan p = solver.solver == Solver::kSqp ? solve_with_sqp(problem, solver, z, compatible ? warm : nullptr)
+                                         : solve_refined(problem, solver, z);
   if (p.success) return p;
   Plan fallback = plan(problem, options);
   add_failed_warm_start(fallback.stats, p.stats, seconds_since(t0));

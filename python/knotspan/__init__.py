@@ -3,10 +3,12 @@
 The compiled part lives in knotspan._knotspan; this file adds the helpers that need no C++.
 """
 from ._knotspan import (ExecutionOptions, InputError, Plan, ProblemOptions, Robot, Scene, SimError, SimOptions,
-                        Verdict, VerifyOptions, data_path, load_tasks, plan, render, replan, verify)
+                        Verdict, VerifyOptions, data_path, load_tasks, plan, render, replan, resolved_solver,
+                        verify)
 
 __all__ = ["InputError", "SimError", "Robot", "Scene", "Plan", "Verdict", "ProblemOptions", "VerifyOptions",
-           "SimOptions", "ExecutionOptions", "plan", "replan", "verify", "render", "load_tasks", "data_path",
+           "SimOptions", "ExecutionOptions", "plan", "replan", "resolved_solver", "verify", "render", "load_tasks",
+           "data_path",
            "shipped_robot", "shipped_scene", "robot_for"]
 
 

@@ -204,6 +204,8 @@ class Verdict:
 
 def data_path(relative: str = "") -> str: ...
 def load_tasks(path: str, robot: Robot) -> list[dict[str, Any]]: ...
+def resolved_solver(solver: str, guess: str) -> str:
+    """'auto' is 'sqp' with guess 'default' and 'slsqp' with guess 'paper'."""
 def plan(
     robot: Robot,
     scene: Scene,
@@ -215,7 +217,7 @@ def plan(
     goal_qd: Optional[ArrayLike] = None,
     goal_qdd: Optional[ArrayLike] = None,
     method: str = "spdup3",
-    solver: str = "slsqp",
+    solver: str = "auto",
     guess: str = "default",
     seed: int = 1,
     time_limit: float = 60.0,
@@ -235,7 +237,7 @@ def replan(
     goal_qd: Optional[ArrayLike] = None,
     goal_qdd: Optional[ArrayLike] = None,
     method: str = "spdup3",
-    solver: str = "slsqp",
+    solver: str = "auto",
     guess: str = "default",
     seed: int = 1,
     time_limit: float = 60.0,

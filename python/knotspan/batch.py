@@ -53,7 +53,7 @@ class Problem:
     goal_qd: Optional[Sequence[float]] = None
     goal_qdd: Optional[Sequence[float]] = None
     method: str = "spdup3"
-    solver: str = "slsqp"
+    solver: str = "auto"  # sqp with guess "default", slsqp with "paper" (the row names the one used)
     guess: str = "default"
     seed: int = 1
     time_limit: float = 60.0
@@ -73,7 +73,7 @@ class Problem:
 
 def problems_from_tasks(tasks_file: str = "", *, scene: str = "", robot: tuple = ("", "", ""),
                         tasks: Optional[Sequence[int]] = None, runs: int = 1, seed: int = 1,
-                        methods: Sequence[str] = ("spdup3",), solvers: Sequence[str] = ("slsqp",),
+                        methods: Sequence[str] = ("spdup3",), solvers: Sequence[str] = ("auto",),
                         guess: str = "default", time_limit: float = 60.0, restarts: int = 8,
                         problem: Optional[_k.ProblemOptions] = None) -> list[Problem]:
     """The problems of `knotspan bench` on a task file, in its row order (solver, method, task, run) and with
@@ -118,7 +118,8 @@ def _load_models(p: Problem):
 
 def _label(index: int, p: Problem) -> dict:
     row: dict[str, Any] = dict.fromkeys(COLUMNS)
-    row.update(method=p.method, task=p.task, run=p.run, seed=p.seed, solver=p.solver, index=index, error="")
+    row.update(method=p.method, task=p.task, run=p.run, seed=p.seed, solver=_k.resolved_solver(p.solver, p.guess),
+               index=index, error="")
     return row
 
 

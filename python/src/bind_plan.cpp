@@ -136,6 +136,7 @@ py::dict stats_dict(const PlanStats& s) {
   d["qp_iterations"] = s.qp_iterations;
   d["attempts"] = s.attempts;
   d["solver_rows"] = s.solver_rows;
+  d["solver"] = s.solver;
   d["solver_status"] = s.solver_status;
   return d;
 }
@@ -180,6 +181,15 @@ void bind_plan(py::module_& m) {
       });
 
   m.def(
+      "resolved_solver",
+      [](const std::string& solver, const std::string& guess) {
+        return std::string(solver_name(resolved_solver(parse_solver(solver), parse_guess(guess))));
+      },
+      py::arg("solver"), py::arg("guess"),
+      "The solver plan() uses for these option values: 'auto' is 'sqp' with guess 'default' and 'slsqp' with "
+      "guess 'paper'.");
+
+  m.def(
       "plan",
       [](const RobotModel& robot, const Scene& scene, InArray start, InArray goal,
          std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
@@ -194,7 +204,7 @@ void bind_plan(py::module_& m) {
       },
       py::arg("robot"), py::arg("scene"), py::arg("start"), py::arg("goal"), py::kw_only(),
       py::arg("start_qd") = py::none(), py::arg("start_qdd") = py::none(), py::arg("goal_qd") = py::none(),
-      py::arg("goal_qdd") = py::none(), py::arg("method") = "spdup3", py::arg("solver") = "slsqp",
+      py::arg("goal_qdd") = py::none(), py::arg("method") = "spdup3", py::arg("solver") = "auto",
       py::arg("guess") = "default", py::arg("seed") = 1, py::arg("time_limit") = PlanOptions{}.time_limit_s,
       py::arg("restarts") = PlanOptions{}.restarts, py::arg("attempt_threads") = 1,
       py::arg("problem") = ProblemOptions{},
@@ -217,7 +227,7 @@ void bind_plan(py::module_& m) {
       py::arg("robot"), py::arg("scene"), py::arg("previous"), py::arg("start"), py::arg("goal"),
       py::kw_only(), py::arg("start_qd") = py::none(), py::arg("start_qdd") = py::none(),
       py::arg("goal_qd") = py::none(), py::arg("goal_qdd") = py::none(), py::arg("method") = "spdup3",
-      py::arg("solver") = "slsqp", py::arg("guess") = "default", py::arg("seed") = 1,
+      py::arg("solver") = "auto", py::arg("guess") = "default", py::arg("seed") = 1,
       py::arg("time_limit") = PlanOptions{}.time_limit_s, py::arg("restarts") = PlanOptions{}.restarts,
       py::arg("attempt_threads") = 1, py::arg("problem") = ProblemOptions{},
       "Warm start (C++ replan()): solves from `previous` carried over to the new start and goal; plan() with "

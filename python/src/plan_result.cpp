@@ -52,6 +52,7 @@ void read_verdict(const nlohmann::json& j, PlanResult& r) {
   if (j.contains("solver") && j["solver"].is_object()) {
     const nlohmann::json& s = j["solver"];
     PlanStats& st = r.plan.stats;
+    st.solver = s.value("name", std::string());
     st.solver_status = s.value("status", std::string());
     st.n_eval = s.value("n_eval", 0L);
     st.attempts = s.value("attempts", 0);

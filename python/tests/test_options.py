@@ -206,8 +206,9 @@ def test_replan_meets_the_new_goal_and_verifies(robot, scene, task0, plan0):
 def test_replan_from_json_equals_replan_from_the_plan(robot, scene, task0, plan0):
     # With SLSQP the warm start is the trajectory alone, so one read back from trajectory.json is the same.
     goal = moved_goal(task0)
-    a = knotspan.replan(robot, scene, plan0, task0["start"]["q"], goal)
-    b = knotspan.replan(robot, scene, knotspan.Plan.from_json(plan0.to_json()), task0["start"]["q"], goal)
+    a = knotspan.replan(robot, scene, plan0, task0["start"]["q"], goal, solver="slsqp")
+    b = knotspan.replan(robot, scene, knotspan.Plan.from_json(plan0.to_json()), task0["start"]["q"], goal,
+                        solver="slsqp")
     assert a.duration == b.duration
     for x, y in zip(a.sample(50.0), b.sample(50.0)):
         np.testing.assert_array_equal(x, y)

@@ -19,7 +19,9 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
   for (int task : {0, 5, 11, 19, 33, 40, 52, 61}) {
     TrajectoryProblem p = test::kitchen_problem(task);
     const std::vector<double> z0 = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 120.0);
-    const Plan plan = solve(p, SolverOptions{}, z0);
+    SolverOptions slsqp;  // knotspan's test around SLSQP (the sqp's KKT test: test_sqp_plan.cpp)
+    slsqp.solver = Solver::kSlsqp;
+    const Plan plan = solve(p, slsqp, z0);
     if (plan.stats.solver_status != "CONVERGED") continue;
     ++converged;
     auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());

@@ -18,20 +18,24 @@ TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
   const Task& task = k.tasks.tasks[GetParam()];
   TrajectoryProblem problem(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
   std::vector<double> durations;
-  for (Method m : all_methods()) {
-    PlanOptions o;
-    o.solver.method = m;
-    o.seed = 42;
-    Plan p = plan(problem, o);
-    ASSERT_TRUE(p.success) << method_name(m) << ": " << p.failure_reason;
-    EXPECT_TRUE(p.success_loose) << method_name(m);
-    EXPECT_GE(p.check.min_clearance_m, -kClearanceTolerance) << method_name(m);
-    EXPECT_LE(p.check.max_violation, kRowTolerance) << method_name(m);
-    EXPECT_GT(p.stats.n_eval, 5) << method_name(m);
-    durations.push_back(p.trajectory.duration);
-    std::printf("task %d %-8s T = %.4f s, N_eval %ld, %.3f s\n", GetParam(), method_name(m),
-                p.trajectory.duration, p.stats.n_eval, p.stats.compute_s);
-  }
+  for (Solver s : {Solver::kSlsqp, Solver::kSqp})
+    for (Method m : all_methods()) {
+      PlanOptions o;
+      o.solver.method = m;
+      o.solver.solver = s;
+      o.seed = 42;
+      Plan p = plan(problem, o);
+      const std::string what = std::string(solver_name(s)) + " " + method_name(m);
+      ASSERT_TRUE(p.success) << what << ": " << p.failure_reason;
+      EXPECT_EQ(p.stats.solver, solver_name(s)) << what;
+      EXPECT_TRUE(p.success_loose) << what;
+      EXPECT_GE(p.check.min_clearance_m, -kClearanceTolerance) << what;
+      EXPECT_LE(p.check.max_violation, kRowTolerance) << what;
+      EXPECT_GT(p.stats.n_eval, 5) << what;
+      durations.push_back(p.trajectory.duration);
+      std::printf("task %d %-5s %-8s T = %.4f s, N_eval %ld, %.3f s\n", GetParam(), solver_name(s),
+                  method_name(m), p.trajectory.duration, p.stats.n_eval, p.stats.compute_s);
+    }
   const double lo = *std::min_element(durations.begin(), durations.end());
   const double hi = *std::max_element(durations.begin(), durations.end());
   EXPECT_LE(hi / lo, 1.05) << "durations differ by more than 5%";
@@ -59,6 +63,7 @@ TEST(Planner, WarmStartFromANearbySolutionNeedsFewerEvaluations) {
   const Task& task = k.tasks.tasks[11];
   TrajectoryProblem first(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
   PlanOptions o;
+  o.solver.solver = Solver::kSlsqp;  // the sqp's warm start: test_sqp_plan.cpp
   Plan p0 = plan(first, o);
   ASSERT_TRUE(p0.success);
   BoundaryState goal = task.goal;
@@ -109,10 +114,15 @@ TEST(Planner, ParallelAttemptsGiveTheSameResultAsSequentialOnes) {
       EXPECT_EQ(sequential.z, parallel.z) << "task " << task << (possible ? "" : " (impossible)");
       EXPECT_EQ(sequential.success, parallel.success);
       EXPECT_EQ(sequential.success, possible);
+      EXPECT_EQ(sequential.stats.solver, possible ? "sqp" : "slsqp");
       if (!possible) {
+        // solver auto: the sqp's 9 attempts, then SLSQP's 9, said in the notes.
         EXPECT_FALSE(sequential.success);
-        EXPECT_EQ(sequential.stats.attempts, 9);
-        EXPECT_EQ(parallel.stats.attempts, 9);
+        EXPECT_EQ(sequential.stats.attempts, 18);
+        EXPECT_EQ(parallel.stats.attempts, 18);
+        ASSERT_FALSE(sequential.notes.empty());
+        EXPECT_EQ(sequential.notes.back().rfind("solver auto: sqp found no plan (", 0), 0u)
+            << sequential.notes.back();
       }
     }
   }
@@ -144,9 +154,13 @@ TEST(Planner, NonFiniteInitialGuessNeverReachesTheSolver) {
   TrajectoryProblem problem = test::kitchen_problem(11);
   std::vector<double> z(problem.num_z(), std::numeric_limits<double>::quiet_NaN());
   z[problem.t_index()] = std::numeric_limits<double>::infinity();
-  Plan p = solve(problem, SolverOptions{}, z);
-  EXPECT_TRUE(p.check.finite);
-  for (double v : p.z) EXPECT_TRUE(std::isfinite(v));
+  for (Solver s : {Solver::kSlsqp, Solver::kSqp}) {
+    SolverOptions o;
+    o.solver = s;
+    Plan p = solve(problem, o, z);
+    EXPECT_TRUE(p.check.finite) << solver_name(s);
+    for (double v : p.z) EXPECT_TRUE(std::isfinite(v)) << solver_name(s);
+  }
 }
 
 }  // namespace

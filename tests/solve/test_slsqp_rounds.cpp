@@ -61,7 +61,9 @@ class CandidateChoice : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     problem_ = new TrajectoryProblem(test::kitchen_problem(11));
-    plan_ = new Plan(plan(*problem_, PlanOptions{}));
+    PlanOptions slsqp;
+    slsqp.solver.solver = Solver::kSlsqp;
+    plan_ = new Plan(plan(*problem_, slsqp));
   }
   static void TearDownTestSuite() {
     delete plan_;

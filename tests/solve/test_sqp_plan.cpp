@@ -8,7 +8,10 @@
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/sqp/qp.hpp"
 #include "planner/sqp/sqp_solver.hpp"
+#include "planner/request/task_set.hpp"
+#include "planner/world/world.hpp"
 #include "support/kitchen.hpp"
+#include "support/test_paths.hpp"
 
 namespace knotspan {
 namespace {
@@ -54,6 +57,7 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
   EXPECT_GE(r.lambda.minCoeff(), 0.0);
 
   PlanOptions slsqp;
+  slsqp.solver.solver = Solver::kSlsqp;
   const Plan s = plan(problem, slsqp);
   ASSERT_TRUE(s.success);
   EXPECT_LE(p.trajectory.duration, 1.02 * s.trajectory.duration);
@@ -93,7 +97,10 @@ TEST(SqpPlanner, EvaluationBudgetIsANamedFailure) {
   SolverOptions o;
   o.solver = Solver::kSqp;
   o.max_evaluations = 3;
-  const Plan p = solve(problem, o, problem.z_from(plan(problem, PlanOptions{}).trajectory));
+  // From SLSQP's plan: the sqp's own would already be a KKT point for it.
+  PlanOptions slsqp;
+  slsqp.solver.solver = Solver::kSlsqp;
+  const Plan p = solve(problem, o, problem.z_from(plan(problem, slsqp).trajectory));
   EXPECT_EQ(p.stats.solver_status, "ITERATION_LIMIT");
   EXPECT_LE(p.stats.n_eval, 3);
 }
@@ -101,8 +108,68 @@ TEST(SqpPlanner, EvaluationBudgetIsANamedFailure) {
 TEST(SqpPlanner, SolverNamesParse) {
   EXPECT_EQ(parse_solver("sqp"), Solver::kSqp);
   EXPECT_EQ(parse_solver("slsqp"), Solver::kSlsqp);
+  EXPECT_EQ(parse_solver("auto"), Solver::kAuto);
   EXPECT_STREQ(solver_name(Solver::kSqp), "sqp");
+  EXPECT_STREQ(solver_name(Solver::kAuto), "auto");
   EXPECT_ANY_THROW(parse_solver("ipopt"));
+}
+
+// auto: the sqp in the default mode, SLSQP with the paper's random guesses; explicit choices stand. The plan
+// says which one ran.
+TEST(SqpPlanner, AutoIsTheSqpInTheDefaultModeAndSlsqpForThePapersGuesses) {
+  EXPECT_EQ(PlanOptions{}.solver.solver, Solver::kAuto);
+  EXPECT_EQ(resolved_solver(Solver::kAuto, GuessMode::kDefault), Solver::kSqp);
+  EXPECT_EQ(resolved_solver(Solver::kAuto, GuessMode::kPaper), Solver::kSlsqp);
+  for (GuessMode g : {GuessMode::kDefault, GuessMode::kPaper}) {
+    EXPECT_EQ(resolved_solver(Solver::kSlsqp, g), Solver::kSlsqp);
+    EXPECT_EQ(resolved_solver(Solver::kSqp, g), Solver::kSqp);
+  }
+  const TrajectoryProblem problem = test::kitchen_problem(2);
+  PlanOptions o;
+  EXPECT_EQ(plan(problem, o).stats.solver, "sqp");
+  o.guess = GuessMode::kPaper;
+  EXPECT_EQ(plan(problem, o).stats.solver, "slsqp");
+  o.solver.solver = Solver::kSqp;
+  EXPECT_EQ(plan(problem, o).stats.solver, "sqp");
+}
+
+// The sqp re-solves a plan that keeps less than a third of the solver clearance margin anywhere (UR10e
+// bookshelf task 6 passed the verdict with 0.04 mm between two samples at 1.5 mm, and touched a board in
+// MuJoCo under 0.1 mm of tracking error).
+TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
+  const World w = World::load(RobotFiles{test::source_path("models/ur10e.urdf"), "", "", ""},
+                              test::source_path("scenes/bookshelf.yaml"));
+  const TaskSet tasks = TaskSet::load(test::source_path("scenes/bookshelf_tasks_ur10e.yaml"), w.robot());
+  const Task& t = tasks.tasks[6];
+  const TrajectoryProblem problem(w, t.start, t.goal, ProblemOptions{});
+  const Plan p = plan(problem, sqp_options());
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  EXPECT_GE(p.check.min_clearance_m, ProblemOptions{}.solver_clearance_margin_m / 3.0);
+}
+
+// Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
+// top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
+// with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
+TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
+  const World w = World::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
+                                         test::source_path("models/tools/gripper_2f85.yaml")},
+                              test::source_path("scenes/kitchen.yaml"));
+  const TaskSet tasks = TaskSet::load(test::source_path("scenes/kitchen_tasks.yaml"), w.robot());
+  const TrajectoryProblem problem(w, tasks.tasks[11].start, tasks.tasks[11].goal, ProblemOptions{});
+  const Plan sqp = plan(problem, sqp_options());
+  const Plan automatic = plan(problem, PlanOptions{});
+  ASSERT_TRUE(automatic.success) << automatic.failure_reason;
+  if (sqp.success) {
+    EXPECT_EQ(automatic.stats.solver, "sqp");  // the sqp has learnt this one: nothing to fall back from
+    EXPECT_EQ(automatic.z, sqp.z);
+  } else {
+    EXPECT_NE(sqp.failure_reason.find("collision["), std::string::npos) << sqp.failure_reason;
+    EXPECT_EQ(automatic.stats.solver, "slsqp");
+    EXPECT_GT(automatic.stats.attempts, sqp.stats.attempts);
+    EXPECT_GT(automatic.stats.n_eval, sqp.stats.n_eval);
+    ASSERT_FALSE(automatic.notes.empty());
+    EXPECT_EQ(automatic.notes.back(), "solver auto: sqp found no plan (" + sqp.failure_reason + "); planned with slsqp");
+  }
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ TEST(TimingMargin, IsTheShareOfTheLimitTheTimedGuessUses) {
 TEST(TimeOptimality, AnEarlyStoppingSolverStillReturnsABindingPlan) {
   const TrajectoryProblem p = test::kitchen_problem(27);
   PlanOptions o;
+  o.solver.solver = Solver::kSlsqp;
   o.solver.ftol_rel = o.solver.xtol_rel = 0.3;  // SLSQP stops after a step or two
   const Plan plan = knotspan::plan(p, o);
   ASSERT_TRUE(plan.success) << plan.failure_reason;
