@@ -195,15 +195,30 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def plan_chunk(first: int, chunk: Sequence[Problem]) -> list[dict]:
+    """The rows of problems first, first + 1, ... of a batch, planned one after the other in this process
+    (one dask task)."""
+    return [plan_one(first + k, p) for k, p in enumerate(chunk)]
+
+
+def chunk_size_for(n_problems: int, n_threads: int) -> int:
+    """Problems per dask task: a default-mode plan takes tens of milliseconds and a task's trip through the
+    scheduler a few, which on a small machine shares the cores with the workers; so up to 16 plans a task,
+    while keeping 16 tasks per worker thread for the balance at the end of the batch."""
+    return max(1, min(16, n_problems // (16 * max(1, n_threads))))
+
+
 def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None, *,
               csv_path: Optional[str] = None, progress: bool = True,
-              n_workers: Optional[int] = None) -> list[dict]:
+              n_workers: Optional[int] = None, chunk_size: Optional[int] = None) -> list[dict]:
     """Plans every problem on a dask.distributed cluster and returns the rows in input order.
 
     client: None starts an embedded LocalCluster (n_workers processes, default one per core, one thread each)
     and closes it at the end; a string is a scheduler address ("tcp://host:8786") to connect to; else an
-    existing distributed.Client. Rows are appended to csv_path (header COLUMNS) as plans complete, so a long
-    batch keeps what it has done; `index` restores the input order. Progress on stderr."""
+    existing distributed.Client. Problems travel chunk_size at a time (None: chunk_size_for the cluster's
+    threads); rows are appended to csv_path (header COLUMNS) as chunks complete, so a long batch keeps what
+    it has done; `index` restores the input order. Progress on stderr. A chunk whose worker died becomes
+    failure rows for each of its problems."""
     from distributed import Client, LocalCluster, as_completed
 
     problems = list(problems)
@@ -228,20 +243,29 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
         if writer:
             writer.writerow(COLUMNS)
             out.flush()
-        futures = client.map(plan_one, range(len(problems)), problems, pure=False)
-        index_of = {f.key: i for i, f in enumerate(futures)}
+        if chunk_size is None:
+            chunk_size = chunk_size_for(len(problems), sum(client.nthreads().values()))
+        if not isinstance(chunk_size, int) or chunk_size < 1:
+            raise ValueError(f"plan_many: chunk_size must be a positive integer, got {chunk_size!r}")
+        firsts = list(range(0, len(problems), chunk_size))
+        chunks = [problems[f:f + chunk_size] for f in firsts]
+        futures = client.map(plan_chunk, firsts, chunks, pure=False)
+        first_of = {f.key: first for f, first in zip(futures, firsts)}
         for future in as_completed(futures):
-            i = index_of[future.key]
+            first = first_of[future.key]
+            chunk = problems[first:first + chunk_size]
             try:
-                row = future.result()
+                done = future.result()
             except Exception as e:  # noqa: BLE001 - a worker that died, a problem that did not unpickle
-                row = failure_row(i, problems[i], e)
+                done = [failure_row(first + k, p, e) for k, p in enumerate(chunk)]
             future.release()
-            rows[i] = row
+            for row in done:
+                rows[row["index"]] = row
+                if writer:
+                    writer.writerow([_cell(row[c]) for c in COLUMNS])
+                bar.update(row)
             if writer:
-                writer.writerow([_cell(row[c]) for c in COLUMNS])
                 out.flush()
-            bar.update(row)
     finally:
         bar.close()
         if out:
@@ -264,4 +288,4 @@ def read_rows(csv_path: str) -> list[dict]:
 
 
 __all__ = ["BENCH_COLUMNS", "COLUMNS", "Problem", "problems_from_tasks", "plan_many", "plan_sequential",
-           "plan_one", "failure_row", "read_rows", "run_seed"]
+           "plan_one", "plan_chunk", "chunk_size_for", "failure_row", "read_rows", "run_seed"]

@@ -53,6 +53,27 @@ def test_batch_equals_sequential_plans(robot, scene, problems, batch_rows):
     assert sum(bool(r["success"]) for r in rows) >= len(problems) - 2
 
 
+def test_chunks_give_the_same_rows_and_a_dead_chunk_is_a_row_per_problem(client, problems, batch_rows):
+    # Several problems per dask task: row for row what one problem per task gave (times aside), in input order,
+    # the bad problem still its own failure row inside its chunk.
+    rows, _ = batch_rows
+    chunked = batch.plan_many(problems, client, progress=False, chunk_size=3)
+    timed = {"compute_s", "gradient_s", "constraint_s", "solver_s", "qp_s"}
+    assert [r["index"] for r in chunked] == list(range(len(problems)))
+    for a, b in zip(rows, chunked):
+        assert {k: v for k, v in a.items() if k not in timed} == {k: v for k, v in b.items() if k not in timed}
+    with pytest.raises(ValueError, match="chunk_size must be a positive integer"):
+        batch.plan_many(problems, client, progress=False, chunk_size=0)
+
+
+def test_chunk_size_keeps_sixteen_tasks_per_worker_thread():
+    assert batch.chunk_size_for(7, 2) == 1
+    assert batch.chunk_size_for(100, 2) == 3
+    assert batch.chunk_size_for(1000, 2) == 16
+    assert batch.chunk_size_for(10**6, 64) == 16
+    assert batch.chunk_size_for(10, 0) == 1
+
+
 def test_failure_is_a_row(batch_rows):
     rows, path = batch_rows
     bad = rows[3]

@@ -2,9 +2,10 @@
 """Measures knotspan.batch: the Python calling overhead of one plan, and N default-mode plans of the kitchen
 on a LocalCluster of 1 worker against 2 (cluster start-up not counted; the same problems and seeds).
 
-usage: PYTHONPATH=build/python /usr/bin/python3 python/tools/batch_speedup.py [N] [overhead_plans]
+usage: PYTHONPATH=build/python /usr/bin/python3 python/tools/batch_speedup.py [N] [overhead_plans] [rounds]
 """
 import os
+import statistics
 import sys
 import time
 
@@ -41,6 +42,7 @@ def timed_batch(problems, workers):
 def main():
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 1000
     n_overhead = int(sys.argv[2]) if len(sys.argv) > 2 else 64
+    rounds = int(sys.argv[3]) if len(sys.argv) > 3 else 2
     runs = -(-n // 64)
     problems = batch.problems_from_tasks(runs=runs, seed=1)[:n]
     with open("/proc/loadavg") as f:
@@ -48,16 +50,24 @@ def main():
     wall, compute = overhead(problems[:n_overhead])
     print(f"overhead: {n_overhead} plans in-process, wall {wall:.3f} s, planner compute {compute:.3f} s, "
           f"Python share {100 * (wall - compute) / compute:.2f} %", flush=True)
-    t1, rows1 = timed_batch(problems, 1)
-    print(f"1 worker: {n} plans in {t1:.1f} s", flush=True)
-    t2, rows2 = timed_batch(problems, 2)
-    print(f"2 workers: {n} plans in {t2:.1f} s; speed-up {t1 / t2:.2f}x", flush=True)
-    compute1 = sum(r["compute_s"] for r in rows1 if not r["error"])
-    print(f"1 worker: sum of planner compute {compute1:.1f} s, dask share {100 * (t1 - compute1) / compute1:.2f} %")
-    keys = ("success", "n_eval", "duration_s", "max_violation", "timing_margin", "error")
+    # 1 and 2 workers alternately, so a slow spell of the (shared, virtual) machine hits both alike.
+    ratios, rows1, rows2 = [], None, None
+    for r in range(rounds):
+        t1, rows1 = timed_batch(problems, 1)
+        t2, rows2 = timed_batch(problems, 2)
+        c1 = sum(x["compute_s"] for x in rows1 if not x["error"])
+        c2 = sum(x["compute_s"] for x in rows2 if not x["error"])
+        ratios.append(t1 / t2)
+        print(f"round {r + 1}: 1 worker {t1:.1f} s, 2 workers {t2:.1f} s: speed-up {t1 / t2:.2f}x; planner compute "
+              f"{c1:.1f} s vs {c2:.1f} s (x{c2 / c1:.3f} when both cores plan); dask share of 1 worker "
+              f"{100 * (t1 - c1) / c1:.2f} %, of 2 workers {100 * (2 * t2 - c2) / c2:.2f} %", flush=True)
+    print(f"{n} plans (chunks of {batch.chunk_size_for(n, 2)} on 2 workers): median speed-up "
+          f"{statistics.median(ratios):.2f}x over {rounds} rounds", flush=True)
+    keys = ("success", "n_eval", "duration_s", "max_violation", "timing_margin", "error", "solver")
     same = all(all(a[k] == b[k] for k in keys) for a, b in zip(rows1, rows2))
     print("rows identical (non-time columns) between 1 and 2 workers:", same,
-          "; failures:", sum(1 for r in rows1 if r["error"] or not r["success"]))
+          "; failures:", sum(1 for r in rows1 if r["error"] or not r["success"]),
+          "; solvers:", sorted({r["solver"] for r in rows1}))
     with open("/proc/loadavg") as f:
         print("load average after:", f.read().split()[:3])
 
