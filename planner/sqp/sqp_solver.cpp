@@ -143,7 +143,12 @@ class Loop {
         // The bounded step says nothing about optimality: the first-order decrease is that of the QP
         // without the step bound (one more QP, only near feasibility, where the test can pass).
         decrease = 1.0;
-        if ((g.array() <= nlp_.tolerances().array()).all()) {
+        // Skipped when it cannot pass: with q(d) = cᵀd + ½dᵀHd and H SPD, the unbounded minimiser has
+        // −cᵀd ≥ −q(d_unbounded) ≥ −q(d_bounded), so a bounded model decrease above the tolerance already
+        // says "not optimal" (the re-solve was a third of a K = 32 plan's QP work).
+        const double model_decrease = -(c.dot(step.d) + 0.5 * step.d.dot(qp.H * step.d));
+        const bool can_pass = model_decrease <= o_.kkt.optimality * std::max(1e-12, std::abs(c.dot(z)));
+        if (can_pass && (g.array() <= nlp_.tolerances().array()).all()) {
           const auto t1 = std::chrono::steady_clock::now();
           QpProblem full = qp;
           full.lower = lo - z;
