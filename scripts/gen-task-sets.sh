@@ -1,5 +1,6 @@
 #!/bin/bash
-# Regenerates the task sets of the shipped scenes (scenes/*_tasks_*.yaml) with tools/knotspan_gen_tasks.
+# Regenerates the task sets of the shipped scenes (scenes/*_tasks_*.yaml, and tests/data/arm3/'s) with
+# tools/knotspan_gen_tasks.
 # Deterministic: same seed, same files. Build first: cmake --build build --target knotspan_gen_tasks
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,6 +14,9 @@ $G --robot models/panda.urdf --scene scenes/tabletop.yaml "${COMMON[@]}" \
   --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_tasks_panda.yaml
 $G --robot models/ur5e.urdf --scene scenes/tabletop.yaml "${COMMON[@]}" "${UP[@]}" \
   --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_tasks_ur5e.yaml
+# The joint-count study's synthetic 3-joint arm (tests/data/arm3/: the UR5e with its wrist fixed): the UR5e's command.
+$G --robot tests/data/arm3/arm3.urdf --scene scenes/tabletop.yaml "${COMMON[@]}" "${UP[@]}" \
+  --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out tests/data/arm3/tabletop_tasks_arm3.yaml
 $G --robot models/ur5e.urdf --scene scenes/tabletop_cloud.yaml "${COMMON[@]}" "${UP[@]}" \
   --start-region 0.2,0.7,-0.5,0.5,0.3,0.7 --goal-region 0.2,0.85,-0.55,0.55,0.0,0.35 --out scenes/tabletop_cloud_tasks_ur5e.yaml
 for r in ur10e ur16e; do
