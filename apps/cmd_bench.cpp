@@ -57,7 +57,7 @@ void micro_benchmark(const LoadedWorld& w, const TaskSet& tasks, const ProblemOp
   FrameState fs;
   const double fk = median_ns(20000, [&](int i) {
     forward_kinematics(r, qs[i & 255].data(), fs);
-    sink = sink + fs.p[5].x();
+    sink = sink + fs.p[r.dof() - 1].x();  // the last body: any robot has one
   });
   JointVector tau(r.dof());
   const double rn = median_ns(20000, [&](int i) {
