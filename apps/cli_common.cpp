@@ -36,9 +36,10 @@ void ModelArgs::add(CLI::App& app) {
   app.add_option("--side", side, "robot side file (capsules, acceleration and TCP limits)");
   app.add_option("--srdf", srdf, "SRDF with the self-collision filter (default: named by the side file)");
   app.add_option("--tool", tool,
-                 "tool file attached to the robot (e.g. models/tools/gripper_2f85.yaml; default: the one the "
-                 "side file names, if any): the TCP and its speed limit move to the tool's TCP, its mass "
-                 "loads the joints, its shapes are checked");
+                 "tool file attached to the robot (e.g. models/tools/gripper_2f85.yaml; default: the scene's "
+                 "robot.tool, else the side file's tool, if any; replacing one is said in the report): the "
+                 "TCP and its speed limit move to the tool's TCP, its mass loads the joints, its shapes are "
+                 "checked");
   app.add_option("--scene", scene, "scene YAML (default: scenes/kitchen.yaml)");
 }
 
@@ -80,8 +81,36 @@ LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
   }
   if (a.robot.empty() && (!a.side.empty() || !a.srdf.empty() || !a.tool.empty()))
     w.robot_origin += given_by.empty() ? ", --side/--srdf/--tool" : ", " + given_by;
-  w.world = World(RobotModel::load(files), std::move(scene));
+  // The tool: --tool, else the scene's robot.tool, else (RobotModel::load) the side file's. The command line
+  // wins as it does for --side and --srdf, but never unsaid: the origin names the scene's tool it replaced.
+  const std::string scene_tool = a.scene_tool ? s.robot_tool : "";
+  const std::string flag = given_by.empty() ? "--tool" : given_by;
+  if (!a.tool.empty())
+    w.tool_origin = scene_tool.empty() || same_file(a.tool, scene_tool)
+                        ? flag
+                        : flag + ", replacing robot.tool " + scene_tool + " of the scene file " + scene_file;
+  else if (!scene_tool.empty())
+    files.tool = scene_tool;
+  RobotModel model;
+  try {
+    model = RobotModel::load(files);
+  } catch (const InputError& e) {
+    // Every error of a tool file (unreadable, a bad field, a mount link this robot lacks) starts with its
+    // path; one the scene named is the scene's error too.
+    const std::string what = e.what();
+    if (a.tool.empty() && !scene_tool.empty() && what.rfind(scene_tool, 0) == 0)
+      throw_input_error(scene_file, "robot.tool", what);
+    throw;
+  }
+  if (a.tool.empty() && !model.files.tool.empty())
+    w.tool_origin = !scene_tool.empty() ? "robot.tool of the scene file " + scene_file
+                                        : "named by the side file " + model.files.side;
+  w.world = World(std::move(model), std::move(scene));
   return w;
+}
+
+std::string origin_text(const LoadedWorld& w) {
+  return w.robot_origin + (w.tool_origin.empty() ? std::string() : "; tool: " + w.tool_origin);
 }
 
 std::string robot_files_text(const RobotModel& r) {
@@ -98,7 +127,10 @@ nlohmann::json world_json(const LoadedWorld& w) {
                         {"srdf", f.srdf.empty() ? nlohmann::json(nullptr) : nlohmann::json(f.srdf)},
                         {"origin", w.robot_origin}}},
                       {"scene", {{"path", w.scene().file}, {"origin", w.scene_origin}}}};
-  if (!f.tool.empty()) j["robot"]["tool"] = f.tool;  // absent: no tool
+  if (!f.tool.empty()) {  // absent: no tool
+    j["robot"]["tool"] = f.tool;
+    j["robot"]["tool_origin"] = w.tool_origin;
+  }
   return j;
 }
 

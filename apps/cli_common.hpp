@@ -20,6 +20,9 @@ std::string default_path(const std::string& relative);
 // Empty means "not given": load_world resolves the defaults, so a command can tell what the user chose.
 struct ModelArgs {
   std::string robot, side, srdf, tool, scene;
+  // Not a flag: false ignores the scene's robot.tool (a recorded plan runs with the tool its record names,
+  // or with none).
+  bool scene_tool = true;
   void add(CLI::App& app);
   bool robot_given() const { return !robot.empty() || !side.empty() || !srdf.empty() || !tool.empty(); }
 };
@@ -28,15 +31,20 @@ struct ModelArgs {
 struct LoadedWorld {
   World world;  // world.robot().files: the URDF, side file and SRDF actually loaded
   std::string robot_origin, scene_origin;  // why these files, e.g. "robot named by the scene file"
+  std::string tool_origin;                 // why this tool (empty: no tool), e.g. "robot.tool of the scene ..."
   const RobotModel& robot() const { return world.robot(); }
   const Scene& scene() const { return world.scene(); }
 };
 // The scene is --scene or scenes/kitchen.yaml. The robot is --robot if given, else the robot the scene
 // names, else models/ur5e.urdf; --side/--srdf/--tool override the side file, SRDF and tool of whichever it is. A --robot
-// that is not the robot the scene names is bad input naming both. `given_by` describes explicit paths in
-// the origins (default: the command-line flags). The World stands the robot on the scene's base pose.
+// that is not the robot the scene names is bad input naming both. The tool is --tool, else the scene's
+// robot.tool, else the side file's `tool:`; tool_origin says which, and that --tool replaced the scene's. An
+// error in a tool the scene names names the scene file and robot.tool. `given_by` describes explicit paths
+// in the origins (default: the command-line flags). The World stands the robot on the scene's base pose.
 LoadedWorld load_world(const ModelArgs& args, const std::string& given_by = "");
 
+// robot_origin, and with a tool "; tool: <tool_origin>": the parenthesis after robot_files_text.
+std::string origin_text(const LoadedWorld& world);
 // "urdf <path>, side <path>, srdf <path or none>[, tool <path>]" of a loaded robot.
 std::string robot_files_text(const RobotModel& robot);
 // The robot and scene files a command ran with, for --json summaries.

@@ -41,7 +41,7 @@ void add_info_command(CLI::App& root, int& exit_code) {
       std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.3f kg\n",
                   b.joint_name.c_str(), b.limits.lower, b.limits.upper, b.limits.velocity,
                   b.limits.acceleration, b.limits.effort, b.mass);
-    std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), w.robot_origin.c_str());
+    std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), origin_text(w).c_str());
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
     if (r.tool)
       std::printf("  tool %s on %s: %.3f kg, %zu shapes, tcp (%.4f, %.4f, %.4f) m in the tool frame\n",

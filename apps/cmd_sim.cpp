@@ -96,7 +96,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     const SimModel model = build_sim_model(l.world.world, sim);
     // verify.json names the model it ran on; the printed report has its own robot and scene lines.
     std::vector<std::string> notes = l.notes;
-    notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + l.world.robot_origin + "), scene " +
+    notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + "), scene " +
                     l.world.scene().file + " (" + l.world.scene_origin + ")");
     SimOutcome o = verify_and_render(model, *l.trajectory, l.out_dir, sim, l.foreign, notes);
     if (va->json) {
@@ -108,7 +108,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     } else {
       std::printf("knotspan verify: %s\n", l.source.c_str());
       std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(),
-                  l.world.robot_origin.c_str());
+                  origin_text(l.world).c_str());
       std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
       for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
       std::printf("  %s\n", o.headline.c_str());
@@ -136,7 +136,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     RenderStats rs = render(model, *l.trajectory, ro);
     std::printf("knotspan render: %s\n", l.source.c_str());
     std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(),
-                l.world.robot_origin.c_str());
+                origin_text(l.world).c_str());
     std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
     for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
     std::printf("  %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n", rs.frames, rs.width,

@@ -67,7 +67,7 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
   if (!p.recorded) {
     out.world = load_world(args);
     out.notes.push_back(file + " records no robot or scene files with hashes (older format): ran on " +
-                        robot_files_text(out.world.robot()) + " (" + out.world.robot_origin + ") and scene " +
+                        robot_files_text(out.world.robot()) + " (" + origin_text(out.world) + ") and scene " +
                         out.world.scene().file + " (" + out.world.scene_origin + ")");
     return out;
   }
@@ -100,11 +100,14 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
     if (args.side.empty()) use.side = p.side.path;
     if (args.srdf.empty()) use.srdf = p.srdf.path;
   }
-  // The tool planned with, unless --tool replaces it (a recorded robot or not: a tool fits any arm).
-  if (args.tool.empty() && !p.tool.path.empty() && std::filesystem::exists(p.tool.path))
-    use.tool = p.tool.path;
+  // The tool planned with, unless --tool replaces it (a recorded robot or not: a tool fits any arm). Not
+  // the scene's robot.tool: the record says which tool the plan had, none included.
+  const bool recorded_tool = args.tool.empty() && !p.tool.path.empty() && std::filesystem::exists(p.tool.path);
+  if (recorded_tool) use.tool = p.tool.path;
+  use.scene_tool = false;
   if (args.scene.empty() && recorded_scene_usable) use.scene = p.scene.path;
   out.world = load_world(use);
+  if (recorded_tool) out.world.tool_origin = "recorded in " + file;
   if (recorded_urdf)
     out.world.robot_origin =
         "recorded in " + file + (args.robot_given() ? ", with --side/--srdf/--tool" : "");

@@ -36,7 +36,7 @@ void print_human(const RunReport& r) {
   std::printf("knotspan %s: %s, method %s\n", r.command.c_str(), r.task_label.c_str(), r.method.c_str());
   if (r.world) {
     std::printf("  robot            %s (%s)\n", robot_files_text(r.world->robot()).c_str(),
-                r.world->robot_origin.c_str());
+                origin_text(*r.world).c_str());
     std::printf("  scene            %s (%s)\n", r.world->scene().file.c_str(), r.world->scene_origin.c_str());
   }
   std::printf("  duration T       %.4f s\n", p.trajectory.duration);

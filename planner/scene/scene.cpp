@@ -87,6 +87,10 @@ Scene Scene::load(const std::string& file) {
   scene.name = root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
   if (root.has("robot")) {
     YamlField robot = root["robot"];
+    // A misspelt key (say `tools:`) would otherwise plan without the file it names, without a word.
+    for (const std::string& k : robot.keys())
+      if (k != "urdf" && k != "side" && k != "srdf" && k != "tool" && k != "base")
+        robot[k].fail("unknown field '" + k + "' (expected urdf, side, srdf, tool, base)");
     auto resolve = [&](const char* key) -> std::string {
       if (!robot.has(key)) return "";
       std::filesystem::path p(robot[key].as_string());
@@ -97,6 +101,7 @@ Scene Scene::load(const std::string& file) {
     scene.robot_urdf = resolve("urdf");
     scene.robot_side = resolve("side");
     scene.robot_srdf = resolve("srdf");
+    scene.robot_tool = resolve("tool");
     if (scene.robot_urdf.empty() && !(scene.robot_side.empty() && scene.robot_srdf.empty()))
       robot[scene.robot_side.empty() ? "srdf" : "side"].fail("needs robot.urdf beside it");
     if (robot.has("base")) {

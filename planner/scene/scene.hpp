@@ -36,6 +36,11 @@ struct Scene {
   // The robot the scene was written for (robot: urdf/side/srdf, relative to the scene file), resolved; empty
   // when the scene names none (then it is robot-agnostic and only gives the base pose).
   std::string robot_urdf, robot_side, robot_srdf;
+  // The tool the robot carries in this scene (robot.tool, relative to the scene file), resolved; empty: none
+  // named. Robot-independent like every tool file, so it also applies to a robot-agnostic scene's robot; it
+  // is only a path here (the scene does not read tools: planner/robot does, and the CLI names robot.tool of
+  // this file in any error of it).
+  std::string robot_tool;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
   std::vector<Obstacle> obstacles;
 

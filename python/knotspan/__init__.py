@@ -7,7 +7,7 @@ from ._knotspan import (ExecutionOptions, InputError, Plan, ProblemOptions, Robo
 
 __all__ = ["InputError", "SimError", "Robot", "Scene", "Plan", "Verdict", "ProblemOptions", "VerifyOptions",
            "SimOptions", "ExecutionOptions", "plan", "replan", "verify", "render", "load_tasks", "data_path",
-           "shipped_robot", "shipped_scene", "robot_for"]
+           "shipped_robot", "shipped_scene", "robot_for", "robot_in_scene"]
 
 
 def shipped_robot(name: str = "ur5e") -> Robot:
@@ -21,6 +21,22 @@ def shipped_scene(name: str = "kitchen") -> Scene:
 
 
 def robot_for(scene: Scene) -> Robot:
-    """The robot the scene names (as the CLI picks it), else the UR5e."""
-    urdf, side, srdf = scene.robot_files
-    return Robot(urdf, side, srdf) if urdf else shipped_robot("ur5e")
+    """The robot the scene names (as the CLI picks it), else the UR5e; with the tool the scene names, if any."""
+    return robot_in_scene(scene)
+
+
+def robot_in_scene(scene: Scene, urdf: str = "", side: str = "", srdf: str = "", tool: str = "") -> Robot:
+    """The robot as the CLI picks it for `scene`: `urdf` (side, srdf) or the robot the scene names, else the
+    UR5e; the tool is `tool` (like --tool), else the scene's robot.tool, else the side file's `tool:`. An error
+    in a tool the scene names names the scene file and robot.tool."""
+    if not urdf:
+        urdf, scene_side, scene_srdf = scene.robot_files
+        urdf = urdf or data_path("models/ur5e.urdf")
+        side, srdf = side or scene_side, srdf or scene_srdf
+    from_scene = not tool and scene.robot_tool
+    try:
+        return Robot(urdf, side, srdf, tool or scene.robot_tool)
+    except InputError as e:
+        if from_scene and str(e).startswith(scene.robot_tool):
+            raise InputError(f"{scene.file}: robot.tool: {e}") from e
+        raise

@@ -16,6 +16,7 @@ import sys
 from typing import Any, Iterable, Optional, Sequence, Union
 
 from . import _knotspan as _k
+from . import robot_in_scene
 
 # apps/bench_csv.cpp writes runs.csv with these columns in this order.
 BENCH_COLUMNS = ("method", "task", "run", "seed", "success", "success_loose", "compute_s", "gradient_s",
@@ -42,8 +43,8 @@ def _floats(v: Optional[Iterable[float]]) -> Optional[tuple]:
 @dataclasses.dataclass(frozen=True)
 class Problem:
     """One plan to make. `scene` "" is the shipped kitchen; `robot` ("", "", "") is the robot the scene names
-    (as the CLI picks it), else (urdf, side, srdf) with side/srdf "" for the defaults. `task` and `run` only
-    label the row (-1: not from a task file)."""
+    (as the CLI picks it), else (urdf, side, srdf[, tool]) with "" for the defaults (the tool: the scene's
+    robot.tool, else the side file's). `task` and `run` only label the row (-1: not from a task file)."""
     start: Sequence[float]
     goal: Sequence[float]
     scene: str = ""
@@ -107,11 +108,7 @@ def _load_models(p: Problem):
     key = (p.robot, p.scene)
     if key not in _MODELS:
         scene = _k.Scene(p.scene or _k.data_path("scenes/kitchen.yaml"))
-        if p.robot[0]:
-            robot = _k.Robot(*p.robot)
-        else:
-            urdf, side, srdf = scene.robot_files
-            robot = _k.Robot(urdf, side, srdf) if urdf else _k.Robot(_k.data_path("models/ur5e.urdf"))
+        robot = robot_in_scene(scene, *p.robot)  # the CLI's choice of robot and tool
         _MODELS[key] = (robot, scene)
     return _MODELS[key]
 

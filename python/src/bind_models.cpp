@@ -68,6 +68,8 @@ void bind_models(py::module_& m) {
       .def_property_readonly(
           "robot_files",
           [](const Scene& s) { return py::make_tuple(s.robot_urdf, s.robot_side, s.robot_srdf); })
+      .def_readonly("robot_tool", &Scene::robot_tool,
+                    "the tool the scene's robot block names (robot.tool), resolved; empty: none")
       .def_property_readonly("obstacles",
                              [](const Scene& s) {
                                std::vector<std::string> names;

@@ -81,6 +81,23 @@ def test_missing_files_are_named(tmp_path):
         knotspan.Scene(str(tmp_path / "nosuch.yaml"))
 
 
+def test_scene_tool_is_attached_like_the_cli_and_named_when_bad(tmp_path):
+    (tmp_path / "tools").mkdir()
+    tool = tmp_path / "tools" / "g.yaml"
+    tool.write_text(open(knotspan.data_path("models/tools/gripper_2f85.yaml")).read())
+    text = open(knotspan.data_path("scenes/kitchen.yaml")).read()
+    scene_file = tmp_path / "kitchen.yaml"
+    scene_file.write_text(text.replace("robot:\n", "robot:\n  tool: tools/g.yaml\n", 1))
+    scene = knotspan.Scene(str(scene_file))
+    assert scene.robot_tool == str(tool)
+    assert knotspan.robot_for(scene).tool == str(tool)
+    gripper = knotspan.data_path("models/tools/gripper_2f85.yaml")
+    assert knotspan.robot_in_scene(scene, tool=gripper).tool == gripper  # like --tool
+    tool.unlink()
+    with pytest.raises(knotspan.InputError, match=r"kitchen.yaml: robot.tool: .*g.yaml: cannot open"):
+        knotspan.robot_for(scene)
+
+
 def test_same_seed_same_duration_as_cli(plan0):
     cli = os.environ.get("KNOTSPAN_CLI") or os.path.join(os.path.dirname(knotspan.__file__), "..", "..",
                                                          "apps", "knotspan")

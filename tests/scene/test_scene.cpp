@@ -117,6 +117,19 @@ TEST_F(BrokenFile, SceneRobotFilesResolveBesideTheSceneAndNeedAUrdf) {
   auto g = write("s.yaml", "robot:\n  side: r.side.yaml\nobstacles:\n" + box);
   expect_error([&] { Scene::load(g); }, "robot.side", "needs robot.urdf beside it");
 }
+TEST_F(BrokenFile, SceneToolResolvesBesideTheSceneWithOrWithoutARobot) {
+  auto f = write("s.yaml", "robot:\n  tool: tools/g.yaml\nobstacles:\n" + box);
+  const Scene s = Scene::load(f);
+  EXPECT_EQ(s.robot_tool, std::filesystem::path(f).parent_path().string() + "/tools/g.yaml");
+  EXPECT_TRUE(s.robot_urdf.empty());  // a tool fits any arm: no robot.urdf needed
+  EXPECT_TRUE(test::kitchen().scene.robot_tool.empty());
+  auto g = write("s.yaml", "robot:\n  tool: ''\nobstacles:\n" + box);
+  expect_error([&] { Scene::load(g); }, "robot.tool", "must not be empty");
+}
+TEST_F(BrokenFile, SceneRobotBlockRefusesUnknownFields) {
+  auto f = write("s.yaml", "robot:\n  tools: g.yaml\nobstacles:\n" + box);
+  expect_error([&] { Scene::load(f); }, "robot.tools", "unknown field 'tools'");
+}
 TEST_F(BrokenFile, MissingScene) {
   expect_error([] { Scene::load("/nonexistent/scene.yaml"); }, "/nonexistent/scene.yaml", "cannot open");
 }
