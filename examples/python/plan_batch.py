@@ -4,7 +4,7 @@
     PYTHONPATH=build/python /usr/bin/python3 examples/python/plan_batch.py --tasks 16 --runs 2 --csv rows.csv
     PYTHONPATH=build/python /usr/bin/python3 examples/python/plan_batch.py --scheduler tcp://head:8786
 
-Without --scheduler an embedded LocalCluster of --workers processes plans them. The rows are `knotspan bench`'s
+Without --scheduler the embedded cluster plans them, --workers at a time (threads). The rows are `knotspan bench`'s
 runs.csv columns (same seeds: run r of task t is seeded as the bench seeds it), so --csv gives a file to compare
 with a bench run. Exit 0 when every plan succeeded, 1 otherwise.
 """
@@ -22,7 +22,7 @@ def parse_args(argv):
     ap.add_argument("--runs", type=int, default=1, help="runs per task (different seeds)")
     ap.add_argument("--seed", type=int, default=1, help="base seed, as `knotspan bench --seed`")
     ap.add_argument("--methods", default="spdup3", help="comma-separated gradient strategies")
-    ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes")
+    ap.add_argument("--workers", type=int, default=2, help="plans at a time (threads of the embedded cluster)")
     ap.add_argument("--scheduler", default=None, help="address of a running dask scheduler instead")
     ap.add_argument("--csv", default=None, help="stream the rows to this CSV")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")

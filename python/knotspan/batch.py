@@ -13,6 +13,7 @@ import csv
 import dataclasses
 import os
 import sys
+import threading
 from typing import Any, Iterable, Optional, Sequence, Union
 
 from . import _knotspan as _k
@@ -100,17 +101,20 @@ def problems_from_tasks(tasks_file: str = "", *, scene: str = "", robot: tuple =
     return out
 
 
-# Per worker process: the robots and scenes loaded so far, by file names.
+# Per worker process: the robots and scenes loaded so far, by file names (shared by a process's worker
+# threads: a plan only reads them).
 _MODELS: dict = {}
+_MODELS_LOCK = threading.Lock()
 
 
 def _load_models(p: Problem):
     key = (p.robot, p.scene)
-    if key not in _MODELS:
-        scene = _k.Scene(p.scene or _k.data_path("scenes/kitchen.yaml"))
-        robot = robot_in_scene(scene, *p.robot)  # the CLI's choice of robot and tool
-        _MODELS[key] = (robot, scene)
-    return _MODELS[key]
+    with _MODELS_LOCK:
+        if key not in _MODELS:
+            scene = _k.Scene(p.scene or _k.data_path("scenes/kitchen.yaml"))
+            robot = robot_in_scene(scene, *p.robot)  # the CLI's choice of robot and tool
+            _MODELS[key] = (robot, scene)
+        return _MODELS[key]
 
 
 def _label(index: int, p: Problem) -> dict:
@@ -205,18 +209,29 @@ def chunk_size_for(n_problems: int, n_threads: int) -> int:
     return max(1, min(16, n_problems // (16 * max(1, n_threads))))
 
 
+def local_cluster(n_threads: Optional[int] = None) -> Any:
+    """plan_many's embedded cluster: one worker process planning on n_threads threads (default one per core).
+    Threads, not processes: a plan releases the GIL, and each worker process's own event loop (heartbeats,
+    monitors) and the inter-process traffic took cores from the planners: 1000 plans on 2 cores ran 1.53x faster
+    on 2 worker processes than on 1, and 1.9x on 2 threads of one worker (python/tools/batch_speedup.py)."""
+    from distributed import LocalCluster
+
+    return LocalCluster(n_workers=1, threads_per_worker=n_threads or os.cpu_count() or 1, processes=False,
+                        dashboard_address=None)
+
+
 def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None, *,
               csv_path: Optional[str] = None, progress: bool = True,
               n_workers: Optional[int] = None, chunk_size: Optional[int] = None) -> list[dict]:
     """Plans every problem on a dask.distributed cluster and returns the rows in input order.
 
-    client: None starts an embedded LocalCluster (n_workers processes, default one per core, one thread each)
-    and closes it at the end; a string is a scheduler address ("tcp://host:8786") to connect to; else an
+    client: None starts an embedded cluster (local_cluster: n_workers plans at a time on threads of one worker
+    process, default one per core) and closes it at the end; a string is a scheduler address ("tcp://host:8786") to connect to; else an
     existing distributed.Client. Problems travel chunk_size at a time (None: chunk_size_for the cluster's
     threads); rows are appended to csv_path (header COLUMNS) as chunks complete, so a long batch keeps what
     it has done; `index` restores the input order. Progress on stderr. A chunk whose worker died becomes
     failure rows for each of its problems."""
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import Client, as_completed
 
     problems = list(problems)
     for p in problems:
@@ -224,8 +239,7 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
             raise TypeError(f"plan_many: expected knotspan.batch.Problem, got {type(p).__name__}")
     owned = []
     if client is None:
-        cluster = LocalCluster(n_workers=n_workers or os.cpu_count() or 1, threads_per_worker=1,
-                               processes=True, dashboard_address=None)
+        cluster = local_cluster(n_workers)
         client = Client(cluster)
         owned = [client, cluster]
     elif isinstance(client, str):
@@ -285,4 +299,4 @@ def read_rows(csv_path: str) -> list[dict]:
 
 
 __all__ = ["BENCH_COLUMNS", "COLUMNS", "Problem", "problems_from_tasks", "plan_many", "plan_sequential",
-           "plan_one", "plan_chunk", "chunk_size_for", "failure_row", "read_rows", "run_seed"]
+           "plan_one", "plan_chunk", "chunk_size_for", "local_cluster", "failure_row", "read_rows", "run_seed"]

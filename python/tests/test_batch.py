@@ -66,6 +66,18 @@ def test_chunks_give_the_same_rows_and_a_dead_chunk_is_a_row_per_problem(client,
         batch.plan_many(problems, client, progress=False, chunk_size=0)
 
 
+def test_the_embedded_cluster_plans_on_threads_and_gives_the_same_rows(problems, batch_rows):
+    # client=None: one worker process of 2 threads (plans release the GIL); the rows equal the 2-process ones.
+    rows, _ = batch_rows
+    timed = {"compute_s", "gradient_s", "constraint_s", "solver_s", "qp_s"}
+    embedded = batch.plan_many(problems, progress=False, n_workers=2)
+    for a, b in zip(rows, embedded):
+        assert {k: v for k, v in a.items() if k not in timed} == {k: v for k, v in b.items() if k not in timed}
+    with batch.local_cluster(2) as cluster:
+        assert len(cluster.workers) == 1 and sum(cluster.scheduler_info["workers"][w]["nthreads"]
+                                                 for w in cluster.scheduler_info["workers"]) == 2
+
+
 def test_chunk_size_keeps_sixteen_tasks_per_worker_thread():
     assert batch.chunk_size_for(7, 2) == 1
     assert batch.chunk_size_for(100, 2) == 3
