@@ -45,6 +45,8 @@ void print_human(const RunReport& r) {
       "  compute time     %.4f s (constraints %.4f, gradients %.4f, solver %.4f), N_eval %ld, attempts %d\n",
       p.stats.compute_s, p.stats.constraint_s, p.stats.gradient_s, p.stats.solver_s, p.stats.n_eval,
       p.stats.attempts);
+  if (!p.stats.solver.empty())
+    std::printf("  solver           %s (%s)\n", p.stats.solver.c_str(), p.stats.solver_status.c_str());
   std::ostringstream m;
   for (const auto& [k, v] : p.check.family_worst) {
     if (k == "collision" || k == "self_collision")
