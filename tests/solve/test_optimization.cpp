@@ -19,7 +19,8 @@ TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
   TrajectoryProblem problem(k.robot, k.scene, task.start, task.goal, ProblemOptions{});
   // Durations that must agree within 5 %: SLSQP with every method, and the sqp with the closed-form-gradient
   // methods next to SLSQP's spdup3. (The sqp with baseline/spdup1, whose Jacobians are finite differences on
-  // z, can stop at a longer local point: task 2 in the ASan build, 2.466 s against 2.340 s.)
+  // z, is the slowest pair: in the ASan build its task-2 plan ran into the 20 s solve time limit and stopped at
+  // 2.466 s against 2.340 s.)
   std::vector<double> slsqp_durations, sqp_durations;
   for (Solver s : {Solver::kSlsqp, Solver::kSqp})
     for (Method m : all_methods()) {
