@@ -46,7 +46,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
   for (int j = 0; j < n; ++j) {
     // q_j: every coupled family.
     p.q[j] = s.q[j] + h;
-    evaluate_values_near(ctx, p, v, q_fam, w);
+    evaluate_values_near_joint(ctx, p, v, q_fam, j, w);
     p.q[j] = s.q[j];
     if (need.torque)
       for (int i = 0; i < n; ++i) out.dq(L.tau(i), j) = dg_dtau[i] * (w.tau[i] - v.tau[i]) * inv_h;

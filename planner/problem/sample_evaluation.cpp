@@ -41,6 +41,36 @@ void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const 
   }
 }
 
+void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,
+                                const Families& which, int moved, SampleValues& v) {
+  const RobotModel& robot = *ctx.robot;
+  if (!which.any()) return;
+  v.fs = ref.fs;
+  forward_kinematics_from(robot, s.q.data(), moved, v.fs);
+  if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
+  if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+  if (!(which.self || which.external)) return;
+  // Shapes on the base link (body -1) and on the bodies before `moved` stay where they were.
+  const auto moves = [&](int shape) { return robot.shapes[static_cast<std::size_t>(shape)].body >= moved; };
+  for (std::size_t i = 0; i < robot.shapes.size(); ++i)
+    v.shapes[i] = moves(static_cast<int>(i)) ? world_shape(robot, v.fs, static_cast<int>(i)) : ref.shapes[i];
+  if (which.self && ref.self.pair >= 0) {
+    const auto& [i, j] = robot.self_pairs[ref.self.pair];
+    v.self = moves(i) || moves(j) ? SelfDistance{distance_value(v.shapes[i], v.shapes[j]), ref.self.pair} : ref.self;
+  }
+  if (which.external) {
+    for (int e = 0; e < ctx.layout.n_external; ++e) {
+      const int k = ref.external[e].obstacle;
+      if (k < 0) continue;
+      const int shape = robot.external_shapes[e];
+      v.external[e] = moves(shape) ? NearestObstacle{obstacle_distance(v.shapes[shape], ctx.scene->obstacles[k],
+                                                                       ctx.backend),
+                                                     k}
+                                   : ref.external[e];
+    }
+  }
+}
+
 void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const SampleState& s,
                      const SampleValues& v, double* g) {
   const RowLayout& L = ctx.layout;

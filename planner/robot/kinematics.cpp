@@ -8,9 +8,13 @@ void forward_kinematics(const RobotModel& model, const double* q, FrameState& ou
   out.dof = model.dof();
   out.base_R = model.base_pose.linear();
   out.base_p = model.base_pose.translation();
-  const Eigen::Matrix3d* Rp = &out.base_R;
-  const Eigen::Vector3d* pp = &out.base_p;
-  for (int i = 0; i < out.dof; ++i) {
+  forward_kinematics_from(model, q, 0, out);
+}
+
+void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out) {
+  const Eigen::Matrix3d* Rp = first > 0 ? &out.R[first - 1] : &out.base_R;
+  const Eigen::Vector3d* pp = first > 0 ? &out.p[first - 1] : &out.base_p;
+  for (int i = first; i < out.dof; ++i) {
     const Body& b = model.bodies[i];
     out.R_parent[i] = b.origin_rotation * axis_rotation(b.axis, q[i]);
     out.p[i] = (*Rp) * b.origin_translation + *pp;

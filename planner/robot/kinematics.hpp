@@ -28,6 +28,9 @@ struct FrameState {
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
 
 void forward_kinematics(const RobotModel& model, const double* q, FrameState& out);
+// The same for bodies first..dof-1 only: out must hold the frames of the bodies before `first` for this q
+// (those do not depend on q[first..]). A finite difference in q[first] needs no more (gradients/hybrid).
+void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out);
 
 Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link);
 
