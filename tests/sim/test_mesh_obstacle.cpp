@@ -1,11 +1,8 @@
 // A mesh obstacle end to end: the MJCF mesh geom MuJoCo builds from it (same triangles, same place), and a
 // plan around a block, given as a 12-triangle mesh, on the straight-line path of a kitchen task, executed
-// in MuJoCo without contact. DISABLED_ benchmark (run with --gtest_also_run_disabled_tests): kitchen tasks
-// planned with one kitchen box, then all fourteen, as meshes against the same boxes.
+// in MuJoCo without contact. What meshes cost is measured by the benchmark, not here:
+// `knotspan bench --scene scenes/kitchen_mesh.yaml` against scenes/kitchen.yaml (scripts/make_kitchen_mesh.py).
 #include <gtest/gtest.h>
-
-#include <chrono>
-#include <iostream>
 
 #include "obstacle_avoidance.hpp"
 #include "planner/robot/kinematics.hpp"
@@ -74,33 +71,6 @@ TEST(MeshObstacle, PlanGoesAroundTheBlockAndPassesMujoco) {
   const Task& task = k.tasks.tasks[0];
   const Scene scene = kitchen_with_block(k.robot, task);
   test::expect_plan_avoids(k.robot, scene, task, "scene/block");
-}
-
-double plan_seconds(const Scene& scene, int tasks, int* successes) {
-  const auto& k = test::kitchen();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < tasks; ++i) {
-    const Task& task = k.tasks.tasks[9 * i % k.tasks.tasks.size()];
-    TrajectoryProblem problem(k.robot, scene, task.start, task.goal, ProblemOptions{});
-    *successes += knotspan::plan(problem, PlanOptions{}).success;
-  }
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-TEST(MeshObstacle, DISABLED_PlanningTimeMeshAgainstBoxes) {
-  const Scene& boxes = test::kitchen().scene;
-  Scene one = boxes, all = boxes;
-  const int counter = boxes.obstacle_index("counter_body");
-  one.obstacles[counter] = as_mesh(boxes.obstacles[counter]);
-  for (Obstacle& o : all.obstacles) o = as_mesh(o);
-  const int tasks = 8;
-  int ok_boxes = 0, ok_one = 0, ok_all = 0;
-  const double t_boxes = plan_seconds(boxes, tasks, &ok_boxes);
-  const double t_one = plan_seconds(one, tasks, &ok_one);
-  const double t_all = plan_seconds(all, tasks, &ok_all);
-  std::cout << "[ mesh bench ] " << tasks << " kitchen tasks: boxes " << t_boxes << " s (" << ok_boxes
-            << " ok), counter_body as mesh " << t_one << " s (" << ok_one << " ok, x" << t_one / t_boxes
-            << "), all 14 as meshes " << t_all << " s (" << ok_all << " ok, x" << t_all / t_boxes << ")\n";
 }
 
 }  // namespace
