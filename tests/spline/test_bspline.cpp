@@ -70,7 +70,9 @@ TEST(BSplineBasis, PartitionOfUnityAndDerivativesSumToZero) {
 SplineTrajectory random_trajectory(std::mt19937& rng, double T) {
   SplineTrajectory t;
   t.duration = T;
-  t.control = Eigen::MatrixXd::Random(16, 6);
+  // From the test's own generator (Eigen's Random draws from the global rand() state, unseeded here).
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  t.control = Eigen::MatrixXd::NullaryExpr(16, 6, [&]() { return unit(rng); });
   return t;
 }
 
