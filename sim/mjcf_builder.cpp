@@ -257,6 +257,15 @@ void add_obstacles(XMLElement* root, XMLElement* world, const Scene& scene, cons
   }
 }
 
+// A box geom: centre and axes in the parent body's frame, MuJoCo's size being the half extents.
+void set_box(XMLElement* g, const Eigen::Vector3d& center, const Eigen::Matrix3d& rotation,
+             const Eigen::Vector3d& half_extents) {
+  g->SetAttribute("type", "box");
+  g->SetAttribute("pos", vec(center).c_str());
+  g->SetAttribute("quat", quat(rotation).c_str());
+  g->SetAttribute("size", vec(half_extents).c_str());
+}
+
 // The attached tool: a body welded to its mount link's body at the tool pose, carrying the tool's mass and
 // visual copies of its shapes (the renderer draws group 1 as the robot; the collision geoms come with the
 // robot's shapes, on this body, found by the tool's link name).
@@ -282,7 +291,10 @@ void add_tool_body(XMLElement* world, const RobotModel& robot) {
   }
   for (const ToolShape& s : tool.shapes) {
     XMLElement* g = add(body, "geom");
-    set_capsule(g, s.p1, s.p2, s.radius);
+    if (s.kind == RobotShapeKind::kBox)
+      set_box(g, s.box_center, s.box_rotation, s.half_extents);
+    else
+      set_capsule(g, s.p1, s.p2, s.radius);
     g->SetAttribute("contype", 0);
     g->SetAttribute("conaffinity", 0);
     g->SetAttribute("group", kRobotVisualGroup);
@@ -304,7 +316,10 @@ void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& rob
     const Eigen::Isometry3d link_from_body = robot.links[s.link].in_body.inverse();
     XMLElement* g = body->InsertNewChildElement("geom");
     g->SetAttribute("name", (std::string(kRobotGeomPrefix) + s.name).c_str());
-    set_capsule(g, link_from_body * s.p1, link_from_body * s.p2, s.radius);
+    if (s.kind == RobotShapeKind::kBox)
+      set_box(g, link_from_body * s.box_center, link_from_body.linear() * s.box_rotation, s.half_extents);
+    else
+      set_capsule(g, link_from_body * s.p1, link_from_body * s.p2, s.radius);
     g->SetAttribute("contype", external[i] ? kRobotBit : 0);
     g->SetAttribute("conaffinity", external[i] ? kSceneBit : 0);
     g->SetAttribute("group", kRobotCollisionGroup);

@@ -14,6 +14,21 @@
 // The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
 // convention), which is continuous across contact and has the right sign; it is not the minimum separating
 // translation.
+//
+// A box can also be the first shape (a robot's box collision shape, box_distance.cpp and
+// box_convex_distance.cpp):
+//   box-sphere: signed point-box distance of the centre, minus the radius (closed form)
+//   box-capsule: capsule-box with the roles swapped
+//   box-box: apart, the minimum over the 24 edges of either box against the other box (segment-box, exact:
+//   some closest pair of two convex polytopes has a point on an edge of one of them); penetrating, minus the
+//   separating-axis depth over the 15 axes, which for two boxes is the exact minimum translation distance
+//   box-cylinder: GJK apart; penetrating, minus the overlap along the best axis over the directions that can
+//   carry the minimum translation (box face normals and the circles of directions normal to a box edge or
+//   to the cylinder's axis, the cylinder's axis itself), minimised by sampling and golden-section search
+//   box-mesh: the minimum of the box's edges against the mesh (capsule-mesh, zero radius) and the mesh's
+//   edges against the box (segment-box): exact apart; penetrating, the deepest of those swept depths
+//   box-occupancy map: min over the map's merged voxel boxes of box-box (voxel_distance.cpp)
+// Every box-first result keeps the convention above: point_a on the box, normal moving the box away.
 #include <Eigen/Core>
 
 #include "planner/geometry/mesh.hpp"
@@ -45,6 +60,13 @@ DistanceResult distance(const Capsule& a, const Cylinder& b);
 DistanceResult distance(const Capsule& a, const Mesh& b);  // mesh_distance.cpp
 DistanceResult distance(const Capsule& a, const VoxelMap& b);  // voxel_distance.cpp
 
+DistanceResult distance(const Box& a, const Sphere& b);
+DistanceResult distance(const Box& a, const Capsule& b);
+DistanceResult distance(const Box& a, const Box& b);
+DistanceResult distance(const Box& a, const Cylinder& b);  // box_convex_distance.cpp
+DistanceResult distance(const Box& a, const Mesh& b);
+DistanceResult distance(const Box& a, const VoxelMap& b);  // voxel_distance.cpp
+
 // Distance-only variants for the hot path (same values, no witnesses).
 double distance_value(const Capsule& a, const Capsule& b);
 double distance_value(const Capsule& a, const Sphere& b);
@@ -52,6 +74,15 @@ double distance_value(const Capsule& a, const Box& b);
 double distance_value(const Capsule& a, const Cylinder& b);
 double distance_value(const Capsule& a, const Mesh& b);
 double distance_value(const Capsule& a, const VoxelMap& b);
+double distance_value(const Box& a, const Sphere& b);
+double distance_value(const Box& a, const Capsule& b);
+double distance_value(const Box& a, const Box& b);
+double distance_value(const Box& a, const Cylinder& b);
+double distance_value(const Box& a, const Mesh& b);
+double distance_value(const Box& a, const VoxelMap& b);
+
+// The smallest sphere about the box's centre that holds it: the half diagonal.
+inline double box_reach(const Box& b) { return b.half_extents.norm(); }
 
 // Signed distance of a point to a solid cylinder (exact, closed form), with the nearest surface point and the
 // outward unit normal there when wanted.

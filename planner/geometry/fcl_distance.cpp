@@ -212,4 +212,41 @@ bool fcl_collide(const Capsule& a, const VoxelMap& b) {
   return run_collide(to_fcl(a), to_fcl(b));
 }
 
+DistanceResult fcl_distance(const Box& a, const Sphere& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Box& a, const Capsule& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Box& a, const Box& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Box& a, const Cylinder& b) {
+  return run_distance(to_fcl(a), to_fcl(b));
+}
+DistanceResult fcl_distance(const Box& a, const Mesh& b) {
+  return run_distance(to_fcl(a), to_fcl(b), false);
+}
+DistanceResult fcl_distance(const Box& a, const VoxelMap& b) {
+  return run_distance(to_fcl(a), to_fcl(b), false);
+}
+bool fcl_collide(const Box& a, const Sphere& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Box& a, const Capsule& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Box& a, const Box& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Box& a, const Cylinder& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Box& a, const Mesh& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+bool fcl_collide(const Box& a, const VoxelMap& b) {
+  return run_collide(to_fcl(a), to_fcl(b));
+}
+
 }  // namespace knotspan

@@ -22,6 +22,14 @@ DistanceResult fcl_distance(const Capsule& a, const Mesh& b);
 // when apart; FCL's octree query reports overlap as a value <= 0 without a depth.
 DistanceResult fcl_distance(const Capsule& a, const VoxelMap& b);
 
+// Box first (a robot's box shape): the same conventions.
+DistanceResult fcl_distance(const Box& a, const Sphere& b);
+DistanceResult fcl_distance(const Box& a, const Capsule& b);
+DistanceResult fcl_distance(const Box& a, const Box& b);
+DistanceResult fcl_distance(const Box& a, const Cylinder& b);
+DistanceResult fcl_distance(const Box& a, const Mesh& b);
+DistanceResult fcl_distance(const Box& a, const VoxelMap& b);
+
 // fcl::collide: true when the shapes overlap (touching counts as FCL decides).
 bool fcl_collide(const Capsule& a, const Capsule& b);
 bool fcl_collide(const Capsule& a, const Sphere& b);
@@ -29,6 +37,12 @@ bool fcl_collide(const Capsule& a, const Box& b);
 bool fcl_collide(const Capsule& a, const Cylinder& b);
 bool fcl_collide(const Capsule& a, const Mesh& b);
 bool fcl_collide(const Capsule& a, const VoxelMap& b);
+bool fcl_collide(const Box& a, const Sphere& b);
+bool fcl_collide(const Box& a, const Capsule& b);
+bool fcl_collide(const Box& a, const Box& b);
+bool fcl_collide(const Box& a, const Cylinder& b);
+bool fcl_collide(const Box& a, const Mesh& b);
+bool fcl_collide(const Box& a, const VoxelMap& b);
 
 // An empty cache for VoxelMap::fcl (make_voxel_map).
 std::shared_ptr<FclOccupancyCache> make_fcl_occupancy_cache();

@@ -24,12 +24,19 @@ namespace {
 // int-indexed tree (depth <= 31) needs at most 32 entries.
 constexpr int kMaxStack = 64;
 
-inline double aligned_value(const Capsule& local, const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
+template <typename Shape>
+inline double aligned_value(const Shape& local, const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
   Box b;
   b.center = center;
   b.half_extents = half;
   return distance_value(local, b);
 }
+
+// Where a shape lies: within `reach` of its centre.
+inline Eigen::Vector3d shape_centre(const Capsule& c) { return 0.5 * (c.a + c.b); }
+inline double shape_reach(const Capsule& c) { return 0.5 * (c.b - c.a).norm() + c.radius; }
+inline Eigen::Vector3d shape_centre(const Box& b) { return b.center; }
+inline double shape_reach(const Box& b) { return box_reach(b); }
 
 // The capsule within `reach` of its centre: distance from the centre to the box minus the reach is a lower
 // bound on the exact value at a tenth of its cost, tried first everywhere.
@@ -46,7 +53,10 @@ struct NearestBox {
   int box = -1;
 };
 
-NearestBox nearest_box(const Capsule& local, const VoxelMap& m) {
+// Also for a box shape: its value against a node is box-box, which likewise never exceeds the value against
+// a subset (apart the distance shrinks, penetrating the minimum translation distance grows).
+template <typename Shape>
+NearestBox nearest_box(const Shape& local, const VoxelMap& m) {
   NearestBox best;
   if (m.nodes.empty()) return best;
   struct Entry {
@@ -55,7 +65,7 @@ NearestBox nearest_box(const Capsule& local, const VoxelMap& m) {
   };
   std::array<Entry, kMaxStack> stack;
   int top = 0;
-  const Reach quick{0.5 * (local.a + local.b), 0.5 * (local.b - local.a).norm() + local.radius};
+  const Reach quick{shape_centre(local), shape_reach(local)};
   // The exact node bound, or +inf once the quick one shows the node cannot beat the best.
   auto bound = [&](const VoxelNode& n) {
     return quick.bound(n.center, n.half) >= best.value ? std::numeric_limits<double>::infinity()
@@ -92,7 +102,44 @@ Capsule to_map(const Capsule& c, const VoxelMap& m) {
   return local;
 }
 
+Box to_map(const Box& c, const VoxelMap& m) {
+  Box local = c;
+  local.center = m.rotation.transpose() * (c.center - m.position);
+  local.rotation = m.rotation.transpose() * c.rotation;
+  return local;
+}
+
+template <typename Shape>
+DistanceResult map_distance(const Shape& a, const VoxelMap& b) {
+  const Shape local = to_map(a, b);
+  const NearestBox k = nearest_box(local, b);
+  DistanceResult r;
+  if (k.box < 0) {
+    r.distance = std::numeric_limits<double>::infinity();
+    r.point_a = shape_centre(a);
+    r.point_b = shape_centre(a);
+    r.normal = Eigen::Vector3d::UnitZ();
+    return r;
+  }
+  Box box;
+  box.center = b.boxes[k.box].center;
+  box.half_extents = b.boxes[k.box].half;
+  r = distance(local, box);
+  r.point_a = b.rotation * r.point_a + b.position;
+  r.point_b = b.rotation * r.point_b + b.position;
+  r.normal = b.rotation * r.normal;
+  return r;
+}
+
 }  // namespace
+
+DistanceResult distance(const Box& a, const VoxelMap& b) {
+  return map_distance(a, b);
+}
+
+double distance_value(const Box& a, const VoxelMap& b) {
+  return nearest_box(to_map(a, b), b).value;
+}
 
 DistanceResult distance(const Capsule& a, const VoxelMap& b) {
   const Capsule local = to_map(a, b);

@@ -14,7 +14,7 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
   world_shapes(robot, v.fs, v.shapes);
   v.self = self_distance(robot, v.shapes);
   for (int e = 0; e < ctx.layout.n_external; ++e) {
-    const Capsule& c = v.shapes[robot.external_shapes[e]];
+    const RobotShape& c = v.shapes[robot.external_shapes[e]];
     v.external[e] =
         broad ? broad->nearest(e, c, *ctx.scene, ctx.backend) : nearest_obstacle(c, *ctx.scene, ctx.backend);
   }

@@ -91,7 +91,29 @@ void read_shapes(const YamlField& side, RobotModel& model) {
     for (std::size_t i = 0; i < side["capsules"].size(); ++i) add(side["capsules"].at(i), false);
   if (side.has("spheres"))
     for (std::size_t i = 0; i < side["spheres"].size(); ++i) add(side["spheres"].at(i), true);
-  if (model.shapes.empty()) side.fail("no collision shapes (capsules or spheres)");
+  // A box: centre, optional rpy (URDF's convention) and half extents along its own axes, in its link frame.
+  auto add_box = [&](const YamlField& f) {
+    CollisionShape s;
+    s.name = f["name"].as_string();
+    if (!names.insert(s.name).second) f["name"].fail("duplicate collision shape name '" + s.name + "'");
+    s.link_name = f["link"].as_string();
+    s.link = model.link_index(s.link_name);
+    if (s.link < 0) f["link"].fail("unknown link '" + s.link_name + "'");
+    const LinkFrame& lf = model.links[s.link];
+    s.body = lf.body;
+    s.kind = RobotShapeKind::kBox;
+    s.box_center = lf.in_body * f["center"].as_vec3();
+    const Eigen::Matrix3d r = f.has("rpy") ? rotation_from_rpy(f["rpy"].as_vec3()) : Eigen::Matrix3d::Identity();
+    s.box_rotation = lf.in_body.linear() * r;
+    s.half_extents = f["half_extents"].as_vec3();
+    if (!(s.half_extents.minCoeff() > 0.0)) f["half_extents"].fail("every half extent must be positive");
+    s.p1 = s.p2 = s.box_center;
+    s.self_only = f.has("self_only") ? f["self_only"].as_bool() : false;
+    model.shapes.push_back(s);
+  };
+  if (side.has("boxes"))
+    for (std::size_t i = 0; i < side["boxes"].size(); ++i) add_box(side["boxes"].at(i));
+  if (model.shapes.empty()) side.fail("no collision shapes (capsules, spheres or boxes)");
   if (model.shapes.size() > static_cast<std::size_t>(kMaxShapes))
     side.fail("more than " + std::to_string(kMaxShapes) + " collision shapes");
 }
@@ -137,7 +159,7 @@ void attach_tool(const Tool& tool, RobotModel& model) {
   model.tcp_in_body = in_body * tool.tcp;
   const std::size_t total = model.shapes.size() + tool.shapes.size();
   if (total > static_cast<std::size_t>(kMaxShapes))
-    throw_input_error(tool.file, "capsules/spheres",
+    throw_input_error(tool.file, "capsules/spheres/boxes",
                       std::to_string(tool.shapes.size()) + " tool shapes and the robot's " +
                           std::to_string(model.shapes.size()) + " make more than " +
                           std::to_string(kMaxShapes));
@@ -151,6 +173,10 @@ void attach_tool(const Tool& tool, RobotModel& model) {
     s.p2 = in_body * t.p2;
     s.radius = t.radius;
     s.is_sphere = t.is_sphere;
+    s.kind = t.kind;
+    s.box_center = in_body * t.box_center;
+    s.box_rotation = in_body.linear() * t.box_rotation;
+    s.half_extents = t.half_extents;
     s.on_tool = true;
     model.shapes.push_back(s);
   }

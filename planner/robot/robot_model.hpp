@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/robot/robot_shape.hpp"
 #include "planner/robot/tool.hpp"
 
 namespace knotspan {
@@ -44,7 +45,8 @@ struct LinkFrame {
   Eigen::Isometry3d in_body = Eigen::Isometry3d::Identity();
 };
 
-// A collision primitive: segment p1-p2 swept by radius, fixed to a body (a sphere has p1 == p2).
+// A collision primitive fixed to a body: segment p1-p2 swept by radius (a sphere has p1 == p2), or an
+// oriented box (kind kBox: box_center, box_rotation, half_extents; p1 == p2 == box_center, radius 0).
 struct CollisionShape {
   std::string name;
   std::string link_name;
@@ -54,6 +56,10 @@ struct CollisionShape {
   double radius = 0.0;
   bool self_only = false;  // checked against the robot itself, not the scene
   bool is_sphere = false;
+  RobotShapeKind kind = RobotShapeKind::kCapsule;
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero();           // in the body frame
+  Eigen::Matrix3d box_rotation = Eigen::Matrix3d::Identity();     // box axes -> body frame
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
   bool on_tool = false;  // one of the attached tool's shapes (link_name is the tool's link)
 };
 

@@ -4,17 +4,44 @@
 
 namespace knotspan {
 
-Capsule world_shape(const RobotModel& model, const FrameState& fs, int i) {
-  const CollisionShape& s = model.shapes[i];
-  Capsule c;
-  c.a = fs.point(s.body, s.p1);
-  c.b = fs.point(s.body, s.p2);
-  c.radius = s.radius;
-  return c;
+namespace {
+
+// Only the member `kind` names is written, so a capsule-only robot pays nothing for the box member.
+inline void place(const CollisionShape& s, const FrameState& fs, RobotShape& out) {
+  out.kind = s.kind;
+  if (s.kind == RobotShapeKind::kBox) {
+    out.box.center = fs.point(s.body, s.box_center);
+    out.box.rotation = fs.rotation(s.body) * s.box_rotation;
+    out.box.half_extents = s.half_extents;
+    return;
+  }
+  out.capsule.a = fs.point(s.body, s.p1);
+  out.capsule.b = fs.point(s.body, s.p2);
+  out.capsule.radius = s.radius;
+}
+
+}  // namespace
+
+RobotShape world_shape(const RobotModel& model, const FrameState& fs, int i) {
+  RobotShape out;
+  place(model.shapes[i], fs, out);
+  return out;
 }
 
 void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out) {
-  for (std::size_t i = 0; i < model.shapes.size(); ++i) out[i] = world_shape(model, fs, static_cast<int>(i));
+  for (std::size_t i = 0; i < model.shapes.size(); ++i) place(model.shapes[i], fs, out[i]);
+}
+
+DistanceResult distance(const RobotShape& a, const RobotShape& b) {
+  const bool box_a = a.kind == RobotShapeKind::kBox, box_b = b.kind == RobotShapeKind::kBox;
+  if (!box_a) return box_b ? distance(a.capsule, b.box) : distance(a.capsule, b.capsule);
+  return box_b ? distance(a.box, b.box) : distance(a.box, b.capsule);
+}
+
+double distance_value(const RobotShape& a, const RobotShape& b) {
+  const bool box_a = a.kind == RobotShapeKind::kBox, box_b = b.kind == RobotShapeKind::kBox;
+  if (!box_a) return box_b ? distance_value(a.capsule, b.box) : distance_value(a.capsule, b.capsule);
+  return box_b ? distance_value(a.box, b.box) : distance_value(a.box, b.capsule);
 }
 
 SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes) {

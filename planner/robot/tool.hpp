@@ -2,11 +2,13 @@
 // A tool (gripper, spindle, camera) bolted to a link of the arm: its own file, so one tool fits any robot.
 // Attached by RobotModel::load, it becomes one more link (named after the tool) welded to its mount link:
 // the TCP moves to the tool's TCP point, its mass is lumped into the mount link's body (RNEA torques carry
-// the payload), and its capsules and spheres join the robot's collision shapes.
+// the payload), and its capsules, spheres and boxes join the robot's collision shapes.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
+
+#include "planner/robot/robot_shape.hpp"
 
 namespace knotspan {
 
@@ -17,6 +19,11 @@ struct ToolShape {
   Eigen::Vector3d p1 = Eigen::Vector3d::Zero(), p2 = Eigen::Vector3d::Zero();  // in the tool frame
   double radius = 0.0;
   bool is_sphere = false;
+  RobotShapeKind kind = RobotShapeKind::kCapsule;
+  // A box (kind kBox): centre, axes and half extents in the tool frame.
+  Eigen::Vector3d box_center = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d box_rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
 };
 
 struct Tool {

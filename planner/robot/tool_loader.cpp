@@ -17,10 +17,6 @@ void only_keys(const YamlField& f, std::initializer_list<const char*> allowed) {
   for (const std::string& k : f.keys()) {
     if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) != allowed.end())
       continue;
-    if (k == "boxes")
-      f[k].fail(
-          "boxes are not supported as robot collision shapes yet (robot shapes are capsules and "
-          "spheres: model a box-like part with capsules)");
     std::string list;
     for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
     f[k].fail("unknown field '" + k + "' (expected " + list + ")");
@@ -46,13 +42,29 @@ void read_inertia(const YamlField& f, Tool& tool) {
 
 void read_shapes(const YamlField& root, Tool& tool) {
   std::set<std::string> names;
+  auto name = [&](const YamlField& f, ToolShape& s) {
+    s.name = f["name"].as_string();
+    if (s.name.empty()) f["name"].fail("must not be empty");
+    if (!names.insert(s.name).second) f["name"].fail("duplicate shape name '" + s.name + "'");
+  };
+  // A box: centre, optional rpy (URDF's convention) and half extents along its own axes, in the tool frame.
+  auto add_box = [&](const YamlField& f) {
+    only_keys(f, {"name", "center", "rpy", "half_extents"});
+    ToolShape s;
+    name(f, s);
+    s.kind = RobotShapeKind::kBox;
+    s.box_center = f["center"].as_vec3();
+    if (f.has("rpy")) s.box_rotation = rotation_from_rpy(f["rpy"].as_vec3());
+    s.half_extents = f["half_extents"].as_vec3();
+    if (!(s.half_extents.minCoeff() > 0.0)) f["half_extents"].fail("every half extent must be positive");
+    s.p1 = s.p2 = s.box_center;
+    tool.shapes.push_back(s);
+  };
   auto add = [&](const YamlField& f, bool sphere) {
     only_keys(f, sphere ? std::initializer_list<const char*>{"name", "center", "radius"}
                         : std::initializer_list<const char*>{"name", "p1", "p2", "radius"});
     ToolShape s;
-    s.name = f["name"].as_string();
-    if (s.name.empty()) f["name"].fail("must not be empty");
-    if (!names.insert(s.name).second) f["name"].fail("duplicate shape name '" + s.name + "'");
+    name(f, s);
     if (sphere) {
       s.p1 = s.p2 = f["center"].as_vec3();
     } else {
@@ -69,7 +81,11 @@ void read_shapes(const YamlField& root, Tool& tool) {
       const YamlField list = root[key];
       for (std::size_t i = 0; i < list.size(); ++i) add(list.at(i), sphere);
     }
-  if (tool.shapes.empty()) root.fail("no collision shapes (capsules or spheres)");
+  if (root.has("boxes")) {
+    const YamlField list = root["boxes"];
+    for (std::size_t i = 0; i < list.size(); ++i) add_box(list.at(i));
+  }
+  if (tool.shapes.empty()) root.fail("no collision shapes (capsules, spheres or boxes)");
 }
 
 }  // namespace
@@ -85,7 +101,8 @@ Tool Tool::load(const std::string& file) {
   const YamlField root = YamlField::load_file(file);
   if (!root.is_map()) root.fail("expected a mapping (name, pose, tcp, shapes ...)");
   only_keys(root,
-            {"name", "link", "pose", "tcp", "mass", "center_of_mass", "inertia", "capsules", "spheres"});
+            {"name", "link", "pose", "tcp", "mass", "center_of_mass", "inertia", "capsules", "spheres",
+             "boxes"});
   Tool tool;
   tool.file = file;
   tool.name = root["name"].as_string();

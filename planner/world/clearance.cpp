@@ -7,7 +7,11 @@
 
 namespace knotspan {
 
-double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend) {
+namespace {
+
+// The shape kinds share every obstacle dispatch.
+template <typename Shape>
+double shape_obstacle_distance(const Shape& c, const Obstacle& o, DistanceBackend backend) {
   if (backend == DistanceBackend::kFcl) {
     switch (o.kind) {
       case ObstacleKind::kBox:
@@ -41,7 +45,8 @@ double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend ba
   return std::numeric_limits<double>::infinity();
 }
 
-DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
+template <typename Shape>
+DistanceResult shape_obstacle_result(const Shape& c, const Obstacle& o) {
   switch (o.kind) {
     case ObstacleKind::kBox:
       return distance(c, o.box);
@@ -57,6 +62,29 @@ DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
       break;
   }
   return distance(c, o.capsule);
+}
+
+}  // namespace
+
+double obstacle_distance(const Capsule& c, const Obstacle& o, DistanceBackend backend) {
+  return shape_obstacle_distance(c, o, backend);
+}
+double obstacle_distance(const Box& b, const Obstacle& o, DistanceBackend backend) {
+  return shape_obstacle_distance(b, o, backend);
+}
+double obstacle_distance(const RobotShape& s, const Obstacle& o, DistanceBackend backend) {
+  return s.kind == RobotShapeKind::kBox ? shape_obstacle_distance(s.box, o, backend)
+                                        : shape_obstacle_distance(s.capsule, o, backend);
+}
+
+DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o) {
+  return shape_obstacle_result(c, o);
+}
+DistanceResult obstacle_distance_result(const Box& b, const Obstacle& o) {
+  return shape_obstacle_result(b, o);
+}
+DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o) {
+  return s.kind == RobotShapeKind::kBox ? shape_obstacle_result(s.box, o) : shape_obstacle_result(s.capsule, o);
 }
 
 // A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre
@@ -91,12 +119,14 @@ double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, do
   return (centre - o.bound_center).norm() - o.bound_radius - reach;
 }
 
-NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
+namespace {
+
+template <typename Shape>
+NearestObstacle nearest_shape_obstacle(const Shape& c, const Eigen::Vector3d& centre, double reach,
+                                       const Scene& scene, DistanceBackend backend) {
   NearestObstacle best{std::numeric_limits<double>::infinity(), -1};
   const int n = static_cast<int>(scene.obstacles.size());
   if (n == 0) return best;
-  const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
-  const double reach = 0.5 * (c.b - c.a).norm() + c.radius;
   std::array<double, 64> bound_small;
   std::vector<double> bound_large;
   double* bound = bound_small.data();
@@ -118,6 +148,17 @@ NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceB
     if (d < best.distance) best = {d, k};
   }
   return best;
+}
+
+}  // namespace
+
+NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
+  return nearest_shape_obstacle(c, 0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius, scene, backend);
+}
+
+NearestObstacle nearest_obstacle(const RobotShape& s, const Scene& scene, DistanceBackend backend) {
+  if (s.kind == RobotShapeKind::kBox) return nearest_shape_obstacle(s.box, s.centre(), s.reach(), scene, backend);
+  return nearest_obstacle(s.capsule, scene, backend);
 }
 
 ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q,
@@ -145,9 +186,9 @@ bool is_clear(const RobotModel& model, const Scene& scene, const double* q, doub
   ShapeArray shapes;
   world_shapes(model, fs, shapes);
   for (std::size_t e = 0; e < model.external_shapes.size(); ++e) {
-    const Capsule& c = shapes[model.external_shapes[e]];
-    const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
-    const double reach = 0.5 * (c.b - c.a).norm() + c.radius;
+    const RobotShape& c = shapes[model.external_shapes[e]];
+    const Eigen::Vector3d centre = c.centre();
+    const double reach = c.reach();
     for (const Obstacle& o : scene.obstacles) {
       if (obstacle_lower_bound(o, centre, reach) >= external_min_m[e]) continue;  // distance >= bound
       if (obstacle_distance(c, o, backend) < external_min_m[e]) return false;

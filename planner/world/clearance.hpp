@@ -1,6 +1,6 @@
 #pragma once
-// The robot against the scene: signed distances from its capsules to obstacles, the nearest obstacle per
-// capsule (pruned by 1-Lipschitz lower bounds), and every clearance at one configuration. This layer sits
+// The robot against the scene: signed distances from its shapes (capsules, boxes) to obstacles, the
+// nearest obstacle per shape (pruned by 1-Lipschitz lower bounds), and every clearance at one configuration. This layer sits
 // above robot/ and scene/, which know nothing of each other.
 #include <array>
 
@@ -20,8 +20,15 @@ struct NearestObstacle {
 double obstacle_distance(const Capsule& c, const Obstacle& o,
                          DistanceBackend backend = DistanceBackend::kFast);
 DistanceResult obstacle_distance_result(const Capsule& c, const Obstacle& o);
+// The same for a box shape, and for either kind of robot shape (one branch on the kind).
+double obstacle_distance(const Box& b, const Obstacle& o, DistanceBackend backend = DistanceBackend::kFast);
+DistanceResult obstacle_distance_result(const Box& b, const Obstacle& o);
+double obstacle_distance(const RobotShape& s, const Obstacle& o,
+                         DistanceBackend backend = DistanceBackend::kFast);
+DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o);
 
-// A lower bound on the distance of a capsule (centre, reach = half length + radius) to an obstacle: the exact
+// A lower bound on the distance of a shape within `reach` of `centre` (a capsule: its centre, half length +
+// radius; a box: its centre, half diagonal) to an obstacle: the exact
 // distance from the centre to a box or sphere (the bounding sphere for capsules) minus the reach. It is
 // 1-Lipschitz in the centre, which CoherentBroadPhase relies on.
 double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach);
@@ -29,6 +36,8 @@ double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, do
 // Nearest obstacle to one capsule. Obstacles whose lower bound is already further than the best distance
 // found are skipped (the bound is a true lower bound, so the answer is exact).
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene,
+                                 DistanceBackend backend = DistanceBackend::kFast);
+NearestObstacle nearest_obstacle(const RobotShape& s, const Scene& scene,
                                  DistanceBackend backend = DistanceBackend::kFast);
 
 // Everything at one configuration, for reports and boundary checks.
@@ -41,7 +50,7 @@ struct ClearanceReport {
 ClearanceReport clearance(const RobotModel& model, const Scene& scene, const double* q,
                           DistanceBackend backend = DistanceBackend::kFast);
 
-// Whether every external capsule is at least external_min_m[e] from every obstacle and the enabled self
+// Whether every external shape is at least external_min_m[e] from every obstacle and the enabled self
 // pairs at least self_min_m apart: the same answer as comparing clearance()'s distances, but it stops at
 // the first shape too close and skips obstacles whose lower bound already clears the threshold (the path
 // search asks this thousands of times and needs no distances).

@@ -12,15 +12,15 @@ void CoherentBroadPhase::reset(int num_shapes, int num_obstacles) {
   }
 }
 
-NearestObstacle CoherentBroadPhase::nearest(int slot, const Capsule& c, const Scene& scene,
+NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const Scene& scene,
                                             DistanceBackend backend) {
   const int n = num_obstacles_;
   if (n == 0) return {std::numeric_limits<double>::infinity(), -1};
   Track& t = tracks_[slot];
   double* bound = bound_.data() + static_cast<std::ptrdiff_t>(slot) * n;
   double* at = bound_at_.data() + static_cast<std::ptrdiff_t>(slot) * n;
-  const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
-  const double reach = 0.5 * (c.b - c.a).norm() + c.radius;
+  const Eigen::Vector3d centre = c.centre();
+  const double reach = c.reach();
   if (!t.valid) {
     t = Track{true, centre, 0.0, 0};
     for (int k = 0; k < n; ++k) {

@@ -1,6 +1,6 @@
 #pragma once
 // Nearest-obstacle queries along a sequence of nearby configurations (the samples of one trajectory, in
-// order). An obstacle's lower bound is 1-Lipschitz in the capsule's centre, so a bound computed some samples
+// order). An obstacle's lower bound is 1-Lipschitz in the shape's centre, so a bound computed some samples
 // ago minus the distance the centre has travelled since is still a lower bound: most obstacles are dismissed
 // with one subtraction, and the nearest obstacle of the previous sample is tried first. The answers equal
 // nearest_obstacle()'s (same exact distances; on an exact tie either obstacle may be named).
@@ -14,8 +14,9 @@ class CoherentBroadPhase {
  public:
   // Forget every track (call before the first sample of a sequence). Allocates only when sizes grow.
   void reset(int num_shapes, int num_obstacles);
-  // Nearest obstacle to capsule `c`, tracked as shape slot `slot` (one slot per robot shape).
-  NearestObstacle nearest(int slot, const Capsule& c, const Scene& scene, DistanceBackend backend);
+  // Nearest obstacle to robot shape `c`, tracked as shape slot `slot` (one slot per robot shape). A shape's
+  // reach about its centre is fixed (it is rigid), so the moved bound stays a lower bound for boxes too.
+  NearestObstacle nearest(int slot, const RobotShape& c, const Scene& scene, DistanceBackend backend);
 
  private:
   struct Track {

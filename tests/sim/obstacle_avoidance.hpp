@@ -20,7 +20,7 @@ inline Capsule wrist_halfway(const RobotModel& robot, const Task& task) {
   forward_kinematics(robot, mid.data(), fs);
   int wrist = 0;
   while (robot.shapes[wrist].name != "wrist_3") ++wrist;
-  return world_shape(robot, fs, wrist);
+  return world_shape(robot, fs, wrist).capsule;
 }
 
 // The straight line hits `scene` by more than 1 cm; the plan does not (at 5000 samples), and MuJoCo finds no

@@ -47,7 +47,7 @@ TEST(BetweenSamples, ThinPlateCrossedBetweenTwoFeasibleSamplesIsCaughtOnlyByTheS
   JointVector q_mid = 0.5 * (q + q_next);
   FrameState fs;
   forward_kinematics(robot, q_mid.data(), fs);
-  const Capsule wrist = world_shape(robot, fs, shape_index(robot, "wrist_3"));
+  const Capsule wrist = world_shape(robot, fs, shape_index(robot, "wrist_3")).capsule;
   const Eigen::Vector3d axis_point = robot.base_pose.translation();
   Eigen::Vector3d radial = wrist.b - axis_point;
   radial.z() = 0.0;

@@ -90,7 +90,7 @@ TEST(SimModel, TcpSiteAndCollisionGeomsSitWhereThePlannerPutsThem) {
     for (std::size_t s = 0; s < robot.shapes.size(); ++s) {
       const int g = mj_name2id(sim().model(), mjOBJ_GEOM, ("robot/" + robot.shapes[s].name).c_str());
       ASSERT_GE(g, 0) << robot.shapes[s].name;
-      const Capsule c = world_shape(robot, fs, static_cast<int>(s));
+      const Capsule c = world_shape(robot, fs, static_cast<int>(s)).capsule;
       const Eigen::Vector3d mid = 0.5 * (c.a + c.b);
       worst_shape = std::max(worst_shape, (mid - Eigen::Map<Eigen::Vector3d>(d->geom_xpos + 3 * g)).norm());
       EXPECT_DOUBLE_EQ(sim().model()->geom_size[3 * g], robot.shapes[s].radius);

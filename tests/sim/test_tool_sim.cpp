@@ -95,7 +95,7 @@ TEST(ToolSim, TcpSiteAndToolGeomsSitWhereThePlannerPutsThem) {
       ASSERT_GE(g, 0) << robot.shapes[s].name;
       EXPECT_EQ(m->geom_bodyid[g], tool_body);
       EXPECT_NE(m->geom_contype[g], 0);  // external: meets the scene
-      const Capsule c = world_shape(robot, fs, static_cast<int>(s));
+      const Capsule c = world_shape(robot, fs, static_cast<int>(s)).capsule;
       worst_shape = std::max(worst_shape,
                              (0.5 * (c.a + c.b) - Eigen::Map<Eigen::Vector3d>(d->geom_xpos + 3 * g)).norm());
     }

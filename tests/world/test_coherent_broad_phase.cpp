@@ -29,7 +29,7 @@ TEST(CoherentBroadPhase, EqualsTheFullQueryAlongWalksAndJumps) {
       ShapeArray shapes;
       world_shapes(robot, fs, shapes);
       for (std::size_t e = 0; e < robot.external_shapes.size(); ++e) {
-        const Capsule& c = shapes[robot.external_shapes[e]];
+        const RobotShape& c = shapes[robot.external_shapes[e]];
         const NearestObstacle full = nearest_obstacle(c, k.scene);
         const NearestObstacle fast = broad.nearest(static_cast<int>(e), c, k.scene, DistanceBackend::kFast);
         ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step << " shape " << e;
@@ -52,7 +52,7 @@ TEST(CoherentBroadPhase, EmptySceneHasNoNearestObstacle) {
   broad.reset(1, 0);
   FrameState fs;
   forward_kinematics(k.robot, k.tasks.tasks[0].start.q.data(), fs);
-  const Capsule c = world_shape(k.robot, fs, k.robot.external_shapes[0]);
+  const Capsule c = world_shape(k.robot, fs, k.robot.external_shapes[0]).capsule;
   const NearestObstacle n = broad.nearest(0, c, empty, DistanceBackend::kFast);
   EXPECT_EQ(n.obstacle, -1);
   EXPECT_TRUE(std::isinf(n.distance));

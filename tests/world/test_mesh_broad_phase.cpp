@@ -40,7 +40,7 @@ TEST(MeshBroadPhase, MeshKitchenEqualsTheBoxKitchenAndTheFullQuery) {
       ShapeArray shapes;
       world_shapes(k.robot, fs, shapes);
       for (std::size_t e = 0; e < k.robot.external_shapes.size(); ++e) {
-        const Capsule& c = shapes[k.robot.external_shapes[e]];
+        const Capsule& c = shapes[k.robot.external_shapes[e]].capsule;
         const NearestObstacle full = nearest_obstacle(c, meshes);
         const NearestObstacle fast = broad.nearest(static_cast<int>(e), c, meshes, DistanceBackend::kFast);
         ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step;
