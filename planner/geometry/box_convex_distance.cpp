@@ -31,7 +31,9 @@ Eigen::Vector3d cylinder_support(const Cylinder& c, const Eigen::Vector3d& dir) 
   const Eigen::Vector3d radial = dir - along * c.axis;
   const double rn = radial.norm();
   Eigen::Vector3d p = c.center + (along >= 0.0 ? c.half_length : -c.half_length) * c.axis;
-  if (rn > 0.0) p += (c.radius / rn) * radial;
+  // Along the axis the whole cap supports dir; below this the radial part is rounding noise (not even
+  // normal to the axis) and would put the point off the surface. The cap's centre is a support point.
+  if (rn > 1e-12 * dir.norm()) p += (c.radius / rn) * radial;
   return p;
 }
 
@@ -51,6 +53,22 @@ bool closest_on_simplex(std::array<Vertex, 4>& s, int& n, std::array<double, 4>&
     for (int i = 0; i < n; ++i)
       if (mask & (1 << i)) idx[m++] = i;
     std::array<double, 4> w{};
+    if (m == 4) {
+      // The origin is inside the tetrahedron iff it is on the inner side of all four faces: signed volumes,
+      // far more robust than barycentric weights of a nearly flat tetrahedron (which GJK builds as it
+      // converges onto a face). A flat one is covered by its faces.
+      const Eigen::Vector3d &y0 = s[0].w, &y1 = s[1].w, &y2 = s[2].w, &y3 = s[3].w;
+      auto vol = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                    const Eigen::Vector3d& t) { return (q - p).dot((r - p).cross(t - p)); };
+      const double total = vol(y0, y1, y2, y3);
+      const double size = std::max({(y1 - y0).norm(), (y2 - y0).norm(), (y3 - y0).norm()});
+      if (!(std::abs(total) > 1e-9 * size * size * size)) continue;
+      const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+      const double v0 = vol(o, y1, y2, y3), v1 = vol(y0, o, y2, y3), v2 = vol(y0, y1, o, y3),
+                   v3 = vol(y0, y1, y2, o);
+      if (v0 * total > 0.0 && v1 * total > 0.0 && v2 * total > 0.0 && v3 * total > 0.0) return false;
+      continue;
+    }
     if (m == 1) {
       w[0] = 1.0;
     } else {
@@ -78,7 +96,6 @@ bool closest_on_simplex(std::array<Vertex, 4>& s, int& n, std::array<double, 4>&
     bool ok = true;
     for (int i = 0; i < m; ++i) ok = ok && w[i] >= 0.0;
     if (!ok) continue;
-    if (m == 4) return false;  // the origin is inside the tetrahedron
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int i = 0; i < m; ++i) p += w[i] * s[idx[i]].w;
     const double d2 = p.squaredNorm();

@@ -1,5 +1,7 @@
 #include "planner/geometry/fcl_distance.hpp"
 
+#include "planner/geometry/mesh.hpp"
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/octree/octree.h>
 #include <fcl/geometry/shape/box.h>
@@ -218,17 +220,24 @@ DistanceResult fcl_distance(const Box& a, const Sphere& b) {
 DistanceResult fcl_distance(const Box& a, const Capsule& b) {
   return run_distance(to_fcl(a), to_fcl(b));
 }
+// FCL's GJK on box primitives over-reports separated distances (measured: up to 1e-2 m on random box
+// pairs, 3e-4 m with one box as triangles), so apart both boxes go in as their 12 triangles each (FCL's
+// closed-form triangle-triangle distance); overlapping, the primitives give FCL's signed estimate.
 DistanceResult fcl_distance(const Box& a, const Box& b) {
-  return run_distance(to_fcl(a), to_fcl(b));
+  const DistanceResult apart = run_distance(to_fcl(box_mesh(a)), to_fcl(box_mesh(b)), false);
+  return apart.distance > 0.0 ? apart : run_distance(to_fcl(a), to_fcl(b));
 }
 DistanceResult fcl_distance(const Box& a, const Cylinder& b) {
   return run_distance(to_fcl(a), to_fcl(b));
 }
+// Both apart-only, with the box as triangles for the reason given for box-box. The octree still pairs each
+// voxel with the triangles through GJK and was measured up to 2e-3 m over the exact value apart (the tests
+// use FCL's triangle path per merged box instead).
 DistanceResult fcl_distance(const Box& a, const Mesh& b) {
-  return run_distance(to_fcl(a), to_fcl(b), false);
+  return run_distance(to_fcl(box_mesh(a)), to_fcl(b), false);
 }
 DistanceResult fcl_distance(const Box& a, const VoxelMap& b) {
-  return run_distance(to_fcl(a), to_fcl(b), false);
+  return run_distance(to_fcl(box_mesh(a)), to_fcl(b), false);
 }
 bool fcl_collide(const Box& a, const Sphere& b) {
   return run_collide(to_fcl(a), to_fcl(b));
