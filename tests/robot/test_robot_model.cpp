@@ -112,6 +112,18 @@ TEST_F(BrokenRobot, NegativeCapsuleRadius) {
   replace("ur5e.collision.yaml", "radius: 0.038", "radius: -0.038");
   expect_error("capsules[6].radius", "must not be negative");
 }
+TEST_F(BrokenRobot, NegativeBoxHalfExtent) {
+  replace("ur5e.collision.yaml", "capsules:",
+          "boxes:\n  - {name: plate, link: forearm_link, center: [0, 0, 0.1], half_extents: [0.02, 0.02, -0.01]}\n"
+          "capsules:");
+  expect_error("ur5e.collision.yaml", "boxes[0].half_extents: every half extent must be positive");
+}
+TEST_F(BrokenRobot, BoxOnAnUnknownLink) {
+  replace("ur5e.collision.yaml", "capsules:",
+          "boxes:\n  - {name: plate, link: forearm_9, center: [0, 0, 0.1], half_extents: [0.02, 0.02, 0.01]}\n"
+          "capsules:");
+  expect_error("boxes[0].link", "unknown link 'forearm_9'");
+}
 TEST_F(BrokenRobot, NonNumericTcpSpeed) {
   replace("ur5e.collision.yaml", "speed_limit: 1.0", "speed_limit: fast");
   expect_error("tcp.speed_limit", "expected a number, got 'fast'");

@@ -1,6 +1,7 @@
 // A tool file attached to an arm: where its TCP, mass and shapes end up, and a named error for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -8,6 +9,7 @@
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "planner/robot/robot_model.hpp"
+#include "planner/robot/self_collision.hpp"
 #include "planner/util/errors.hpp"
 #include "support/test_paths.hpp"
 
@@ -139,6 +141,42 @@ TEST(Tool, PayloadAddsItsGravityLoadThroughTheComJacobian) {
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(largest, 4.0);  // 0.925 kg at up to ~0.9 m: several N m
+}
+
+// A box on the tool: it rides on the mount link's body with the tool pose and its own rpy applied, and its
+// MuJoCo-independent placement follows the tool link's FK.
+TEST(Tool, BoxShapesSitOnTheToolLinkWithTheirOwnAxes) {
+  const RobotModel r = RobotModel::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
+                                                   test::source_path("tests/data/tools/box_palm_gripper.yaml")});
+  int boxes = 0;
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (std::size_t s = 0; s < r.shapes.size(); ++s) {
+    if (r.shapes[s].kind != RobotShapeKind::kBox) continue;
+    ++boxes;
+    EXPECT_TRUE(r.shapes[s].on_tool);
+    EXPECT_EQ(r.shapes[s].body, r.dof() - 1);
+    const ToolShape& t = r.tool->shapes[s - (r.shapes.size() - r.tool->shapes.size())];
+    EXPECT_EQ(t.kind, RobotShapeKind::kBox);
+    for (int trial = 0; trial < 10; ++trial) {
+      std::array<double, 6> q;
+      for (double& x : q) x = u(rng);
+      FrameState fs;
+      forward_kinematics(r, q.data(), fs);
+      const Eigen::Isometry3d tool = link_pose(r, fs, r.tool_link);
+      const RobotShape w = world_shape(r, fs, static_cast<int>(s));
+      ASSERT_EQ(w.kind, RobotShapeKind::kBox);
+      EXPECT_LT((w.box.center - tool * t.box_center).norm(), 1e-12);
+      EXPECT_LT((w.box.rotation - tool.linear() * t.box_rotation).norm(), 1e-12);
+      EXPECT_EQ(w.box.half_extents, t.half_extents);
+    }
+  }
+  EXPECT_EQ(boxes, 2);
+  const auto palm = std::find_if(r.tool->shapes.begin(), r.tool->shapes.end(),
+                                 [](const ToolShape& t) { return t.name == "palm"; });
+  ASSERT_NE(palm, r.tool->shapes.end());
+  EXPECT_LT((palm->box_rotation - rotation_from_rpy(Eigen::Vector3d(0, 0, 0.3))).norm(), 1e-15);
+  EXPECT_EQ(palm->half_extents, Eigen::Vector3d(0.045, 0.035, 0.025));
 }
 
 TEST(Tool, SideFileNamesTheToolRelativeToItself) {
@@ -276,10 +314,19 @@ TEST_F(BrokenTool, NoShapes) {
   replace("spheres:\n  - {name: tip, center: [0, 0, 0.15], radius: 0.02}\n", "");
   expect_error("g.yaml", "no collision shapes");
 }
-TEST_F(BrokenTool, BoxesAreRefusedByName) {
+TEST_F(BrokenTool, NegativeHalfExtent) {
   replace("spheres:",
-          "boxes:\n  - {name: b, center: [0, 0, 0.1], half_extents: [0.01, 0.01, 0.01]}\nspheres:");
-  expect_error("boxes", "not supported");
+          "boxes:\n  - {name: b, center: [0, 0, 0.1], half_extents: [0.01, -0.01, 0.01]}\nspheres:");
+  expect_error("boxes[0].half_extents", "must be positive");
+}
+TEST_F(BrokenTool, BoxWithoutHalfExtents) {
+  replace("spheres:", "boxes:\n  - {name: b, center: [0, 0, 0.1]}\nspheres:");
+  expect_error("boxes[0].half_extents", "missing");
+}
+TEST_F(BrokenTool, BoxWithARadius) {
+  replace("spheres:",
+          "boxes:\n  - {name: b, center: [0, 0, 0.1], half_extents: [0.01, 0.01, 0.01], radius: 0.01}\nspheres:");
+  expect_error("boxes[0]", "unknown field 'radius'");
 }
 TEST_F(BrokenTool, MisspeltField) {
   replace("mass: 0.9", "mas: 0.9");
