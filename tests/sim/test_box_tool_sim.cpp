@@ -67,12 +67,39 @@ TEST(BoxToolSim, BoxGeomsSitWhereThePlannerPutsTheBoxes) {
   EXPECT_EQ(pair_geoms, box_pairs);
 }
 
+// The kitchen's tasks were made for the bare arm: some end with the tool in the counter. The first four
+// whose start and goal leave the tool clear (2 cm from the scene, clear of the arm) are planned.
+const std::vector<int>& clear_tasks() {
+  static const std::vector<int> tasks = [] {
+    const World& world = box_tool_world();
+    std::vector<int> out;
+    const auto& all = test::kitchen().tasks.tasks;
+    for (int i = 0; i < static_cast<int>(all.size()) && out.size() < 4; ++i) {
+      bool clear = true;
+      for (const JointVector& q : {all[i].start.q, all[i].goal.q}) {
+        const ClearanceReport r = clearance(world.robot(), world.scene(), q.data());
+        clear = clear && r.min_external > 0.02 && r.self.distance > 0.0;
+      }
+      if (clear) out.push_back(i);
+    }
+    return out;
+  }();
+  return tasks;
+}
+
 class BoxToolPlan : public ::testing::TestWithParam<int> {};
 
 TEST_P(BoxToolPlan, DefaultModePlanPassesMuJoCo) {
   const World& world = box_tool_world();
-  const Task& task = test::kitchen().tasks.tasks[GetParam()];
-  const Plan plan = knotspan::plan(PlanRequest(world, task.start, task.goal));
+  ASSERT_EQ(clear_tasks().size(), 4u);
+  const Task& task = test::kitchen().tasks.tasks[clear_tasks()[GetParam()]];
+  // MuJoCo 2.2's box-box contact reports a distance below the exact one near contact (measured: 0.74 mm where
+  // the exact distance, FCL's and ours alike, is 1.47 mm - the solver's clearance margin), so a plan that
+  // skims a counter at that margin touches it in MuJoCo within the PD tracking error. A 5 mm safety margin
+  // keeps the check about the planner, not about MuJoCo's box-box contact.
+  ProblemOptions options;
+  options.safety_margin_m = 0.005;
+  const Plan plan = knotspan::plan(PlanRequest(world, task.start, task.goal, options));
   ASSERT_TRUE(plan.success) << plan.failure_reason;
   EXPECT_GE(test::path_clearance(world.robot(), world.scene(), plan.trajectory, 5000).min, 0.0);
   static const SimModel sim = SimModel::build(world);
@@ -83,7 +110,7 @@ TEST_P(BoxToolPlan, DefaultModePlanPassesMuJoCo) {
   EXPECT_EQ(r.contact_steps, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(KitchenTasks, BoxToolPlan, ::testing::Values(0, 1, 2, 3));
+INSTANTIATE_TEST_SUITE_P(ClearKitchenTasks, BoxToolPlan, ::testing::Values(0, 1, 2, 3));
 
 }  // namespace
 }  // namespace knotspan
