@@ -6,13 +6,11 @@ namespace knotspan {
 
 namespace {
 
-// Only the member `kind` names is written, so a capsule-only robot pays nothing for the box member.
+// A capsule-only robot writes exactly what it did before boxes existed.
 inline void place(const CollisionShape& s, const FrameState& fs, RobotShape& out) {
   out.kind = s.kind;
   if (s.kind == RobotShapeKind::kBox) {
-    out.box.center = fs.point(s.body, s.box_center);
-    out.box.rotation = fs.rotation(s.body) * s.box_rotation;
-    out.box.half_extents = s.half_extents;
+    out.set_box(fs.point(s.body, s.box_center), fs.rotation(s.body) * s.box_rotation, s.half_extents);
     return;
   }
   out.capsule.a = fs.point(s.body, s.p1);
@@ -34,14 +32,14 @@ void world_shapes(const RobotModel& model, const FrameState& fs, ShapeArray& out
 
 DistanceResult distance(const RobotShape& a, const RobotShape& b) {
   const bool box_a = a.kind == RobotShapeKind::kBox, box_b = b.kind == RobotShapeKind::kBox;
-  if (!box_a) return box_b ? distance(a.capsule, b.box) : distance(a.capsule, b.capsule);
-  return box_b ? distance(a.box, b.box) : distance(a.box, b.capsule);
+  if (!box_a) return box_b ? distance(a.capsule, b.box()) : distance(a.capsule, b.capsule);
+  return box_b ? distance(a.box(), b.box()) : distance(a.box(), b.capsule);
 }
 
 double distance_value(const RobotShape& a, const RobotShape& b) {
   const bool box_a = a.kind == RobotShapeKind::kBox, box_b = b.kind == RobotShapeKind::kBox;
-  if (!box_a) return box_b ? distance_value(a.capsule, b.box) : distance_value(a.capsule, b.capsule);
-  return box_b ? distance_value(a.box, b.box) : distance_value(a.box, b.capsule);
+  if (!box_a) return box_b ? distance_value(a.capsule, b.box()) : distance_value(a.capsule, b.capsule);
+  return box_b ? distance_value(a.box(), b.box()) : distance_value(a.box(), b.capsule);
 }
 
 SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes) {

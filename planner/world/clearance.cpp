@@ -73,7 +73,7 @@ double obstacle_distance(const Box& b, const Obstacle& o, DistanceBackend backen
   return shape_obstacle_distance(b, o, backend);
 }
 double obstacle_distance(const RobotShape& s, const Obstacle& o, DistanceBackend backend) {
-  return s.kind == RobotShapeKind::kBox ? shape_obstacle_distance(s.box, o, backend)
+  return s.kind == RobotShapeKind::kBox ? shape_obstacle_distance(s.box(), o, backend)
                                         : shape_obstacle_distance(s.capsule, o, backend);
 }
 
@@ -84,7 +84,7 @@ DistanceResult obstacle_distance_result(const Box& b, const Obstacle& o) {
   return shape_obstacle_result(b, o);
 }
 DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o) {
-  return s.kind == RobotShapeKind::kBox ? shape_obstacle_result(s.box, o) : shape_obstacle_result(s.capsule, o);
+  return s.kind == RobotShapeKind::kBox ? shape_obstacle_result(s.box(), o) : shape_obstacle_result(s.capsule, o);
 }
 
 // A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre
@@ -157,7 +157,7 @@ NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceB
 }
 
 NearestObstacle nearest_obstacle(const RobotShape& s, const Scene& scene, DistanceBackend backend) {
-  if (s.kind == RobotShapeKind::kBox) return nearest_shape_obstacle(s.box, s.centre(), s.reach(), scene, backend);
+  if (s.kind == RobotShapeKind::kBox) return nearest_shape_obstacle(s.box(), s.centre(), s.reach(), scene, backend);
   return nearest_obstacle(s.capsule, scene, backend);
 }
 

@@ -166,9 +166,9 @@ TEST(Tool, BoxShapesSitOnTheToolLinkWithTheirOwnAxes) {
       const Eigen::Isometry3d tool = link_pose(r, fs, r.tool_link);
       const RobotShape w = world_shape(r, fs, static_cast<int>(s));
       ASSERT_EQ(w.kind, RobotShapeKind::kBox);
-      EXPECT_LT((w.box.center - tool * t.box_center).norm(), 1e-12);
-      EXPECT_LT((w.box.rotation - tool.linear() * t.box_rotation).norm(), 1e-12);
-      EXPECT_EQ(w.box.half_extents, t.half_extents);
+      EXPECT_LT((w.box().center - tool * t.box_center).norm(), 1e-12);
+      EXPECT_LT((w.box().rotation - tool.linear() * t.box_rotation).norm(), 1e-12);
+      EXPECT_EQ(w.box().half_extents, t.half_extents);
     }
   }
   EXPECT_EQ(boxes, 2);

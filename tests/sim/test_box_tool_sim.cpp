@@ -44,7 +44,7 @@ TEST(BoxToolSim, BoxGeomsSitWhereThePlannerPutsTheBoxes) {
       ASSERT_GE(g, 0) << robot.shapes[s].name;
       EXPECT_EQ(m->geom_type[g], mjGEOM_BOX);
       EXPECT_NE(m->geom_contype[g], 0);  // external: meets the scene
-      const Box b = world_shape(robot, fs, static_cast<int>(s)).box;
+      const Box b = world_shape(robot, fs, static_cast<int>(s)).box();
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(m->geom_size[3 * g + k], b.half_extents[k], 1e-12);
       worst_pos = std::max(worst_pos, (b.center - Eigen::Map<Eigen::Vector3d>(d->geom_xpos + 3 * g)).norm());
       // geom_xmat is row-major: its columns are the box axes in the world, as b.rotation's.
