@@ -1,4 +1,5 @@
-// Capsule-occupancy distance: the minimum over the map's boxes of the exact capsule-box value (distance.cpp),
+// Capsule- and box-occupancy distances: the minimum over the map's boxes of the exact capsule-box (box-box)
+// value (distance.cpp, box_distance.cpp),
 // found by branch and bound over the hierarchy. A node's bound is the same capsule-box value against the
 // node's own bounds: the swept-sphere value is the minimum along the segment of the signed distance to the
 // box, and the signed distance to a set never exceeds that to a subset, so the bound holds apart and

@@ -39,8 +39,8 @@ struct Tool {
   std::vector<ToolShape> shapes;                           // at least one
 
   // Reads a tool file. Throws InputError naming the file and field for a missing field, a bad number, a
-  // non-physical inertia (not symmetric positive semi-definite, or violating the triangle inequality) or a
-  // shape kind that is not supported.
+  // non-physical inertia (not symmetric positive semi-definite, or violating the triangle inequality), a
+  // non-positive radius or half extent, or an unknown key.
   static Tool load(const std::string& file);
 };
 
