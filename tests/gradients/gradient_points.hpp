@@ -29,14 +29,23 @@ inline const World& kitchen_with_gripper() {
   return w;
 }
 
-inline TrajectoryProblem gradient_problem(int task, bool moving_boundary, bool tool = false) {
+// The same with the test-data gripper whose palm and one finger pad are boxes (box collision shapes).
+inline const World& kitchen_with_box_tool() {
+  static const World w(RobotModel::load(RobotFiles{source_path("models/ur5e.urdf"), "", "",
+                                                   source_path("tests/data/tools/box_palm_gripper.yaml")}),
+                       kitchen().scene);
+  return w;
+}
+
+inline TrajectoryProblem gradient_problem(int task, bool moving_boundary, bool tool = false,
+                                          bool box_tool = false) {
   const Kitchen& k = kitchen();
   BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
   if (moving_boundary) {
     start = moving(start, 0.2, 1.0);
     goal = moving(goal, -0.1, 0.5);
   }
-  const World& w = tool ? kitchen_with_gripper() : k.world;
+  const World& w = box_tool ? kitchen_with_box_tool() : tool ? kitchen_with_gripper() : k.world;
   return TrajectoryProblem(w.robot(), w.scene(), start, goal, ProblemOptions{});
 }
 
@@ -52,6 +61,7 @@ struct GradientPoint {
   PointKind kind = PointKind::kPaper;
   std::uint64_t seed = 0;
   bool tool = false;  // the gripper on the flange (kitchen_with_gripper)
+  bool box_tool = false;  // instead, the box-palm test gripper (kitchen_with_box_tool)
 
   std::vector<double> z(const TrajectoryProblem& p) const {
     if (kind == PointKind::kPaper) return paper_guess(p, seed);
@@ -67,7 +77,7 @@ struct GradientPoint {
                     : kind == PointKind::kNearLine ? "NearLine"
                                                    : "NearLineFast";
     return std::string(k) + "Task" + std::to_string(task) + (moving_boundary ? "Moving" : "Rest") + "Seed" +
-           std::to_string(seed) + (tool ? "Gripper" : "");
+           std::to_string(seed) + (tool ? "Gripper" : "") + (box_tool ? "BoxPalm" : "");
   }
 };
 
@@ -85,6 +95,9 @@ inline std::vector<GradientPoint> gradient_points() {
   // With the gripper: its TCP-speed, torque and clearance rows near the line and at a moving boundary.
   out.push_back({27, false, PointKind::kNearLineFast, ++seed, true});
   out.push_back({9, true, PointKind::kNearLine, ++seed, true});
+  // With box collision shapes on the tool: their clearance rows (box against the kitchen's boxes).
+  out.push_back({27, false, PointKind::kNearLineFast, ++seed, false, true});
+  out.push_back({0, false, PointKind::kNearLine, ++seed, false, true});
   return out;
 }
 

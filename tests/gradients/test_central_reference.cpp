@@ -69,7 +69,7 @@ class CentralReferenceTest : public ::testing::TestWithParam<test::GradientPoint
  protected:
   void SetUp() override {
     const test::GradientPoint& point = GetParam();
-    problem_ = std::make_unique<TrajectoryProblem>(test::gradient_problem(point.task, point.moving_boundary, point.tool));
+    problem_ = std::make_unique<TrajectoryProblem>(test::gradient_problem(point.task, point.moving_boundary, point.tool, point.box_tool));
     z_ = point.z(*problem_);
     ref_ = test::central_reference(*problem_, problem_->solver_limits(), z_);
   }
