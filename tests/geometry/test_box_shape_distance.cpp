@@ -40,7 +40,6 @@ Box shifted(Box b, const Eigen::Vector3d& by) {
 double distance_value(const Box& a, const VoxelMap* m) { return knotspan::distance_value(a, *m); }
 DistanceResult distance(const Box& a, const VoxelMap* m) { return knotspan::distance(a, *m); }
 bool fcl_collide(const Box& a, const VoxelMap* m) { return knotspan::fcl_collide(a, *m); }
-DistanceResult fcl_distance(const Box& a, const VoxelMap* m) { return knotspan::fcl_distance(a, *m); }
 
 struct Stats {
   int separated = 0, overlapping = 0, pushed_out = 0, not_deeper = 0;
@@ -70,7 +69,9 @@ Stats check(const char* name, unsigned seed, int wanted, const std::function<B(t
     const DistanceResult r = distance(a, b);
     EXPECT_NEAR(r.distance, d, 1e-12) << name << " pair " << attempts;
     if (std::abs(d) < kTouchBand) continue;
-    if (collide_reference) EXPECT_EQ(fcl_collide(a, b), d < 0.0) << name << " pair " << attempts << " d " << d;
+    if (collide_reference) {
+      EXPECT_EQ(fcl_collide(a, b), d < 0.0) << name << " pair " << attempts << " d " << d;
+    }
     // The normal moves the box away: never deeper, and apart to first order by the step.
     const double moved = distance_value(shifted(a, kStep * r.normal), b);
     EXPECT_GT(moved, d - deeper_allowed) << name << " pair " << attempts << " d " << d;
@@ -153,7 +154,9 @@ TEST(BoxShapeDistance, BoxMeshAgreesWithFcl) {
       ++inside;
       EXPECT_LT(distance_value(a, m), 0.0) << "box " << i << " has its centre inside the mesh";
     }
-    if (fcl_collide(a, m)) EXPECT_LT(distance_value(a, m), kTouchBand) << "box " << i;
+    if (fcl_collide(a, m)) {
+      EXPECT_LT(distance_value(a, m), kTouchBand) << "box " << i;
+    }
   }
   EXPECT_GT(inside, 50);
 }
