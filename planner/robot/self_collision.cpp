@@ -1,6 +1,8 @@
 #include "planner/robot/self_collision.hpp"
 
+#include <array>
 #include <limits>
+#include <vector>
 
 namespace knotspan {
 
@@ -45,9 +47,39 @@ double distance_value(const RobotShape& a, const RobotShape& b) {
 SelfDistance self_distance(const RobotModel& model, const ShapeArray& shapes) {
   SelfDistance best;
   best.distance = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < model.self_pairs.size(); ++k) {
+  const std::size_t np = model.self_pairs.size(), ns = model.shapes.size();
+  if (np == 0) return best;
+  // Each shape lies within reach() of centre(), so |c_i − c_j| − reach_i − reach_j bounds a pair's signed
+  // distance from below (penetrating too: pushing one shape along c_j − c_i by the spheres' overlap
+  // separates them). The exact distance of the pair with the smallest bound caps the minimum; pairs whose
+  // bound exceeds that cap cannot be the minimum and are not measured. The others are measured in index
+  // order, so the answer (value and first pair attaining it) is exactly the full scan's.
+  std::array<Eigen::Vector3d, kMaxShapes> centre;
+  std::array<double, kMaxShapes> reach;
+  for (std::size_t s = 0; s < ns; ++s) {
+    centre[s] = shapes[s].centre();
+    reach[s] = shapes[s].reach();
+  }
+  std::array<double, kMaxShapes * kMaxShapes> bound_small;
+  std::vector<double> bound_large;
+  double* bound = bound_small.data();
+  if (np > bound_small.size()) {
+    bound_large.resize(np);
+    bound = bound_large.data();
+  }
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < np; ++k) {
     const auto& [i, j] = model.self_pairs[k];
-    double d = distance_value(shapes[i], shapes[j]);
+    bound[k] = (centre[i] - centre[j]).norm() - reach[i] - reach[j];
+    if (bound[k] < bound[first]) first = k;
+  }
+  const double first_d = distance_value(shapes[model.self_pairs[first].first], shapes[model.self_pairs[first].second]);
+  // A margin far above the bound's rounding error and far below any distance that matters.
+  const double cap = first_d + 1e-9;
+  for (std::size_t k = 0; k < np; ++k) {
+    if (bound[k] > cap) continue;
+    const auto& [i, j] = model.self_pairs[k];
+    const double d = k == first ? first_d : distance_value(shapes[i], shapes[j]);
     if (d < best.distance) best = {d, static_cast<int>(k)};
   }
   return best;
