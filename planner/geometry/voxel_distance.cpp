@@ -143,24 +143,7 @@ double distance_value(const Box& a, const VoxelMap& b) {
 }
 
 DistanceResult distance(const Capsule& a, const VoxelMap& b) {
-  const Capsule local = to_map(a, b);
-  const NearestBox k = nearest_box(local, b);
-  DistanceResult r;
-  if (k.box < 0) {
-    r.distance = std::numeric_limits<double>::infinity();
-    r.point_a = a.a;
-    r.point_b = a.a;
-    r.normal = Eigen::Vector3d::UnitZ();
-    return r;
-  }
-  Box box;
-  box.center = b.boxes[k.box].center;
-  box.half_extents = b.boxes[k.box].half;
-  r = distance(local, box);
-  r.point_a = b.rotation * r.point_a + b.position;
-  r.point_b = b.rotation * r.point_b + b.position;
-  r.normal = b.rotation * r.normal;
-  return r;
+  return map_distance(a, b);
 }
 
 double distance_value(const Capsule& a, const VoxelMap& b) {

@@ -66,15 +66,20 @@ void read_srdf(const std::string& file, RobotModel& model) {
 
 void read_shapes(const YamlField& side, RobotModel& model) {
   std::set<std::string> names;
-  auto add = [&](const YamlField& f, bool sphere) {
+  // What every shape kind has: a unique name and the link (hence body) it is fixed to.
+  auto start = [&](const YamlField& f) {
     CollisionShape s;
     s.name = f["name"].as_string();
     if (!names.insert(s.name).second) f["name"].fail("duplicate collision shape name '" + s.name + "'");
     s.link_name = f["link"].as_string();
     s.link = model.link_index(s.link_name);
     if (s.link < 0) f["link"].fail("unknown link '" + s.link_name + "'");
+    s.body = model.links[s.link].body;
+    return s;
+  };
+  auto add = [&](const YamlField& f, bool sphere) {
+    CollisionShape s = start(f);
     const LinkFrame& lf = model.links[s.link];
-    s.body = lf.body;
     if (sphere) {
       s.p1 = s.p2 = lf.in_body * f["center"].as_vec3();
     } else {
@@ -93,14 +98,8 @@ void read_shapes(const YamlField& side, RobotModel& model) {
     for (std::size_t i = 0; i < side["spheres"].size(); ++i) add(side["spheres"].at(i), true);
   // A box: centre, optional rpy (URDF's convention) and half extents along its own axes, in its link frame.
   auto add_box = [&](const YamlField& f) {
-    CollisionShape s;
-    s.name = f["name"].as_string();
-    if (!names.insert(s.name).second) f["name"].fail("duplicate collision shape name '" + s.name + "'");
-    s.link_name = f["link"].as_string();
-    s.link = model.link_index(s.link_name);
-    if (s.link < 0) f["link"].fail("unknown link '" + s.link_name + "'");
+    CollisionShape s = start(f);
     const LinkFrame& lf = model.links[s.link];
-    s.body = lf.body;
     s.kind = RobotShapeKind::kBox;
     s.box_center = lf.in_body * f["center"].as_vec3();
     const Eigen::Matrix3d r = f.has("rpy") ? rotation_from_rpy(f["rpy"].as_vec3()) : Eigen::Matrix3d::Identity();
