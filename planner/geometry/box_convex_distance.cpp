@@ -190,7 +190,10 @@ DistanceResult penetrating(const Box& a, const Cylinder& b) {
       {a.rotation.col(0), a.rotation.col(1)},
       {cu, b.axis.cross(cu)}};
   constexpr double kStep = 2.0 * M_PI / kCircleSamples;
-  for (const auto& [u, w] : circles) {
+  for (const auto& circle : circles) {
+    // Named references, not a structured binding: C++17 lambdas cannot capture bindings (clang refuses).
+    const Eigen::Vector3d& u = circle.first;
+    const Eigen::Vector3d& w = circle.second;
     auto at = [&](double th) { return Eigen::Vector3d(std::cos(th) * u + std::sin(th) * w); };
     int k_best = 0;
     double o_best = std::numeric_limits<double>::infinity();
