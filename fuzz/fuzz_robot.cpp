@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string fuzzed[3] = {dir + "/fuzzed.urdf", dir + "/fuzzed.collision.yaml",
                                         dir + "/fuzzed.srdf"};
   knotspan::fuzz::write_file(fuzzed[which], data + 1, size - 1);
-  knotspan::RobotFiles files{real.urdf, real.side, real.srdf};
+  knotspan::RobotFiles files{real.urdf, real.side, real.srdf, ""};  // no tool
   if (which == 0) files.urdf = fuzzed[0];
   if (which == 1) {
     files.side = fuzzed[1];

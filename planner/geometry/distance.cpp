@@ -76,15 +76,6 @@ inline double box_dist2_at(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, 
   return f;
 }
 
-// max_k(|p_k(t)| - h_k): equals the signed distance inside the box and never exceeds the Euclidean
-// distance outside, so its minimum over the segment is the penetration value whenever that is <= 0.
-inline double box_chebyshev_at(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
-                               double t) {
-  double m = -INFINITY;
-  for (int k = 0; k < 3; ++k) m = std::max(m, std::abs(p0[k] + t * d[k]) - h[k]);
-  return m;
-}
-
 // Half the derivative of box_dist2_at with respect to t.
 inline double box_dist2_slope(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
                               double t) {
