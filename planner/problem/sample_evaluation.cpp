@@ -20,27 +20,6 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
   }
 }
 
-void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,
-                          const Families& which, SampleValues& v) {
-  const RobotModel& robot = *ctx.robot;
-  if (which.any()) forward_kinematics(robot, s.q.data(), v.fs);
-  if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
-  if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
-  if (which.self || which.external) world_shapes(robot, v.fs, v.shapes);
-  if (which.self && ref.self.pair >= 0) {
-    const auto& [i, j] = robot.self_pairs[ref.self.pair];
-    v.self = {distance_value(v.shapes[i], v.shapes[j]), ref.self.pair};
-  }
-  if (which.external) {
-    for (int e = 0; e < ctx.layout.n_external; ++e) {
-      const int k = ref.external[e].obstacle;
-      if (k < 0) continue;
-      v.external[e] = {
-          obstacle_distance(v.shapes[robot.external_shapes[e]], ctx.scene->obstacles[k], ctx.backend), k};
-    }
-  }
-}
-
 void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, const SampleValues& ref,
                                 const Families& which, int moved, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;

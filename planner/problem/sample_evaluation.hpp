@@ -51,12 +51,10 @@ struct Families {
     external |= f == RowFamily::kCollision;
   }
 };
-void evaluate_values_near(const SampleContext& ctx, const SampleState& s, const SampleValues& reference,
-                          const Families& which, SampleValues& v);
-// The same when s differs from the reference's state only in q[moved] (and in q̇, q̈): the frames of the
-// bodies before `moved`, the shapes on them and their distances are the reference's, so only the rest is
-// recomputed (identical values: the same computations on the same inputs). Half the work of a
-// finite difference in q on average for a 6-joint arm.
+// s may differ from the reference's state only in q[moved..] (and in any q̇, q̈): the frames of the bodies
+// before `moved`, the shapes on them and their distances are the reference's, so only the rest is
+// recomputed (identical values: the same computations on the same inputs). Half the work of a finite
+// difference in q on average for a 6-joint arm; moved = 0 re-evaluates everything.
 void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, const SampleValues& reference,
                                 const Families& which, int moved, SampleValues& v);
 

@@ -1,16 +1,39 @@
 // evaluate_values_near_joint (the hybrid rule's finite difference in one joint, reusing the reference's
-// frames, shapes and distances before that joint) must give exactly what the full re-evaluation gives: the
-// gradients of spdup2/spdup3 and every plan with them depend on it bit for bit.
+// frames, shapes and distances before that joint) must give exactly what a full re-evaluation of the
+// reference's pair and obstacles gives: the gradients of spdup2/spdup3 and every plan with them depend on it
+// bit for bit.
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "planner/problem/sample_evaluation.hpp"
+#include "planner/robot/dynamics.hpp"
+#include "planner/world/clearance.hpp"
 #include "support/kitchen.hpp"
 #include "support/random_configuration.hpp"
 
 namespace knotspan {
 namespace {
+
+// Everything recomputed from scratch at s, for the reference's worst self pair and nearest obstacles.
+SampleValues full_near(const SampleContext& ctx, const SampleState& s, const SampleValues& ref) {
+  const RobotModel& robot = *ctx.robot;
+  SampleValues v;
+  forward_kinematics(robot, s.q.data(), v.fs);
+  rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
+  v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+  world_shapes(robot, v.fs, v.shapes);
+  if (ref.self.pair >= 0) {
+    const auto& [i, j] = robot.self_pairs[ref.self.pair];
+    v.self = {distance_value(v.shapes[i], v.shapes[j]), ref.self.pair};
+  }
+  for (int e = 0; e < ctx.layout.n_external; ++e) {
+    const int k = ref.external[e].obstacle;
+    if (k >= 0)
+      v.external[e] = {obstacle_distance(v.shapes[robot.external_shapes[e]], ctx.scene->obstacles[k], ctx.backend), k};
+  }
+  return v;
+}
 
 TEST(ValuesNearJoint, EqualTheFullReEvaluationForEveryJoint) {
   const TrajectoryProblem problem = test::kitchen_problem(0);
@@ -35,8 +58,8 @@ TEST(ValuesNearJoint, EqualTheFullReEvaluationForEveryJoint) {
       SampleState p = s;
       p.q[j] += step(rng);
       p.qd[j] += step(rng);  // the hybrid rule also steps q̇ and q̈ of the same joint
-      SampleValues full, fast;
-      evaluate_values_near(ctx, p, ref, all, full);
+      const SampleValues full = full_near(ctx, p, ref);
+      SampleValues fast;
       evaluate_values_near_joint(ctx, p, ref, all, j, fast);
       for (int i = 0; i < robot.dof(); ++i) {
         ASSERT_EQ(fast.tau[i], full.tau[i]) << "trial " << trial << " joint " << j;
