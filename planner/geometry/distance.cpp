@@ -58,10 +58,10 @@ inline double point_segment_param(const Eigen::Vector3d& p, const Eigen::Vector3
 // Everything is in the box frame: segment p(t) = p0 + t*d, t in [0,1], box [-h, h].
 
 struct SegmentBoxCore {
-  double t = 0.0;      // parameter of the closest (separated) or deepest (penetrating) segment point
-  double value = 0.0;  // distance of the segment to the box (> 0) or signed depth (<= 0)
-  int face_axis = 0;   // penetrating only: axis of the face achieving the max in sd
-  double face_sign = 1.0;
+  double t = 0.0;      // parameter of the closest (separated) or witness (penetrating) segment point
+  double value = 0.0;  // distance of the segment to the box (> 0) or minus its least separating translation
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  // penetrating only: direction of the least separating
+                                                     // translation of the segment (box frame)
 };
 
 // Squared Euclidean distance of p(t) to the box. Branch-free: the hot path sees random configurations,
@@ -150,40 +150,57 @@ inline double min_box_dist2(const Eigen::Vector3d& p0, const Eigen::Vector3d& d,
   return best;
 }
 
-// Minimum of the convex piecewise-linear max_k(|p_k(t)| - h_k) over [0,1]. Orient each axis so that
-// up_k(t) = s_k p_k(t) - h_k has slope |d_k| >= 0 and down_k(t) = -s_k p_k(t) - h_k slope -|d_k|. Every
-// line's sublevel set is an interval of [0,1], and by Helly's theorem in one dimension intervals share a
-// point iff every pair does; so the minimum is the largest pairwise minimum, and up/down pairs (9, each the
-// value at their clamped crossing) dominate all others. Branch-free, unlike enumerating the vertices.
-// t_best (optional, witnesses only): a parameter where the minimum is attained.
-inline double min_box_chebyshev(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
-                                double* t_best) {
-  double up0[3], dn0[3], slope[3];
+// Penetrating: minus the least translation that separates the segment from the box. For two convex
+// polytopes that translation is along one of the separating-axis candidates, here the box's three face
+// normals and the three crosses of the segment with the box's edge directions; along each, the overlap of
+// the projections is the translation needed to leave on either side. Why not the depth of the deepest
+// point: a segment that pierces a thin board keeps the same deepest depth (half the board) wherever it
+// pierces, so that value is flat and its witness gradient promises progress the value never shows (random
+// guesses stalled with a wrist capsule through a 6 cm shelf).
+inline void segment_box_depth(const Eigen::Vector3d& p0, const Eigen::Vector3d& d, const Eigen::Vector3d& h,
+                              bool witness, SegmentBoxCore& r) {
+  double best = INFINITY;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  int kind = 0;
+  auto consider = [&](const Eigen::Vector3d& a, int k) {
+    const double rb = std::abs(a[0]) * h[0] + std::abs(a[1]) * h[1] + std::abs(a[2]) * h[2];
+    const double s0 = p0.dot(a), s1 = s0 + d.dot(a);
+    const double up = rb - std::min(s0, s1);  // translation along +a
+    const double dn = std::max(s0, s1) + rb;  // along -a
+    if (up < best) {
+      best = up;
+      axis = a;
+      kind = k;
+    }
+    if (dn < best) {
+      best = dn;
+      axis = -a;
+      kind = k;
+    }
+  };
+  for (int k = 0; k < 3; ++k) consider(Eigen::Vector3d::Unit(k), k);
+  const double dd = d.squaredNorm();
   for (int k = 0; k < 3; ++k) {
-    const double s = d[k] >= 0.0 ? 1.0 : -1.0;
-    up0[k] = s * p0[k] - h[k];
-    dn0[k] = -s * p0[k] - h[k];
-    slope[k] = std::abs(d[k]);
+    const Eigen::Vector3d c = Eigen::Vector3d::Unit(k).cross(d);
+    const double cc = c.squaredNorm();
+    if (cc > 1e-20 * dd && cc > 0.0) consider(c / std::sqrt(cc), 3 + k);
   }
-  double best = -INFINITY;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const double rate = slope[i] + slope[j];
-      const double tc = rate > 0.0 ? clamp01((dn0[j] - up0[i]) / (rate > 0.0 ? rate : 1.0)) : 0.0;
-      best = std::max(best, std::max(up0[i] + slope[i] * tc, dn0[j] - slope[j] * tc));
-    }
+  r.value = std::min(0.0, -best);
+  r.axis = axis;
+  if (!witness) return;
+  if (kind < 3) {
+    // The end that must travel the farthest (the middle when the segment lies parallel to the face).
+    const double da = d.dot(axis);
+    r.t = da > 0.0 ? 0.0 : (da < 0.0 ? 1.0 : 0.5);
+  } else {
+    // The segment's point nearest the box edge that supports the box in this direction.
+    const int k = kind - 3;
+    Eigen::Vector3d e0, e1;
+    for (int i = 0; i < 3; ++i) e0[i] = e1[i] = axis[i] >= 0.0 ? h[i] : -h[i];
+    e0[k] = -h[k];
+    e1[k] = h[k];
+    r.t = closest_segment_segment(p0, p0 + d, e0, e1).s;
   }
-  if (t_best != nullptr) {
-    // The minimisers are where every up line and every down line is <= best: an interval.
-    double lo = 0.0, hi = 1.0;
-    for (int k = 0; k < 3; ++k) {
-      if (!(slope[k] > 0.0)) continue;
-      hi = std::min(hi, (best - up0[k]) / slope[k]);
-      lo = std::max(lo, (dn0[k] - best) / slope[k]);
-    }
-    *t_best = clamp01(0.5 * (lo + hi));
-  }
-  return best;
 }
 
 // The value never depends on `witness`, so distance() and distance_value() agree bit for bit.
@@ -200,18 +217,7 @@ inline SegmentBoxCore segment_box(const Capsule& c, const Box& box, bool witness
     r.value = std::sqrt(f);
     return r;
   }
-  r.value = std::min(0.0, min_box_chebyshev(p0, d, h, witness ? &r.t : nullptr));
-  if (!witness) return r;
-  const Eigen::Vector3d q = p0 + r.t * d;
-  double m = -INFINITY;
-  for (int k = 0; k < 3; ++k) {
-    const double e = std::abs(q[k]) - h[k];
-    if (e > m) {
-      m = e;
-      r.face_axis = k;
-      r.face_sign = q[k] >= 0.0 ? 1.0 : -1.0;
-    }
-  }
+  segment_box_depth(p0, d, h, witness, r);
   return r;
 }
 
@@ -299,10 +305,9 @@ DistanceResult distance(const Capsule& a, const Box& b) {
     on_box = q.cwiseMax(-b.half_extents).cwiseMin(b.half_extents);
     n_local = (q - on_box) / core.value;
   } else {
-    on_box = q;
-    on_box[core.face_axis] = core.face_sign * b.half_extents[core.face_axis];
-    n_local = Eigen::Vector3d::Zero();
-    n_local[core.face_axis] = core.face_sign;
+    // Where the witness leaves the box (on its surface for a face or edge axis; clamped for rounding).
+    on_box = (q - core.value * core.axis).cwiseMax(-b.half_extents).cwiseMin(b.half_extents);
+    n_local = core.axis;
   }
   DistanceResult out;
   out.distance = core.value - a.radius;

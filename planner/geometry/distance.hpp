@@ -5,15 +5,19 @@
 // swept by a ball, so every query reduces to "segment vs shape" minus the radius:
 //   capsule-capsule: |closest points of the two segments| - r1 - r2
 //   capsule-sphere:  |closest point of the segment to the centre| - r1 - r2
-//   capsule-box:     min over the segment of the point-box signed distance, minus r
+//   capsule-box:     the segment's distance to the box when apart, minus its least separating translation
+//                    (separating axes: the box's face normals, the segment crossed with the box's edges)
+//                    when it enters the box; minus r
 //   capsule-cylinder: min over the segment of the point-cylinder signed distance, minus r
 //   (cylinder_distance.cpp)
 //   capsule-mesh: exact segment-triangle minimum when apart; min over the segment of the point-mesh signed
 //   distance, minus r, once touching (mesh_distance.cpp)
 //   capsule-occupancy map: min over the map's merged voxel boxes of capsule-box (voxel_distance.cpp)
-// The capsule-box penetration value is the depth of the segment's deepest point (the swept-sphere
-// convention), which is continuous across contact and has the right sign; it is not the minimum separating
-// translation.
+// The capsule-box value is therefore the signed distance in the minimum-translation sense (a ball adds r to
+// the support function in every direction, so the capsule's least separating translation is the
+// segment's plus r): continuous across contact, and growing as the capsule goes deeper in any direction.
+// The depth of the deepest point, used before, is flat for a segment that pierces a thin board (half the
+// board wherever it pierces), and the SQP stalled there. Cylinders and meshes keep the deepest-point depth.
 //
 // A box can also be the first shape (a robot's box collision shape, box_distance.cpp and
 // box_convex_distance.cpp):

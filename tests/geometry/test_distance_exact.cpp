@@ -187,11 +187,38 @@ TEST(CapsuleBox, SegmentCrossingFace) {
   EXPECT_NEAR(r.distance, -0.6 - 0.05, kExact);
 }
 
+// The reason for the minimum-translation depth: a segment through a thin board. The deepest point's depth
+// is half the board wherever it pierces (flat: no gradient leads out); the least translation shrinks as the
+// segment moves towards an edge, and the witness normal says which way.
+TEST(CapsuleBox, PiercingAThinBoardIsNotFlat) {
+  const Box board = axis_box(V(1, 0.8, 0.03));
+  double last = -INFINITY;
+  for (double x : {0.3, 0.45, 0.6, 0.75, 0.9}) {
+    // Long enough that pulling it out along itself (2.03) is never the least translation.
+    const DistanceResult r = distance(capsule(V(x, 0.0, -2.0), V(x, 0.0, 2.0), 0.04), board);
+    const double expected = -std::min(1.0 - x, 0.8) - 0.04;
+    EXPECT_NEAR(r.distance, expected, kExact) << x;
+    EXPECT_GT(r.distance, last) << x;
+    last = r.distance;
+    expect_consistent(r);
+  }
+  // Tilted through the board: it leaves sideways across the edge x = 1, z = -0.03, along the normal
+  // (1, 0, -0.1)/√1.01 of the edge and the segment (x = 0.55 + 0.1 z), by (1.003 - 0.55)/√1.01; the face
+  // normal x alone would need 0.5, the z faces 0.53.
+  const DistanceResult r = distance(capsule(V(0.5, 0.0, -0.5), V(0.6, 0.0, 0.5), 0.04), board);
+  EXPECT_NEAR(r.distance, -(1.003 - 0.55) / std::sqrt(1.01) - 0.04, kExact);
+  EXPECT_NEAR((r.normal - V(1, 0, -0.1).normalized()).norm(), 0.0, kExact);
+  expect_consistent(r);
+}
+
 TEST(CapsuleBox, SegmentCrossingEdge) {
   const Box box = axis_box(V(1, 1, 1));
-  // Cuts the corner region near the edge x = y = 1 along the line x + y = 1.8: deepest at (0.9, 0.9).
+  // Cuts the corner region near the edge x = y = 1 along the line x + y = 1.8: the least translation is
+  // across the edge, along (1, 1, 0)/√2, by (2 - 1.8)/√2 (the face normals need 0.6).
   DistanceResult r = distance(capsule(V(0.4, 1.4, 0), V(1.4, 0.4, 0), 0.1), box);
-  EXPECT_NEAR(r.distance, -0.2, kExact);
+  EXPECT_NEAR(r.distance, -0.2 / std::sqrt(2.0) - 0.1, kExact);
+  EXPECT_NEAR((r.normal - V(1, 1, 0).normalized()).norm(), 0.0, kExact);
+  EXPECT_NEAR((r.point_b - V(0.9, 0.9, 0) - V(0.1, 0.1, 0)).norm(), 0.0, kExact);
   expect_consistent(r);
   // Just outside the edge: line x + y = 2.2, closest box point is on the edge (1, 1, 0).
   r = distance(capsule(V(0.6, 1.6, 0), V(1.6, 0.6, 0), 0.1), box);
@@ -268,10 +295,12 @@ TEST(CapsuleBox, ZeroSizeBoxEqualsCapsulePoint) {
 }
 
 TEST(CapsuleBox, FlatBoxAndDegenerateEverything) {
-  // A box flat in z (a rectangle) against a segment piercing it.
+  // A box flat in z (a rectangle) against a segment piercing it: it leaves fastest sideways, across the
+  // nearer edge x = 1.
   const Box plate = axis_box(V(1, 1, 0));
   DistanceResult r = distance(capsule(V(0.2, 0.1, -1), V(0.2, 0.1, 1), 0.05), plate);
-  EXPECT_NEAR(r.distance, -0.05, kExact);
+  EXPECT_NEAR(r.distance, -0.8 - 0.05, kExact);
+  EXPECT_NEAR((r.normal - V(1, 0, 0)).norm(), 0.0, kExact);
   expect_unit(r.normal);
   r = distance(capsule(V(0.2, 0.1, 0.5), V(0.2, 0.1, 1), 0.05), plate);
   EXPECT_NEAR(r.distance, 0.45, kExact);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <type_traits>
 
 #include "planner/geometry/distance.hpp"
@@ -81,8 +82,8 @@ void check_fast_and_witnesses(unsigned seed, MakeB make_b,
     ASSERT_TRUE(std::isfinite(r.distance));
     EXPECT_NEAR(distance_value(a, b), r.distance, 1e-15);
     EXPECT_NEAR(r.normal.norm(), 1.0, 1e-12);
-    // Penetrating capsule-box reports the deepest segment point's sphere pushed against the face normal,
-    // which may lie inside the capsule (swept-sphere convention), never outside it.
+    // Penetrating capsule-box reports the witness segment point's sphere pushed against the exit
+    // direction, which may lie inside the capsule, never outside it.
     if (std::is_same_v<B, Box> && r.distance < 0.0) {
       EXPECT_LE(point_segment_distance(r.point_a, a), a.radius + 1e-12) << i;
     } else {
@@ -110,7 +111,7 @@ TEST(FastVariant, CapsuleBoxSameValueAndSurfaceWitnesses) {
 }
 
 // min over t of sd(p(t)) is convex in t; golden-section search to 1e-13 in t is an independent check of
-// both the separated piecewise-quadratic minimum and the penetrating piecewise-linear one.
+// the separated piecewise-quadratic minimum (and, inside, of the deepest point's depth).
 double brute_force_capsule_box(const Capsule& c, const Box& b) {
   auto f = [&](double t) { return point_box_sd(c.a + t * (c.b - c.a), b); };
   const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -127,17 +128,47 @@ double brute_force_capsule_box(const Capsule& c, const Box& b) {
   return std::min({f(0.0), f(1.0), f(0.5 * (lo + hi))}) - c.radius;
 }
 
+// The translation along unit u that takes the segment out of the box: the box's support minus the
+// segment's lowest projection (support functions; no separating-axis candidates assumed).
+double exit_translation(const Capsule& c, const Box& b, const Eigen::Vector3d& u) {
+  const Eigen::Vector3d ul = b.rotation.transpose() * u;
+  const double support = ul.cwiseAbs().dot(b.half_extents) + u.dot(b.center);
+  return support - std::min(u.dot(c.a), u.dot(c.b));
+}
+
 TEST(CapsuleBoxBruteForce, PenetratingAndSeparated) {
   test::ShapeSampler sampler(41);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal(0.0, 1.0);
   int penetrating = 0;
   for (int i = 0; i < 20000; ++i) {
     const Capsule a = sampler.capsule(0.8);
     Box b = sampler.box(0.5);
     if (sampler.chance(0.5)) sampler.place_near(a, &b, 0.2);
     const double fast = distance_value(a, b);
-    // Segment length ~1, so a 1e-13 bracket in t bounds the value error well below 1e-10.
-    EXPECT_NEAR(fast, brute_force_capsule_box(a, b), 1e-10) << i;
-    penetrating += fast < -a.radius;
+    const double deepest = brute_force_capsule_box(a, b);
+    if (deepest + a.radius > 0.0) {
+      // Apart: segment length ~1, so a 1e-13 bracket in t bounds the value error well below 1e-10.
+      EXPECT_NEAR(fast, deepest, 1e-10) << i;
+      continue;
+    }
+    ++penetrating;
+    const double depth = -(fast + a.radius);
+    // Never shallower than the deepest point (every point must leave), and zero on contact only.
+    EXPECT_LE(fast, deepest + 1e-12) << i;
+    // Achieved: the reported normal carries the segment out by that translation...
+    const DistanceResult r = distance(a, b);
+    Capsule moved = a;
+    moved.a += (depth + 1e-9) * r.normal;
+    moved.b += (depth + 1e-9) * r.normal;
+    moved.radius = 0.0;
+    EXPECT_GT(distance_value(moved, b), 0.0) << i;
+    EXPECT_NEAR(exit_translation(a, b, r.normal), depth, 1e-12) << i;
+    // ...and least: no direction needs less (random directions, independent of the axis candidates).
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::Vector3d u = Eigen::Vector3d(normal(rng), normal(rng), normal(rng)).normalized();
+      EXPECT_GE(exit_translation(a, b, u), depth - 1e-12) << i;
+    }
   }
   EXPECT_GT(penetrating, 2000);  // the segment itself enters the box often enough
 }

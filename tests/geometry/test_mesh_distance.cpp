@@ -68,10 +68,16 @@ TEST(MeshDistance, BoxMeshEqualsTheExactBoxDistanceApartAndPenetrating) {
       ++separated;
       worst_apart = std::max(worst_apart, err);
       EXPECT_LT(err, 1e-12) << "pair " << i;
-    } else {
+    } else if (exact.distance > -a.radius) {
+      // Only the radius overlaps: the segment is outside, and both are its distance minus the radius.
       ++overlapping;
       worst_inside = std::max(worst_inside, err);
       EXPECT_LT(err, 1e-9) << "pair " << i << " box " << exact.distance << " mesh " << ours.distance;
+    } else {
+      // The segment inside: a mesh reports its deepest point's depth, a box the least separating
+      // translation, which is never less (every point has to leave).
+      ++overlapping;
+      EXPECT_LE(exact.distance, ours.distance + 1e-9) << "pair " << i;
     }
     // The normal is a unit vector along which the distance does not shrink (it pushes the capsule out when
     // inside; where the deepest point sits on a ridge of the box the distance may stay flat).
@@ -80,8 +86,11 @@ TEST(MeshDistance, BoxMeshEqualsTheExactBoxDistanceApartAndPenetrating) {
     moved.a += 1e-6 * ours.normal;
     moved.b += 1e-6 * ours.normal;
     EXPECT_GE(distance_value(moved, m), ours.distance - 1e-15) << "pair " << i;
-    // And it is the box's own normal (up to the choice between tied faces, hence the distance check).
-    EXPECT_NEAR(distance_value(moved, b), distance_value(moved, m), 1e-12) << "pair " << i;
+    // And, the segment outside, it is the box's own normal (up to the choice between tied faces, hence the
+    // distance check).
+    if (exact.distance > -a.radius) {
+      EXPECT_NEAR(distance_value(moved, b), distance_value(moved, m), 1e-12) << "pair " << i;
+    }
   }
   EXPECT_GT(overlapping, 1000);
   std::cout << "[ box mesh ] " << separated << " separated (max |mesh - box| " << worst_apart << " m), "

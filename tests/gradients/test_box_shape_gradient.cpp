@@ -102,13 +102,11 @@ TEST(BoxShapeGradient, SelfDistanceGradientIsTheDifferenceOfWitnessJacobians) {
     for (const auto& [a, b] : robot.self_pairs) {
       if (robot.shapes[a].kind != RobotShapeKind::kBox && robot.shapes[b].kind != RobotShapeKind::kBox) continue;
       const double d = distance_value(world_shape(robot, fs, a), world_shape(robot, fs, b));
-      // Box-capsule penetration is capsule-box's swept-sphere depth (distance.hpp): where its minimum along
-      // the segment sits on a crossing of two faces, one face's witness is not its derivative (the kitchen's
-      // gradient tests exclude those rows too, test_central_reference.cpp), so only box-box pairs are
-      // compared penetrating.
+      // Penetrating pairs too: box-box and box-capsule are both minus the least separating translation,
+      // differentiated through the exit direction and the witness points.
       const bool both_boxes =
           robot.shapes[a].kind == RobotShapeKind::kBox && robot.shapes[b].kind == RobotShapeKind::kBox;
-      if (d > 0.3 || (d < 0.0 && !both_boxes)) continue;
+      if (d > 0.3) continue;
       bool pen = false;
       const int c = compare(
           robot, q,
@@ -126,6 +124,7 @@ TEST(BoxShapeGradient, SelfDistanceGradientIsTheDifferenceOfWitnessJacobians) {
     }
   }
   EXPECT_GT(compared, 500);
+  EXPECT_GT(penetrating_pairs, 20);
   std::cout << "[ gradient ] self pairs with a box: " << compared << " joints compared, " << penetrating_pairs
             << " penetrating pairs, " << box_box << " box-box pairs\n";
 }

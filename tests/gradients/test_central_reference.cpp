@@ -54,8 +54,7 @@ StrategyResult run(Method m, const TrajectoryProblem& p, const std::vector<doubl
 }
 
 // Whether row r of sample i is a capsule-box distance with the capsule's segment touching or inside the box:
-// there the value is the swept-sphere penetration depth (distance.hpp), whose gradient `analytic` does not
-// compute (see AnalyticPenetrationRows).
+// there the value is minus the least separating translation (distance.hpp), see AnalyticPenetrationRows.
 bool box_penetration(const TrajectoryProblem& p, const ReferenceJacobian& ref, int i, int r) {
   const RowLayout& L = p.layout();
   if (row_family(L, r) != RowFamily::kCollision) return false;
@@ -151,15 +150,9 @@ TEST_P(CentralReferenceTest, ReferenceCoversRealEntriesAndFewAreExcluded) {
 }
 
 TEST_P(CentralReferenceTest, AnalyticMatchesTheReference) {
-  int penetration_rows = 0;
   compare(
       Method::kAnalytic, 1e-6, [&](int r, int c, double t) { return relative_allowance(r, c, t); },
-      [&](int sample, int r) {
-        const bool skip = box_penetration(*problem_, ref_, sample, r);
-        penetration_rows += skip;
-        return skip;
-      });
-  RecordProperty("analytic_box_penetration_rows", penetration_rows);
+      [](int, int) { return false; });
 }
 
 TEST_P(CentralReferenceTest, HybridStrategiesMatchTheReferenceToTheirFiniteDifferenceError) {
@@ -178,14 +171,11 @@ TEST_P(CentralReferenceTest, BaselineAndSpdup1MatchTheReferenceTo1e6) {
   }
 }
 
-// `analytic` differentiates a capsule-box penetration depth through the one box face that is deepest at the
-// middle of the segment's deepest stretch. The depth is min_t max_k(|p_k(t)| - h_k) (distance.hpp), whose
-// minimum generally sits where two face distances cross, so its gradient is the slope-weighted mean of both
-// faces' gradients; and where the segment crosses the box's mid-plane the two are opposite faces of one axis
-// and the depth does not change along it at all (the kink of |p_k| at the mid-plane). The rows are smooth
-// there (baseline, spdup1 and the hybrids match the reference on them), only `analytic` is off, by up to ~50
-// times the row scale at the paper's points. This records it; it is excluded from the 1e-6 check above and
-// documented in the README.
+// Penetrating capsule-box rows on their own. The value is minus the least separating translation, whose
+// derivative is the exit direction times the witness point's velocity (the envelope of the support
+// functions), so `analytic` follows it like any distance. (The deepest point's depth used before had its
+// minimum where two face distances cross, and `analytic`, differentiating one face, was off by up to ~50
+// times the row scale there; these rows were excluded then.)
 TEST_P(CentralReferenceTest, AnalyticPenetrationRows) {
   const TrajectoryProblem& p = *problem_;
   const int R = p.rows_per_sample(), nz = p.num_z();
@@ -204,6 +194,7 @@ TEST_P(CentralReferenceTest, AnalyticPenetrationRows) {
   }
   RecordProperty("analytic_penetration_rows", rows);
   RecordProperty("analytic_penetration_worst_relative_error", sci(worst));
+  EXPECT_LE(worst, 1e-6);
   // Penetrating rows are a minority of the per-span obstacle rows (measured at most 15 of 11 x 7), so the
   // exclusion above leaves the collision rows tested.
   EXPECT_LE(rows, p.num_spans() * p.layout().n_external / 3);

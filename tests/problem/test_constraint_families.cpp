@@ -136,7 +136,9 @@ TEST(ConstraintFamilies, ConstraintRowsAreTheFamilyRules) {
 }
 
 TEST(ConstraintFamilies, KitchenSampleRowsAreThoseBeforeTheFamiliesHadOneHome) {
-  // Sample 37's rows as constraint_rows() computed them before the refactor (printed with %.17g).
+  // Sample 37's rows as constraint_rows() computed them before the refactor (printed with %.17g); the two
+  // wrist clearance rows are penetrating and were re-recorded when capsule-box penetration became the least
+  // separating translation.
   const double before[] = {
       -0.65551679405212337,   -0.94652721264892992,  -0.95241110723306011, -0.97030720378469359,
       -0.90728926511094576,   -0.4996194994442732,   -0.44311713529697616, -0.6456882378993053,
@@ -145,7 +147,7 @@ TEST(ConstraintFamilies, KitchenSampleRowsAreThoseBeforeTheFamiliesHadOneHome) {
       -0.99999999999999278,   -0.99999999999998845,  -0.96615121429153106, -0.68571117763719414,
       -0.91128330410796687,   -0.97998405863872784,  -0.99784052898754316, -0.99999998276814173,
       0.87011940255723963,    -0.048198671078129161, -0.25722900055884973, -0.045949716316117412,
-      -0.0030551579592234825, 0.044921974685114233,  0.092307862130584367, 0.10400000000000001,
+      -0.0030551579592234825, 0.044921974685114233,  0.092307862142537667, 0.12230786199224128,
       -0.011887660579186924};
   KitchenEvaluation k;
   ASSERT_EQ(k.problem.rows_per_sample(), static_cast<int>(std::size(before)));

@@ -15,6 +15,17 @@
 namespace knotspan {
 namespace {
 
+// A mesh of a box against the box itself: equal while the segment is outside; with the segment inside, the
+// mesh's deepest-point depth and the box's least separating translation, which is never less.
+void expect_box_distance(double mesh, double box, const Capsule& c) {
+  if (mesh > -c.radius) {
+    EXPECT_NEAR(mesh, box, 1e-12);
+  } else {
+    EXPECT_LE(box, mesh + 1e-12);
+  }
+}
+
+
 class MeshScene : public ::testing::Test {
  protected:
   // Scene files in a temporary folder, next to a copy of the shipped meshes in meshes/.
@@ -64,12 +75,12 @@ TEST_F(MeshScene, StlAndObjCubesBecomeTheScaledPosedBox) {
   EXPECT_LT((s.obstacles[0].mesh.bounds.half_extents - a.half_extents).norm(), 1e-15);
   Box b{{0, 0, 1}, Eigen::Matrix3d::Identity(), {0.25, 0.25, 0.25}};
   b.rotation << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-  // Same distances as the boxes they describe, inside and out, and a broad-phase bound below them.
+  // Same distances as the boxes they describe, and a broad-phase bound below them.
   for (const Capsule& c :
        {Capsule{{1.5, 2, 3}, {1.5, 2.5, 3}, 0.05}, Capsule{{1, 2, 2}, {1, 2, 4}, 0.01},
         Capsule{{0, 0, 0}, {0.1, 0, 1}, 0.02}, Capsule{{-1, 0.5, 1.2}, {1, 0.5, 1.2}, 0.2}}) {
-    EXPECT_NEAR(obstacle_distance(c, s.obstacles[0], DistanceBackend::kFast), distance_value(c, a), 1e-12);
-    EXPECT_NEAR(obstacle_distance(c, s.obstacles[1], DistanceBackend::kFast), distance_value(c, b), 1e-12);
+    expect_box_distance(obstacle_distance(c, s.obstacles[0], DistanceBackend::kFast), distance_value(c, a), c);
+    expect_box_distance(obstacle_distance(c, s.obstacles[1], DistanceBackend::kFast), distance_value(c, b), c);
     for (const Obstacle& o : s.obstacles) {
       const Eigen::Vector3d centre = 0.5 * (c.a + c.b);
       const double reach = 0.5 * (c.b - c.a).norm() + c.radius;
@@ -103,7 +114,9 @@ TEST_F(MeshScene, BadMeshInputIsNamed) {
 namespace knotspan {
 namespace {
 
-// The shipped mesh kitchen is the box kitchen: the same distances everywhere, inside and out.
+// The shipped mesh kitchen is the box kitchen: the same distances wherever a capsule's segment is outside;
+// with it inside, a mesh reports the deepest point's depth and a box the least separating translation, which
+// is never less.
 TEST(MeshKitchen, HasTheBoxKitchensDistances) {
   const Scene boxes = Scene::load(std::string(KNOTSPAN_SOURCE_DIR) + "/scenes/kitchen.yaml");
   const Scene meshes = Scene::load(std::string(KNOTSPAN_SOURCE_DIR) + "/scenes/kitchen_mesh.yaml");
@@ -118,8 +131,12 @@ TEST(MeshKitchen, HasTheBoxKitchensDistances) {
     const Capsule c{a, b, 0.05};
     for (std::size_t k = 0; k < boxes.obstacles.size(); ++k) {
       ASSERT_EQ(meshes.obstacles[k].name, boxes.obstacles[k].name);
-      worst = std::max(worst, std::abs(obstacle_distance(c, meshes.obstacles[k]) -
-                                       obstacle_distance(c, boxes.obstacles[k])));
+      const double mesh = obstacle_distance(c, meshes.obstacles[k]), box = obstacle_distance(c, boxes.obstacles[k]);
+      if (mesh > -c.radius) {
+        worst = std::max(worst, std::abs(mesh - box));
+      } else {
+        EXPECT_LE(box, mesh + 1e-12) << boxes.obstacles[k].name;
+      }
     }
   }
   EXPECT_LT(worst, 1e-12);

@@ -25,15 +25,27 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
     if (plan.stats.solver_status != "CONVERGED") continue;
     ++converged;
     auto fn = make_constraint_function(Method::kSpdup3, p, p.solver_limits());
-    std::vector<double> g(fn->num_rows());
-    fn->evaluate(plan.z.data(), g.data(), nullptr);
-    for (int i = 0; i < fn->num_rows(); ++i) {
-      int sample = 0, row = 0;
-      fn->locate(i, sample, row);
-      const double tol = p.layout().is_collision(row) ? kAcceptClearance_m : kAcceptNormalised;
-      EXPECT_LE(g[i], tol) << "task " << task << " " << p.row_name(row) << " at sample " << sample;
+    auto acceptable = [&](const double* z, bool expect) {
+      std::vector<double> g(fn->num_rows());
+      fn->evaluate(z, g.data(), nullptr);
+      bool ok = true;
+      for (int i = 0; i < fn->num_rows(); ++i) {
+        int sample = 0, row = 0;
+        fn->locate(i, sample, row);
+        const double tol = p.layout().is_collision(row) ? kAcceptClearance_m : kAcceptNormalised;
+        ok = ok && g[i] <= tol;
+        if (expect) {
+          EXPECT_LE(g[i], tol) << "task " << task << " " << p.row_name(row) << " at sample " << sample;
+        }
+      }
+      return ok;
+    };
+    acceptable(plan.z.data(), true);
+    // From an acceptable guess a converged solve can only be faster (from a colliding one it may need to be
+    // slower to go round).
+    if (acceptable(z0.data(), false)) {
+      EXPECT_LT(plan.trajectory.duration, z0[p.t_index()]) << "task " << task;
     }
-    EXPECT_LT(plan.trajectory.duration, z0[p.t_index()]) << "task " << task;
   }
   EXPECT_GE(converged, 3);
 }

@@ -45,6 +45,11 @@ TEST(MeshBroadPhase, MeshKitchenEqualsTheBoxKitchenAndTheFullQuery) {
         const NearestObstacle fast = broad.nearest(static_cast<int>(e), c, meshes, DistanceBackend::kFast);
         ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step;
         const NearestObstacle box = nearest_obstacle(c, k.scene);
+        // A segment inside: the mesh's deepest-point depth, the box's least translation (never less).
+        if (!(full.distance > -c.radius)) {
+          EXPECT_LE(box.distance, full.distance + 1e-12) << "walk " << walk << " step " << step;
+          continue;
+        }
         worst = std::max(worst, std::abs(box.distance - full.distance));
         const DistanceResult rm = obstacle_distance_result(c, meshes.obstacles[full.obstacle]);
         const DistanceResult rb = obstacle_distance_result(c, k.scene.obstacles[full.obstacle]);
@@ -53,7 +58,7 @@ TEST(MeshBroadPhase, MeshKitchenEqualsTheBoxKitchenAndTheFullQuery) {
     }
   }
   EXPECT_LT(worst, 1e-12);
-  // Normals differ only where the box's deepest point is tied between faces.
+  // Normals differ only where the box's deepest point is tied between faces (segments outside the boxes).
   std::cout << "[ mesh kitchen ] max |mesh - box| clearance " << worst << " m, max normal difference "
             << worst_normal << "\n";
 }
