@@ -65,6 +65,7 @@ class DualActiveSet {
     u_.setZero(n_ + 1);
     x0_ = -(J_ * (J_.transpose() * qp_.c));
     x_ = x0_;
+    floor_.setConstant(m_, -kInf);
     if (warm) warm_start(*warm);
     r.status = main_loop();
     return finish(r);
@@ -171,6 +172,7 @@ class DualActiveSet {
 
   // x and u for the active set taken as equalities: u = −(RᵀR)⁻¹ s_A(x0), x = x0 + J₁Ru.
   void equality_point() {
+    floor_.setConstant(m_, -kInf);  // x moves by any amount
     Eigen::VectorXd s(q_);
     x_ = x0_;
     for (int i = 0; i < q_; ++i) s[i] = -slack(active_[i]);
@@ -214,20 +216,27 @@ class DualActiveSet {
     for (int i = 0; i < q_; ++i) u_[i] = std::max(u_[i], 0.0);
   }
 
-  // Slacks of all rows at x (one sparse product; the bounds' slacks are read directly).
-  void update_slacks() { rows_.multiply(x_, Ax_); }
-  // Scaled slack of k at x after update_slacks() (negative: violated).
-  double violation(int k) const {
-    return (k < m_ ? qp_.b[k] - Ax_[k] : slack(k)) / normal_norm(k);
-  }
-
+  // The most violated constraint at x (scaled violation below −tol), or −1. A row's scaled slack moves by at
+  // most |Δx| when x moves by Δx (its normal is divided by its norm), so a row whose slack, when last
+  // computed, exceeded the distance x has travelled since (drift_, the sum of the primal steps' lengths)
+  // cannot have become violated and is not recomputed; its bound is kept as floor_ = slack + drift at that
+  // time. The rows that are computed get the same value as a product of all rows would give, so the choice
+  // is the same. The margin covers the rounding of a row product (relative 1e-12 of x's size, far above it
+  // and far below tol).
   int most_violated() {
-    update_slacks();
+    const double margin = 1e-12 * (1.0 + x_.cwiseAbs().maxCoeff());
     int p = -1;
     double worst = -tol_;
     for (int k : candidates_) {
       if (in_active_[k]) continue;
-      const double v = violation(k);
+      double v;
+      if (k < m_) {
+        if (floor_[k] - drift_ > margin) continue;
+        v = (qp_.b[k] - rows_.dot(k, x_)) / normal_norm(k);
+        floor_[k] = v + drift_;
+      } else {
+        v = slack(k);
+      }
       if (v < worst) {
         worst = v;
         p = k;
@@ -264,7 +273,10 @@ class DualActiveSet {
           return QpStatus::kInfeasible;
         }
         const double t = std::min(t1, t2);
-        if (std::isfinite(t2)) x_ += t * z;
+        if (std::isfinite(t2)) {
+          x_ += t * z;
+          drift_ += t * std::sqrt(z.squaredNorm());
+        }
         for (int i = 0; i < q_; ++i) u_[i] = std::max(0.0, u_[i] - t * r[i]);
         up += t;
         if (t2 <= t1) {
@@ -305,7 +317,11 @@ class DualActiveSet {
   SparseRows rows_;
   std::vector<int> candidates_;
   Eigen::MatrixXd J_, R_;
-  Eigen::VectorXd u_, x_, x0_, Ax_;
+  Eigen::VectorXd u_, x_, x0_;
+  // most_violated(): lower bounds (plus drift_ when computed) on the rows' scaled slacks, and the length of
+  // the path x has taken since.
+  Eigen::VectorXd floor_;
+  double drift_ = 0.0;
   std::vector<int> active_;
   std::vector<bool> in_active_;
   int q_ = 0;

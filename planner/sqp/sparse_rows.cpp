@@ -29,12 +29,6 @@ SparseRows::SparseRows(const Eigen::MatrixXd& A) {
   norm_ = norm_.cwiseSqrt();
 }
 
-void SparseRows::multiply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
-  const int m = rows();
-  out.resize(m);
-  for (int i = 0; i < m; ++i) out[i] = dot(i, v);
-}
-
 void SparseRows::transpose_times_row(const Eigen::MatrixXd& M, int i, Eigen::VectorXd& out) const {
   out.setZero(M.cols());
   for (int k = start_[i]; k < start_[i + 1]; ++k) out.noalias() += val_[k] * M.row(col_[k]).transpose();

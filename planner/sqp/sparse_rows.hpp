@@ -21,8 +21,6 @@ class SparseRows {
     for (int k = start_[i]; k < start_[i + 1]; ++k) s += val_[k] * v[col_[k]];
     return s;
   }
-  // out = A v
-  void multiply(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
   // out = Mᵀ a_i (the row's image under Mᵀ, reading only the rows of M where a_i is non-zero)
   void transpose_times_row(const Eigen::MatrixXd& M, int i, Eigen::VectorXd& out) const;
 
