@@ -221,10 +221,10 @@ class DualActiveSet {
   // computed, exceeded the distance x has travelled since (drift_, the sum of the primal steps' lengths)
   // cannot have become violated and is not recomputed; its bound is kept as floor_ = slack + drift at that
   // time. The rows that are computed get the same value as a product of all rows would give, so the choice
-  // is the same. The margin covers the rounding of a row product (relative 1e-12 of x's size, far above it
-  // and far below tol).
+  // is the same. The margin covers the rounding of a row product and of floor − drift (1e-12 relative to x's
+  // size and to the drift, far above either and far below tol).
   int most_violated() {
-    const double margin = 1e-12 * (1.0 + x_.cwiseAbs().maxCoeff());
+    const double margin = 1e-12 * (1.0 + x_.cwiseAbs().maxCoeff() + drift_);
     int p = -1;
     double worst = -tol_;
     for (int k : candidates_) {
