@@ -1,6 +1,7 @@
 // Capsule- and sphere-mesh distances. Apart, the answer is the exact segment-triangle minimum over the
 // triangles (closed form per triangle) minus the radius. Once the segment touches or enters the solid, the
-// value is the swept-sphere convention used for boxes and cylinders: the smallest signed point-mesh distance
+// value is the swept-sphere convention used for cylinders (boxes use the least separating translation, which a
+// non-convex mesh does not have in closed form): the smallest signed point-mesh distance
 // along the segment, minus the radius, so it is negative, continuous through contact, and its normal points
 // out of the mesh. That minimum is found by sampling the segment and then bisecting the slope of the signed
 // distance (its gradient is the normal) around the best sample: exact to rounding for a convex mesh (the

@@ -1,15 +1,15 @@
 // Capsule- and box-occupancy distances: the minimum over the map's boxes of the exact capsule-box (box-box)
 // value (distance.cpp, box_distance.cpp),
 // found by branch and bound over the hierarchy. A node's bound is the same capsule-box value against the
-// node's own bounds: the swept-sphere value is the minimum along the segment of the signed distance to the
-// box, and the signed distance to a set never exceeds that to a subset, so the bound holds apart and
-// penetrating alike, and a node whose bound is not below the best box so far holds nothing nearer. Depth
-// first, nearer child first, so a tight best is found after one descent.
+// node's own bounds: apart, the distance to a set never exceeds that to a subset; penetrating, the value is
+// minus the least separating translation, and a translation that clears a set clears every subset, so the
+// bound holds apart and penetrating alike, and a node whose bound is not below the best box so far holds
+// nothing nearer. Depth first, nearer child first, so a tight best is found after one descent.
 //
 // Apart, the minimum over the disjoint boxes is the exact distance to the occupied space. Penetrating, it is
-// the deepest of the per-box swept-sphere depths, i.e. exactly the value the same boxes would give as box
-// obstacles: negative, continuous through contact, with the deepest box's face normal, which points out of
-// that box. Where two merged boxes meet inside the occupied space (a seam) that face is not on the surface
+// the deepest of the per-box least separating translations, i.e. exactly the value the same boxes would give
+// as box obstacles: negative, continuous through contact, with that box's exit direction, which points out
+// of it. Where two merged boxes meet inside the occupied space (a seam) that face is not on the surface
 // and the depth there is shallower than the true one; the sign is still right, and the planner's guesses
 // and iterates stay outside in practice (scenes/README.md).
 #include <array>
