@@ -150,6 +150,28 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
 // top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
 // with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
+// Kitchen task 49 from this random guess: at 10 samples per span the sqp converges to a plan that is feasible
+// at every sample, with the wrist through the 5 cm cupboard bottom between two of them (-82 mm). The driver
+// sees the tunnel in the verdict's re-sampling, solves again from the same guess at 20 samples per span, and
+// says so.
+TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
+  const TrajectoryProblem problem = test::kitchen_problem(49);
+  PlanOptions o = sqp_options();
+  o.guess = GuessMode::kPaper;
+  o.seed = 3822677854164741566ULL;
+  const Plan p = plan(problem, o);
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  bool said = false;
+  for (const std::string& n : p.notes)
+    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
+                    n.find("cupboard_bottom") != std::string::npos);
+  EXPECT_TRUE(said);
+  // The denser solve is judged like any other: against the true limits at 10 samples per span, 10x
+  // re-sampled.
+  EXPECT_GE(p.check.min_clearance_m, 0.0);
+  EXPECT_EQ(problem.num_samples(), 110);
+}
+
 TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
   const World w = World::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
                                          test::source_path("models/tools/gripper_2f85.yaml")},
