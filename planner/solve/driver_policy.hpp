@@ -51,6 +51,12 @@ struct DriverPolicy {
   double refine_clearance_extra_m = 0.0005;
   // The limit scale is never tightened below this (half the true limits is no longer the same problem).
   double refine_min_limit_scale = 0.5;
+  // A plan that is acceptable at its samples (the verdict's loose test) but goes through an obstacle between
+  // two of them deeper than refine_max_penetration_m tunnels: its samples are too far apart for the motion
+  // (seen on long, slow plans from random guesses: a wrist through a 5 cm board between samples 0.19 s
+  // apart). It is solved once more from the same guess with this many times the samples per span (either
+  // solver), before the refinement rounds.
+  int tunnel_sample_factor = 2;
 
   // --- Between-sample clearance of sqp plans (sqp_driver.cpp) ---
 
@@ -61,11 +67,6 @@ struct DriverPolicy {
   // the margin raised by refine_miss_factor x the shortfall + refine_clearance_extra_m; the re-solve
   // replaces it only if it passes and keeps more clearance. SLSQP plans are left as they are.
   double sqp_min_clearance_share = 1.0 / 3.0;
-  // An sqp plan that is acceptable at its samples (the verdict's loose test) but goes through an obstacle
-  // between two of them deeper than refine_max_penetration_m tunnels: its samples are too far apart for
-  // the motion (seen on long, slow plans from random guesses: a wrist through a 5 cm board between samples
-  // 0.19 s apart). It is solved once more from the same guess with this many times the samples per span.
-  int tunnel_sample_factor = 2;
 
   // --- Binding re-timing (refinement.cpp) ---
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
@@ -82,14 +83,53 @@ Plan bind_timing(const TrajectoryProblem& problem, const SolverOptions& options,
   return p;
 }
 
+// Acceptable at the planning samples, but through an obstacle between two of them, deeper than a raised
+// clearance margin can repair (driver_policy.hpp, tunnel_sample_factor).
+bool tunnels(const Plan& p, const DriverPolicy& policy) {
+  return !p.success && p.check.success_loose && p.check.worst.is_clearance &&
+         p.check.worst.value < -policy.refine_max_penetration_m;
+}
+
+// The tunnelling plan `p` solved again from its guess with tunnel_sample_factor x the samples per span,
+// judged against `problem`: the denser plan if it passes (said in its notes), else p with the work of both.
+Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& guess,
+                  const DriverPolicy& policy, Plan p) {
+  ProblemOptions dense = problem.options();
+  dense.samples_per_span *= policy.tunnel_sample_factor;
+  const TrajectoryProblem denser(problem.robot(), problem.scene(), problem.start(), problem.goal(), dense);
+  Plan q = chosen_plan(solve_outcome(denser, options, guess));
+  q.check = check_feasibility(problem, q.trajectory);
+  q.success = q.check.success;
+  q.success_loose = q.check.success_loose;
+  add_earlier_work(q.stats, p.stats);
+  if (!q.success) {
+    p.stats = q.stats;  // all the work done
+    return p;
+  }
+  q.failure_reason.clear();
+  q.timing = timing_margin(problem, q.z.data());
+  q.notes = problem.notes();
+  q.notes.push_back("re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
+                    std::to_string(problem.options().samples_per_span) + " the plan went through " +
+                    p.check.worst.obstacle + " between samples (" + p.check.worst.name + " " +
+                    std::to_string(p.check.worst.value) + " m)");
+  return q;
+}
+
 }  // namespace
 
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0) {
   const auto t0 = std::chrono::steady_clock::now();
   const DriverPolicy& policy = kDriverPolicy;
+  const std::vector<double> guess = z0;
   SolveOutcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
   SolverOptions remaining = options;  // the re-solves share the one time budget
+  if (!options.plain && tunnels(p, policy) && policy.tunnel_sample_factor > 1 &&
+      !(options.cancel && options.cancel->load())) {
+    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+    if (remaining.time_limit_s > 0.0) p = solve_denser(problem, remaining, guess, policy, std::move(p));
+  }
   // (Both solvers: the rows hold at the samples only, so either can end slightly over a limit between them.)
   for (int round = 0; round < policy.refinement_rounds && !options.plain && !p.success && p.check.finite &&
                       !p.z.empty() && !(options.cancel && options.cancel->load());

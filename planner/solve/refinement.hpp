@@ -1,6 +1,8 @@
 #pragma once
-// What follows a solve: a plan that misses the true limits only between samples, and only slightly, is
-// re-solved from where it ended against tightened limits (judged against the original problem), and a
+// What follows a solve: a plan that is acceptable at its samples but tunnels through an obstacle between
+// two of them is solved again from its guess at twice the samples per span; a plan that misses the true
+// limits only between samples, and only slightly, is re-solved from where it ended against tightened limits
+// (each judged against the original problem); and a
 // successful plan with no binding duration-dependent row is re-timed to its binding limit and solved on from
 // there (time_optimality.hpp). Internal to planner/solve.
 #include <optional>
@@ -11,7 +13,7 @@
 
 namespace knotspan {
 
-// One solve from z0 (slsqp_rounds.hpp) with both repairs; the result is judged against `problem`.
+// One solve from z0 (slsqp_rounds.hpp) with these repairs; the result is judged against `problem`.
 Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0);
 
 // The options of the re-solve after `worst` (judged against the true limits of a problem with options

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <string>
 
 #include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
@@ -62,49 +61,17 @@ double clearance_excess(const TrajectoryProblem& problem, const Plan& p) {
   return p.check.min_clearance_m - problem.options().safety_margin_m;
 }
 
-// Acceptable at the planning samples, but through an obstacle between two of them, deeper than a raised
-// clearance margin can repair (driver_policy.hpp, tunnel_sample_factor).
-bool tunnels(const Plan& p, const DriverPolicy& policy) {
-  return !p.success && p.check.success_loose && p.check.worst.is_clearance &&
-         p.check.worst.value < -policy.refine_max_penetration_m;
-}
-
 }  // namespace
 
 Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
                     const sqp::SqpWarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
   const DriverPolicy& policy = kDriverPolicy;
-  const std::vector<double> guess = z0;
   Plan p = solve_once(problem, problem, o, std::move(z0), warm);
-  // `base`: the problem the plan was solved on (the denser one after a tunnel), judged against `problem`.
-  std::optional<TrajectoryProblem> denser;
-  if (tunnels(p, policy) && policy.tunnel_sample_factor > 1) {
-    ProblemOptions dense = problem.options();
-    dense.samples_per_span *= policy.tunnel_sample_factor;
-    denser.emplace(problem.robot(), problem.scene(), problem.start(), problem.goal(), dense);
-    SolverOptions remaining = o;
-    remaining.time_limit_s = o.time_limit_s - seconds_since(t0);
-    if (remaining.time_limit_s > 0.0 && !(o.cancel && o.cancel->load())) {
-      Plan q = solve_once(*denser, problem, remaining, guess, nullptr);
-      add_earlier_work(q.stats, p.stats);
-      const std::string note = "re-solved with " + std::to_string(dense.samples_per_span) +
-                               " samples per span: at " + std::to_string(problem.options().samples_per_span) +
-                               " the plan went through " + p.check.worst.obstacle + " between samples (" +
-                               p.check.worst.name + " " + std::to_string(p.check.worst.value) + " m)";
-      if (!q.success) {
-        p.stats = q.stats;  // all the work done
-        return p;
-      }
-      p = std::move(q);
-      p.notes.push_back(note);
-    }
-  }
-  const TrajectoryProblem& base = denser ? *denser : problem;
   const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;
   const double excess = clearance_excess(problem, p);
   if (!p.success || !(excess < floor)) return p;
-  ProblemOptions tight = base.options();
+  ProblemOptions tight = problem.options();
   tight.solver_clearance_margin_m +=
       policy.refine_miss_factor * (floor - excess) + policy.refine_clearance_extra_m;
   // The re-solve may in turn miss a limit slightly between samples (the path moved): repaired as
@@ -117,7 +84,6 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
     const TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
     Plan q = solve_once(tighter, problem, remaining, last.z, last.sqp_warm.get());
     add_earlier_work(q.stats, last.stats);
-    q.notes.insert(q.notes.end(), p.notes.begin() + static_cast<long>(problem.notes().size()), p.notes.end());
     last = std::move(q);
     if (last.success) break;
     const std::optional<ProblemOptions> next = tightened_options(tight, last.check.worst, policy);

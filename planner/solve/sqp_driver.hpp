@@ -2,9 +2,7 @@
 // One solve of a knotspan problem by the structured SQP (planner/sqp): the same rows, bounds and verdict as
 // the SLSQP path (slsqp_rounds.cpp), none of its restart rounds, re-timing or candidate choice; a plan that
 // keeps under a third of the solver clearance margin anywhere is re-solved with the margin raised
-// (driver_policy.hpp, sqp_min_clearance_share), and one that is acceptable at its samples but goes through
-// an obstacle between them is solved again from the same guess at twice the samples per span
-// (tunnel_sample_factor; said in the plan's notes).
+// (driver_policy.hpp, sqp_min_clearance_share).
 #include <vector>
 
 #include "planner/solve/plan.hpp"

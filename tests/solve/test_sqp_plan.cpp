@@ -3,6 +3,8 @@
 // identical results for any attempt-thread count, the warm start, and named failures.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "planner/solve/planner.hpp"
 #include "planner/solve/sqp_driver.hpp"
 #include "planner/solve/sqp_nlp.hpp"
@@ -150,26 +152,32 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
 // top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
 // with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
-// Kitchen task 49 from this random guess: at 10 samples per span the sqp converges to a plan that is feasible
-// at every sample, with the wrist through the 5 cm cupboard bottom between two of them (-82 mm). The driver
-// sees the tunnel in the verdict's re-sampling, solves again from the same guess at 20 samples per span, and
-// says so.
+// From these random guesses both solvers first converge to plans that are feasible at every sample, with the
+// wrist through the 5 cm cupboard bottom between two of them (-77 / -82 mm): kitchen task 49 with the sqp,
+// task 33 with SLSQP. The driver (refinement.cpp) sees the tunnel in the verdict's re-sampling, solves again
+// from the same guess at 20 samples per span, and says so; the plan is judged at the problem's 10.
 TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
-  const TrajectoryProblem problem = test::kitchen_problem(49);
-  PlanOptions o = sqp_options();
-  o.guess = GuessMode::kPaper;
-  o.seed = 3822677854164741566ULL;
-  const Plan p = plan(problem, o);
-  ASSERT_TRUE(p.success) << p.failure_reason;
-  bool said = false;
-  for (const std::string& n : p.notes)
-    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
-                    n.find("cupboard_bottom") != std::string::npos);
-  EXPECT_TRUE(said);
-  // The denser solve is judged like any other: against the true limits at 10 samples per span, 10x
-  // re-sampled.
-  EXPECT_GE(p.check.min_clearance_m, 0.0);
-  EXPECT_EQ(problem.num_samples(), 110);
+  struct Case {
+    Solver solver;
+    int task;
+    std::uint64_t seed;
+  };
+  for (const Case& c : {Case{Solver::kSqp, 49, 3822677854164741566ULL}, Case{Solver::kSlsqp, 33, 10900110971832570499ULL}}) {
+    const TrajectoryProblem problem = test::kitchen_problem(c.task);
+    PlanOptions o;
+    o.solver.solver = c.solver;
+    o.guess = GuessMode::kPaper;
+    o.seed = c.seed;
+    const Plan p = plan(problem, o);
+    ASSERT_TRUE(p.success) << p.failure_reason;
+    bool said = false;
+    for (const std::string& n : p.notes)
+      said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
+                      n.find("cupboard_bottom") != std::string::npos);
+    EXPECT_TRUE(said) << "task " << c.task;
+    EXPECT_GE(p.check.min_clearance_m, 0.0);
+    EXPECT_EQ(problem.num_samples(), 110);
+  }
 }
 
 TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
