@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include "planner/solve/elapsed.hpp"
@@ -11,6 +12,7 @@
 #include "planner/solve/slsqp_rounds.hpp"
 #include "planner/solve/sqp_callback.hpp"
 #include "planner/solve/time_optimality.hpp"
+#include "planner/sqp/sqp_solver.hpp"
 
 namespace knotspan {
 
@@ -108,6 +110,13 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
   }
   q.failure_reason.clear();
   q.timing = timing_margin(problem, q.z.data());
+  if (q.sqp_warm) {
+    // The active set numbers the denser problem's rows; a replan() of `problem` keeps only the model (one
+    // per knot span, the same at any sampling).
+    auto warm = std::make_shared<sqp::SqpWarmStart>(*q.sqp_warm);
+    warm->active.clear();
+    q.sqp_warm = std::move(warm);
+  }
   q.notes = problem.notes();
   q.notes.push_back("re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
                     std::to_string(problem.options().samples_per_span) + " the plan went through " +

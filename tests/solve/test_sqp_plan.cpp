@@ -177,6 +177,12 @@ TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
     EXPECT_TRUE(said) << "task " << c.task;
     EXPECT_GE(p.check.min_clearance_m, 0.0);
     EXPECT_EQ(problem.num_samples(), 110);
+    // A replan() of this problem gets the model, not an active set numbered by the denser problem's rows.
+    if (c.solver == Solver::kSqp) {
+      ASSERT_TRUE(p.sqp_warm);
+      EXPECT_TRUE(p.sqp_warm->active.empty());
+      EXPECT_FALSE(p.sqp_warm->elements.empty());
+    }
   }
 }
 
