@@ -183,7 +183,7 @@ inline void segment_box_depth(const Eigen::Vector3d& p0, const Eigen::Vector3d& 
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d c = Eigen::Vector3d::Unit(k).cross(d);
     const double cc = c.squaredNorm();
-    if (cc > 1e-20 * dd && cc > 0.0) consider(c / std::sqrt(cc), 3 + k);
+    if (cc > 1e-20 * dd) consider(c / std::sqrt(cc), 3 + k);  // never for a point (dd = 0)
   }
   r.value = std::min(0.0, -best);
   r.axis = axis;

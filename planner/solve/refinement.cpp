@@ -85,6 +85,14 @@ Plan bind_timing(const TrajectoryProblem& problem, const SolverOptions& options,
   return p;
 }
 
+// The verdict on a plan solved on a modified problem (tighter limits, denser samples) is the original's.
+void judge_against(const TrajectoryProblem& problem, Plan& q) {
+  q.check = check_feasibility(problem, q.trajectory);
+  q.success = q.check.success;
+  q.success_loose = q.check.success_loose;
+  if (q.success) q.failure_reason.clear();
+}
+
 // Acceptable at the planning samples, but through an obstacle between two of them, deeper than a raised
 // clearance margin can repair (driver_policy.hpp, tunnel_sample_factor).
 bool tunnels(const Plan& p, const DriverPolicy& policy) {
@@ -100,15 +108,12 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
   dense.samples_per_span *= policy.tunnel_sample_factor;
   const TrajectoryProblem denser(problem.robot(), problem.scene(), problem.start(), problem.goal(), dense);
   Plan q = chosen_plan(solve_outcome(denser, options, guess));
-  q.check = check_feasibility(problem, q.trajectory);
-  q.success = q.check.success;
-  q.success_loose = q.check.success_loose;
+  judge_against(problem, q);
   add_earlier_work(q.stats, p.stats);
   if (!q.success) {
     p.stats = q.stats;  // all the work done
     return p;
   }
-  q.failure_reason.clear();
   q.timing = timing_margin(problem, q.z.data());
   if (q.sqp_warm) {
     // The active set numbers the denser problem's rows; a replan() of `problem` keeps only the model (one
@@ -149,10 +154,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     if (!tight) break;
     TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), *tight);
     Plan q = solve(tighter, remaining, p.z);
-    q.check = check_feasibility(problem, q.trajectory);
-    q.success = q.check.success;
-    q.success_loose = q.check.success_loose;
-    if (q.success) q.failure_reason.clear();
+    judge_against(problem, q);
     add_earlier_work(q.stats, p.stats);
     q.notes = problem.notes();
     p = std::move(q);

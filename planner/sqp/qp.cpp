@@ -275,7 +275,7 @@ class DualActiveSet {
         const double t = std::min(t1, t2);
         if (std::isfinite(t2)) {
           x_ += t * z;
-          drift_ += t * std::sqrt(z.squaredNorm());
+          drift_ += t * z.norm();
         }
         for (int i = 0; i < q_; ++i) u_[i] = std::max(0.0, u_[i] - t * r[i]);
         up += t;

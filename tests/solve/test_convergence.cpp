@@ -15,7 +15,7 @@ namespace knotspan {
 namespace {
 
 TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
-  int converged = 0;
+  int converged = 0, from_acceptable = 0;
   for (int task : {0, 5, 11, 19, 33, 40, 52, 61}) {
     TrajectoryProblem p = test::kitchen_problem(task);
     const std::vector<double> z0 = time_scaled_guess(p, straight_line_guess(p, 1.0), 0.97, 0.02, 120.0);
@@ -44,10 +44,12 @@ TEST(Convergence, ConvergedPointsMeetTheAcceptanceTolerancesOnEveryRow) {
     // From an acceptable guess a converged solve can only be faster (from a colliding one it may need to be
     // slower to go round).
     if (acceptable(z0.data(), false)) {
+      ++from_acceptable;
       EXPECT_LT(plan.trajectory.duration, z0[p.t_index()]) << "task " << task;
     }
   }
   EXPECT_GE(converged, 3);
+  EXPECT_GE(from_acceptable, 1);  // the duration check ran (task 52's straight line is clear)
 }
 
 TEST(Convergence, SolverIsNotGivenPositionRowsWhenControlPointsAreBounded) {
