@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "planner/sqp/inverse_factor.hpp"
+#include "planner/sqp/plane_rotation.hpp"
 #include "planner/sqp/sparse_rows.hpp"
 
 namespace knotspan::sqp {
@@ -43,7 +44,7 @@ class DualActiveSet {
         tol_(o.feasibility_tol),
         rows_(qp.A) {
     max_iter_ = o.max_iterations > 0 ? o.max_iterations : 10 * (m_ + 2 * n_) + 10;
-    in_active_.assign(m_ + 2 * n_, false);
+    in_active_.assign(m_ + 2 * n_, 0);
     // Constraints that some d can violate. An all-zero row with b >= 0 holds for every d (the SQP's
     // placeholders for rows it left out): it costs nothing from here on. With b < 0 it is kept, and reported
     // infeasible the first time it is chosen.
@@ -103,29 +104,9 @@ class DualActiveSet {
       d = -J_.row(k - m_ - n_).transpose();
   }
 
-  // hypot's care for overflow is not needed here (normals are normalised, J is bounded by H's conditioning)
-  // and costs more than the rotation.
-  static void givens(double a, double b, double& c, double& s) {
-    const double h = std::sqrt(a * a + b * b);
-    if (h == 0.0) {
-      c = 1.0;
-      s = 0.0;
-    } else {
-      c = a / h;
-      s = b / h;
-    }
-  }
-  // Columns i and i + 1 of J rotated: the inner loop of every active-set change (O(n) per rotation, n − q
-  // rotations per addition), written on raw columns so that it vectorises.
+  // Columns i and i + 1 of J rotated (O(n) per rotation, n − q rotations per addition).
   void rotate_columns(int i, double c, double s) {
-    double* __restrict x = J_.col(i).data();
-    double* __restrict y = J_.col(i + 1).data();
-    const int n = n_;
-    for (int r = 0; r < n; ++r) {
-      const double a = x[r], b = y[r];
-      x[r] = c * a + s * b;
-      y[r] = c * b - s * a;
-    }
+    rotate_pair(J_.col(i).data(), J_.col(i + 1).data(), n_, c, s);
   }
 
   // Makes constraint k active; d = Jᵀn_k (rotated in place).
@@ -141,13 +122,13 @@ class DualActiveSet {
     R_.col(q_).head(q_ + 1) = d.head(q_ + 1);
     u_[q_] = multiplier;
     active_.push_back(k);
-    in_active_[k] = true;
+    in_active_[k] = 1;
     ++q_;
   }
 
   // Removes the active constraint at position pos, restoring R to upper triangular by Givens rotations.
   void drop(int pos) {
-    in_active_[active_[pos]] = false;
+    in_active_[active_[pos]] = 0;
     active_.erase(active_.begin() + pos);
     for (int j = pos; j < q_ - 1; ++j) {
       R_.col(j) = R_.col(j + 1);
@@ -323,7 +304,7 @@ class DualActiveSet {
   Eigen::VectorXd floor_;
   double drift_ = 0.0;
   std::vector<int> active_;
-  std::vector<bool> in_active_;
+  std::vector<char> in_active_;  // char, not bool: read for every candidate of every search
   int q_ = 0;
   int iterations_ = 0;
   int blocking_ = -1;
