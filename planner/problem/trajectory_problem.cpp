@@ -85,13 +85,7 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
         robot.shapes[robot.external_shapes[e]].name);
 }
 
-SampleBasis TrajectoryProblem::basis_at(double u) const {
-  SampleBasis b;
-  b.u = u;
-  b.first = basis_.evaluate(u, b.b0.data(), b.b1.data(), b.b2.data());
-  b.span = b.first;  // for a clamped basis the span index equals the first non-zero control point
-  return b;
-}
+SampleBasis TrajectoryProblem::basis_at(double u) const { return sample_basis(basis_, u); }
 
 void TrajectoryProblem::control_points(const double* z, Eigen::MatrixXd& C, Eigen::MatrixXd* dC_dT) const {
   const int K = basis_.num_control(), n = dof();

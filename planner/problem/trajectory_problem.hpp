@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/problem/sample_basis.hpp"
 #include "planner/problem/sample_evaluation.hpp"
 #include "planner/request/boundary_state.hpp"
 #include "planner/request/plan_request.hpp"
@@ -17,25 +18,6 @@
 #include "planner/spline/trajectory.hpp"
 
 namespace knotspan {
-
-struct SampleBasis {
-  double u = 0.0;
-  int first = 0;  // first non-zero control point
-  int span = 0;
-  std::array<double, 10> b0{}, b1{}, b2{};  // basis and u-derivatives for control points first .. first + p
-
-  // sum over the non-zero basis functions of M(first + r, col) times b0, b1, b2 (value and u-derivatives of
-  // the spline whose control points are column col of M).
-  void combine(const Eigen::MatrixXd& M, int col, int degree, double& v0, double& v1, double& v2) const {
-    v0 = v1 = v2 = 0.0;
-    for (int r = 0; r <= degree; ++r) {
-      const double c = M(first + r, col);
-      v0 += c * b0[r];
-      v1 += c * b1[r];
-      v2 += c * b2[r];
-    }
-  }
-};
 
 class TrajectoryProblem {
  public:

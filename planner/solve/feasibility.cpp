@@ -3,13 +3,32 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
+#include "planner/problem/grid_basis.hpp"
 #include "planner/problem/row_layout.hpp"
 
 namespace knotspan {
 
 namespace {
+
+// What the verdict reads of one sample: its time, rows and the nearest obstacle / worst self pair.
+struct Evaluated {
+  double t = 0.0;
+  std::array<double, kMaxRowsPerSample> g;
+  SelfDistance self;
+  std::array<NearestObstacle, kMaxShapes> external;
+};
+
+// A row's family and, for a clearance row, whose clearance it is and the clearance required (per check,
+// not per row and sample).
+struct RowInfo {
+  int family = 0;
+  bool clearance = false;
+  int member = -1;  // clearance rows: external shape, -1 for the self-collision row
+  double required = 0.0;
+};
 
 struct Check {
   const TrajectoryProblem& problem;
@@ -24,36 +43,61 @@ struct Check {
   static constexpr int kFamilies = static_cast<int>(RowFamily::kCollision) + 1;
   std::array<double, kFamilies> family_worst{};
   std::array<bool, kFamilies> family_seen{};
+  std::array<RowInfo, kMaxRowsPerSample> rows{};
+  SampleValues values{};  // scratch, every field the verdict reads is rewritten per sample
 
-  void sample(const SplineTrajectory& traj, double u, bool planning) {
+  void describe_rows() {
+    const RowLayout& L = problem.layout();
+    for (int r = 0; r < L.rows(); ++r) {
+      RowInfo& i = rows[r];
+      i.family = static_cast<int>(row_family(L, r));
+      i.clearance = L.is_collision(r);
+      if (!i.clearance) continue;
+      i.member = family_member(L, r);
+      i.required = i.member < 0 ? limits.self_min_m : limits.external_min_m[i.member];
+    }
+  }
+
+  // The state at u * T, from `tabled` (the basis at u, or null) when it is the basis traj.evaluate would
+  // compute: the same state bit for bit either way.
+  void evaluate(const SplineTrajectory& traj, double u, const SampleBasis* tabled, Evaluated& out) {
     const SampleContext& ctx = problem.context();
-    const RowLayout& L = ctx.layout;
     const double t = u * traj.duration;
     SampleState s;
-    traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
-    SampleValues v;
-    evaluate_values(ctx, s, v, &broad);
-    std::array<double, kMaxRowsPerSample> g;
-    constraint_rows(ctx, limits, s, v, g.data());
+    if (tabled && tabled->u == traj.u_at(t))
+      traj.evaluate_basis(tabled->first, tabled->b0.data(), tabled->b1.data(), tabled->b2.data(), s.q.data(),
+                          s.qd.data(), s.qdd.data());
+    else
+      traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+    evaluate_values(ctx, s, values, &broad);
+    constraint_rows(ctx, limits, s, values, out.g.data());
+    out.t = t;
+    out.self = values.self;
+    for (int e = 0; e < ctx.layout.n_external; ++e) out.external[e] = values.external[e];
+  }
+
+  void judge(const Evaluated& v, bool planning) {
+    const RowLayout& L = problem.layout();
+    const double t = v.t;
+    const auto& g = v.g;
     for (int r = 0; r < L.rows(); ++r) {
       if (!std::isfinite(g[r])) {
         report.finite = false;
         true_ok = loose_ok = false;
         continue;
       }
-      const RowFamily fam = row_family(L, r);
-      const bool clearance = L.is_collision(r);
+      const RowInfo& info = rows[r];
+      const bool clearance = info.clearance;
       double clear = 0.0, required = 0.0;
       if (clearance) {
-        const int e = family_member(L, r);  // -1: the self-collision row
-        clear = e < 0 ? v.self.distance : v.external[e].distance;
-        required = e < 0 ? limits.self_min_m : limits.external_min_m[e];
+        clear = info.member < 0 ? v.self.distance : v.external[info.member].distance;
+        required = info.required;
         if (!std::isfinite(clear)) continue;  // no pair / no obstacle
       }
       const double excess = clearance ? (required - clear) - kClearanceTolerance : g[r] - kRowTolerance;
       if (excess > 0.0) true_ok = false;
       if (planning && (clearance ? clear < -0.01 : g[r] > 0.01)) loose_ok = false;
-      const int f = static_cast<int>(fam);
+      const int f = info.family;
       double& worst = family_worst[f];
       if (!family_seen[f]) {
         family_seen[f] = true;
@@ -102,9 +146,34 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
     report.worst.name = "non-finite trajectory";
     return report;
   }
-  for (const SampleBasis& b : problem.samples()) check.sample(traj, b.u, true);
+  check.describe_rows();
   const int fine = problem.num_samples() * refine;
-  for (int k = 0; k <= fine; ++k) check.sample(traj, static_cast<double>(k) / fine, false);
+  // The problem's basis tables (planning samples, and the shared re-sampling grid) serve traj only if it
+  // has the problem's basis (the knots follow from degree and size).
+  const bool same_basis = traj.basis.degree() == problem.basis().degree() &&
+                          traj.basis.num_control() == problem.basis().num_control();
+  const std::shared_ptr<const std::vector<SampleBasis>> grid =
+      same_basis && fine >= 1 ? grid_basis(problem.basis(), fine) : nullptr;
+  // A planning sample that is also a re-sampling point (the same u exactly, so the same t and state) is
+  // evaluated once and judged twice, in the order of the two passes.
+  std::vector<int> planned(static_cast<std::size_t>(std::max(fine, 0)) + 1, -1);
+  std::vector<Evaluated> at_planning(problem.samples().size());
+  for (std::size_t i = 0; i < problem.samples().size(); ++i) {
+    const SampleBasis& b = problem.samples()[i];
+    check.evaluate(traj, b.u, same_basis ? &b : nullptr, at_planning[i]);
+    check.judge(at_planning[i], true);
+    const long m = std::lround(b.u * fine);
+    if (m >= 0 && m <= fine && static_cast<double>(m) / fine == b.u) planned[m] = static_cast<int>(i);
+  }
+  Evaluated scratch;
+  for (int k = 0; k <= fine; ++k) {
+    if (planned[k] >= 0) {
+      check.judge(at_planning[planned[k]], false);
+      continue;
+    }
+    check.evaluate(traj, static_cast<double>(k) / fine, grid ? &(*grid)[k] : nullptr, scratch);
+    check.judge(scratch, false);
+  }
   for (int f = 0; f < Check::kFamilies; ++f)
     if (check.family_seen[f]) report.family_worst[family_name(static_cast<RowFamily>(f))] = check.family_worst[f];
   report.success = check.true_ok && report.finite;

@@ -19,6 +19,13 @@ struct SplineTrajectory final : JointTrajectory {
   double duration_s() const override { return duration; }
   // State at time t in [0, T] (clamped). Any output may be null.
   void evaluate(double t, double* q, double* qd, double* qdd) const override;
+  // The basis parameter evaluate(t) uses.
+  double u_at(double t) const;
+  // evaluate(t) from the basis at u_at(t), given (first non-zero control point, values, u-derivatives), as
+  // BSplineBasis::evaluate returns them: bit for bit evaluate's state (a caller with the basis tabled at
+  // fixed u saves its evaluation). Any output may be null.
+  void evaluate_basis(int first, const double* b0, const double* b1, const double* b2, double* q, double* qd,
+                      double* qdd) const;
 };
 
 // The first three and last three control points of every joint, as functions of T: rows 0..2 are c_0..c_2,

@@ -105,6 +105,30 @@ TEST(SplineTrajectory, DerivativesEqualCentralDifferences) {
   }
 }
 
+// A caller that tables the basis (the verdict's re-sampling) must get evaluate's state exactly, rounding
+// included, from the basis at u_at(t) — also where u_at(u * T) is not u.
+TEST(SplineTrajectory, EvaluateFromTheBasisAtUAtIsEvaluateBitForBit) {
+  std::mt19937 rng(5);
+  int u_moved = 0;  // grid points whose u_at(t) differs from the u that gave t
+  for (const double T : {0.37, 1.0, 2.3, 7.9}) {
+    SplineTrajectory tr = random_trajectory(rng, T);
+    for (int k = 0; k <= 1100; ++k) {
+      const double t = static_cast<double>(k) / 1100 * T;
+      double q[6], qd[6], qdd[6], q2[6], qd2[6], qdd2[6], b0[10], b1[10], b2[10];
+      tr.evaluate(t, q, qd, qdd);
+      u_moved += tr.u_at(t) != static_cast<double>(k) / 1100;
+      const int first = tr.basis.evaluate(tr.u_at(t), b0, b1, b2);
+      tr.evaluate_basis(first, b0, b1, b2, q2, qd2, qdd2);
+      for (int j = 0; j < 6; ++j) {
+        ASSERT_EQ(q2[j], q[j]) << "t " << t;
+        ASSERT_EQ(qd2[j], qd[j]) << "t " << t;
+        ASSERT_EQ(qdd2[j], qdd[j]) << "t " << t;
+      }
+    }
+  }
+  EXPECT_GT(u_moved, 0);
+}
+
 TEST(SplineTrajectory, BoundaryConditionsAreMetExactlyWithNonZeroVelocityAndAcceleration) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> U(-1.0, 1.0);

@@ -1,0 +1,87 @@
+// The plan verdict (feasibility.hpp) against a direct re-computation: every planning sample and every point
+// of the 10x re-sampling evaluated on its own (SplineTrajectory::evaluate, no broad phase, no shared basis
+// tables, no evaluation shared between the two passes). The numbers must agree exactly: the verdict's
+// shortcuts compute the same values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "planner/solve/feasibility.hpp"
+#include "planner/solve/initial_guess.hpp"
+#include "support/kitchen.hpp"
+
+namespace knotspan {
+namespace {
+
+struct Reference {
+  double max_violation = -std::numeric_limits<double>::infinity();
+  double min_clearance_m = std::numeric_limits<double>::infinity();
+  bool success = true;
+  double worst_score = -std::numeric_limits<double>::infinity();
+  double worst_time = 0.0, worst_value = 0.0;
+  int worst_row = -1;
+};
+
+void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, double u, Reference& ref) {
+  const SampleContext& ctx = problem.context();
+  const RowLayout& L = ctx.layout;
+  const LimitSet& lim = problem.true_limits();
+  const double t = u * traj.duration;
+  SampleState s;
+  traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+  SampleValues v;
+  evaluate_values(ctx, s, v);
+  std::vector<double> g(L.rows());
+  constraint_rows(ctx, lim, s, v, g.data());
+  for (int r = 0; r < L.rows(); ++r) {
+    ASSERT_TRUE(std::isfinite(g[r]));
+    double value = g[r], score = g[r] - kRowTolerance;
+    if (L.is_collision(r)) {
+      const int e = family_member(L, r);
+      value = e < 0 ? v.self.distance : v.external[e].distance;
+      if (!std::isfinite(value)) continue;
+      const double required = e < 0 ? lim.self_min_m : lim.external_min_m[e];
+      score = ((required - value) - kClearanceTolerance) * 100.0;
+      ref.min_clearance_m = std::min(ref.min_clearance_m, value);
+    } else {
+      ref.max_violation = std::max(ref.max_violation, value);
+    }
+    if (score > 0.0) ref.success = false;
+    if (score > ref.worst_score) {
+      ref.worst_score = score;
+      ref.worst_time = t;
+      ref.worst_value = value;
+      ref.worst_row = r;
+    }
+  }
+}
+
+TEST(Feasibility, VerdictEqualsEveryPointEvaluatedOnItsOwn) {
+  int failed = 0;
+  for (const int task : {0, 3}) {
+    const TrajectoryProblem problem = test::kitchen_problem(task);
+    const double T0 = duration_estimate(problem);
+    for (const double T : {0.5 * T0, 2.0 * T0}) {
+      const std::vector<double> z = straight_line_guess(problem, T);
+      const SplineTrajectory traj = problem.trajectory(z.data());
+      const FeasibilityReport report = check_feasibility(problem, traj);
+      Reference ref;
+      for (const SampleBasis& b : problem.samples()) sample(problem, traj, b.u, ref);
+      const int fine = problem.num_samples() * 10;
+      for (int k = 0; k <= fine; ++k) sample(problem, traj, static_cast<double>(k) / fine, ref);
+      EXPECT_TRUE(report.finite);
+      EXPECT_EQ(report.success, ref.success) << "task " << task << " T " << T;
+      EXPECT_EQ(report.max_violation, ref.max_violation) << "task " << task << " T " << T;
+      EXPECT_EQ(report.min_clearance_m, ref.min_clearance_m) << "task " << task << " T " << T;
+      EXPECT_EQ(report.worst.time_s, ref.worst_time) << "task " << task << " T " << T;
+      EXPECT_EQ(report.worst.value, ref.worst_value) << "task " << task << " T " << T;
+      EXPECT_EQ(report.worst.name, problem.row_name(ref.worst_row)) << "task " << task << " T " << T;
+      failed += !report.success;
+    }
+  }
+  EXPECT_GT(failed, 0);  // the twice-too-fast straight lines break a limit: the worst row is a real miss
+}
+
+}  // namespace
+}  // namespace knotspan
