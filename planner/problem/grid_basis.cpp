@@ -14,7 +14,8 @@ constexpr std::size_t kMaxTables = 8;
 }  // namespace
 
 std::shared_ptr<const std::vector<SampleBasis>> grid_basis(const BSplineBasis& basis, int intervals) {
-  if (intervals < 1) throw std::invalid_argument("grid_basis: intervals must be >= 1, got " + std::to_string(intervals));
+  if (intervals < 1)
+    throw std::invalid_argument("grid_basis: intervals must be >= 1, got " + std::to_string(intervals));
   using Key = std::tuple<int, int, int>;
   static std::mutex mutex;
   static std::map<Key, std::shared_ptr<const std::vector<SampleBasis>>> tables;
@@ -27,7 +28,8 @@ std::shared_ptr<const std::vector<SampleBasis>> grid_basis(const BSplineBasis& b
   // Built outside the lock (two threads may both build the first table; one is kept, both are equal).
   auto table = std::make_shared<std::vector<SampleBasis>>();
   table->reserve(static_cast<std::size_t>(intervals) + 1);
-  for (int k = 0; k <= intervals; ++k) table->push_back(sample_basis(basis, static_cast<double>(k) / intervals));
+  for (int k = 0; k <= intervals; ++k)
+    table->push_back(sample_basis(basis, static_cast<double>(k) / intervals));
   const std::lock_guard<std::mutex> lock(mutex);
   if (tables.size() >= kMaxTables) tables.clear();  // holders keep theirs alive
   return tables.emplace(key, std::move(table)).first->second;

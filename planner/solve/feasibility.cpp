@@ -175,7 +175,8 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
     check.judge(scratch, false);
   }
   for (int f = 0; f < Check::kFamilies; ++f)
-    if (check.family_seen[f]) report.family_worst[family_name(static_cast<RowFamily>(f))] = check.family_worst[f];
+    if (check.family_seen[f])
+      report.family_worst[family_name(static_cast<RowFamily>(f))] = check.family_worst[f];
   report.success = check.true_ok && report.finite;
   report.success_loose = check.loose_ok && report.finite;
   return report;

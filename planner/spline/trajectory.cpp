@@ -5,7 +5,9 @@
 
 namespace knotspan {
 
-double SplineTrajectory::u_at(double t) const { return std::clamp(t / duration, 0.0, 1.0); }
+double SplineTrajectory::u_at(double t) const {
+  return std::clamp(t / duration, 0.0, 1.0);
+}
 
 void SplineTrajectory::evaluate(double t, double* q, double* qd, double* qdd) const {
   std::array<double, 10> b0{}, b1{}, b2{};
@@ -13,8 +15,8 @@ void SplineTrajectory::evaluate(double t, double* q, double* qd, double* qdd) co
   evaluate_basis(first, b0.data(), b1.data(), b2.data(), q, qd, qdd);
 }
 
-void SplineTrajectory::evaluate_basis(int first, const double* b0, const double* b1, const double* b2, double* q,
-                                      double* qd, double* qdd) const {
+void SplineTrajectory::evaluate_basis(int first, const double* b0, const double* b1, const double* b2,
+                                      double* q, double* qd, double* qdd) const {
   const double T = duration;
   for (int j = 0; j < dof(); ++j) {
     double v0 = 0, v1 = 0, v2 = 0;

@@ -12,7 +12,8 @@ namespace knotspan {
 namespace {
 
 TEST(GridBasis, EachEntryIsTheBasisAtItsGridPointExactly) {
-  for (auto [p, K, n] : std::vector<std::tuple<int, int, int>>{{5, 16, 1100}, {3, 7, 40}, {4, 12, 1}, {5, 32, 2970}}) {
+  for (auto [p, K, n] :
+       std::vector<std::tuple<int, int, int>>{{5, 16, 1100}, {3, 7, 40}, {4, 12, 1}, {5, 32, 2970}}) {
     const BSplineBasis basis(p, K);
     const auto table = grid_basis(basis, n);
     ASSERT_EQ(table->size(), static_cast<std::size_t>(n) + 1);
