@@ -9,8 +9,8 @@
 
 #include "planner/sqp/elastic.hpp"
 #include "planner/sqp/merit.hpp"
-#include "planner/sqp/qp.hpp"
 #include "planner/sqp/partitioned_model.hpp"
+#include "planner/sqp/qp.hpp"
 
 namespace knotspan::sqp {
 
@@ -83,6 +83,7 @@ class Loop {
     for (int e = 0; o_.partitioned_model && e < nlp_.num_elements(); ++e)
       elements.push_back(nlp_.element_variables(e));
     model_.reset(n_, o_.initial_hessian_scale, std::move(elements));
+    merit_.set_weights(nlp_.tolerances());
     row_element_.assign(m_, 0);
     if (model_.num_elements() > 1)
       for (int i = 0; i < m_; ++i) row_element_[i] = nlp_.element_of_row(i);
@@ -122,8 +123,8 @@ class Loop {
         step = std::move(e.qp);
         // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out). Rows
         // outside the QP are not violated (they are below −activity · tolerance).
-        const double before = Merit::violation(lin.g);
-        reached = before > 0.0 ? 1.0 - Merit::violation(lin.g + lin.J * step.d) / before : 1.0;
+        const double before = merit_.violation(lin.g, lin.rows);
+        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J * step.d, lin.rows) / before : 1.0;
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
@@ -186,7 +187,7 @@ class Loop {
           return finish(SqpStatus::kStalled);
         }
       }
-      if (reached <= kElasticNoProgress && Merit::violation(g) > 0.0 && !res.kkt.primal_ok) {
+      if (reached <= kElasticNoProgress && merit_.violation(g) > 0.0 && !res.kkt.primal_ok) {
         // Blocked inside the step bound (often only T can repair a far-off guess, and only by a long step):
         // widen it before calling the linearisation infeasible.
         if (delta_ < o_.max_step_bound) {
@@ -198,16 +199,16 @@ class Loop {
 
       const Eigen::VectorXd& d = step.d;
       // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.
-      if (reached == 1.0) merit_.update(step.lambda);
+      if (reached == 1.0) merit_.update(step.lambda, lin.rows);
       const double cd = c.dot(d);
       double dphi = merit_.derivative(cd, g, reached);
       // Raise the penalty when the step is no descent for φ, and in elastic mode always so far that the
       // violation it removes outweighs twice its objective change (there the multipliers cannot set it:
       // they carry the elastic penalty ρ).
-      if ((!(dphi < 0.0) || reached < 1.0) && Merit::violation(g) > 0.0 && reached > 0.0 &&
-          merit_.penalty * reached * Merit::violation(g) < 2.0 * std::abs(cd)) {
+      if ((!(dphi < 0.0) || reached < 1.0) && merit_.violation(g) > 0.0 && reached > 0.0 &&
+          merit_.penalty * reached * merit_.violation(g) < 2.0 * std::abs(cd)) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
-        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * Merit::violation(g)));
+        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * merit_.violation(g)));
         dphi = merit_.derivative(cd, g, reached);
       }
       const double phi0 = merit_.value(c.dot(z), g);
@@ -244,7 +245,7 @@ class Loop {
         delta_ = std::max({kMinStepBound, alpha * reach, 0.5 * delta_});
       else if (reach >= 0.5 * delta_)
         delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
-      history_.push_back({c.dot(z), Merit::violation(g)});
+      history_.push_back({c.dot(z), merit_.violation(g)});
       if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
       // The new linearisation holds the rows with multipliers too, so the curvature pair below compares the
       // same rows at both points.
