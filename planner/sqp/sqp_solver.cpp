@@ -43,8 +43,11 @@ namespace {
 constexpr double kElasticNoProgress = 1e-6;
 // The step bound never shrinks below this (it would stall the iterates rather than protect them).
 constexpr double kMinStepBound = 1e-4;
-// Iterates the non-monotone line search looks back on.
-constexpr int kNonMonotone = 4;
+// Iterates the non-monotone line search looks back on. Measured with the tolerance-weighted merit (kitchen,
+// default mode 64 x 3 / paper protocol 64 x 3, sqp): 4 -> 40.8 / 79.1 evaluations per plan, 8 -> 36.3 / 71.9,
+// 12 -> 35.7 / 69.9 (20: 35.1 in default mode); every plan still judged by the same verdict. Strictly
+// monotone (1) takes 53.3 in default mode.
+constexpr int kNonMonotone = 12;
 
 // The rows of one linearisation: which Nlp rows the QP holds, their values and Jacobian.
 struct Linearisation {
