@@ -38,9 +38,9 @@ struct Merit {
   // `rows`.
   void update(const Eigen::VectorXd& lambda, const std::vector<int>& rows);
   // Directional derivative of φ along a step that satisfies the linearisation to the share `reached` of the
-  // violation (1 for an ordinary QP step, 1 − ξ in elastic mode).
-  double derivative(double c_dot_d, const Eigen::VectorXd& g, double reached) const {
-    return c_dot_d - penalty * reached * violation(g);
+  // violation (1 for an ordinary QP step, 1 − ξ in elastic mode); `violation` = violation(g) at the point.
+  double derivative(double c_dot_d, double violation, double reached) const {
+    return c_dot_d - penalty * reached * violation;
   }
 };
 

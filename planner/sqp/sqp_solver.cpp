@@ -190,7 +190,9 @@ class Loop {
           return finish(SqpStatus::kStalled);
         }
       }
-      if (reached <= kElasticNoProgress && merit_.violation(g) > 0.0 && !res.kkt.primal_ok) {
+      // g stays as it is until the step is taken: its weighted violation once for every test below.
+      const double violation = merit_.violation(g);
+      if (reached <= kElasticNoProgress && violation > 0.0 && !res.kkt.primal_ok) {
         // Blocked inside the step bound (often only T can repair a far-off guess, and only by a long step):
         // widen it before calling the linearisation infeasible.
         if (delta_ < o_.max_step_bound) {
@@ -204,17 +206,17 @@ class Loop {
       // Elastic multipliers are scaled by its penalty ρ, not estimates of the NLP's.
       if (reached == 1.0) merit_.update(step.lambda, lin.rows);
       const double cd = c.dot(d);
-      double dphi = merit_.derivative(cd, g, reached);
+      double dphi = merit_.derivative(cd, violation, reached);
       // Raise the penalty when the step is no descent for φ, and in elastic mode always so far that the
       // violation it removes outweighs twice its objective change (there the multipliers cannot set it:
       // they carry the elastic penalty ρ).
-      if ((!(dphi < 0.0) || reached < 1.0) && merit_.violation(g) > 0.0 && reached > 0.0 &&
-          merit_.penalty * reached * merit_.violation(g) < 2.0 * std::abs(cd)) {
+      if ((!(dphi < 0.0) || reached < 1.0) && violation > 0.0 && reached > 0.0 &&
+          merit_.penalty * reached * violation < 2.0 * std::abs(cd)) {
         // The step trades objective for feasibility beyond what the penalty values: raise it.
-        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * merit_.violation(g)));
-        dphi = merit_.derivative(cd, g, reached);
+        merit_.penalty = std::max(merit_.penalty * 2.0, 2.0 * std::abs(cd) / (reached * violation));
+        dphi = merit_.derivative(cd, violation, reached);
       }
-      const double phi0 = merit_.value(c.dot(z), g);
+      const double phi0 = c.dot(z) + merit_.penalty * violation;
       // Non-monotone reference (Grippo–Lampariello–Lucidi): the worst merit of the last few iterates, so a
       // step over a kink (a nearest obstacle or worst self pair that changes) is not cut back to nothing.
       double phi_ref = phi0;
@@ -248,7 +250,7 @@ class Loop {
         delta_ = std::max({kMinStepBound, alpha * reach, 0.5 * delta_});
       else if (reach >= 0.5 * delta_)
         delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
-      history_.push_back({c.dot(z), merit_.violation(g)});
+      history_.push_back({c.dot(z), violation});
       if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
       // The new linearisation holds the rows with multipliers too, so the curvature pair below compares the
       // same rows at both points.

@@ -25,7 +25,7 @@ TEST(Merit, ViolationCountsInUnitsOfEachRowsTolerance) {
   EXPECT_DOUBLE_EQ(m.violation(sub, {1, 0}), 0.01 + 10.0 * 0.002);
   m.penalty = 2.0;
   EXPECT_DOUBLE_EQ(m.value(1.5, g), 1.5 + 2.0 * (0.01 + 0.02));
-  EXPECT_DOUBLE_EQ(m.derivative(-0.1, g, 0.5), -0.1 - 2.0 * 0.5 * 0.03);
+  EXPECT_DOUBLE_EQ(m.derivative(-0.1, m.violation(g), 0.5), -0.1 - 2.0 * 0.5 * 0.03);
 }
 
 TEST(Merit, WithoutWeightsEveryRowWeighsOne) {
