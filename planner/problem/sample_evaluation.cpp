@@ -25,7 +25,7 @@ void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, 
   const RobotModel& robot = *ctx.robot;
   if (!which.any()) return;
   v.fs = ref.fs;
-  forward_kinematics_from(robot, s.q.data(), moved, v.fs);
+  forward_kinematics_joint_moved(robot, s.q.data(), moved, v.fs);
   if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   if (!(which.self || which.external)) return;

@@ -51,10 +51,11 @@ struct Families {
     external |= f == RowFamily::kCollision;
   }
 };
-// s may differ from the reference's state only in q[moved..] (and in any q̇, q̈): the frames of the bodies
-// before `moved`, the shapes on them and their distances are the reference's, so only the rest is
-// recomputed (identical values: the same computations on the same inputs). Half the work of a finite
-// difference in q on average for a 6-joint arm; moved = 0 re-evaluates everything.
+// s may differ from the reference's state only in q[moved] (and in any q̇, q̈): the frames of the bodies
+// before `moved`, the shapes on them and their distances are the reference's, and so are the joint
+// rotations of the bodies after it, so only the rest is recomputed with one sine and cosine (identical
+// values: the same computations on the same inputs). Half the work of a finite difference in q on average
+// for a 6-joint arm.
 void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, const SampleValues& reference,
                                 const Families& which, int moved, SampleValues& v);
 

@@ -11,18 +11,37 @@ void forward_kinematics(const RobotModel& model, const double* q, FrameState& ou
   forward_kinematics_from(model, q, 0, out);
 }
 
-void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out) {
+namespace {
+
+// Poses of bodies first..dof-1 from their R_parent (already set) and the frames before `first`.
+void chain_from(const RobotModel& model, int first, FrameState& out) {
   const Eigen::Matrix3d* Rp = first > 0 ? &out.R[first - 1] : &out.base_R;
   const Eigen::Vector3d* pp = first > 0 ? &out.p[first - 1] : &out.base_p;
   for (int i = first; i < out.dof; ++i) {
     const Body& b = model.bodies[i];
-    out.R_parent[i] = b.origin_rotation * axis_rotation(b.axis, q[i]);
     out.p[i] = (*Rp) * b.origin_translation + *pp;
     out.R[i] = (*Rp) * out.R_parent[i];
     out.axis_world[i] = out.R[i] * b.axis;  // the joint rotation leaves its own axis fixed
     Rp = &out.R[i];
     pp = &out.p[i];
   }
+}
+
+void set_joint_rotation(const RobotModel& model, const double* q, int i, FrameState& out) {
+  const Body& b = model.bodies[i];
+  out.R_parent[i] = b.origin_rotation * axis_rotation(b.axis, q[i]);
+}
+
+}  // namespace
+
+void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out) {
+  for (int i = first; i < out.dof; ++i) set_joint_rotation(model, q, i, out);
+  chain_from(model, first, out);
+}
+
+void forward_kinematics_joint_moved(const RobotModel& model, const double* q, int moved, FrameState& out) {
+  set_joint_rotation(model, q, moved, out);
+  chain_from(model, moved, out);
 }
 
 Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link) {

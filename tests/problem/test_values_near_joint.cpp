@@ -65,6 +65,8 @@ TEST(ValuesNearJoint, EqualTheFullReEvaluationForEveryJoint) {
         ASSERT_EQ(fast.tau[i], full.tau[i]) << "trial " << trial << " joint " << j;
         ASSERT_EQ(fast.fs.p[i], full.fs.p[i]);
         ASSERT_EQ(fast.fs.R[i], full.fs.R[i]);
+        ASSERT_EQ(fast.fs.R_parent[i], full.fs.R_parent[i]);  // RNEA reads them
+        ASSERT_EQ(fast.fs.axis_world[i], full.fs.axis_world[i]);
       }
       ASSERT_EQ(fast.tcp_speed, full.tcp_speed);
       if (ref.self.pair >= 0) {
