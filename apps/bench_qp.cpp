@@ -40,8 +40,7 @@ void micro_qp_benchmark(const LoadedWorld& w, const TaskSet& tasks, const Proble
       Eigen::Map<const Eigen::VectorXd>(planned.z.data(), static_cast<Eigen::Index>(planned.z.size()));
   const sqp::SqpWarmStart& warm_start = *planned.sqp_warm;
   Eigen::VectorXd g;
-  Eigen::MatrixXd J;
-  nlp.evaluate(z, g, J);
+  nlp.values(z, g);
   // The QP as the SQP builds it: the ε-active rows (sqp_solver.hpp, SqpOptions::activity) and the rows of
   // the warm active set, which is in the Nlp's numbering (rows, then m + j / m + n + j for the bounds).
   const int m = nlp.num_rows(), n = nlp.num_variables();
@@ -64,17 +63,13 @@ void micro_qp_benchmark(const LoadedWorld& w, const TaskSet& tasks, const Proble
     else if (k >= m && k < m + 2 * n)
       warm_active.push_back(k - m + mq);
   }
-  sqp::QpProblem qp;
-  qp.H = warm_start.hessian;
-  qp.c = nlp.cost();
-  qp.A.resize(mq, n);
-  qp.b.resize(mq);
-  for (int k = 0; k < mq; ++k) {
-    qp.A.row(k) = J.row(rows[k]);
-    qp.b[k] = -g[rows[k]];
-  }
-  qp.lower = nlp.lower() - z;
-  qp.upper = nlp.upper() - z;
+  // The rows come sparse from the Nlp, as in the SQP (the QP's time does not include differentiating them).
+  sqp::SparseRows A;
+  nlp.jacobian(rows, A);
+  Eigen::VectorXd b(mq);
+  for (int k = 0; k < mq; ++k) b[k] = -g[rows[k]];
+  const Eigen::VectorXd lower = nlp.lower() - z, upper = nlp.upper() - z;
+  const sqp::QpView qp{warm_start.hessian, nlp.cost(), A, b, lower, upper};
   sqp::QpResult cold_r, warm_r;
   const double cold = median_us(20, [&] { cold_r = sqp::solve_qp(qp); });
   const double warm = median_us(20, [&] { warm_r = sqp::solve_qp(qp, {}, &warm_active); });
@@ -83,11 +78,13 @@ void micro_qp_benchmark(const LoadedWorld& w, const TaskSet& tasks, const Proble
       "%s, %s):\n",
       p.basis().num_control(), mq, m, n, cold_r.active.size(),
       planned.stats.solver_status.c_str(), sqp::qp_status_name(cold_r.status));
-  const Eigen::Index nonzeros = (qp.A.array() != 0.0).count();
-  const Eigen::Index placeholders = (qp.A.rowwise().squaredNorm().array() == 0.0).count();
+  long nonzeros = 0, placeholders = 0;
+  for (int k = 0; k < mq; ++k) {
+    nonzeros += A.nonzeros(k);
+    placeholders += A.nonzeros(k) == 0;
+  }
   std::printf("    rows: %.1f non-zeros of %d columns on average, %ld all-zero placeholders\n",
-              qp.A.rows() ? static_cast<double>(nonzeros) / static_cast<double>(qp.A.rows()) : 0.0,
-              nlp.num_variables(), static_cast<long>(placeholders));
+              mq ? static_cast<double>(nonzeros) / mq : 0.0, nlp.num_variables(), placeholders);
   std::printf(
       "    sqp (Goldfarb-Idnani)  cold %8.1f us (%d active-set changes), warm from the last active set "
       "%8.1f us (%d)\n",

@@ -96,8 +96,12 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
   }
 }
 
-void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
-                    const RowSensitivity& sens, int r, double* jac) {
+namespace {
+
+// put(column, value) for the row's support in ascending columns (joint-major control points, then T).
+template <class Put>
+void chain_row(const TrajectoryProblem& problem, const SampleBasis& b, double T, const RowSensitivity& sens,
+               int r, Put put) {
   const RowLayout& L = problem.layout();
   const int n = L.dof, p = problem.basis().degree();
   const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
@@ -110,11 +114,24 @@ void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, doub
     for (int k = 0; k <= p; ++k) {
       const int cp = b.first + k;
       if (!problem.is_mutable(cp)) continue;
-      jac[problem.z_index(j, cp)] = a * b.b0[k] + bd * b.b1[k] + c * b.b2[k];
+      put(problem.z_index(j, cp), a * b.b0[k] + bd * b.b1[k] + c * b.b2[k]);
     }
     dT += sens.dq(r, j) * sens.dq_dT[j] + sens.dqd(r, j) * sens.dqd_dT[j] + sens.dqdd(r, j) * sens.dqdd_dT[j];
   }
-  jac[problem.t_index()] = dT;
+  put(problem.t_index(), dT);
+}
+
+}  // namespace
+
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
+                    const RowSensitivity& sens, int r, double* jac) {
+  chain_row(problem, b, T, sens, r, [jac](int col, double v) { jac[col] = v; });
+}
+
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
+                    const RowSensitivity& sens, int r, sqp::SparseRows& J) {
+  chain_row(problem, b, T, sens, r, [&J](int col, double v) { J.push(col, v); });
+  J.end_row();
 }
 
 }  // namespace knotspan

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "planner/problem/trajectory_problem.hpp"
+#include "planner/sqp/sparse_rows.hpp"
 
 namespace knotspan {
 
@@ -36,5 +37,8 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
 // untouched.
 void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
                     const RowSensitivity& sens, int r, double* jac_row);
+// The same row appended to J (its support in ascending columns, zeros dropped).
+void chain_row_to_z(const TrajectoryProblem& problem, const SampleBasis& b, double T,
+                    const RowSensitivity& sens, int r, sqp::SparseRows& J);
 
 }  // namespace knotspan

@@ -42,17 +42,22 @@ void SampleRows::values(const double* z, double* g) {
   std::copy(eval_.g.data(), eval_.g.data() + eval_.g.size(), g);
 }
 
-void SampleRows::jacobian(const std::vector<int>& rows, double* jac) {
+void SampleRows::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
   const int nz = problem_.num_z(), R = problem_.rows_per_sample();
   if (full_) {
     full_->jacobian_after_values(z_.data(), full_jac_.data());
-    for (std::size_t k = 0; k < rows.size(); ++k)
-      std::copy_n(full_jac_.data() + static_cast<std::ptrdiff_t>(rows[k]) * nz, nz,
-                  jac + static_cast<std::ptrdiff_t>(k) * nz);
+    J.reset(nz, static_cast<int>(rows.size()));
+    for (int row : rows) {
+      const double* a = full_jac_.data() + static_cast<std::ptrdiff_t>(row) * nz;
+      for (int c = 0; c < nz; ++c) J.push(c, a[c]);
+      J.end_row();
+    }
     return;
   }
   ScopedTimer t(timers_.gradient_s);
-  std::fill(jac, jac + static_cast<std::ptrdiff_t>(rows.size()) * nz, 0.0);
+  // A row touches one span's p + 1 control points per joint and T.
+  J.reset(nz, static_cast<int>(rows.size()),
+          static_cast<int>(rows.size()) * (problem_.dof() * (problem_.basis().degree() + 1) + 1));
   const RowLayout& L = problem_.layout();
   needed_.assign(problem_.num_samples(), Families{});
   std::vector<char> wanted(problem_.num_samples(), every_sample_ ? 1 : 0);
@@ -67,9 +72,16 @@ void SampleRows::jacobian(const std::vector<int>& rows, double* jac) {
     const SampleBasis& b = problem_.samples()[i];
     sensitivity_(problem_, limits_, eval_.states[i], eval_.values[i], every_sample_ ? all : needed_[i], sens_);
     state_time_derivative(problem_, b, eval_.states[i], eval_.dC_dT, eval_.T, sens_);
-    for (; k < rows.size() && rows[k] / R == i; ++k)
-      chain_row_to_z(problem_, b, eval_.T, sens_, rows[k] % R, jac + static_cast<std::ptrdiff_t>(k) * nz);
+    for (; k < rows.size() && rows[k] / R == i; ++k) chain_row_to_z(problem_, b, eval_.T, sens_, rows[k] % R, J);
   }
+}
+
+void SampleRows::jacobian(const std::vector<int>& rows, double* jac) {
+  sqp::SparseRows J;
+  jacobian(rows, J);
+  const int nz = problem_.num_z();
+  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+      jac, static_cast<Eigen::Index>(rows.size()), nz) = J.to_dense();
 }
 
 }  // namespace knotspan

@@ -36,14 +36,10 @@ void KnotspanNlp::values(const Eigen::VectorXd& z, Eigen::VectorXd& g) {
   for (int k = 0; k < num_rows(); ++k) g[k] = values_[rows_[k]];
 }
 
-void KnotspanNlp::jacobian(const std::vector<int>& rows, Eigen::MatrixXd& J) {
-  const int nz = num_variables(), n = static_cast<int>(rows.size());
+void KnotspanNlp::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
   asked_.resize(rows.size());
-  for (int k = 0; k < n; ++k) asked_[k] = rows_[rows[k]];
-  jacobian_.resize(static_cast<std::size_t>(n) * nz);
-  fn_.jacobian(asked_, jacobian_.data());
-  J = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(jacobian_.data(),
-                                                                                                n, nz);
+  for (std::size_t k = 0; k < rows.size(); ++k) asked_[k] = rows_[rows[k]];
+  fn_.jacobian(asked_, J);
 }
 
 void KnotspanNlp::locate(int row, int& sample, int& row_in_sample) const {

@@ -23,7 +23,7 @@ class KnotspanNlp : public sqp::Nlp {
   const Eigen::VectorXd& upper() const override { return upper_; }
   const Eigen::VectorXd& tolerances() const override { return tolerances_; }
   void values(const Eigen::VectorXd& z, Eigen::VectorXd& g) override;
-  void jacobian(const std::vector<int>& rows, Eigen::MatrixXd& J) override;
+  void jacobian(const std::vector<int>& rows, sqp::SparseRows& J) override;
   bool should_stop() override;
   // Elements: the knot spans (a row's sample lies in one span, whose p + 1 control points per joint and T
   // are all it depends on).
@@ -41,7 +41,7 @@ class KnotspanNlp : public sqp::Nlp {
   std::chrono::steady_clock::time_point t0_;
   std::vector<int> rows_;  // Nlp row -> row of fn_
   Eigen::VectorXd cost_, lower_, upper_, tolerances_;
-  std::vector<double> values_, jacobian_;
+  std::vector<double> values_;
   std::vector<int> asked_;
 };
 

@@ -4,30 +4,26 @@
 
 namespace knotspan::sqp {
 
-ElasticResult solve_elastic(const QpProblem& qp, const Eigen::VectorXd& g, double rho,
+ElasticResult solve_elastic(const QpView& qp, const Eigen::VectorXd& g, double rho,
                             const QpOptions& options) {
-  const int n = static_cast<int>(qp.c.size()), m = static_cast<int>(qp.A.rows());
-  QpProblem e;
-  e.H = Eigen::MatrixXd::Zero(n + 1, n + 1);
-  e.H.topLeftCorner(n, n) = qp.H;
-  e.H(n, n) = rho;
-  e.c.resize(n + 1);
-  e.c << qp.c, rho;
-  e.A.resize(m, n + 1);
-  e.A << qp.A, -g.cwiseMax(0.0);
-  e.b = qp.b;
+  const int n = static_cast<int>(qp.c.size()), m = qp.A.rows();
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  H.topLeftCorner(n, n) = qp.H;
+  H(n, n) = rho;
+  Eigen::VectorXd c(n + 1);
+  c << qp.c, rho;
   // A violated row with a zero gradient cannot be moved by any step and would pin ξ at 1 (no progress on
   // the others): it is left out here (seen at samples whose support is only the fixed boundary
-  // control points). It still counts in the merit and in the KKT test.
+  // control points). It still counts in the merit and in the KKT test. (with_column leaves rows without
+  // entries empty.)
+  const SparseRows A = qp.A.with_column(-g.cwiseMax(0.0));
+  Eigen::VectorXd b = qp.b;
   for (int i = 0; i < m; ++i)
-    if (g[i] > 0.0 && qp.A.row(i).cwiseAbs().maxCoeff() == 0.0) {
-      e.A(i, n) = 0.0;
-      e.b[i] = std::numeric_limits<double>::max();
-    }
-  e.lower.resize(n + 1);
-  e.upper.resize(n + 1);
-  e.lower << qp.lower, 0.0;
-  e.upper << qp.upper, 1.0;
+    if (g[i] > 0.0 && qp.A.nonzeros(i) == 0) b[i] = std::numeric_limits<double>::max();
+  Eigen::VectorXd lower(n + 1), upper(n + 1);
+  lower << qp.lower, 0.0;
+  upper << qp.upper, 1.0;
+  const QpView e{H, c, A, b, lower, upper};
   QpResult r = solve_qp(e, options);
   ElasticResult out;
   out.xi = r.d.size() == n + 1 ? r.d[n] : 1.0;

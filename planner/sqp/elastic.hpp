@@ -15,7 +15,7 @@ struct ElasticResult {
   double xi = 1.0;  // share of the violation the step leaves
 };
 
-ElasticResult solve_elastic(const QpProblem& qp, const Eigen::VectorXd& g, double rho,
+ElasticResult solve_elastic(const QpView& qp, const Eigen::VectorXd& g, double rho,
                             const QpOptions& options = {});
 
 }  // namespace knotspan::sqp

@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "planner/sqp/sparse_rows.hpp"
+
 namespace knotspan::sqp {
 
 class Nlp {
@@ -20,8 +22,9 @@ class Nlp {
   virtual const Eigen::VectorXd& tolerances() const = 0;
   // g(z), every row (one evaluation).
   virtual void values(const Eigen::VectorXd& z, Eigen::VectorXd& g) = 0;
-  // dg/dz of `rows` (ascending row indices) at the z of the last values() call: rows.size() x variables.
-  virtual void jacobian(const std::vector<int>& rows, Eigen::MatrixXd& J) = 0;
+  // dg/dz of `rows` (ascending row indices) at the z of the last values() call: rows.size() x variables,
+  // row by row in ascending columns (sparse_rows.hpp; a row's zeros need not be written).
+  virtual void jacobian(const std::vector<int>& rows, SparseRows& J) = 0;
   // Polled once per evaluation: true stops the solve (time limit, cancellation, evaluation budget).
   virtual bool should_stop() { return false; }
   // Partial separability, if the problem has it (partitioned_model.hpp): the rows fall into elements, each
@@ -31,12 +34,14 @@ class Nlp {
   virtual int element_of_row(int /*row*/) const { return 0; }
   virtual std::vector<int> element_variables(int /*element*/) const { return {}; }
 
-  // g and the Jacobian of every row at z.
+  // g and the Jacobian of every row at z, dense.
   void evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& g, Eigen::MatrixXd& J) {
     values(z, g);
     std::vector<int> all(static_cast<std::size_t>(num_rows()));
     for (int i = 0; i < num_rows(); ++i) all[static_cast<std::size_t>(i)] = i;
-    jacobian(all, J);
+    SparseRows rows;
+    jacobian(all, rows);
+    J = rows.to_dense();
   }
 };
 
@@ -51,12 +56,15 @@ class DenseNlp : public Nlp {
     z_ = z;
     evaluate_dense(z, g, nullptr);
   }
-  void jacobian(const std::vector<int>& rows, Eigen::MatrixXd& J) override {
+  void jacobian(const std::vector<int>& rows, SparseRows& J) override {
     Eigen::VectorXd g;
     Eigen::MatrixXd full;
     evaluate_dense(z_, g, &full);
-    J.resize(static_cast<Eigen::Index>(rows.size()), full.cols());
-    for (std::size_t k = 0; k < rows.size(); ++k) J.row(static_cast<Eigen::Index>(k)) = full.row(rows[k]);
+    J.reset(static_cast<int>(full.cols()), static_cast<int>(rows.size()));
+    for (int row : rows) {
+      for (Eigen::Index j = 0; j < full.cols(); ++j) J.push(static_cast<int>(j), full(row, j));
+      J.end_row();
+    }
   }
 
  private:

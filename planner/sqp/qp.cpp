@@ -37,10 +37,10 @@ constexpr double kDualZero = 1e-14;
 // −e_jᵀd >= −u_j.
 class DualActiveSet {
  public:
-  DualActiveSet(const QpProblem& qp, const QpOptions& o)
+  DualActiveSet(const QpView& qp, const QpOptions& o)
       : qp_(qp),
         n_(static_cast<int>(qp.c.size())),
-        m_(static_cast<int>(qp.A.rows())),
+        m_(qp.A.rows()),
         tol_(o.feasibility_tol),
         rows_(qp.A) {
     max_iter_ = o.max_iterations > 0 ? o.max_iterations : 10 * (m_ + 2 * n_) + 10;
@@ -291,11 +291,11 @@ class DualActiveSet {
     return r;
   }
 
-  const QpProblem& qp_;
+  const QpView qp_;  // references only
   int n_, m_;
   double tol_;
   int max_iter_ = 0;
-  SparseRows rows_;
+  const SparseRows& rows_;
   std::vector<int> candidates_;
   Eigen::MatrixXd J_, R_;
   Eigen::VectorXd u_, x_, x0_;
@@ -312,18 +312,28 @@ class DualActiveSet {
 
 }  // namespace
 
-QpResult solve_qp(const QpProblem& qp, const QpOptions& options, const std::vector<int>* warm) {
+QpResult solve_qp(const QpView& qp, const QpOptions& options, const std::vector<int>* warm) {
   DualActiveSet solver(qp, options);
   return solver.run(warm);
 }
 
+QpResult solve_qp(const QpProblem& qp, const QpOptions& options, const std::vector<int>* warm) {
+  const SparseRows rows(qp.A);
+  return solve_qp(QpView{qp.H, qp.c, rows, qp.b, qp.lower, qp.upper}, options, warm);
+}
+
 KktResiduals kkt_residuals(const QpProblem& qp, const QpResult& r) {
+  const SparseRows rows(qp.A);
+  return kkt_residuals(QpView{qp.H, qp.c, rows, qp.b, qp.lower, qp.upper}, r);
+}
+
+KktResiduals kkt_residuals(const QpView& qp, const QpResult& r) {
   KktResiduals k;
-  const Eigen::VectorXd grad = qp.H * r.d + qp.c + qp.A.transpose() * r.lambda - r.mu_lower + r.mu_upper;
+  const Eigen::VectorXd grad = qp.H * r.d + qp.c + qp.A.transpose_times(r.lambda) - r.mu_lower + r.mu_upper;
   k.stationarity = grad.size() ? grad.cwiseAbs().maxCoeff() : 0.0;
   auto upd = [](double& v, double x) { v = std::max(v, x); };
   for (int i = 0; i < qp.A.rows(); ++i) {
-    const double g = qp.A.row(i).dot(r.d) - qp.b[i];
+    const double g = qp.A.dot(i, r.d) - qp.b[i];
     upd(k.primal, g);
     upd(k.dual, -r.lambda[i]);
     upd(k.complementarity, std::abs(r.lambda[i] * g));

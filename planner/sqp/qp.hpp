@@ -20,14 +20,26 @@
 #include <string>
 #include <vector>
 
+#include "planner/sqp/sparse_rows.hpp"
+
 namespace knotspan::sqp {
 
+// The QP as the solver reads it, by reference, its rows sparse (the SQP's rows come so from the Nlp).
+struct QpView {
+  const Eigen::MatrixXd& H;             // n x n, SPD
+  const Eigen::VectorXd& c;             // n
+  const SparseRows& A;                  // m x n (m may be 0)
+  const Eigen::VectorXd& b;             // m
+  const Eigen::VectorXd &lower, &upper;  // n; ±infinity for no bound
+};
+
+// The same with its own dense rows (tests, small problems): solve_qp converts the rows once per call.
 struct QpProblem {
-  Eigen::MatrixXd H;             // n x n, SPD
-  Eigen::VectorXd c;             // n
-  Eigen::MatrixXd A;             // m x n (m may be 0)
-  Eigen::VectorXd b;             // m
-  Eigen::VectorXd lower, upper;  // n; ±infinity for no bound
+  Eigen::MatrixXd H;
+  Eigen::VectorXd c;
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  Eigen::VectorXd lower, upper;
 };
 
 enum class QpStatus { kOptimal, kInfeasible, kIterationLimit, kNotConvex };
@@ -53,6 +65,7 @@ struct QpOptions {
 };
 
 // warm: active set guess (indices as above; unknown or out-of-range entries are ignored).
+QpResult solve_qp(const QpView& qp, const QpOptions& options = {}, const std::vector<int>* warm = nullptr);
 QpResult solve_qp(const QpProblem& qp, const QpOptions& options = {}, const std::vector<int>* warm = nullptr);
 
 // Largest violation of stationarity, primal feasibility, dual feasibility and complementarity of (d, λ, μ)
@@ -60,6 +73,7 @@ QpResult solve_qp(const QpProblem& qp, const QpOptions& options = {}, const std:
 struct KktResiduals {
   double stationarity = 0, primal = 0, dual = 0, complementarity = 0;
 };
+KktResiduals kkt_residuals(const QpView& qp, const QpResult& r);
 KktResiduals kkt_residuals(const QpProblem& qp, const QpResult& r);
 
 }  // namespace knotspan::sqp

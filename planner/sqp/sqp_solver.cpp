@@ -53,7 +53,7 @@ constexpr int kNonMonotone = 12;
 struct Linearisation {
   std::vector<int> rows;  // ascending Nlp rows
   Eigen::VectorXd g;      // g at those rows
-  Eigen::MatrixXd J;      // rows.size() x n
+  SparseRows J;           // rows.size() x n
 };
 
 class Loop {
@@ -100,8 +100,9 @@ class Loop {
     if (!evaluate(z, g)) return finish(SqpStatus::kNonFinite);
     if (!linearise(g, active_rows(active_), lin)) return finish(SqpStatus::kNonFinite);
 
-    QpProblem qp;
-    qp.c = c;
+    Eigen::MatrixXd H;
+    Eigen::VectorXd b, qp_lower, qp_upper;
+    const QpView qp{H, c, lin.J, b, qp_lower, qp_upper};
     for (;;) {
       if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
       if (stats_.iterations >= o_.max_iterations || stats_.evaluations >= o_.max_evaluations)
@@ -109,11 +110,10 @@ class Loop {
       ++stats_.iterations;
       const int mq = static_cast<int>(lin.rows.size());
       stats_.qp_rows += mq;
-      qp.H = model_.matrix();
-      qp.A = lin.J;
-      qp.b = -lin.g;
-      qp.lower = (lo - z).cwiseMax(-delta_);
-      qp.upper = (up - z).cwiseMin(delta_);
+      H = model_.matrix();
+      b = -lin.g;
+      qp_lower = (lo - z).cwiseMax(-delta_);
+      qp_upper = (up - z).cwiseMin(delta_);
       double reached = 1.0;  // share of the violation the step's linearisation removes
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<int> warm_qp = to_qp(active_, lin);
@@ -127,7 +127,7 @@ class Loop {
         // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out). Rows
         // outside the QP are not violated (they are below −activity · tolerance).
         const double before = merit_.violation(lin.g, lin.rows);
-        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J * step.d, lin.rows) / before : 1.0;
+        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J.times(step.d), lin.rows) / before : 1.0;
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
@@ -154,16 +154,15 @@ class Loop {
         const bool can_pass = model_decrease <= o_.kkt.optimality * std::max(1e-12, std::abs(c.dot(z)));
         if (can_pass && (g.array() <= nlp_.tolerances().array()).all()) {
           const auto t1 = std::chrono::steady_clock::now();
-          QpProblem full = qp;
-          full.lower = lo - z;
-          full.upper = up - z;
+          const Eigen::VectorXd full_lower = lo - z, full_upper = up - z;
+          const QpView full{H, c, lin.J, b, full_lower, full_upper};
           const QpResult r = solve_qp(full, qp_options(), &step.active);
           stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
           stats_.qp_iterations += r.iterations;
           if (r.status == QpStatus::kOptimal) decrease = -c.dot(r.d);
         }
       }
-      res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), lin.J.transpose() * step.lambda,
+      res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), lin.J.transpose_times(step.lambda),
                            step.lambda.dot(lin.g.cwiseAbs()), res.mu_lower, res.mu_upper, decrease);
       static const bool trace = std::getenv("KNOTSPAN_DEBUG_SQP") != nullptr;  // iterations on stderr
       if (trace)
@@ -270,7 +269,7 @@ class Loop {
         for (int k = 0; k < mq; ++k)
           if (step.lambda[k] > 0.0) {
             const int e = row_element_[lin.rows[k]];
-            y[e] += step.lambda[k] * (lint.J.row(position_[lin.rows[k]]) - lin.J.row(k)).transpose();
+            lint.J.add_row_difference(position_[lin.rows[k]], lin.J, k, step.lambda[k], y[e]);
             curved[e] = 1;
           }
         model_.update(zt - z, y, curved);
@@ -305,7 +304,7 @@ class Loop {
     out.g.resize(static_cast<Eigen::Index>(out.rows.size()));
     for (std::size_t k = 0; k < out.rows.size(); ++k) out.g[static_cast<Eigen::Index>(k)] = g[out.rows[k]];
     nlp_.jacobian(out.rows, out.J);
-    return out.J.allFinite();
+    return out.J.all_finite();
   }
   // position_[row] = the row's index in lin (for the rows of lin; others untouched).
   void index(const Linearisation& lin) {
