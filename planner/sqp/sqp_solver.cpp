@@ -168,10 +168,11 @@ class Loop {
       if (trace)
         std::fprintf(stderr,
                      "sqp it %d f=%.6f primal=%.3g stat=%.3g comp=%.3g |d|=%.3g cd=%.3g qp_it=%d active=%zu "
-                     "rows=%d reached=%.3g nu=%.3g evals=%d\n",
+                     "rows=%d reached=%.3g nu=%.3g evals=%d bounds=%d\n",
                      stats_.iterations, c.dot(z), res.kkt.primal, res.kkt.stationarity,
                      res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
-                     step.active.size(), mq, reached, merit_.penalty, stats_.evaluations);
+                     step.active.size(), mq, reached, merit_.penalty, stats_.evaluations,
+                     static_cast<int>(std::count_if(step.active.begin(), step.active.end(), [&](int k) { return k >= mq; })));
       if (res.kkt.converged) return finish(SqpStatus::kConverged);
       if (res.kkt.decrease <= o_.kkt.optimality && res.kkt.stationarity > o_.kkt.loose_stationarity &&
           model_.updates() > 0) {
