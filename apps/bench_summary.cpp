@@ -1,5 +1,7 @@
 #include "bench_summary.hpp"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -66,7 +68,20 @@ std::string machine_description() {
     if (line.rfind("model name", 0) == 0 && model == "unknown CPU") model = line.substr(line.find(':') + 2);
     if (line.rfind("processor", 0) == 0) ++cores;
   }
-  return model + ", " + std::to_string(cores) + " logical cores";
+  std::string out = model + ", " + std::to_string(cores) + " logical cores";
+  // The logical cores of a virtual machine need not be equally fast (on the project's 2-core machine one ran
+  // ~40 % slower than the other for hours), so a figure says which cores it may have run on.
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0 && CPU_COUNT(&set) < cores) {
+    std::string list;
+    for (int c = 0; c < cores; ++c)
+      if (CPU_ISSET(c, &set)) list += (list.empty() ? "" : ",") + std::to_string(c);
+    out += ", pinned to CPU " + list;
+  } else {
+    out += ", not pinned";
+  }
+  return out;
 }
 
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& c,
