@@ -22,4 +22,15 @@ void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const do
   }
 }
 
+void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out) {
+  if (static_cast<int>(out.states.size()) != problem.num_samples()) out.resize(problem);
+  out.T = z[problem.t_index()];
+  problem.control_points(z, out.C, &out.dC_dT);
+  const SampleContext& ctx = problem.context();
+  for (int i = 0; i < problem.num_samples(); ++i) {
+    problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);
+    evaluate_motion(ctx, out.states[i], out.values[i]);
+  }
+}
+
 }  // namespace knotspan

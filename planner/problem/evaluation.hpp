@@ -21,5 +21,7 @@ struct Evaluation {
 };
 
 void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out);
+// States and motion values only (evaluate_motion: frames, torques, TCP speed; no distances, no rows).
+void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out);
 
 }  // namespace knotspan

@@ -5,12 +5,17 @@
 
 namespace knotspan {
 
-void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
-                     CoherentBroadPhase* broad) {
+void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;
   forward_kinematics(robot, s.q.data(), v.fs);
   rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+}
+
+void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
+                     CoherentBroadPhase* broad) {
+  const RobotModel& robot = *ctx.robot;
+  evaluate_motion(ctx, s, v);
   world_shapes(robot, v.fs, v.shapes);
   v.self = self_distance(robot, v.shapes);
   for (int e = 0; e < ctx.layout.n_external; ++e) {

@@ -33,6 +33,9 @@ struct SampleContext {
   DistanceBackend backend = DistanceBackend::kFast;
 };
 
+// Only the motion quantities of v: frames, joint torques and TCP speed (no shapes, no distances), for
+// callers that time a path (initial_guess.cpp): the same values evaluate_values gives them.
+void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValues& v);
 // Full evaluation: FK, RNEA, TCP speed, worst self pair, nearest obstacle per external shape. With `broad`,
 // nearest obstacles come from its coherent broad phase (same answers, faster along a trajectory).
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,

@@ -91,7 +91,7 @@ std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vec
   double& T = z[problem.t_index()];
   if (!(T > 0.0) || !std::isfinite(T)) T = duration_estimate(problem);
   for (int iteration = 0; iteration < 4; ++iteration) {
-    evaluate(problem, problem.solver_limits(), z.data(), e);
+    evaluate_motion(problem, z.data(), e);  // duration_factor reads no distance
     const double f = duration_factor(problem, e, fraction);
     if (!(f > 0.0) || !std::isfinite(f)) break;
     const double next = std::clamp(T * f, min_T, max_T);
