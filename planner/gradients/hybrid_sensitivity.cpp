@@ -42,13 +42,6 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
   SampleState p = s;
   SampleValues w;
   std::array<double, kMaxJoints> tau;
-  // The TCP velocity is linear in q̇ (J(q) q̇): a step in q̇_j adds that step times column j of the TCP
-  // Jacobian, so the perturbed speed needs no second pass over the chain.
-  Eigen::Vector3d tcp_v = Eigen::Vector3d::Zero(), tcp_x = Eigen::Vector3d::Zero();
-  if (need.tcp) {
-    tcp_v = tcp_velocity(robot, v.fs, s.qd.data());
-    tcp_x = tcp_position(robot, v.fs);
-  }
   const Families q_fam = need;
   for (int j = 0; j < n; ++j) {
     // q_j: every coupled family.
@@ -75,9 +68,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
         for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_hd;
       }
       if (need.tcp) {
-        const Eigen::Vector3d column =
-            j <= robot.tcp_body ? Eigen::Vector3d(v.fs.axis_world[j].cross(tcp_x - v.fs.p[j])) : Eigen::Vector3d::Zero();
-        const double speed = (tcp_v + hd * column).norm();
+        const double speed = tcp_velocity(robot, v.fs, p.qd.data()).norm();
         out.dqd(L.tcp(), j) = dg_dtcp * (speed - v.tcp_speed) * inv_hd;
       }
       p.qd[j] = s.qd[j];
