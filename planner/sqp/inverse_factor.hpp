@@ -2,10 +2,7 @@
 // J = L⁻ᵀ for H = L Lᵀ (so J Jᵀ = H⁻¹): the starting point of the dual active-set QP's factorisation.
 // Hand-written because Eigen's blocked LLT (tuned for large matrices) and its triangular solve against the
 // identity (which does not skip the identity's zeros) took ~10 % of a K = 32 QP's instructions (callgrind);
-// this takes n³/6 multiply-adds for each of the two steps, as column updates four columns at a time over
-// contiguous memory, skipping the exact zeros the partitioned model's sparse B leaves in L (−35 % of this
-// function's instructions against the same algorithm through Eigen's small triangular products; 32 kitchen
-// plans: 388 → 251 M Ir of 7.9 G; plans equal up to rounding: T per run within 0.05 %).
+// this takes n³/6 multiply-adds for each of the two steps.
 #include <Eigen/Core>
 
 namespace knotspan::sqp {
