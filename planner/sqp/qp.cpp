@@ -38,11 +38,7 @@ constexpr double kDualZero = 1e-14;
 class DualActiveSet {
  public:
   DualActiveSet(const QpView& qp, const QpOptions& o)
-      : qp_(qp),
-        n_(static_cast<int>(qp.c.size())),
-        m_(qp.A.rows()),
-        tol_(o.feasibility_tol),
-        rows_(qp.A) {
+      : qp_(qp), n_(static_cast<int>(qp.c.size())), m_(qp.A.rows()), tol_(o.feasibility_tol), rows_(qp.A) {
     max_iter_ = o.max_iterations > 0 ? o.max_iterations : 10 * (m_ + 2 * n_) + 10;
     in_active_.assign(m_ + 2 * n_, 0);
     // Constraints that some d can violate. An all-zero row with b >= 0 holds for every d (the SQP's

@@ -26,10 +26,10 @@ namespace knotspan::sqp {
 
 // The QP as the solver reads it, by reference, its rows sparse (the SQP's rows come so from the Nlp).
 struct QpView {
-  const Eigen::MatrixXd& H;             // n x n, SPD
-  const Eigen::VectorXd& c;             // n
-  const SparseRows& A;                  // m x n (m may be 0)
-  const Eigen::VectorXd& b;             // m
+  const Eigen::MatrixXd& H;              // n x n, SPD
+  const Eigen::VectorXd& c;              // n
+  const SparseRows& A;                   // m x n (m may be 0)
+  const Eigen::VectorXd& b;              // m
   const Eigen::VectorXd &lower, &upper;  // n; ±infinity for no bound
 };
 

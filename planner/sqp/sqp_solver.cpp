@@ -102,6 +102,7 @@ class Loop {
 
     Eigen::MatrixXd H;
     Eigen::VectorXd b, qp_lower, qp_upper;
+    // The QP reads lin's rows in place: lin stays the same object when it swaps contents with lint below.
     const QpView qp{H, c, lin.J, b, qp_lower, qp_upper};
     for (;;) {
       if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
@@ -165,14 +166,17 @@ class Loop {
       res.kkt = kkt_report(o_.kkt, c, z, g, nlp_.tolerances(), lin.J.transpose_times(step.lambda),
                            step.lambda.dot(lin.g.cwiseAbs()), res.mu_lower, res.mu_upper, decrease);
       static const bool trace = std::getenv("KNOTSPAN_DEBUG_SQP") != nullptr;  // iterations on stderr
+      const auto active_bounds = [&] {
+        return static_cast<int>(
+            std::count_if(step.active.begin(), step.active.end(), [&](int k) { return k >= mq; }));
+      };
       if (trace)
         std::fprintf(stderr,
                      "sqp it %d f=%.6f primal=%.3g stat=%.3g comp=%.3g |d|=%.3g cd=%.3g qp_it=%d active=%zu "
                      "rows=%d reached=%.3g nu=%.3g evals=%d bounds=%d\n",
                      stats_.iterations, c.dot(z), res.kkt.primal, res.kkt.stationarity,
                      res.kkt.complementarity, step.d.norm(), c.dot(step.d), step.iterations,
-                     step.active.size(), mq, reached, merit_.penalty, stats_.evaluations,
-                     static_cast<int>(std::count_if(step.active.begin(), step.active.end(), [&](int k) { return k >= mq; })));
+                     step.active.size(), mq, reached, merit_.penalty, stats_.evaluations, active_bounds());
       if (res.kkt.converged) return finish(SqpStatus::kConverged);
       if (res.kkt.decrease <= o_.kkt.optimality && res.kkt.stationarity > o_.kkt.loose_stationarity &&
           model_.updates() > 0) {
