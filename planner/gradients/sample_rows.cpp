@@ -47,11 +47,7 @@ void SampleRows::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
   if (full_) {
     full_->jacobian_after_values(z_.data(), full_jac_.data());
     J.reset(nz, static_cast<int>(rows.size()));
-    for (int row : rows) {
-      const double* a = full_jac_.data() + static_cast<std::ptrdiff_t>(row) * nz;
-      for (int c = 0; c < nz; ++c) J.push(c, a[c]);
-      J.end_row();
-    }
+    for (int row : rows) J.append_dense_row(full_jac_.data() + static_cast<std::ptrdiff_t>(row) * nz, 1);
     return;
   }
   ScopedTimer t(timers_.gradient_s);
@@ -74,14 +70,6 @@ void SampleRows::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
     state_time_derivative(problem_, b, eval_.states[i], eval_.dC_dT, eval_.T, sens_);
     for (; k < rows.size() && rows[k] / R == i; ++k) chain_row_to_z(problem_, b, eval_.T, sens_, rows[k] % R, J);
   }
-}
-
-void SampleRows::jacobian(const std::vector<int>& rows, double* jac) {
-  sqp::SparseRows J;
-  jacobian(rows, J);
-  const int nz = problem_.num_z();
-  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      jac, static_cast<Eigen::Index>(rows.size()), nz) = J.to_dense();
 }
 
 }  // namespace knotspan

@@ -28,10 +28,8 @@ class SampleRows {
   // Every row at z (counted as one evaluation, timed as constraint time).
   void values(const double* z, double* g);
   // dg/dz of `rows` (ascending) at the z of the last values() call, rows.size() x N_z by rows, each row's
-  // support only (timed as gradient time) ...
+  // support only (timed as gradient time).
   void jacobian(const std::vector<int>& rows, sqp::SparseRows& J);
-  // ... or row-major dense.
-  void jacobian(const std::vector<int>& rows, double* jac);
   const ConstraintTimers& timers() const { return full_ ? full_->timers : timers_; }
 
  private:

@@ -9,10 +9,19 @@ void Evaluation::resize(const TrajectoryProblem& problem) {
   g.resize(problem.rows_per_sample(), n);
 }
 
-void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out) {
+namespace {
+
+// T and the control points of z (both evaluations start here).
+void set_spline(const TrajectoryProblem& problem, const double* z, Evaluation& out) {
   if (static_cast<int>(out.states.size()) != problem.num_samples()) out.resize(problem);
   out.T = z[problem.t_index()];
   problem.control_points(z, out.C, &out.dC_dT);
+}
+
+}  // namespace
+
+void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out) {
+  set_spline(problem, z, out);
   const SampleContext& ctx = problem.context();
   out.broad.reset(ctx.layout.n_external, static_cast<int>(ctx.scene->obstacles.size()));
   for (int i = 0; i < problem.num_samples(); ++i) {
@@ -23,9 +32,7 @@ void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const do
 }
 
 void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out) {
-  if (static_cast<int>(out.states.size()) != problem.num_samples()) out.resize(problem);
-  out.T = z[problem.t_index()];
-  problem.control_points(z, out.C, &out.dC_dT);
+  set_spline(problem, z, out);
   const SampleContext& ctx = problem.context();
   for (int i = 0; i < problem.num_samples(); ++i) {
     problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);

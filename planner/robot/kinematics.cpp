@@ -4,13 +4,6 @@
 
 namespace knotspan {
 
-void forward_kinematics(const RobotModel& model, const double* q, FrameState& out) {
-  out.dof = model.dof();
-  out.base_R = model.base_pose.linear();
-  out.base_p = model.base_pose.translation();
-  forward_kinematics_from(model, q, 0, out);
-}
-
 namespace {
 
 // Poses of bodies first..dof-1 from their R_parent (already set) and the frames before `first`.
@@ -34,9 +27,12 @@ void set_joint_rotation(const RobotModel& model, const double* q, int i, FrameSt
 
 }  // namespace
 
-void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out) {
-  for (int i = first; i < out.dof; ++i) set_joint_rotation(model, q, i, out);
-  chain_from(model, first, out);
+void forward_kinematics(const RobotModel& model, const double* q, FrameState& out) {
+  out.dof = model.dof();
+  out.base_R = model.base_pose.linear();
+  out.base_p = model.base_pose.translation();
+  for (int i = 0; i < out.dof; ++i) set_joint_rotation(model, q, i, out);
+  chain_from(model, 0, out);
 }
 
 void forward_kinematics_joint_moved(const RobotModel& model, const double* q, int moved, FrameState& out) {

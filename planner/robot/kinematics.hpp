@@ -28,12 +28,9 @@ struct FrameState {
 using PointJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxJoints>;
 
 void forward_kinematics(const RobotModel& model, const double* q, FrameState& out);
-// The same for bodies first..dof-1 only: out must hold the frames of the bodies before `first` for this q
-// (those do not depend on q[first..]). A finite difference in q[first] needs no more (gradients/hybrid).
-void forward_kinematics_from(const RobotModel& model, const double* q, int first, FrameState& out);
-// The same when only q[moved] differs from the q `out` holds: the joint rotations of the later bodies
-// (R_parent) are kept, so only one sine/cosine is taken (a finite difference in one joint, gradients/hybrid).
-// Bit for bit what forward_kinematics gives at q.
+// The same when only q[moved] differs from the q `out` holds: the frames before `moved` and the joint
+// rotations of the later bodies (R_parent) are kept, so only one sine/cosine is taken (a finite difference in
+// one joint, gradients/hybrid). Bit for bit what forward_kinematics gives at q.
 void forward_kinematics_joint_moved(const RobotModel& model, const double* q, int moved, FrameState& out);
 
 Eigen::Isometry3d link_pose(const RobotModel& model, const FrameState& fs, int link);

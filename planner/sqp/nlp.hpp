@@ -61,10 +61,7 @@ class DenseNlp : public Nlp {
     Eigen::MatrixXd full;
     evaluate_dense(z_, g, &full);
     J.reset(static_cast<int>(full.cols()), static_cast<int>(rows.size()));
-    for (int row : rows) {
-      for (Eigen::Index j = 0; j < full.cols(); ++j) J.push(static_cast<int>(j), full(row, j));
-      J.end_row();
-    }
+    for (int row : rows) J.append_dense_row(full.data() + row, static_cast<int>(full.rows()));
   }
 
  private:

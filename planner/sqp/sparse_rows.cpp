@@ -6,28 +6,8 @@ namespace knotspan::sqp {
 
 SparseRows::SparseRows(const Eigen::MatrixXd& A) {
   const int m = static_cast<int>(A.rows()), n = static_cast<int>(A.cols());
-  cols_ = n;
-  // Two passes down the columns (contiguous in column-major A): count per row, then fill.
-  start_.assign(m + 1, 0);
-  for (int j = 0; j < n; ++j) {
-    const double* a = A.col(j).data();
-    for (int i = 0; i < m; ++i) start_[i + 1] += a[i] != 0.0;
-  }
-  for (int i = 0; i < m; ++i) start_[i + 1] += start_[i];
-  col_.resize(start_[m]);
-  val_.resize(start_[m]);
-  std::vector<int> next(start_.begin(), start_.end() - 1);
-  norm_.assign(m, 0.0);
-  for (int j = 0; j < n; ++j) {
-    const double* a = A.col(j).data();
-    for (int i = 0; i < m; ++i)
-      if (a[i] != 0.0) {
-        col_[next[i]] = j;
-        val_[next[i]++] = a[i];
-        norm_[i] += a[i] * a[i];
-      }
-  }
-  for (double& v : norm_) v = std::sqrt(v);
+  reset(n, m);
+  for (int i = 0; i < m; ++i) append_dense_row(A.data() + i, m);
 }
 
 void SparseRows::reset(int cols, int expected_rows, int expected_entries) {
@@ -48,6 +28,11 @@ void SparseRows::end_row() {
   for (int k = begin; k < end; ++k) s += val_[k] * val_[k];
   norm_.push_back(std::sqrt(s));
   start_.push_back(end);
+}
+
+void SparseRows::append_dense_row(const double* row, int stride) {
+  for (int j = 0; j < cols_; ++j) push(j, row[static_cast<std::ptrdiff_t>(j) * stride]);
+  end_row();
 }
 
 SparseRows SparseRows::with_column(const Eigen::VectorXd& column) const {
@@ -78,13 +63,13 @@ void SparseRows::add_row_difference(int i, const SparseRows& other, int k, doubl
   const int a_end = start_[i + 1], b_end = other.start_[k + 1];
   while (a < a_end || b < b_end) {
     const int ca = a < a_end ? col_[a] : cols_, cb = b < b_end ? other.col_[b] : cols_;
-    if (ca == cb) {
+    // A column missing from one row is its zero there: the same value the dense difference gives.
+    if (ca == cb)
       out[ca] += alpha * (val_[a++] - other.val_[b++]);
-    } else if (ca < cb) {
-      out[ca] += alpha * (val_[a++] - 0.0);
-    } else {
-      out[cb] += alpha * (0.0 - other.val_[b++]);
-    }
+    else if (ca < cb)
+      out[ca] += alpha * val_[a++];
+    else
+      out[cb] += alpha * -other.val_[b++];
   }
 }
 

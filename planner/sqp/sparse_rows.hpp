@@ -24,6 +24,8 @@ class SparseRows {
     val_.push_back(value);
   }
   void end_row();
+  // One row given densely (`stride` apart: 1 for a row-major row, the row count for a column-major matrix).
+  void append_dense_row(const double* row, int stride);
   // This matrix with one more column, whose entry in row i is column[i] (for the elastic slack; rows
   // without entries stay empty).
   SparseRows with_column(const Eigen::VectorXd& column) const;

@@ -47,13 +47,14 @@ void expect_rows(const TrajectoryProblem& p, Method m, const Full& reference, do
   EXPECT_EQ(g, ref.values);
   const std::vector<int> asked = some_rows(rows.num_rows(), 11 + task);
   const int nz = p.num_z();
-  std::vector<double> jac(asked.size() * nz);
-  rows.jacobian(asked, jac.data());
+  sqp::SparseRows sparse;
+  rows.jacobian(asked, sparse);
+  const Eigen::MatrixXd jac = sparse.to_dense();
   int nonzero = 0;
   for (std::size_t k = 0; k < asked.size(); ++k)
     for (int c = 0; c < nz; ++c) {
       const double want = ref.jac[static_cast<std::size_t>(asked[k]) * nz + c];
-      ASSERT_NEAR(jac[k * nz + c], want, tol * (1.0 + std::abs(want))) << "row " << asked[k] << " col " << c;
+      ASSERT_NEAR(jac(static_cast<Eigen::Index>(k), c), want, tol * (1.0 + std::abs(want))) << "row " << asked[k] << " col " << c;
       nonzero += want != 0.0;
     }
   EXPECT_GT(nonzero, 500);
@@ -94,14 +95,16 @@ void expect_per_span_rows(Method m, int task) {
   std::sort(sorted.begin(), sorted.end());
   sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
   SampleRows rows(m, p, p.solver_limits());
-  std::vector<double> g(rows.num_rows()), got(sorted.size() * nz);
+  std::vector<double> g(rows.num_rows());
   rows.values(z.data(), g.data());
-  rows.jacobian(sorted, got.data());
+  sqp::SparseRows sparse;
+  rows.jacobian(sorted, sparse);
+  const Eigen::MatrixXd got = sparse.to_dense();
   for (int k = 0; k < fn->num_rows(); ++k) {
     const std::size_t at = std::lower_bound(sorted.begin(), sorted.end(), asked[k]) - sorted.begin();
     ASSERT_EQ(g[asked[k]], values[k]) << "per-span row " << k;
     for (int c = 0; c < nz; ++c)
-      ASSERT_EQ(got[at * nz + c], jac[static_cast<std::size_t>(k) * nz + c]) << "per-span row " << k << " col " << c;
+      ASSERT_EQ(got(static_cast<Eigen::Index>(at), c), jac[static_cast<std::size_t>(k) * nz + c]) << "per-span row " << k << " col " << c;
   }
 }
 

@@ -1,6 +1,6 @@
-// SparseRows, the form in which the Nlp hands its Jacobian rows to the SQP and the QP: built row by row it
-// must be exactly the matrix the dense constructor makes of the same rows (same entries, the same norms bit
-// for bit, so the QP's choices do not depend on which way the rows came), and every product must equal the
+// SparseRows, the form in which the Nlp hands its Jacobian rows to the SQP and the QP: entry by entry, from
+// row-major or from column-major dense rows it must hold exactly the matrix's non-zeros with the same norms
+// bit for bit (the QP's choices must not depend on which way the rows came), and every product must equal the
 // dense one.
 #include <gtest/gtest.h>
 
@@ -26,6 +26,7 @@ Eigen::MatrixXd banded(int m, int n, std::mt19937& rng) {
   return A;
 }
 
+// Built entry by entry, as the Nlp's rows are (SampleRows pushes each row's support).
 SparseRows built_by_rows(const Eigen::MatrixXd& A) {
   SparseRows S;
   S.reset(static_cast<int>(A.cols()));
@@ -36,20 +37,31 @@ SparseRows built_by_rows(const Eigen::MatrixXd& A) {
   return S;
 }
 
+// From row-major rows (stride 1), as the baseline/spdup1 path hands its dense Jacobian over.
+SparseRows from_row_major(const Eigen::MatrixXd& A) {
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = A;
+  SparseRows S;
+  S.reset(static_cast<int>(A.cols()));
+  for (Eigen::Index i = 0; i < A.rows(); ++i) S.append_dense_row(R.data() + i * A.cols(), 1);
+  return S;
+}
+
 TEST(SparseRows, BuiltByRowsEqualsTheDenseConversionBitForBit) {
   std::mt19937 rng(3);
   const Eigen::MatrixXd A = banded(40, 30, rng);
-  const SparseRows dense(A), rows = built_by_rows(A);
+  const SparseRows dense(A), rows = built_by_rows(A), row_major = from_row_major(A);
   ASSERT_EQ(rows.rows(), 40);
   ASSERT_EQ(rows.cols(), 30);
   EXPECT_EQ(rows.to_dense(), A);
-  EXPECT_EQ(dense.to_dense(), A);
+  EXPECT_EQ(dense.to_dense(), A);  // column-major rows read with their stride
+  EXPECT_EQ(row_major.to_dense(), A);
   const Eigen::VectorXd v = Eigen::VectorXd::Random(30);
   int placeholders = 0;
   for (int i = 0; i < 40; ++i) {
     EXPECT_EQ(rows.nonzeros(i), (A.row(i).array() != 0.0).count());
     EXPECT_EQ(rows.nonzeros(i), dense.nonzeros(i));
     EXPECT_EQ(rows.norm(i), dense.norm(i));
+    EXPECT_EQ(rows.norm(i), row_major.norm(i));
     EXPECT_NEAR(rows.norm(i), A.row(i).norm(), 1e-14);
     EXPECT_EQ(rows.dot(i, v), dense.dot(i, v));
     EXPECT_NEAR(rows.dot(i, v), A.row(i).dot(v), 1e-13);
