@@ -38,7 +38,7 @@ void SampleRows::values(const double* z, double* g) {
   }
   ++timers_.evaluations;
   ScopedTimer t(timers_.constraint_s);
-  knotspan::evaluate(problem_, limits_, z, eval_);
+  knotspan::evaluate(problem_, limits_, z, eval_, far_.empty() ? nullptr : far_.data());
   std::copy(eval_.g.data(), eval_.g.data() + eval_.g.size(), g);
 }
 

@@ -27,6 +27,10 @@ class SampleRows {
   int num_rows() const { return problem_.num_samples() * problem_.rows_per_sample(); }
   // Every row at z (counted as one evaluation, timed as constraint time).
   void values(const double* z, double* g);
+  // From the next values() on: far[i * n_external + e] is the distance beyond which external shape e at
+  // sample i may read "none within" (its clearance row unmeasured, -1) instead of its exact nearest obstacle
+  // (infinity: exact; empty: every distance exact). Ignored by baseline and spdup1 (their own evaluation).
+  void set_far(std::vector<double> far) { far_ = std::move(far); }
   // dg/dz of `rows` (ascending) at the z of the last values() call, rows.size() x N_z by rows, each row's
   // support only (timed as gradient time).
   void jacobian(const std::vector<int>& rows, sqp::SparseRows& J);
@@ -38,7 +42,7 @@ class SampleRows {
   SensitivityFn sensitivity_ = nullptr;  // null: the strategy's own pointwise Jacobian (full_)
   bool every_sample_ = false;            // spdup2: differentiate all samples
   std::unique_ptr<ConstraintFunction> full_;
-  std::vector<double> z_, full_jac_;
+  std::vector<double> z_, full_jac_, far_;
   Evaluation eval_;
   ConstraintTimers timers_;
   std::vector<Families> needed_;

@@ -20,13 +20,15 @@ void set_spline(const TrajectoryProblem& problem, const double* z, Evaluation& o
 
 }  // namespace
 
-void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out) {
+void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
+              const double* far) {
   set_spline(problem, z, out);
   const SampleContext& ctx = problem.context();
   out.broad.reset(ctx.layout.n_external, static_cast<int>(ctx.scene->obstacles.size()));
   for (int i = 0; i < problem.num_samples(); ++i) {
     problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);
-    evaluate_values(ctx, out.states[i], out.values[i], &out.broad);
+    evaluate_values(ctx, out.states[i], out.values[i], &out.broad,
+                    far ? far + static_cast<std::ptrdiff_t>(i) * ctx.layout.n_external : nullptr);
     constraint_rows(ctx, limits, out.states[i], out.values[i], out.g.col(i).data());
   }
 }

@@ -20,7 +20,10 @@ struct Evaluation {
   const double* rows(int sample) const { return g.data() + static_cast<std::ptrdiff_t>(sample) * g.rows(); }
 };
 
-void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out);
+// `far`, if given: num_samples x n_external distances, sample-major, passed on to evaluate_values (a shape
+// certainly farther than its far from every obstacle reads "none within far"); null: every distance exact.
+void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
+              const double* far = nullptr);
 // States and motion values only (evaluate_motion: frames, torques, TCP speed; no distances, no rows).
 void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out);
 

@@ -1,5 +1,7 @@
 #include "planner/problem/sample_evaluation.hpp"
 
+#include <limits>
+
 #include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics.hpp"
 
@@ -13,7 +15,7 @@ void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValue
 }
 
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
-                     CoherentBroadPhase* broad) {
+                     CoherentBroadPhase* broad, const double* far) {
   const RobotModel& robot = *ctx.robot;
   evaluate_motion(ctx, s, v);
   world_shapes(robot, v.fs, v.shapes);
@@ -21,7 +23,8 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
   for (int e = 0; e < ctx.layout.n_external; ++e) {
     const RobotShape& c = v.shapes[robot.external_shapes[e]];
     v.external[e] =
-        broad ? broad->nearest(e, c, *ctx.scene, ctx.backend) : nearest_obstacle(c, *ctx.scene, ctx.backend);
+        broad ? broad->nearest(e, c, *ctx.scene, ctx.backend, far ? far[e] : std::numeric_limits<double>::infinity())
+              : nearest_obstacle(c, *ctx.scene, ctx.backend);
   }
 }
 

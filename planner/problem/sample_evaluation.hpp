@@ -38,8 +38,11 @@ struct SampleContext {
 void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValues& v);
 // Full evaluation: FK, RNEA, TCP speed, worst self pair, nearest obstacle per external shape. With `broad`,
 // nearest obstacles come from its coherent broad phase (same answers, faster along a trajectory).
+// With `far` (one distance per external shape, needs `broad`), a shape whose nearest obstacle is certainly
+// farther than far[e] gets {infinity, -1} ("none within far": its row reads as unmeasured) instead of the
+// exact distance (CoherentBroadPhase::nearest); an infinite far[e] asks for the exact one.
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
-                     CoherentBroadPhase* broad = nullptr);
+                     CoherentBroadPhase* broad = nullptr, const double* far = nullptr);
 
 // Re-evaluates only the families selected, reusing the nearest obstacle / worst self pair of `reference`
 // (the paper's hybrid rule: a perturbation re-queries only the nearest obstacle).

@@ -1,5 +1,6 @@
 #include "planner/solve/feasibility.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -60,7 +61,25 @@ struct Check {
 
   // The state at u * T, from `tabled` (the basis at u, or null) when it is the basis traj.evaluate would
   // compute: the same state bit for bit either way.
-  void evaluate(const SplineTrajectory& traj, double u, const SampleBasis* tabled, Evaluated& out) {
+  // The distance beyond which external shape e's clearance cannot change the verdict judged so far (nor
+  // any later judgement of the same sample: every term only falls as samples are judged): it would be
+  // neither the family's worst, nor the worst constraint, nor a failure of the true or the loose test.
+  // Such a shape is not measured (evaluate_values' `far`: the row reads as unmeasured and judge skips it),
+  // so the report is the one every distance would give. Infinite before the first clearance is judged.
+  double relevant_within(int e, bool planning) const {
+    const int collision = static_cast<int>(RowFamily::kCollision);
+    if (!family_seen[collision]) return std::numeric_limits<double>::infinity();
+    const double required = limits.external_min_m[e] - kClearanceTolerance;
+    double x = std::max(family_worst[collision], required - worst_excess / 100.0);
+    if (true_ok) x = std::max(x, required);
+    if (planning && loose_ok) x = std::max(x, -0.01);
+    // Far above the certificates' rounding; the certificates need a distance >= 0.
+    x += 1e-9;
+    return x >= 0.0 ? x : std::numeric_limits<double>::infinity();
+  }
+
+  void evaluate(const SplineTrajectory& traj, double u, const SampleBasis* tabled, bool planning,
+                Evaluated& out) {
     const SampleContext& ctx = problem.context();
     const double t = u * traj.duration;
     SampleState s;
@@ -69,7 +88,9 @@ struct Check {
                           s.qd.data(), s.qdd.data());
     else
       traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
-    evaluate_values(ctx, s, values, &broad);
+    std::array<double, kMaxShapes> far;
+    for (int e = 0; e < ctx.layout.n_external; ++e) far[e] = relevant_within(e, planning);
+    evaluate_values(ctx, s, values, &broad, far.data());
     constraint_rows(ctx, limits, s, values, out.g.data());
     out.t = t;
     out.self = values.self;
@@ -160,7 +181,7 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   std::vector<Evaluated> at_planning(problem.samples().size());
   for (std::size_t i = 0; i < problem.samples().size(); ++i) {
     const SampleBasis& b = problem.samples()[i];
-    check.evaluate(traj, b.u, same_basis ? &b : nullptr, at_planning[i]);
+    check.evaluate(traj, b.u, same_basis ? &b : nullptr, true, at_planning[i]);
     check.judge(at_planning[i], true);
     const long m = std::lround(b.u * fine);
     if (m >= 0 && m <= fine && static_cast<double>(m) / fine == b.u) planned[m] = static_cast<int>(i);
@@ -171,7 +192,7 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
       check.judge(at_planning[planned[k]], false);
       continue;
     }
-    check.evaluate(traj, static_cast<double>(k) / fine, grid ? &(*grid)[k] : nullptr, scratch);
+    check.evaluate(traj, static_cast<double>(k) / fine, grid ? &(*grid)[k] : nullptr, false, scratch);
     check.judge(scratch, false);
   }
   for (int f = 0; f < Check::kFamilies; ++f)

@@ -1,6 +1,7 @@
 #include "planner/solve/sqp_nlp.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "planner/solve/solver_bounds.hpp"
 #include "planner/solve/sqp_callback.hpp"
@@ -40,6 +41,33 @@ void KnotspanNlp::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
   asked_.resize(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) asked_[k] = rows_[rows[k]];
   fn_.jacobian(asked_, J);
+}
+
+void KnotspanNlp::relax_far_rows(double activity, const std::vector<int>& exact) {
+  const RowLayout& L = problem_.layout();
+  const int ne = L.n_external, R = problem_.rows_per_sample();
+  // The unmeasured row's -1 must itself lie beyond the ε-active set; 1 µm keeps a distance within rounding
+  // of the boundary exact.
+  constexpr double kSlack_m = 1e-6;
+  const double beyond = activity * kAcceptClearance_m + kSlack_m;
+  if (!(activity > 0.0) || !(beyond < 0.5)) {
+    fn_.set_far({});
+    return;
+  }
+  far_.resize(static_cast<std::size_t>(problem_.num_samples()) * ne);
+  const LimitSet& lim = problem_.solver_limits();
+  for (int i = 0; i < problem_.num_samples(); ++i)
+    for (int e = 0; e < ne; ++e) {
+      const double far = lim.external_min_m[e] + beyond;  // the certificates need far >= 0
+      far_[static_cast<std::size_t>(i) * ne + e] = far >= 0.0 ? far : std::numeric_limits<double>::infinity();
+    }
+  for (int k : exact) {
+    const int row = rows_[k] % R;
+    if (row >= L.external(0) && row < L.external(ne))
+      far_[static_cast<std::size_t>(rows_[k] / R) * ne + (row - L.external(0))] =
+          std::numeric_limits<double>::infinity();
+  }
+  fn_.set_far(far_);
 }
 
 void KnotspanNlp::locate(int row, int& sample, int& row_in_sample) const {

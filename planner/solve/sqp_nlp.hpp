@@ -24,6 +24,9 @@ class KnotspanNlp : public sqp::Nlp {
   const Eigen::VectorXd& tolerances() const override { return tolerances_; }
   void values(const Eigen::VectorXd& z, Eigen::VectorXd& g) override;
   void jacobian(const std::vector<int>& rows, sqp::SparseRows& J) override;
+  // Links certainly farther than activity · kAcceptClearance_m (+ 1 µm) beyond their required clearance
+  // from every obstacle are not measured (their rows read -1), except at the rows in `exact`.
+  void relax_far_rows(double activity, const std::vector<int>& exact) override;
   bool should_stop() override;
   // Elements: the knot spans (a row's sample lies in one span, whose p + 1 control points per joint and T
   // are all it depends on).
@@ -41,7 +44,7 @@ class KnotspanNlp : public sqp::Nlp {
   std::chrono::steady_clock::time_point t0_;
   std::vector<int> rows_;  // Nlp row -> row of fn_
   Eigen::VectorXd cost_, lower_, upper_, tolerances_;
-  std::vector<double> values_;
+  std::vector<double> values_, far_;
   std::vector<int> asked_;
 };
 

@@ -25,6 +25,11 @@ class Nlp {
   // dg/dz of `rows` (ascending row indices) at the z of the last values() call: rows.size() x variables,
   // row by row in ascending columns (sparse_rows.hpp; a row's zeros need not be written).
   virtual void jacobian(const std::vector<int>& rows, SparseRows& J) = 0;
+  // From the next values() call on, the caller needs exact values only of the rows in `exact` and of the
+  // rows within `activity` tolerances of their limit (g_i >= −activity · tolerance_i); any other row may be
+  // reported as any value below −activity · tolerance_i (knotspan: a link certainly far from every obstacle
+  // is not measured). Default: every value exact.
+  virtual void relax_far_rows(double /*activity*/, const std::vector<int>& /*exact*/) {}
   // Polled once per evaluation: true stops the solve (time limit, cancellation, evaluation budget).
   virtual bool should_stop() { return false; }
   // Partial separability, if the problem has it (partitioned_model.hpp): the rows fall into elements, each

@@ -97,6 +97,7 @@ class Loop {
       merit_.penalty = warm->penalty;
       if (warm->step_bound > 0.0) delta_ = warm->step_bound;
     }
+    if (o_.relax_far_rows) nlp_.relax_far_rows(o_.activity, active_rows(active_));
     if (!evaluate(z, g)) return finish(SqpStatus::kNonFinite);
     if (!linearise(g, active_rows(active_), lin)) return finish(SqpStatus::kNonFinite);
 
@@ -225,6 +226,14 @@ class Loop {
       // step over a kink (a nearest obstacle or worst self pair that changes) is not cut back to nothing.
       double phi_ref = phi0;
       for (const auto& [f, v] : history_) phi_ref = std::max(phi_ref, f + merit_.penalty * v);
+      // The new linearisation holds the rows with multipliers too, so the curvature pair below compares the
+      // same rows at both points; those rows (and the ε-active ones) are the values needed exactly.
+      std::vector<int> carried;
+      for (int k = 0; k < mq; ++k)
+        if (step.lambda[k] > 0.0) carried.push_back(lin.rows[k]);
+      const std::vector<int> kept = active_rows(active_);
+      carried.insert(carried.end(), kept.begin(), kept.end());
+      if (o_.relax_far_rows) nlp_.relax_far_rows(o_.activity, carried);
       double alpha = 1.0;
       bool accepted = false;
       Eigen::VectorXd zt;
@@ -256,13 +265,6 @@ class Loop {
         delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
       history_.push_back({c.dot(z), violation});
       if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
-      // The new linearisation holds the rows with multipliers too, so the curvature pair below compares the
-      // same rows at both points.
-      std::vector<int> carried;
-      for (int k = 0; k < mq; ++k)
-        if (step.lambda[k] > 0.0) carried.push_back(lin.rows[k]);
-      const std::vector<int> kept = active_rows(active_);
-      carried.insert(carried.end(), kept.begin(), kept.end());
       if (!linearise(gt, carried, lint)) return finish(SqpStatus::kNonFinite);
       if (reached == 1.0) {
         // The objective is linear: the Lagrangian's gradient change is the constraints' alone.

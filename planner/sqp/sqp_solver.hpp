@@ -62,6 +62,10 @@ struct SqpOptions {
   // a limit or 1 cm of clearance: rows farther off cannot bind within one bounded step (if one does, the
   // merit sees it and the next iterate holds it).
   double activity = 20.0;
+  // Let the Nlp skip exact values of rows farther inside than the ε-active set that the next linearisation
+  // does not carry (Nlp::relax_far_rows): they enter neither the QP nor the merit's violation, so the
+  // iterates are the same. Measured (kitchen, default mode): most link-obstacle distances are beyond 1 cm.
+  bool relax_far_rows = true;
   // Row violation the QP tolerates (normalised rows): far below the NLP's acceptance tolerances (5e-3, 5e-4
   // m), far above rounding, so near-duplicate rows of adjacent samples are not added one by one.
   double qp_feasibility_tol = 1e-10;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "planner/geometry/fcl_distance.hpp"
+#include "planner/geometry/separation_certificate.hpp"
 
 namespace knotspan {
 
@@ -151,6 +152,22 @@ NearestObstacle nearest_shape_obstacle(const Shape& c, const Eigen::Vector3d& ce
 }
 
 }  // namespace
+
+bool obstacle_farther_than(const RobotShape& s, const Obstacle& o, double distance, DistanceBackend backend) {
+  if (s.kind != RobotShapeKind::kBox) {
+    switch (o.kind) {
+      case ObstacleKind::kBox:
+        return capsule_box_farther_than(s.capsule, o.box, distance);
+      case ObstacleKind::kMesh:  // the solid lies inside its bounding box
+        return capsule_box_farther_than(s.capsule, o.mesh.bounds, distance);
+      case ObstacleKind::kOccupancy:
+        return capsule_box_farther_than(s.capsule, o.voxels.bounds, distance);
+      default:
+        break;
+    }
+  }
+  return obstacle_distance(s, o, backend) > distance;
+}
 
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceBackend backend) {
   return nearest_shape_obstacle(c, 0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius, scene, backend);

@@ -33,6 +33,13 @@ DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o);
 // 1-Lipschitz in the centre, which CoherentBroadPhase relies on.
 double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach);
 
+// True only if the shape is farther than `distance` (>= 0) from the obstacle: a separating-axis certificate
+// for a capsule against a box (or against the bounding box of a mesh or voxel map, which holds the solid),
+// the exact distance otherwise. Cheaper than obstacle_distance() for the common case it serves: shapes far
+// from everything (CoherentBroadPhase::nearest's `far`).
+bool obstacle_farther_than(const RobotShape& s, const Obstacle& o, double distance,
+                           DistanceBackend backend = DistanceBackend::kFast);
+
 // Nearest obstacle to one capsule. Obstacles whose lower bound is already further than the best distance
 // found are skipped (the bound is a true lower bound, so the answer is exact).
 NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene,

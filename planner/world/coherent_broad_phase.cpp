@@ -13,7 +13,7 @@ void CoherentBroadPhase::reset(int num_shapes, int num_obstacles) {
 }
 
 NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const Scene& scene,
-                                            DistanceBackend backend) {
+                                            DistanceBackend backend, double far) {
   const int n = num_obstacles_;
   if (n == 0) return {std::numeric_limits<double>::infinity(), -1};
   Track& t = tracks_[slot];
@@ -31,6 +31,17 @@ NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const
   } else {
     t.travelled += (centre - t.centre).norm();
     t.centre = centre;
+  }
+  if (far < std::numeric_limits<double>::infinity()) {
+    bool none_within = true;
+    for (int i = 0; i < n && none_within; ++i) {
+      const int k = (t.hint + i) % n;  // the last nearest first: if one is within far, most likely that
+      if (bound[k] - (t.travelled - at[k]) > far) continue;
+      bound[k] = obstacle_lower_bound(scene.obstacles[k], centre, reach);
+      at[k] = t.travelled;
+      none_within = bound[k] > far || obstacle_farther_than(c, scene.obstacles[k], far, backend);
+    }
+    if (none_within) return {std::numeric_limits<double>::infinity(), -1};
   }
   NearestObstacle best{obstacle_distance(c, scene.obstacles[t.hint], backend), t.hint};
   for (int k = 0; k < n; ++k) {

@@ -4,6 +4,7 @@
 // ago minus the distance the centre has travelled since is still a lower bound: most obstacles are dismissed
 // with one subtraction, and the nearest obstacle of the previous sample is tried first. The answers equal
 // nearest_obstacle()'s (same exact distances; on an exact tie either obstacle may be named).
+#include <limits>
 #include <vector>
 
 #include "planner/world/clearance.hpp"
@@ -16,7 +17,12 @@ class CoherentBroadPhase {
   void reset(int num_shapes, int num_obstacles);
   // Nearest obstacle to robot shape `c`, tracked as shape slot `slot` (one slot per robot shape). A shape's
   // reach about its centre is fixed (it is rigid), so the moved bound stays a lower bound for boxes too.
-  NearestObstacle nearest(int slot, const RobotShape& c, const Scene& scene, DistanceBackend backend);
+  //
+  // With a finite `far` (>= 0) the caller needs the answer only when the nearest obstacle is within `far`:
+  // if every obstacle is certainly farther (moved bound, fresh bound, then obstacle_farther_than), the
+  // answer is {infinity, -1} ("none within far") without an exact distance; otherwise it is the exact one.
+  NearestObstacle nearest(int slot, const RobotShape& c, const Scene& scene, DistanceBackend backend,
+                          double far = std::numeric_limits<double>::infinity());
 
  private:
   struct Track {

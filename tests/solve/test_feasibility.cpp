@@ -6,15 +6,19 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <string>
 
 #include "planner/solve/feasibility.hpp"
 #include "planner/solve/initial_guess.hpp"
+#include "planner/solve/planner.hpp"
 #include "support/kitchen.hpp"
 
 namespace knotspan {
 namespace {
 
 struct Reference {
+  std::map<std::string, double> family_worst;
   double max_violation = -std::numeric_limits<double>::infinity();
   double min_clearance_m = std::numeric_limits<double>::infinity();
   bool success = true;
@@ -47,6 +51,12 @@ void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, doub
     } else {
       ref.max_violation = std::max(ref.max_violation, value);
     }
+    const std::string family = family_name(row_family(L, r));
+    const auto seen = ref.family_worst.find(family);
+    if (seen == ref.family_worst.end())
+      ref.family_worst[family] = value;
+    else
+      seen->second = L.is_collision(r) ? std::min(seen->second, value) : std::max(seen->second, value);
     if (score > 0.0) ref.success = false;
     if (score > ref.worst_score) {
       ref.worst_score = score;
@@ -57,30 +67,51 @@ void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, doub
   }
 }
 
+// The trajectories judged: straight lines twice too fast and twice too slow (dynamic misses, clear or
+// grazing paths), the paper's random guesses (deep penetrations: the clearance rows are the worst), and one
+// solved plan (every limit held, many links near an obstacle: the verdict's unmeasured far links must not
+// hide the minimum).
+std::vector<std::pair<std::string, std::vector<double>>> judged(const TrajectoryProblem& problem, int task) {
+  const double T0 = duration_estimate(problem);
+  std::vector<std::pair<std::string, std::vector<double>>> out;
+  for (const double T : {0.5 * T0, 2.0 * T0})
+    out.emplace_back("straight line T " + std::to_string(T), straight_line_guess(problem, T));
+  for (const std::uint64_t seed : {1u, 2u})
+    out.emplace_back("paper guess seed " + std::to_string(seed), paper_guess(problem, seed));
+  SolverOptions o;
+  o.solver = Solver::kSqp;
+  const Plan p = solve(problem, o, straight_line_guess(problem, T0));
+  out.emplace_back("solved plan (" + std::string(p.success ? "passes" : "fails") + ")", p.z);
+  return out;
+}
+
 TEST(Feasibility, VerdictEqualsEveryPointEvaluatedOnItsOwn) {
-  int failed = 0;
+  int failed = 0, passed = 0;
   for (const int task : {0, 3}) {
     const TrajectoryProblem problem = test::kitchen_problem(task);
-    const double T0 = duration_estimate(problem);
-    for (const double T : {0.5 * T0, 2.0 * T0}) {
-      const std::vector<double> z = straight_line_guess(problem, T);
+    for (const auto& [what, z] : judged(problem, task)) {
+      SCOPED_TRACE("task " + std::to_string(task) + ", " + what);
       const SplineTrajectory traj = problem.trajectory(z.data());
       const FeasibilityReport report = check_feasibility(problem, traj);
       Reference ref;
       for (const SampleBasis& b : problem.samples()) sample(problem, traj, b.u, ref);
       const int fine = problem.num_samples() * 10;
       for (int k = 0; k <= fine; ++k) sample(problem, traj, static_cast<double>(k) / fine, ref);
+      EXPECT_EQ(report.family_worst, ref.family_worst);
+      passed += report.success;
       EXPECT_TRUE(report.finite);
-      EXPECT_EQ(report.success, ref.success) << "task " << task << " T " << T;
-      EXPECT_EQ(report.max_violation, ref.max_violation) << "task " << task << " T " << T;
-      EXPECT_EQ(report.min_clearance_m, ref.min_clearance_m) << "task " << task << " T " << T;
-      EXPECT_EQ(report.worst.time_s, ref.worst_time) << "task " << task << " T " << T;
-      EXPECT_EQ(report.worst.value, ref.worst_value) << "task " << task << " T " << T;
-      EXPECT_EQ(report.worst.name, problem.row_name(ref.worst_row)) << "task " << task << " T " << T;
+      EXPECT_EQ(report.success, ref.success);
+      EXPECT_EQ(report.max_violation, ref.max_violation);
+      EXPECT_EQ(report.min_clearance_m, ref.min_clearance_m);
+      EXPECT_EQ(report.worst.time_s, ref.worst_time);
+      EXPECT_EQ(report.worst.value, ref.worst_value);
+      EXPECT_EQ(report.worst.name, problem.row_name(ref.worst_row));
       failed += !report.success;
     }
   }
   EXPECT_GT(failed, 0);  // the twice-too-fast straight lines break a limit: the worst row is a real miss
+  EXPECT_GT(passed,
+            0);  // and the solved plans hold every limit: the minimum of a passing plan is checked too
 }
 
 }  // namespace

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <string>
 
+#include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/solve/sqp_driver.hpp"
 #include "planner/solve/sqp_nlp.hpp"
@@ -66,6 +68,54 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
 }
 
 INSTANTIATE_TEST_SUITE_P(KitchenTasks, SqpTasks, ::testing::Values(1, 2, 7, 15));
+
+// Nlp::relax_far_rows: links certainly far from every obstacle are not measured, yet the SQP's iterates are
+// those of the all-exact evaluation bit for bit (the rows left out enter neither its QPs nor its merit).
+TEST(SqpPlanner, UnmeasuredFarLinksLeaveTheIteratesUnchanged) {
+  for (const int task : {0, 9, 33}) {
+    SCOPED_TRACE("task " + std::to_string(task));
+    const TrajectoryProblem problem = test::kitchen_problem(task);
+    const std::vector<double> guess = straight_line_guess(problem, duration_estimate(problem));
+    const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(guess.data(), static_cast<Eigen::Index>(guess.size()));
+    SolverOptions so;
+    KnotspanNlp exact_nlp(problem, so), relaxed_nlp(problem, so);
+    sqp::SqpOptions exact;
+    exact.relax_far_rows = false;
+    const sqp::SqpResult a = sqp::solve_sqp(exact_nlp, z0, exact);
+    const sqp::SqpResult b = sqp::solve_sqp(relaxed_nlp, z0, sqp::SqpOptions{});
+    EXPECT_EQ(sqp::sqp_status_name(a.status), std::string(sqp::sqp_status_name(b.status)));
+    EXPECT_EQ(a.stats.evaluations, b.stats.evaluations);
+    EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+    ASSERT_EQ(a.z.size(), b.z.size());
+    EXPECT_TRUE((a.z.array() == b.z.array()).all());
+
+    // The values themselves: exact within the ε-active set and at the rows asked for, beyond it otherwise.
+    const double activity = sqp::SqpOptions{}.activity;
+    KnotspanNlp nlp(problem, so);
+    Eigen::VectorXd ge, gr, gk;
+    nlp.values(z0, ge);
+    nlp.relax_far_rows(activity, {});
+    nlp.values(z0, gr);
+    int unmeasured = -1, differ = 0;
+    for (Eigen::Index i = 0; i < ge.size(); ++i) {
+      const double edge = -activity * nlp.tolerances()[i];
+      if (ge[i] >= edge) {
+        ASSERT_EQ(gr[i], ge[i]) << "row " << i;
+      } else {
+        ASSERT_LT(gr[i], edge) << "row " << i;
+      }
+      if (gr[i] != ge[i]) {
+        ++differ;
+        unmeasured = static_cast<int>(i);
+      }
+    }
+    EXPECT_GT(differ, ge.size() / 20);  // the point of it: many links are far from everything
+    ASSERT_GE(unmeasured, 0);
+    nlp.relax_far_rows(activity, {unmeasured});
+    nlp.values(z0, gk);
+    EXPECT_EQ(gk[unmeasured], ge[unmeasured]);
+  }
+}
 
 TEST(SqpPlanner, SameResultForAnyAttemptThreadCount) {
   const TrajectoryProblem problem = test::kitchen_problem(5);

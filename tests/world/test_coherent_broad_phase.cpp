@@ -45,6 +45,51 @@ TEST(CoherentBroadPhase, EqualsTheFullQueryAlongWalksAndJumps) {
   EXPECT_LT(ties, queries / 100);
 }
 
+// With `far`, a shape whose nearest obstacle is within far gets the exact answer; one farther off gets
+// the exact answer or "none within far", and mostly the latter (the point of it).
+TEST(CoherentBroadPhase, FarQueriesAreExactWithinFarAndNoneBeyond) {
+  const auto& k = test::kitchen();
+  const RobotModel& robot = k.robot;
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), coin(0.0, 1.0);
+  CoherentBroadPhase broad;
+  long beyond = 0, skipped = 0, within = 0;
+  for (int walk = 0; walk < 40; ++walk) {
+    broad.reset(static_cast<int>(robot.external_shapes.size()), static_cast<int>(k.scene.obstacles.size()));
+    JointVector q = k.tasks.tasks[walk % k.tasks.tasks.size()].start.q;
+    const double far = walk % 2 ? 0.0115 : 0.05;
+    for (int step = 0; step < 200; ++step) {
+      const double size = coin(rng) < 0.05 ? 1.5 : 0.03;
+      for (int j = 0; j < robot.dof(); ++j) q[j] += size * unit(rng);
+      FrameState fs;
+      forward_kinematics(robot, q.data(), fs);
+      ShapeArray shapes;
+      world_shapes(robot, fs, shapes);
+      for (std::size_t e = 0; e < robot.external_shapes.size(); ++e) {
+        const RobotShape& c = shapes[robot.external_shapes[e]];
+        const NearestObstacle full = nearest_obstacle(c, k.scene);
+        const NearestObstacle fast =
+            broad.nearest(static_cast<int>(e), c, k.scene, DistanceBackend::kFast, far);
+        if (full.distance <= far) {
+          ++within;
+          ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step << " shape " << e;
+          ASSERT_GE(fast.obstacle, 0);
+        } else {
+          ++beyond;
+          if (fast.obstacle < 0) {
+            ++skipped;
+            ASSERT_TRUE(std::isinf(fast.distance));
+          } else {
+            ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step << " shape " << e;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(within, 1000);
+  EXPECT_GT(skipped, beyond * 8 / 10);
+}
+
 TEST(CoherentBroadPhase, EmptySceneHasNoNearestObstacle) {
   const auto& k = test::kitchen();
   Scene empty;
