@@ -1,6 +1,7 @@
 #include "planner/geometry/separation_certificate.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace knotspan {
 
@@ -18,6 +19,16 @@ bool capsule_box_farther_than(const Capsule& c, const Box& b, double distance) {
   return std::abs(m.y() * e.z() - m.z() * e.y()) > h.y() * ae.z() + h.z() * ae.y() ||
          std::abs(m.z() * e.x() - m.x() * e.z()) > h.x() * ae.z() + h.z() * ae.x() ||
          std::abs(m.x() * e.y() - m.y() * e.x()) > h.x() * ae.y() + h.y() * ae.x();
+}
+
+double capsule_box_lower_bound(const Capsule& c, const Box& b) {
+  const Eigen::Vector3d pa = b.rotation.transpose() * (c.a - b.center);
+  const Eigen::Vector3d pb = b.rotation.transpose() * (c.b - b.center);
+  const Eigen::Vector3d& h = b.half_extents;
+  const Eigen::Vector3d gap =
+      (pa.cwiseMin(pb) - h).cwiseMax(-h - pa.cwiseMax(pb)).cwiseMax(0.0);  // per axis, 0 where they overlap
+  const double g2 = gap.squaredNorm();
+  return g2 > 0.0 ? std::sqrt(g2) - c.radius : -std::numeric_limits<double>::infinity();
 }
 
 }  // namespace knotspan

@@ -85,7 +85,8 @@ DistanceResult obstacle_distance_result(const Box& b, const Obstacle& o) {
   return shape_obstacle_result(b, o);
 }
 DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o) {
-  return s.kind == RobotShapeKind::kBox ? shape_obstacle_result(s.box(), o) : shape_obstacle_result(s.capsule, o);
+  return s.kind == RobotShapeKind::kBox ? shape_obstacle_result(s.box(), o)
+                                        : shape_obstacle_result(s.capsule, o);
 }
 
 // A cheap lower bound on the capsule's distance to an obstacle: the exact distance from the capsule's centre
@@ -153,6 +154,19 @@ NearestObstacle nearest_shape_obstacle(const Shape& c, const Eigen::Vector3d& ce
 
 }  // namespace
 
+double capsule_obstacle_lower_bound(const Capsule& c, const Obstacle& o) {
+  switch (o.kind) {
+    case ObstacleKind::kBox:
+      return capsule_box_lower_bound(c, o.box);
+    case ObstacleKind::kMesh:  // the solid lies inside its bounding box
+      return capsule_box_lower_bound(c, o.mesh.bounds);
+    case ObstacleKind::kOccupancy:
+      return capsule_box_lower_bound(c, o.voxels.bounds);
+    default:
+      return obstacle_lower_bound(o, 0.5 * (c.a + c.b), 0.5 * (c.b - c.a).norm() + c.radius);
+  }
+}
+
 bool obstacle_farther_than(const RobotShape& s, const Obstacle& o, double distance, DistanceBackend backend) {
   if (s.kind != RobotShapeKind::kBox) {
     switch (o.kind) {
@@ -174,7 +188,8 @@ NearestObstacle nearest_obstacle(const Capsule& c, const Scene& scene, DistanceB
 }
 
 NearestObstacle nearest_obstacle(const RobotShape& s, const Scene& scene, DistanceBackend backend) {
-  if (s.kind == RobotShapeKind::kBox) return nearest_shape_obstacle(s.box(), s.centre(), s.reach(), scene, backend);
+  if (s.kind == RobotShapeKind::kBox)
+    return nearest_shape_obstacle(s.box(), s.centre(), s.reach(), scene, backend);
   return nearest_obstacle(s.capsule, scene, backend);
 }
 

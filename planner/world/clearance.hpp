@@ -33,6 +33,11 @@ DistanceResult obstacle_distance_result(const RobotShape& s, const Obstacle& o);
 // 1-Lipschitz in the centre, which CoherentBroadPhase relies on.
 double obstacle_lower_bound(const Obstacle& o, const Eigen::Vector3d& centre, double reach);
 
+// A lower bound on a capsule's distance to an obstacle from the segment's bounding box in the frame of the
+// obstacle's box (of a mesh's or voxel map's bounding box), else obstacle_lower_bound(); tighter than the
+// latter for long capsules. It lags the exact distance by at most the farthest move of a segment end.
+double capsule_obstacle_lower_bound(const Capsule& c, const Obstacle& o);
+
 // True only if the shape is farther than `distance` (>= 0) from the obstacle: a separating-axis certificate
 // for a capsule against a box (or against the bounding box of a mesh or voxel map, which holds the solid),
 // the exact distance otherwise. Cheaper than obstacle_distance() for the common case it serves: shapes far

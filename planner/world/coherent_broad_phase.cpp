@@ -1,5 +1,7 @@
 #include "planner/world/coherent_broad_phase.hpp"
 
+#include <algorithm>
+
 namespace knotspan {
 
 void CoherentBroadPhase::reset(int num_shapes, int num_obstacles) {
@@ -9,6 +11,8 @@ void CoherentBroadPhase::reset(int num_shapes, int num_obstacles) {
   if (bound_.size() < n) {
     bound_.resize(n);
     bound_at_.resize(n);
+    far_bound_.resize(n);
+    far_at_.resize(n);
   }
 }
 
@@ -21,8 +25,11 @@ NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const
   double* at = bound_at_.data() + static_cast<std::ptrdiff_t>(slot) * n;
   const Eigen::Vector3d centre = c.centre();
   const double reach = c.reach();
-  if (!t.valid) {
-    t = Track{true, centre, 0.0, 0};
+  const bool fresh = !t.valid;
+  if (fresh) {
+    t = Track{};
+    t.valid = true;
+    t.centre = centre;
     for (int k = 0; k < n; ++k) {
       bound[k] = obstacle_lower_bound(scene.obstacles[k], centre, reach);
       at[k] = 0.0;
@@ -33,15 +40,20 @@ NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const
     t.centre = centre;
   }
   if (far < std::numeric_limits<double>::infinity()) {
-    bool none_within = true;
-    for (int i = 0; i < n && none_within; ++i) {
-      const int k = (t.hint + i) % n;  // the last nearest first: if one is within far, most likely that
-      if (bound[k] - (t.travelled - at[k]) > far) continue;
-      bound[k] = obstacle_lower_bound(scene.obstacles[k], centre, reach);
-      at[k] = t.travelled;
-      none_within = bound[k] > far || obstacle_farther_than(c, scene.obstacles[k], far, backend);
+    if (c.kind != RobotShapeKind::kBox) {
+      if (fresh) {
+        t.a = c.capsule.a;
+        t.b = c.capsule.b;
+      } else {
+        t.swept += std::max((c.capsule.a - t.a).norm(), (c.capsule.b - t.b).norm());
+        t.a = c.capsule.a;
+        t.b = c.capsule.b;
+      }
+      if (capsule_beyond(t, slot, c, scene, backend, far))
+        return {std::numeric_limits<double>::infinity(), -1};
+    } else if (shape_beyond(t, bound, at, c, scene, backend, far)) {
+      return {std::numeric_limits<double>::infinity(), -1};
     }
-    if (none_within) return {std::numeric_limits<double>::infinity(), -1};
   }
   NearestObstacle best{obstacle_distance(c, scene.obstacles[t.hint], backend), t.hint};
   for (int k = 0; k < n; ++k) {
@@ -54,6 +66,47 @@ NearestObstacle CoherentBroadPhase::nearest(int slot, const RobotShape& c, const
   }
   t.hint = best.obstacle;
   return best;
+}
+
+// Whether every obstacle is certainly farther than `far` from capsule c: the far bounds moved by what the
+// segment swept since, refreshed where that is not enough, then the separating-axis certificate.
+bool CoherentBroadPhase::capsule_beyond(Track& t, int slot, const RobotShape& c, const Scene& scene,
+                                        DistanceBackend backend, double far) {
+  if (t.far_floor - t.swept > far) return true;
+  const int n = num_obstacles_;
+  double* bound = far_bound_.data() + static_cast<std::ptrdiff_t>(slot) * n;
+  double* at = far_at_.data() + static_cast<std::ptrdiff_t>(slot) * n;
+  double floor = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const int k = (t.hint + i) % n;  // the last nearest first: if one is within far, most likely that
+    if (t.far_floor == -std::numeric_limits<double>::infinity() || bound[k] - (t.swept - at[k]) <= far) {
+      bound[k] = capsule_obstacle_lower_bound(c.capsule, scene.obstacles[k]);
+      at[k] = t.swept;
+      if (!(bound[k] > far) && !obstacle_farther_than(c, scene.obstacles[k], far, backend)) {
+        t.far_floor = -std::numeric_limits<double>::infinity();  // bounds of the others may be unset
+        return false;
+      }
+    }
+    floor = std::min(floor, bound[k] + at[k]);
+  }
+  t.far_floor = floor;
+  return true;
+}
+
+// The same for a box shape, with the centre's bounds (a box turns about its centre, so its corners may move
+// farther than the centre: the exact path's centre-and-reach bounds are the ones that stay bounds).
+bool CoherentBroadPhase::shape_beyond(Track& t, double* bound, double* at, const RobotShape& c,
+                                      const Scene& scene, DistanceBackend backend, double far) {
+  const Eigen::Vector3d centre = c.centre();
+  const double reach = c.reach();
+  for (int i = 0; i < num_obstacles_; ++i) {
+    const int k = (t.hint + i) % num_obstacles_;
+    if (bound[k] - (t.travelled - at[k]) > far) continue;
+    bound[k] = obstacle_lower_bound(scene.obstacles[k], centre, reach);
+    at[k] = t.travelled;
+    if (!(bound[k] > far) && !obstacle_farther_than(c, scene.obstacles[k], far, backend)) return false;
+  }
+  return true;
 }
 
 }  // namespace knotspan

@@ -30,10 +30,22 @@ class CoherentBroadPhase {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     double travelled = 0.0;  // path length of the centre since the track started
     int hint = 0;
+    // The far test of a capsule: its segment's ends, the sum over queries of the farther move of the two
+    // (no point of the segment moved more), and min over obstacles of far bound + `swept` when computed
+    // (the far bounds minus the moves since then are all above far once that minus `swept` is).
+    Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+    double swept = 0.0;
+    double far_floor = -std::numeric_limits<double>::infinity();
   };
+  bool capsule_beyond(Track& t, int slot, const RobotShape& c, const Scene& scene, DistanceBackend backend,
+                      double far);
+  bool shape_beyond(Track& t, double* bound, double* at, const RobotShape& c, const Scene& scene,
+                    DistanceBackend backend, double far);
+
   int num_obstacles_ = 0;
   std::vector<Track> tracks_;
   std::vector<double> bound_, bound_at_;  // per (slot, obstacle): bound and `travelled` when computed
+  std::vector<double> far_bound_, far_at_;  // capsules: capsule_obstacle_lower_bound and `swept` then
 };
 
 }  // namespace knotspan

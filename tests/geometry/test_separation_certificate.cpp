@@ -36,6 +36,27 @@ TEST(SeparationCertificate, CapsuleBoxCertificateIsSoundAndCatchesClearSeparatio
   EXPECT_GT(certified, far);
 }
 
+TEST(SeparationCertificate, CapsuleBoxLowerBoundNeverExceedsTheDistance) {
+  test::ShapeSampler rng(31);
+  int finite = 0, tight = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const Capsule c = rng.capsule(1.0);
+    Box b = rng.box(1.0);
+    if (rng.chance(0.5)) rng.place_near(c, &b, 0.6);
+    const double d = distance_value(c, b);
+    const double lb = capsule_box_lower_bound(c, b);
+    ASSERT_LE(lb, d + 1e-12) << "case " << i;
+    if (std::isfinite(lb)) {
+      ++finite;
+      tight += lb > 0.5 * d;
+    } else {
+      ASSERT_LT(lb, 0.0);
+    }
+  }
+  EXPECT_GT(finite, 50000);
+  EXPECT_GT(tight, finite / 2);  // a bound worth keeping: mostly within a factor two
+}
+
 TEST(SeparationCertificate, TouchingAndPenetratingCapsulesAreNeverCertified) {
   Box b;
   b.half_extents = Eigen::Vector3d(0.2, 0.1, 0.05);

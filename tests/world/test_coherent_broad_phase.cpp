@@ -3,6 +3,7 @@
 // the nearest obstacle).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <random>
 
 #include "planner/world/coherent_broad_phase.hpp"
@@ -88,6 +89,43 @@ TEST(CoherentBroadPhase, FarQueriesAreExactWithinFarAndNoneBeyond) {
   }
   EXPECT_GT(within, 1000);
   EXPECT_GT(skipped, beyond * 8 / 10);
+}
+
+// Robot shapes that are boxes (tools, grippers) take the centre-bound path of the far test: a box turning
+// about its centre through the kitchen, exact within far, "none within" only beyond it.
+TEST(CoherentBroadPhase, FarQueriesOfATurningBoxAreExactWithinFar) {
+  const auto& k = test::kitchen();
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  CoherentBroadPhase broad;
+  long within = 0, skipped = 0;
+  for (int walk = 0; walk < 40; ++walk) {
+    broad.reset(1, static_cast<int>(k.scene.obstacles.size()));
+    Eigen::Vector3d p(0.4 * unit(rng), -0.6 + 0.3 * unit(rng), 0.3 + 0.3 * unit(rng));
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+    for (int step = 0; step < 200; ++step) {
+      p += 0.01 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      angles += 0.05 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      const Eigen::Matrix3d R = (Eigen::AngleAxisd(angles.x(), Eigen::Vector3d::UnitX()) *
+                                 Eigen::AngleAxisd(angles.y(), Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(angles.z(), Eigen::Vector3d::UnitZ()))
+                                    .toRotationMatrix();
+      RobotShape box;
+      box.set_box(p, R, Eigen::Vector3d(0.04, 0.02, 0.08));
+      const NearestObstacle full = nearest_obstacle(box, k.scene);
+      const NearestObstacle fast = broad.nearest(0, box, k.scene, DistanceBackend::kFast, 0.02);
+      if (full.distance <= 0.02) {
+        ++within;
+        ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step;
+      } else if (fast.obstacle < 0) {
+        ++skipped;
+      } else {
+        ASSERT_EQ(fast.distance, full.distance) << "walk " << walk << " step " << step;
+      }
+    }
+  }
+  EXPECT_GT(within, 100);
+  EXPECT_GT(skipped, 100);
 }
 
 TEST(CoherentBroadPhase, EmptySceneHasNoNearestObstacle) {
