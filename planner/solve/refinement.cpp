@@ -101,7 +101,8 @@ bool tunnels(const Plan& p, const DriverPolicy& policy) {
 }
 
 // The tunnelling plan `p` solved again from its guess with tunnel_sample_factor x the samples per span,
-// judged against `problem`: the denser plan if it passes (said in its notes), else p with the work of both.
+// judged against `problem`: the denser plan if it passes (said in its notes), or if it misses only as
+// slightly as the refinement rounds repair (p's tunnel they cannot), else p with the work of both.
 Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& guess,
                   const DriverPolicy& policy, Plan p) {
   ProblemOptions dense = problem.options();
@@ -110,7 +111,7 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
   Plan q = chosen_plan(solve_outcome(denser, options, guess));
   judge_against(problem, q);
   add_earlier_work(q.stats, p.stats);
-  if (!q.success) {
+  if (!q.success && !tightened_options(problem.options(), q.check.worst, policy)) {
     p.stats = q.stats;  // all the work done
     return p;
   }
@@ -126,7 +127,10 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
   q.notes.push_back("re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
                     std::to_string(problem.options().samples_per_span) + " the plan went through " +
                     p.check.worst.obstacle + " between samples (" + p.check.worst.name + " " +
-                    std::to_string(p.check.worst.value) + " m)");
+                    std::to_string(p.check.worst.value) + " m)" +
+                    (q.success ? std::string()
+                               : "; that plan misses " + q.check.worst.name + " by " +
+                                     std::to_string(q.check.worst.value) + " and is refined from there"));
   return q;
 }
 
@@ -156,7 +160,7 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     Plan q = solve(tighter, remaining, p.z);
     judge_against(problem, q);
     add_earlier_work(q.stats, p.stats);
-    q.notes = problem.notes();
+    q.notes = p.notes;  // the problem's, and how the plan refined came about
     p = std::move(q);
   }
   if (first.has_fallback && !(p.success && p.trajectory.duration < first.fallback.trajectory.duration)) {

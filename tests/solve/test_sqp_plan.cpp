@@ -206,6 +206,27 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // wrist through the 5 cm cupboard bottom between two of them (-77 / -82 mm): kitchen task 49 with the sqp,
 // task 33 with SLSQP. The driver (refinement.cpp) sees the tunnel in the verdict's re-sampling, solves again
 // from the same guess at 20 samples per span, and says so; the plan is judged at the problem's 10.
+// The denser re-solve may itself end a fraction of a millimetre short between samples (kitchen task 25,
+// a paper guess: the sqp's plan took 21 s with the wrist through the cupboard floor between samples; at 20
+// samples per span it takes 3.2 s and misses by 0.2 mm). That miss is what the refinement rounds repair, so
+// the plan is refined from the denser one rather than given up with the tunnel.
+TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
+  const TrajectoryProblem problem = test::kitchen_problem(25);
+  PlanOptions o;
+  o.solver.solver = Solver::kSqp;
+  o.guess = GuessMode::kPaper;
+  o.seed = 6432053871890689381ULL;
+  const Plan p = plan(problem, o);
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  bool said = false;
+  for (const std::string& n : p.notes)
+    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
+                    n.find("is refined from there") != std::string::npos);
+  EXPECT_TRUE(said);
+  EXPECT_GE(p.check.min_clearance_m, 0.0);
+  EXPECT_LT(p.trajectory.duration, 5.0);  // the denser plan's duration, not the tunnel's 21 s
+}
+
 TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
   struct Case {
     Solver solver;
