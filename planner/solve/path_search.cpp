@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planner/world/clearance.hpp"
+#include "planner/world/coherent_broad_phase.hpp"
 
 namespace knotspan {
 
@@ -23,8 +24,16 @@ double joint_distance(const JointVector& a, const JointVector& b) {
 // Every configuration on the straight segment a-b, at most step apart, is clear (a itself is assumed clear).
 bool edge_is_clear(const TrajectoryProblem& p, const JointVector& a, const JointVector& b, double step) {
   const int n = std::max(1, static_cast<int>(std::ceil(joint_distance(a, b) / step)));
-  for (int i = 1; i <= n; ++i)
-    if (!configuration_is_clear(p, a + (b - a) * (static_cast<double>(i) / n))) return false;
+  const RobotModel& robot = p.robot();
+  const LimitSet& lim = p.solver_limits();
+  CoherentBroadPhase broad;  // the points of one edge are a sequence of nearby configurations
+  broad.reset(static_cast<int>(robot.external_shapes.size()), static_cast<int>(p.scene().obstacles.size()));
+  for (int i = 1; i <= n; ++i) {
+    const JointVector q = a + (b - a) * (static_cast<double>(i) / n);
+    if (!is_clear(robot, p.scene(), q.data(), lim.self_min_m, lim.external_min_m.data(), p.options().backend,
+                  broad))
+      return false;
+  }
   return true;
 }
 

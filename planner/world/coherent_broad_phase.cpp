@@ -109,4 +109,21 @@ bool CoherentBroadPhase::shape_beyond(Track& t, double* bound, double* at, const
   return true;
 }
 
+bool is_clear(const RobotModel& model, const Scene& scene, const double* q, double self_min_m,
+              const double* external_min_m, DistanceBackend backend, CoherentBroadPhase& broad) {
+  FrameState fs;
+  forward_kinematics(model, q, fs);
+  ShapeArray shapes;
+  world_shapes(model, fs, shapes);
+  for (std::size_t e = 0; e < model.external_shapes.size(); ++e) {
+    const double need = external_min_m[e];
+    // "None within far" needs far >= 0; below that the exact nearest decides, as it does within far.
+    const NearestObstacle n =
+        broad.nearest(static_cast<int>(e), shapes[model.external_shapes[e]], scene, backend,
+                      need >= 0.0 ? need : std::numeric_limits<double>::infinity());
+    if (n.obstacle >= 0 && n.distance < need) return false;
+  }
+  return model.self_pairs.empty() || !(self_distance(model, shapes).distance < self_min_m);
+}
+
 }  // namespace knotspan

@@ -44,8 +44,14 @@ class CoherentBroadPhase {
 
   int num_obstacles_ = 0;
   std::vector<Track> tracks_;
-  std::vector<double> bound_, bound_at_;  // per (slot, obstacle): bound and `travelled` when computed
+  std::vector<double> bound_, bound_at_;    // per (slot, obstacle): bound and `travelled` when computed
   std::vector<double> far_bound_, far_at_;  // capsules: capsule_obstacle_lower_bound and `swept` then
 };
+
+// is_clear()'s answer along a sequence of nearby configurations (the points of one edge, in order): each
+// external shape's obstacles through `broad` (one slot per external shape; reset it per sequence), whose
+// far test dismisses most of them without a bound of their own.
+bool is_clear(const RobotModel& model, const Scene& scene, const double* q, double self_min_m,
+              const double* external_min_m, DistanceBackend backend, CoherentBroadPhase& broad);
 
 }  // namespace knotspan

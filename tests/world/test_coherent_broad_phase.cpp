@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <random>
+#include <vector>
 
 #include "planner/world/coherent_broad_phase.hpp"
 #include "support/kitchen.hpp"
@@ -126,6 +127,31 @@ TEST(CoherentBroadPhase, FarQueriesOfATurningBoxAreExactWithinFar) {
   }
   EXPECT_GT(within, 100);
   EXPECT_GT(skipped, 100);
+}
+
+// is_clear along a sequence (the path search's edges) gives the single query's answer at every point.
+TEST(CoherentBroadPhase, IsClearAlongASequenceEqualsTheSingleQuery) {
+  const auto& k = test::kitchen();
+  const RobotModel& robot = k.robot;
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::vector<double> need(robot.external_shapes.size(), 0.0015);
+  long clear = 0, blocked = 0;
+  for (int walk = 0; walk < 60; ++walk) {
+    CoherentBroadPhase broad;
+    broad.reset(static_cast<int>(robot.external_shapes.size()), static_cast<int>(k.scene.obstacles.size()));
+    JointVector q = k.tasks.tasks[walk % k.tasks.tasks.size()].start.q;
+    for (int step = 0; step < 150; ++step) {
+      for (int j = 0; j < robot.dof(); ++j) q[j] += 0.02 * unit(rng);
+      const bool single = is_clear(robot, k.scene, q.data(), 0.001, need.data());
+      const bool along =
+          is_clear(robot, k.scene, q.data(), 0.001, need.data(), DistanceBackend::kFast, broad);
+      ASSERT_EQ(along, single) << "walk " << walk << " step " << step;
+      (single ? clear : blocked) += 1;
+    }
+  }
+  EXPECT_GT(clear, 1000);
+  EXPECT_GT(blocked, 100);
 }
 
 TEST(CoherentBroadPhase, EmptySceneHasNoNearestObstacle) {
