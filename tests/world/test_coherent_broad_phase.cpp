@@ -13,23 +13,30 @@
 namespace knotspan {
 namespace {
 
+// One step of a random walk in joint space (mostly small steps, sometimes a jump) and the shapes placed
+// there.
+ShapeArray walk_step(const RobotModel& robot, JointVector& q, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), coin(0.0, 1.0);
+  const double size = coin(rng) < 0.05 ? 1.5 : 0.03;
+  for (int j = 0; j < robot.dof(); ++j) q[j] += size * unit(rng);
+  FrameState fs;
+  forward_kinematics(robot, q.data(), fs);
+  ShapeArray shapes;
+  world_shapes(robot, fs, shapes);
+  return shapes;
+}
+
 TEST(CoherentBroadPhase, EqualsTheFullQueryAlongWalksAndJumps) {
   const auto& k = test::kitchen();
   const RobotModel& robot = k.robot;
   std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), coin(0.0, 1.0);
   CoherentBroadPhase broad;
   long queries = 0, ties = 0;
   for (int walk = 0; walk < 40; ++walk) {
     broad.reset(static_cast<int>(robot.external_shapes.size()), static_cast<int>(k.scene.obstacles.size()));
     JointVector q = k.tasks.tasks[walk % k.tasks.tasks.size()].start.q;
     for (int step = 0; step < 200; ++step) {
-      const double size = coin(rng) < 0.05 ? 1.5 : 0.03;  // mostly small steps, sometimes a jump
-      for (int j = 0; j < robot.dof(); ++j) q[j] += size * unit(rng);
-      FrameState fs;
-      forward_kinematics(robot, q.data(), fs);
-      ShapeArray shapes;
-      world_shapes(robot, fs, shapes);
+      const ShapeArray shapes = walk_step(robot, q, rng);
       for (std::size_t e = 0; e < robot.external_shapes.size(); ++e) {
         const RobotShape& c = shapes[robot.external_shapes[e]];
         const NearestObstacle full = nearest_obstacle(c, k.scene);
@@ -53,7 +60,6 @@ TEST(CoherentBroadPhase, FarQueriesAreExactWithinFarAndNoneBeyond) {
   const auto& k = test::kitchen();
   const RobotModel& robot = k.robot;
   std::mt19937_64 rng(12);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), coin(0.0, 1.0);
   CoherentBroadPhase broad;
   long beyond = 0, skipped = 0, within = 0;
   for (int walk = 0; walk < 40; ++walk) {
@@ -61,12 +67,7 @@ TEST(CoherentBroadPhase, FarQueriesAreExactWithinFarAndNoneBeyond) {
     JointVector q = k.tasks.tasks[walk % k.tasks.tasks.size()].start.q;
     const double far = walk % 2 ? 0.0115 : 0.05;
     for (int step = 0; step < 200; ++step) {
-      const double size = coin(rng) < 0.05 ? 1.5 : 0.03;
-      for (int j = 0; j < robot.dof(); ++j) q[j] += size * unit(rng);
-      FrameState fs;
-      forward_kinematics(robot, q.data(), fs);
-      ShapeArray shapes;
-      world_shapes(robot, fs, shapes);
+      const ShapeArray shapes = walk_step(robot, q, rng);
       for (std::size_t e = 0; e < robot.external_shapes.size(); ++e) {
         const RobotShape& c = shapes[robot.external_shapes[e]];
         const NearestObstacle full = nearest_obstacle(c, k.scene);
