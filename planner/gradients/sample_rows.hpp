@@ -30,7 +30,7 @@ class SampleRows {
   // From the next values() on: far[i * n_external + e] is the distance beyond which external shape e at
   // sample i may read "none within" (its clearance row unmeasured, -1) instead of its exact nearest obstacle
   // (infinity: exact; empty: every distance exact). Ignored by baseline and spdup1 (their own evaluation).
-  void set_far(std::vector<double> far) { far_ = std::move(far); }
+  void set_far(const std::vector<double>& far) { far_.assign(far.begin(), far.end()); }  // no allocation per call
   // dg/dz of `rows` (ascending) at the z of the last values() call, rows.size() x N_z by rows, each row's
   // support only (timed as gradient time).
   void jacobian(const std::vector<int>& rows, sqp::SparseRows& J);

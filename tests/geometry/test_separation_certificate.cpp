@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 #include "planner/geometry/distance.hpp"
 #include "planner/geometry/separation_certificate.hpp"
@@ -12,13 +13,20 @@
 namespace knotspan {
 namespace {
 
+// A random capsule and box, half of them placed near each other (touching and penetrating pairs are rare
+// otherwise).
+std::pair<Capsule, Box> random_pair(test::ShapeSampler& rng) {
+  const Capsule c = rng.capsule(1.0);
+  Box b = rng.box(1.0);
+  if (rng.chance(0.5)) rng.place_near(c, &b, 0.6);
+  return {c, b};
+}
+
 TEST(SeparationCertificate, CapsuleBoxCertificateIsSoundAndCatchesClearSeparations) {
   test::ShapeSampler rng(29);
   int certified = 0, far = 0;
   for (int i = 0; i < 200000; ++i) {
-    const Capsule c = rng.capsule(1.0);
-    Box b = rng.box(1.0);
-    if (rng.chance(0.5)) rng.place_near(c, &b, 0.6);
+    const auto [c, b] = random_pair(rng);
     const double within = rng.chance(0.2) ? 0.0 : rng.uniform(0.0, 0.05);
     const double d = distance_value(c, b);
     const bool claim = capsule_box_farther_than(c, b, within);
@@ -40,9 +48,7 @@ TEST(SeparationCertificate, CapsuleBoxLowerBoundNeverExceedsTheDistance) {
   test::ShapeSampler rng(31);
   int finite = 0, tight = 0;
   for (int i = 0; i < 200000; ++i) {
-    const Capsule c = rng.capsule(1.0);
-    Box b = rng.box(1.0);
-    if (rng.chance(0.5)) rng.place_near(c, &b, 0.6);
+    const auto [c, b] = random_pair(rng);
     const double d = distance_value(c, b);
     const double lb = capsule_box_lower_bound(c, b);
     ASSERT_LE(lb, d + 1e-12) << "case " << i;
