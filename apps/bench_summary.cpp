@@ -132,6 +132,11 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "
        << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
+  if (c.guess != GuessMode::kPaper && c.problem.num_control >= 5 * c.plan.coarse_control / 4 &&
+      c.plan.coarse_control > 0)
+    os << "- coarse to fine (sqp only): each attempt first solved with " << c.problem.num_control / 2
+       << " control points (down to " << c.plan.coarse_control
+       << "), the fine solve started from that plan refitted (`--coarse-control 0` solves directly)\n";
   const auto runs = [&](const char* name) {
     return std::find(c.solvers.begin(), c.solvers.end(), name) != c.solvers.end();
   };

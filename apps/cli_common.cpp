@@ -251,6 +251,7 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--seed", options.seed, "random seed")->capture_default_str();
   app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")
       ->capture_default_str();
+  app.add_option("--coarse-control", options.coarse_control, kCoarseControlHelp)->capture_default_str();
   app.add_option("--attempt-threads", options.threads,
                  "default guess: attempts run this many at a time (the result does not depend on it)")
       ->capture_default_str();
@@ -280,6 +281,7 @@ PlanOptions SolverArgs::resolve() const {
   o.solver.solver = parse_solver(solver);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
+  if (o.coarse_control < 0) throw_input_error("", "--coarse-control", "must not be negative (0: none)");
   if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
   if (!(o.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
   if (!(o.solver.ftol_rel >= 0.0) || !(o.solver.xtol_rel >= 0.0))

@@ -68,6 +68,11 @@ struct ProblemArgs {
   ProblemOptions resolve() const;  // parses the distance backend name
 };
 
+// Help of --coarse-control (plan commands and bench).
+inline constexpr const char* kCoarseControlHelp =
+    "default guess, sqp: solve K >= 1.25 x this first with K/2 control points (down to this many), then K "
+    "from that plan refitted; 0: every K directly";
+
 struct SolverArgs {
   PlanOptions options;
   std::string method = "spdup3";

@@ -206,6 +206,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--restarts", a->solver.options.restarts, "default guess: restarts per run")
       ->capture_default_str();
+  cmd->add_option("--coarse-control", a->solver.options.coarse_control, kCoarseControlHelp)
+      ->capture_default_str();
   cmd->add_option("--max-evaluations", a->solver.options.solver.max_evaluations, "SLSQP evaluation cap")
       ->capture_default_str();
   cmd->add_option("--time-limit", a->solver.options.time_limit_s,
@@ -259,6 +261,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
     if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
     if (a->solver.options.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
+    if (a->solver.options.coarse_control < 0)
+      throw_input_error("", "--coarse-control", "must not be negative (0: none)");
     c.runs = a->runs;
     c.seed = a->seed;
     c.threads = a->threads;

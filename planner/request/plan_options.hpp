@@ -59,6 +59,10 @@ struct PlanOptions {
   int restarts = 8;            // default mode: further attempts from new guesses when one fails
   int threads = 1;             // default mode: attempts run this many at a time (same result for any count)
   double time_limit_s = 60.0;  // the whole plan() call, restarts included; each attempt gets what is left
+  // Default mode with the sqp: a problem with at least 1.25 x this many control points is first solved with
+  // K / 2 of them (down to this many, coarse to fine) and the fine solve starts from that plan refitted
+  // (planner/solve/coarse_to_fine.hpp); 0 solves every K directly. SLSQP always solves directly.
+  int coarse_control = 16;
 };
 
 }  // namespace knotspan

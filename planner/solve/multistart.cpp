@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "planner/solve/attempt_choice.hpp"
+#include "planner/solve/coarse_to_fine.hpp"
 #include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
@@ -52,24 +53,28 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   const double T0 = duration_estimate(problem);
   // Every default guess starts at the duration its shape needs (with head room), so SQP begins inside the
   // dynamic limits instead of spending its first iterations finding the time scale.
-  auto timed = [&](std::vector<double> z) {
-    return time_scaled_guess(problem, std::move(z), policy.guess_limit_fraction,
-                             options.solver.min_duration_s, options.solver.max_duration_s);
+  auto timed = [&](const TrajectoryProblem& level, std::vector<double> z) {
+    return time_scaled_guess(level, std::move(z), policy.guess_limit_fraction, options.solver.min_duration_s,
+                             options.solver.max_duration_s);
   };
-  const std::vector<double> line = timed(straight_line_guess(problem, T0));
+  const std::vector<double> line = timed(problem, straight_line_guess(problem, T0));
+  // The sqp solves many control points coarse to fine (coarse_to_fine.hpp); SLSQP stays as it was.
+  const int coarse = options.solver.solver == Solver::kSqp ? options.coarse_control : 0;
   auto attempt = [&](int a, const std::atomic<bool>* cancel) {
     std::mt19937_64 rng(attempt_seed(options.seed, a));
     const std::vector<JointVector> path = find_path(problem, rng);
-    std::vector<double> z;
-    if (path.size() > 2)
-      z = timed(path_guess(problem, path));
-    else if (a == 0)
-      z = line;  // clear (or no path found): the straight line
-    else         // not the same line again
-      z = timed(perturbed_guess(problem, line, policy.perturbation_step * a, rng));
+    // The attempt's guess shaped to any level's basis, each from the same random draws.
+    const LevelGuess guess = [&, drawn = rng](const TrajectoryProblem& level) {
+      std::mt19937_64 r = drawn;
+      const bool fine = &level == &problem;
+      if (path.size() > 2) return timed(level, path_guess(level, path));
+      const std::vector<double> straight = fine ? line : timed(level, straight_line_guess(level, T0));
+      if (a == 0) return straight;  // clear (or no path found): the straight line
+      return timed(level, perturbed_guess(level, straight, policy.perturbation_step * a, r));  // not it again
+    };
     SolverOptions so = budget();
     so.cancel = cancel;
-    return solve_refined(problem, so, z);
+    return solve_coarse_to_fine(problem, so, coarse, guess);
   };
   AttemptChoice choice(policy.good_enough_factor * T0);
   const int attempts = 1 + std::max(0, options.restarts);

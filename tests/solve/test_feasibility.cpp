@@ -71,7 +71,7 @@ void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, doub
 // grazing paths), the paper's random guesses (deep penetrations: the clearance rows are the worst), and one
 // solved plan (every limit held, many links near an obstacle: the verdict's unmeasured far links must not
 // hide the minimum).
-std::vector<std::pair<std::string, std::vector<double>>> judged(const TrajectoryProblem& problem, int task) {
+std::vector<std::pair<std::string, std::vector<double>>> judged(const TrajectoryProblem& problem) {
   const double T0 = duration_estimate(problem);
   std::vector<std::pair<std::string, std::vector<double>>> out;
   for (const double T : {0.5 * T0, 2.0 * T0})
@@ -89,7 +89,7 @@ TEST(Feasibility, VerdictEqualsEveryPointEvaluatedOnItsOwn) {
   int failed = 0, passed = 0;
   for (const int task : {0, 3}) {
     const TrajectoryProblem problem = test::kitchen_problem(task);
-    for (const auto& [what, z] : judged(problem, task)) {
+    for (const auto& [what, z] : judged(problem)) {
       SCOPED_TRACE("task " + std::to_string(task) + ", " + what);
       const SplineTrajectory traj = problem.trajectory(z.data());
       const FeasibilityReport report = check_feasibility(problem, traj);
