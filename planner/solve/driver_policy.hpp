@@ -55,7 +55,8 @@ struct DriverPolicy {
   // two of them deeper than refine_max_penetration_m tunnels: its samples are too far apart for the motion
   // (seen on long, slow plans from random guesses: a wrist through a 5 cm board between samples 0.19 s
   // apart). It is solved once more from the same guess with this many times the samples per span (either
-  // solver), before the refinement rounds.
+  // solver), before the refinement rounds; so is a plan that still misses only between samples after the
+  // rounds (sparse samples: at 5 per span a clearance missed by millimetres moves with every re-solve).
   int tunnel_sample_factor = 2;
 
   // --- Between-sample clearance of sqp plans (sqp_driver.cpp) ---

@@ -124,10 +124,11 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
     q.sqp_warm = std::move(warm);
   }
   q.notes = problem.notes();
+  const WorstConstraint& w = p.check.worst;
   q.notes.push_back("re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
-                    std::to_string(problem.options().samples_per_span) + " the plan went through " +
-                    p.check.worst.obstacle + " between samples (" + p.check.worst.name + " " +
-                    std::to_string(p.check.worst.value) + " m)" +
+                    std::to_string(problem.options().samples_per_span) + " the plan " +
+                    (w.is_clearance ? "went through " + w.obstacle : "missed " + w.name) + " between samples (" +
+                    w.name + " " + std::to_string(w.value) + (w.is_clearance ? " m)" : ")") +
                     (q.success ? std::string()
                                : "; that plan misses " + q.check.worst.name + " by " +
                                      std::to_string(q.check.worst.value) + " and is refined from there"));
@@ -143,25 +144,42 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   SolveOutcome first = solve_outcome(problem, options, std::move(z0));
   Plan p = std::move(first.end);
   SolverOptions remaining = options;  // the re-solves share the one time budget
-  if (!options.plain && tunnels(p, policy) && policy.tunnel_sample_factor > 1 &&
-      !(options.cancel && options.cancel->load())) {
+  const auto cancelled = [&] { return options.cancel && options.cancel->load(); };
+  const auto budget_left = [&] {
     remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
-    if (remaining.time_limit_s > 0.0) p = solve_denser(problem, remaining, guess, policy, std::move(p));
-  }
+    return remaining.time_limit_s > 0.0;
+  };
+  bool denser = false;
+  const auto solve_denser_once = [&] {
+    denser = true;
+    if (budget_left()) p = solve_denser(problem, remaining, guess, policy, std::move(p));
+  };
+  if (!options.plain && tunnels(p, policy) && policy.tunnel_sample_factor > 1 && !cancelled())
+    solve_denser_once();
   // (Both solvers: the rows hold at the samples only, so either can end slightly over a limit between them.)
-  for (int round = 0; round < policy.refinement_rounds && !options.plain && !p.success && p.check.finite &&
-                      !p.z.empty() && !(options.cancel && options.cancel->load());
-       ++round) {
-    remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
-    if (remaining.time_limit_s <= 0.0) break;
-    const std::optional<ProblemOptions> tight = tightened_options(problem.options(), p.check.worst, policy);
-    if (!tight) break;
-    TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), *tight);
-    Plan q = solve(tighter, remaining, p.z);
-    judge_against(problem, q);
-    add_earlier_work(q.stats, p.stats);
-    q.notes = p.notes;  // the problem's, and how the plan refined came about
-    p = std::move(q);
+  const auto refine = [&] {
+    for (int round = 0; round < policy.refinement_rounds && !options.plain && !p.success && p.check.finite &&
+                        !p.z.empty() && !cancelled();
+         ++round) {
+      if (!budget_left()) break;
+      const std::optional<ProblemOptions> tight = tightened_options(problem.options(), p.check.worst, policy);
+      if (!tight) break;
+      TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), *tight);
+      Plan q = solve(tighter, remaining, p.z);
+      judge_against(problem, q);
+      add_earlier_work(q.stats, p.stats);
+      q.notes = p.notes;  // the problem's, and how the plan refined came about
+      p = std::move(q);
+    }
+  };
+  refine();
+  // Still acceptable at every sample but not between them after the rounds: the samples are too far apart for
+  // this motion (seen at 5 samples per span, where a clearance missed by millimetres between samples moves
+  // with every re-solve). Solved once more from the guess at denser samples, as a tunnel is, and refined.
+  if (!options.plain && !denser && !p.success && p.check.finite && p.check.success_loose &&
+      policy.tunnel_sample_factor > 1 && !cancelled()) {
+    solve_denser_once();
+    refine();
   }
   if (first.has_fallback && !(p.success && p.trajectory.duration < first.fallback.trajectory.duration)) {
     first.fallback.stats = p.stats;  // all the work done

@@ -257,6 +257,26 @@ TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
   }
 }
 
+// At 5 samples per span the sqp's plan for kitchen task 18 is acceptable at every sample but 3.6 mm into the
+// dishwasher top between two of them; the margin-raising rounds cannot repair it (each re-solve moves the
+// miss), and before this rule every one of the 9 attempts failed so. The samples are too sparse for the
+// motion: the driver solves once more at 10 per span, says so, and the plan passes the 5-sample problem's
+// verdict (whose re-sampling is 10x finer still).
+TEST(SqpPlanner, APlanThatStillMissesBetweenSparseSamplesAfterTheRoundsIsSolvedAgainDenser) {
+  ProblemOptions sparse;
+  sparse.samples_per_span = 5;
+  const TrajectoryProblem problem = test::kitchen_problem(18, sparse);
+  const Plan p = plan(problem, sqp_options());
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  bool said = false;
+  for (const std::string& n : p.notes)
+    said = said || n.find("re-solved with 10 samples per span: at 5 the plan went through") != std::string::npos;
+  EXPECT_TRUE(said);
+  EXPECT_EQ(p.stats.attempts, 1);
+  EXPECT_GE(p.check.min_clearance_m, 0.0);
+  EXPECT_EQ(problem.num_samples(), 55);
+}
+
 TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
   const World w = World::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
                                          test::source_path("models/tools/gripper_2f85.yaml")},
