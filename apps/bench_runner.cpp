@@ -1,6 +1,7 @@
 #include "bench_runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <memory>
@@ -29,12 +30,22 @@ std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tas
     int task, run;
     std::string solver;
   };
+  // Rows in runs.csv's order (solver, method, task, run); run in the order (task, run, method, solver), so
+  // that the solvers and methods compared take turns on the same core minute by minute: a core that changes
+  // speed (this machine's do, by ~40 %) then slows them alike instead of one of them.
   std::vector<Job> jobs;
-  for (const std::string& s : c.solvers)
-    for (const std::string& m : c.methods)
+  std::vector<std::array<int, 4>> turn;  // (task position, run, method, solver) of each job
+  for (std::size_t s = 0; s < c.solvers.size(); ++s)
+    for (std::size_t m = 0; m < c.methods.size(); ++m)
       for (std::size_t t = 0; t < c.tasks.size(); ++t)
         for (int r = 0; r < c.runs; ++r)
-          if (in_shard(shard, static_cast<int>(t) * c.runs + r)) jobs.push_back({m, c.tasks[t], r, s});
+          if (in_shard(shard, static_cast<int>(t) * c.runs + r)) {
+            jobs.push_back({c.methods[m], c.tasks[t], r, c.solvers[s]});
+            turn.push_back({static_cast<int>(t), r, static_cast<int>(m), static_cast<int>(s)});
+          }
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return turn[a] < turn[b]; });
   std::vector<BenchRow> rows(jobs.size());
   std::unique_ptr<SimModel> sim;
   if (c.verify) sim = std::make_unique<SimModel>(SimModel::build(world.world));
@@ -42,7 +53,8 @@ std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tas
   std::mutex progress;
   std::size_t done = 0;
   auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
+    for (std::size_t k = next++; k < jobs.size(); k = next++) {
+      const std::size_t i = order[k];
       const Job& j = jobs[i];
       const Task& task = tasks.tasks[j.task];
       PlanRequest request(world.world, task.start, task.goal, c.problem, c.plan);
@@ -86,9 +98,9 @@ std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tas
       std::lock_guard<std::mutex> lock(progress);
       ++done;
       const int width = 40, filled = static_cast<int>(width * done / jobs.size());
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s task %d run %d: %s %.3f s)   ",
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu runs (%s %s task %d run %d: %s %.3f s)   ",
                    std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), done,
-                   jobs.size(), j.method.c_str(), j.task, j.run, p.success ? "ok" : "fail",
+                   jobs.size(), j.method.c_str(), j.solver.c_str(), j.task, j.run, p.success ? "ok" : "fail",
                    p.stats.compute_s);
     }
   };

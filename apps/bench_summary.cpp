@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "planner/solve/coarse_to_fine.hpp"
 #include "plot.hpp"
 
 namespace knotspan::cli {
@@ -132,11 +133,13 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
     os << "- guess: knotspan default (straight joint-space line when collision-free, else an RRT-Connect "
           "path; T timed to 97% of the dynamic limits; up to "
        << c.plan.restarts << " restarts from new paths; marginal between-sample misses re-solved tighter)\n";
-  if (c.guess != GuessMode::kPaper && c.problem.num_control >= 5 * c.plan.coarse_control / 4 &&
-      c.plan.coarse_control > 0)
-    os << "- coarse to fine (sqp only): each attempt first solved with " << c.problem.num_control / 2
-       << " control points (down to " << c.plan.coarse_control
-       << "), the fine solve started from that plan refitted (`--coarse-control 0` solves directly)\n";
+  if (c.guess != GuessMode::kPaper && coarser_control(c.problem.num_control, c.plan.coarse_control) > 0) {
+    std::string levels = "K = " + std::to_string(c.problem.num_control);
+    for (int k = c.problem.num_control; (k = coarser_control(k, c.plan.coarse_control)) > 0;)
+      levels = "K = " + std::to_string(k) + ", then " + levels;
+    os << "- coarse to fine (sqp only): each attempt solved with " << levels
+       << ", each from the plan before refitted (`--coarse-control 0` solves directly)\n";
+  }
   const auto runs = [&](const char* name) {
     return std::find(c.solvers.begin(), c.solvers.end(), name) != c.solvers.end();
   };

@@ -5,7 +5,7 @@
 // see ~100 active rows change per iteration for ~50 iterations), while from a refitted coarse solution the
 // fine solve needs ~20 short iterations. Measured (kitchen, 8 tasks x 3 runs, sqp, pinned): K = 32 0.161 s
 // directly, 0.074 s through K = 16 (whose own solve is 0.021 s); T per run within 0.04 % (median).
-// Internal to planner/solve.
+// coarser_control is the rule the reports quote (apps/bench_summary.cpp); the rest is internal to planner/solve.
 #include <functional>
 #include <vector>
 
