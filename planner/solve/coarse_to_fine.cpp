@@ -17,14 +17,6 @@ namespace {
 // over-determine it many times whatever the degree.
 constexpr int kFitPointsPerSpan = 8;
 
-// A solve run after `earlier` in the same attempt: its work is added, and so are its iterations (the stats
-// then count every SQP and QP iteration the attempt made).
-void take_in(Plan& later, const Plan& earlier) {
-  add_earlier_work(later.stats, earlier.stats);
-  later.stats.sqp_iterations += earlier.stats.sqp_iterations;
-  later.stats.qp_iterations += earlier.stats.qp_iterations;
-}
-
 std::string k_text(const TrajectoryProblem& p) { return "K = " + std::to_string(p.basis().num_control()); }
 
 }  // namespace
@@ -84,7 +76,7 @@ Plan solve_coarse_to_fine(const TrajectoryProblem& problem, const SolverOptions&
   std::string why = "found no plan (" + c.failure_reason + ")";
   if (c.success) {
     Plan f = solve_refined(problem, remaining(), refit_guess(problem, c.trajectory));
-    take_in(f, c);
+    add_earlier_level(f.stats, c.stats);
     if (f.success) {
       f.notes.push_back("coarse to fine: solved with " + k_text(level) + " first, its plan refitted to " +
                         k_text(problem) + " as the guess");
@@ -94,7 +86,7 @@ Plan solve_coarse_to_fine(const TrajectoryProblem& problem, const SolverOptions&
     c = std::move(f);
   }
   Plan d = solve_refined(problem, remaining(), guess(problem));
-  take_in(d, c);
+  add_earlier_level(d.stats, c.stats);
   d.notes.push_back("coarse to fine: " + k_text(level) + " " + why + "; solved directly");
   return d;
 }

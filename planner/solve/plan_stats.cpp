@@ -36,6 +36,12 @@ void add_earlier_work(PlanStats& later, const PlanStats& earlier) {
   add_wall_time(later, earlier);
 }
 
+void add_earlier_level(PlanStats& later, const PlanStats& earlier) {
+  add_earlier_work(later, earlier);
+  later.sqp_iterations += earlier.sqp_iterations;
+  later.qp_iterations += earlier.qp_iterations;
+}
+
 void add_failed_warm_start(PlanStats& fallback, const PlanStats& warm, double compute_s) {
   fallback.n_eval += warm.n_eval;
   fallback.attempts += 1;

@@ -20,6 +20,11 @@ void add_wall_time(PlanStats& total, const PlanStats& other);
 // solver_rows are its own.
 void add_earlier_work(PlanStats& later, const PlanStats& earlier);
 
+// A solve of the same attempt at another level of the problem (coarse_to_fine.hpp: the coarse solve before
+// the fine one, or both before a direct one): add_earlier_work, and the SQP and QP iterations too, so the plan
+// counts every iteration its attempt made. Status, attempts and solver_rows stay the later solve's.
+void add_earlier_level(PlanStats& later, const PlanStats& earlier);
+
 // replan()'s fallback to plan() after the warm start failed: the warm start's evaluations and one attempt
 // are added, compute_s is the whole replan() call (`compute_s`); the rest stays plan()'s.
 void add_failed_warm_start(PlanStats& fallback, const PlanStats& warm, double compute_s);

@@ -59,6 +59,19 @@ TEST(PlanStats, AReSolveTakesInTheEarlierWorkButStaysTheSameAttempt) {
   EXPECT_EQ(later.solver_rows, 100);
 }
 
+TEST(PlanStats, AnEarlierLevelAddsItsWorkAndItsIterationsButStaysTheSameAttempt) {
+  PlanStats later = stats(20, 1.0, 100, "CONVERGED");
+  add_earlier_level(later, stats(40, 2.0, 300, "STALLED_FEASIBLE"));
+  EXPECT_EQ(later.n_eval, 60);
+  EXPECT_DOUBLE_EQ(later.qp_s, 0.375);
+  EXPECT_DOUBLE_EQ(later.compute_s, 3.0);
+  EXPECT_EQ(later.sqp_iterations, 30);  // unlike add_earlier_work
+  EXPECT_EQ(later.qp_iterations, 15);
+  EXPECT_EQ(later.attempts, 1);
+  EXPECT_EQ(later.solver_status, "CONVERGED");
+  EXPECT_EQ(later.solver_rows, 100);
+}
+
 TEST(PlanStats, AFailedWarmStartAddsItsEvaluationsAndOneAttemptToTheFallback) {
   PlanStats fallback = stats(200, 4.0, 300, "CONVERGED");
   fallback.attempts = 3;
