@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 #include "planner/solve/initial_guess.hpp"
@@ -77,12 +78,17 @@ TEST(SqpPlanner, UnmeasuredFarLinksLeaveTheIteratesUnchanged) {
     const TrajectoryProblem problem = test::kitchen_problem(task);
     const std::vector<double> guess = straight_line_guess(problem, duration_estimate(problem));
     const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(guess.data(), static_cast<Eigen::Index>(guess.size()));
+    // No clock: an Nlp's time limit runs from its construction, and a slow machine (a sanitizer build on CI)
+    // once stopped the second solve at 20 s that the first had half used, so the two compared different work.
     SolverOptions so;
-    KnotspanNlp exact_nlp(problem, so), relaxed_nlp(problem, so);
+    so.time_limit_s = std::numeric_limits<double>::infinity();
     sqp::SqpOptions exact;
     exact.relax_far_rows = false;
+    KnotspanNlp exact_nlp(problem, so);
     const sqp::SqpResult a = sqp::solve_sqp(exact_nlp, z0, exact);
+    KnotspanNlp relaxed_nlp(problem, so);
     const sqp::SqpResult b = sqp::solve_sqp(relaxed_nlp, z0, sqp::SqpOptions{});
+    EXPECT_NE(a.status, sqp::SqpStatus::kStopped);
     EXPECT_EQ(sqp::sqp_status_name(a.status), std::string(sqp::sqp_status_name(b.status)));
     EXPECT_EQ(a.stats.evaluations, b.stats.evaluations);
     EXPECT_EQ(a.stats.iterations, b.stats.iterations);
