@@ -111,8 +111,16 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
   Plan q = chosen_plan(solve_outcome(denser, options, guess));
   judge_against(problem, q);
   add_earlier_work(q.stats, p.stats);
+  const WorstConstraint& w = p.check.worst;
+  const std::string why = "re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
+                          std::to_string(problem.options().samples_per_span) + " the plan " +
+                          (w.is_clearance ? "went through " + w.obstacle : "missed " + w.name) +
+                          " between samples (" + w.name + " " + std::to_string(w.value) +
+                          (w.is_clearance ? " m)" : ")");
   if (!q.success && !tightened_options(problem.options(), q.check.worst, policy)) {
     p.stats = q.stats;  // all the work done
+    p.notes.push_back(why + "; that solve found no plan either (" + q.stats.solver_status + ", worst " +
+                      q.check.worst.name + " " + std::to_string(q.check.worst.value) + "), so this is the first plan");
     return p;
   }
   q.timing = timing_margin(problem, q.z.data());
@@ -124,12 +132,7 @@ Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options
     q.sqp_warm = std::move(warm);
   }
   q.notes = problem.notes();
-  const WorstConstraint& w = p.check.worst;
-  q.notes.push_back("re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
-                    std::to_string(problem.options().samples_per_span) + " the plan " +
-                    (w.is_clearance ? "went through " + w.obstacle : "missed " + w.name) + " between samples (" +
-                    w.name + " " + std::to_string(w.value) + (w.is_clearance ? " m)" : ")") +
-                    (q.success ? std::string()
+  q.notes.push_back(why + (q.success ? std::string()
                                : "; that plan misses " + q.check.worst.name + " by " +
                                      std::to_string(q.check.worst.value) + " and is refined from there"));
   return q;

@@ -36,11 +36,17 @@ void SparseRows::append_dense_row(const double* row, int stride) {
 }
 
 SparseRows SparseRows::with_column(const Eigen::VectorXd& column) const {
+  return with_columns(1, std::vector<int>(static_cast<std::size_t>(rows()), 0), column);
+}
+
+SparseRows SparseRows::with_columns(int columns, const std::vector<int>& column_of,
+                                    const Eigen::VectorXd& coefficient) const {
   SparseRows out;
-  out.reset(cols_ + 1, rows(), static_cast<int>(col_.size()) + rows());
+  out.reset(cols_ + columns, rows(), static_cast<int>(col_.size()) + rows());
   for (int i = 0; i < rows(); ++i) {
     for (int k = start_[i]; k < start_[i + 1]; ++k) out.push(col_[k], val_[k]);
-    if (nonzeros(i) > 0) out.push(cols_, column[i]);
+    if (nonzeros(i) > 0 && column_of[static_cast<std::size_t>(i)] >= 0)
+      out.push(cols_ + column_of[static_cast<std::size_t>(i)], coefficient[i]);
     out.end_row();
   }
   return out;

@@ -61,6 +61,26 @@ class Loop {
   Loop(Nlp& nlp, const SqpOptions& o)
       : nlp_(nlp), o_(o), n_(nlp.num_variables()), m_(nlp.num_rows()), position_(m_, -1) {}
 
+  // Elastic mode for lin: a slack of its own for each of the o_.row_slacks most violated rows (by their
+  // weight in the merit; ties by row), one shared by the other violated rows.
+  ElasticResult elastic(const QpView& qp, const Linearisation& lin, double rho) const {
+    const int mq = static_cast<int>(lin.rows.size());
+    Eigen::VectorXd w(mq);
+    std::vector<int> violated;
+    for (int k = 0; k < mq; ++k) {
+      w[k] = merit_.weight_of(lin.rows[k]);
+      if (lin.g[k] > 0.0) violated.push_back(k);
+    }
+    const int own = std::min(static_cast<int>(violated.size()), std::max(0, o_.row_slacks));
+    std::partial_sort(violated.begin(), violated.begin() + own, violated.end(), [&](int a, int b) {
+      const double va = w[a] * lin.g[a], vb = w[b] * lin.g[b];
+      return va > vb || (va == vb && a < b);
+    });
+    std::vector<int> group(static_cast<std::size_t>(mq), 0);
+    for (int r = 0; r < own; ++r) group[static_cast<std::size_t>(violated[r])] = r + 1;
+    return solve_elastic(qp, lin.g, rho, w, group, own + 1, qp_options());
+  }
+
   SqpResult run(const Eigen::VectorXd& z0, const SqpWarmStart* warm) {
     const Eigen::VectorXd& lo = nlp_.lower();
     const Eigen::VectorXd& up = nlp_.upper();
@@ -123,17 +143,28 @@ class Loop {
       if (step.status == QpStatus::kInfeasible) {
         ++stats_.elastic_steps;
         stats_.qp_iterations += step.iterations;
-        ElasticResult e =
-            solve_elastic(qp, lin.g, o_.elastic_penalty * std::max(1.0, merit_.penalty), qp_options());
-        step = std::move(e.qp);
+        const double rho = o_.elastic_penalty * std::max(1.0, merit_.penalty);
+        ElasticResult e = elastic(qp, lin, rho);
+        if (e.qp.status != QpStatus::kOptimal && o_.row_slacks > 0) {
+          // Numerically the wider QP can break down (seen with multipliers ~1e12 after 60 elastic steps from a
+          // random guess); the one-slack relaxation is the same problem with fewer columns.
+          stats_.qp_iterations += e.qp.iterations;
+          e = solve_elastic(qp, lin.g, rho, qp_options());
+        }
         // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out). Rows
         // outside the QP are not violated (they are below −activity · tolerance).
         const double before = merit_.violation(lin.g, lin.rows);
-        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J.times(step.d), lin.rows) / before : 1.0;
+        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J.times(e.qp.d), lin.rows) / before : 1.0;
+        step = std::move(e.qp);
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
-      if (step.status != QpStatus::kOptimal) return finish(SqpStatus::kQpFailure);
+      if (step.status != QpStatus::kOptimal) {
+        if (std::getenv("KNOTSPAN_DEBUG_SQP"))
+          std::fprintf(stderr, "sqp it %d: QP %s after %d iterations (%zu rows, elastic %d)\n", stats_.iterations,
+                       qp_status_name(step.status), step.iterations, lin.rows.size(), stats_.elastic_steps);
+        return finish(SqpStatus::kQpFailure);
+      }
       active_ = to_nlp(step.active, lin);
       res.lambda.setZero(m_);
       for (int k = 0; k < mq; ++k) res.lambda[lin.rows[k]] = step.lambda[k];

@@ -49,6 +49,14 @@ struct SqpOptions {
   // 68 ms, p95 114 vs 148 ms, median T 2.130 vs 2.134 s.
   bool partitioned_model = true;
   double elastic_penalty = 1e4;  // ρ of elastic mode, times the merit penalty
+  // Elastic mode's slacks: one of its own for each of the `row_slacks` most violated rows, one shared by
+  // the rest (0: one for all). With one slack every violated row must shrink by the same share, so a few
+  // rows whose linear models disagree (deep penetrations pushed out through different faces) pin it and
+  // the step repairs nothing, not even rows that could be repaired alone; far from feasibility that ended
+  // solves at points the merit could still leave. Measured, paper protocol (random guesses), sqp, three
+  // seeds × 192 runs: one slack 166 / 158 / 156 successes, median 34–42 ms; 10 slacks 171 / 167 / 169;
+  // 30: 170 / 167 / 172, median 40–44 ms; 100: 169 / 169 / 172, median 53 ms (each slack is a QP column).
+  int row_slacks = 30;
   double min_step = 1e-6;        // line search fails below this step length
   // Step bound |d_i| <= Δ added to the QP's bounds (Δ adapts: doubled after a full step that reached it,
   // shrunk to the accepted step after a backtrack). Why: until the quasi-Newton model has curvature, the QP

@@ -123,6 +123,31 @@ TEST(SqpPlanner, UnmeasuredFarLinksLeaveTheIteratesUnchanged) {
   }
 }
 
+// Elastic mode's own slacks for the most violated rows (SqpOptions::row_slacks). Kitchen task 2 from one of
+// the paper protocol's random guesses: with one slack for every row the SQP stops after ~20 iterations with
+// the wrist 0.3 m inside the counter (the linearisation asks every violated row to shrink by one share, and
+// some cannot), with a slack per most violated row it reaches a plan feasible at every sample.
+TEST(SqpPlanner, ElasticSlacksOfTheirOwnLeaveAnInfeasibleStartThatOneSlackCannot) {
+  const TrajectoryProblem problem = test::kitchen_problem(2);
+  const std::vector<double> guess = paper_guess(problem, 7486034681667726625ULL);
+  const Eigen::VectorXd z0 = Eigen::Map<const Eigen::VectorXd>(guess.data(), static_cast<Eigen::Index>(guess.size()));
+  SolverOptions so;
+  so.time_limit_s = std::numeric_limits<double>::infinity();
+  sqp::SqpOptions one;
+  one.row_slacks = 0;
+  KnotspanNlp one_nlp(problem, so);
+  const sqp::SqpResult a = sqp::solve_sqp(one_nlp, z0, one);
+  EXPECT_EQ(a.status, sqp::SqpStatus::kInfeasibleQp) << sqp::sqp_status_name(a.status);
+  EXPECT_FALSE(a.kkt.primal_ok);
+  KnotspanNlp own_nlp(problem, so);
+  const sqp::SqpResult b = sqp::solve_sqp(own_nlp, z0, sqp::SqpOptions{});
+  EXPECT_TRUE(b.kkt.primal_ok) << sqp::sqp_status_name(b.status) << ", worst row / tolerance " << b.kkt.primal;
+  EXPECT_GT(b.stats.elastic_steps, 0);
+  const FeasibilityReport r = check_feasibility(problem, problem.trajectory(b.z.data()));
+  EXPECT_TRUE(r.success_loose) << r.worst.name << " " << r.worst.value;
+  EXPECT_LT(b.z[problem.t_index()], 5.0);
+}
+
 TEST(SqpPlanner, SameResultForAnyAttemptThreadCount) {
   const TrajectoryProblem problem = test::kitchen_problem(5);
   PlanOptions one = sqp_options(), two = sqp_options();
@@ -209,19 +234,19 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
 // with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
 // From these random guesses both solvers first converge to plans that are feasible at every sample, with the
-// wrist through the 5 cm cupboard bottom between two of them (-77 / -82 mm): kitchen task 49 with the sqp,
+// wrist through the 5 cm cupboard bottom between two of them (-79 / -82 mm): kitchen task 49 with the sqp,
 // task 33 with SLSQP. The driver (refinement.cpp) sees the tunnel in the verdict's re-sampling, solves again
 // from the same guess at 20 samples per span, and says so; the plan is judged at the problem's 10.
-// The denser re-solve may itself end a fraction of a millimetre short between samples (kitchen task 25,
-// a paper guess: the sqp's plan took 21 s with the wrist through the cupboard floor between samples; at 20
-// samples per span it takes 3.2 s and misses by 0.2 mm). That miss is what the refinement rounds repair, so
-// the plan is refined from the denser one rather than given up with the tunnel.
+// The denser re-solve may itself end a fraction of a millimetre short between samples (kitchen task 49, a
+// paper guess: the sqp's plan goes 1.9 mm through the cupboard floor between samples; at 20 samples per span
+// it misses by 0.04 mm). That miss is what the refinement rounds repair, so the plan is refined from the
+// denser one rather than given up with the tunnel.
 TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
-  const TrajectoryProblem problem = test::kitchen_problem(25);
+  const TrajectoryProblem problem = test::kitchen_problem(49);
   PlanOptions o;
   o.solver.solver = Solver::kSqp;
   o.guess = GuessMode::kPaper;
-  o.seed = 6432053871890689381ULL;
+  o.seed = 107;
   const Plan p = plan(problem, o);
   ASSERT_TRUE(p.success) << p.failure_reason;
   bool said = false;
@@ -230,7 +255,25 @@ TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
                     n.find("is refined from there") != std::string::npos);
   EXPECT_TRUE(said);
   EXPECT_GE(p.check.min_clearance_m, 0.0);
-  EXPECT_LT(p.trajectory.duration, 5.0);  // the denser plan's duration, not the tunnel's 21 s
+  EXPECT_LT(p.trajectory.duration, 5.0);
+}
+
+// A denser re-solve that finds no plan either leaves the first plan, and says what was tried (kitchen task 49,
+// a paper guess: 8 cm through the cupboard floor between samples, the denser solve stuck 8 cm inside).
+TEST(SqpPlanner, ADenserReSolveThatFailsTooIsSaid) {
+  const TrajectoryProblem problem = test::kitchen_problem(49);
+  PlanOptions o;
+  o.solver.solver = Solver::kSqp;
+  o.guess = GuessMode::kPaper;
+  o.seed = 66;
+  const Plan p = plan(problem, o);
+  ASSERT_FALSE(p.success);
+  bool said = false;
+  for (const std::string& n : p.notes)
+    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
+                    n.find("that solve found no plan either") != std::string::npos);
+  EXPECT_TRUE(said);
+  EXPECT_NE(p.failure_reason.find("cupboard_bottom"), std::string::npos) << p.failure_reason;
 }
 
 TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
@@ -239,7 +282,7 @@ TEST(SqpPlanner, APlanThatTunnelsBetweenSamplesIsSolvedAgainWithDenserSamples) {
     int task;
     std::uint64_t seed;
   };
-  for (const Case& c : {Case{Solver::kSqp, 49, 3822677854164741566ULL}, Case{Solver::kSlsqp, 33, 10900110971832570499ULL}}) {
+  for (const Case& c : {Case{Solver::kSqp, 49, 5}, Case{Solver::kSlsqp, 33, 10900110971832570499ULL}}) {
     const TrajectoryProblem problem = test::kitchen_problem(c.task);
     PlanOptions o;
     o.solver.solver = c.solver;

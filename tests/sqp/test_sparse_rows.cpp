@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <vector>
 
 #include "planner/sqp/sparse_rows.hpp"
 
@@ -118,6 +119,23 @@ TEST(SparseRows, WithColumnAppendsToRowsThatHaveEntries) {
   EXPECT_EQ(E.to_dense(), want);
   const SparseRows D(want);
   for (int i = 0; i < 14; ++i) EXPECT_EQ(E.norm(i), D.norm(i));
+}
+
+// Elastic mode's slacks: row i gets its coefficient in the column of its group, none where it has no group.
+TEST(SparseRows, WithColumnsPutsEachRowsCoefficientInItsGroupsColumn) {
+  std::mt19937 rng(7);
+  const Eigen::MatrixXd A = banded(14, 10, rng);
+  const SparseRows S = built_by_rows(A);
+  const Eigen::VectorXd coefficient = Eigen::VectorXd::LinSpaced(14, -2.0, -1.0);
+  std::vector<int> group(14);
+  for (int i = 0; i < 14; ++i) group[i] = i % 4 - 1;  // -1, 0, 1, 2, -1, ...
+  const SparseRows E = S.with_columns(3, group, coefficient);
+  ASSERT_EQ(E.cols(), 13);
+  Eigen::MatrixXd want = Eigen::MatrixXd::Zero(14, 13);
+  want.leftCols(10) = A;
+  for (int i = 0; i < 14; ++i)
+    if (group[i] >= 0 && S.nonzeros(i) > 0) want(i, 10 + group[i]) = coefficient[i];
+  EXPECT_EQ(E.to_dense(), want);
 }
 
 }  // namespace
