@@ -41,6 +41,9 @@ namespace {
 // Elastic mode that removes less than this share of the violation is stuck at a (local) minimum of the
 // violation: the linearisation cannot reach the feasible set from here.
 constexpr double kElasticNoProgress = 1e-6;
+// An elastic step with one slack that removes less than this share of the violation is solved again with
+// slacks of their own for the worst rows (SqpOptions::row_slacks).
+constexpr double kOwnSlacksBelow = 0.9;
 // The step bound never shrinks below this (it would stall the iterates rather than protect them).
 constexpr double kMinStepBound = 1e-4;
 // Iterates the non-monotone line search looks back on. Measured with the tolerance-weighted merit (kitchen,
@@ -140,21 +143,38 @@ class Loop {
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<int> warm_qp = to_qp(active_, lin);
       QpResult step = solve_qp(qp, qp_options(), &warm_qp);
+      if (step.status != QpStatus::kInfeasible) own_slacks_ = false;
       if (step.status == QpStatus::kInfeasible) {
         ++stats_.elastic_steps;
         stats_.qp_iterations += step.iterations;
         const double rho = o_.elastic_penalty * std::max(1.0, merit_.penalty);
-        ElasticResult e = elastic(qp, lin, rho);
-        if (e.qp.status != QpStatus::kOptimal && o_.row_slacks > 0) {
+        // Share of the ℓ1 violation a linearised step removes (1 − ξ unless rows were left out). Rows outside
+        // the QP are not violated (they are below −activity · tolerance).
+        const double before = merit_.violation(lin.g, lin.rows);
+        const auto removed = [&](const ElasticResult& r) {
+          return before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J.times(r.qp.d), lin.rows) / before : 1.0;
+        };
+        // One slack first; where it removes too little, slacks of their own for the worst rows, and so for
+        // the rest of this elastic run (near feasibility one slack is enough and its QP the smallest).
+        ElasticResult e;
+        if (!own_slacks_ || o_.row_slacks <= 0) {
+          e = solve_elastic(qp, lin.g, rho, qp_options());
+          reached = removed(e);
+          own_slacks_ = o_.row_slacks > 0 && reached < kOwnSlacksBelow;
+        }
+        if (own_slacks_) {
+          ElasticResult r = elastic(qp, lin, rho);
           // Numerically the wider QP can break down (seen with multipliers ~1e12 after 60 elastic steps from a
           // random guess); the one-slack relaxation is the same problem with fewer columns.
-          stats_.qp_iterations += e.qp.iterations;
-          e = solve_elastic(qp, lin.g, rho, qp_options());
+          if (r.qp.status == QpStatus::kOptimal) {
+            stats_.qp_iterations += e.qp.iterations;
+            e = std::move(r);
+          } else {
+            stats_.qp_iterations += r.qp.iterations;
+            if (e.qp.d.size() == 0) e = solve_elastic(qp, lin.g, rho, qp_options());
+          }
+          reached = removed(e);
         }
-        // Share of the ℓ1 violation the linearised step removes (1 − ξ unless rows were left out). Rows
-        // outside the QP are not violated (they are below −activity · tolerance).
-        const double before = merit_.violation(lin.g, lin.rows);
-        reached = before > 0.0 ? 1.0 - merit_.violation(lin.g + lin.J.times(e.qp.d), lin.rows) / before : 1.0;
         step = std::move(e.qp);
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -388,6 +408,7 @@ class Loop {
   SqpStats stats_;
   double delta_ = 1.0;  // step bound
   double best_feasible_ = std::numeric_limits<double>::infinity();
+  bool own_slacks_ = false;  // this run of elastic steps gives the worst rows slacks of their own
   int stalled_ = 0;
   std::vector<std::pair<double, double>> history_;  // (objective, violation) of the last iterates
 };

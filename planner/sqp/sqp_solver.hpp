@@ -49,13 +49,16 @@ struct SqpOptions {
   // 68 ms, p95 114 vs 148 ms, median T 2.130 vs 2.134 s.
   bool partitioned_model = true;
   double elastic_penalty = 1e4;  // ρ of elastic mode, times the merit penalty
-  // Elastic mode's slacks: one of its own for each of the `row_slacks` most violated rows, one shared by
-  // the rest (0: one for all). With one slack every violated row must shrink by the same share, so a few
-  // rows whose linear models disagree (deep penetrations pushed out through different faces) pin it and
-  // the step repairs nothing, not even rows that could be repaired alone; far from feasibility that ended
-  // solves at points the merit could still leave. Measured, paper protocol (random guesses), sqp, three
-  // seeds × 192 runs: one slack 166 / 158 / 156 successes, median 34–42 ms; 10 slacks 171 / 167 / 169;
-  // 30: 170 / 167 / 172, median 40–44 ms; 100: 169 / 169 / 172, median 53 ms (each slack is a QP column).
+  // Elastic mode's slacks. An elastic step is solved with one slack for every violated row; where that
+  // removes less than 90 % of the violation, it is solved again with a slack of its own for each of the
+  // `row_slacks` most violated rows (the rest share one), and so is every further elastic step until a QP
+  // is feasible again (0: always one slack). With one slack every violated row must shrink by the same
+  // share, so a few rows whose linear models disagree (deep penetrations pushed out through different faces)
+  // pin it and the step repairs nothing, not even rows that could be repaired alone; from random guesses that
+  // ended solves at INFEASIBLE_QP where the merit could still be lowered. Measured, paper protocol (random
+  // guesses), sqp, three seeds x 192 runs: one slack 166 / 158 / 156 successes; this 170 / 167 / 172; own
+  // slacks at every elastic step: the same successes at +19 % instructions at K = 32 (this: +1.9 %), 100 own
+  // slacks: the same at a third more time (each slack is a QP column).
   int row_slacks = 30;
   double min_step = 1e-6;        // line search fails below this step length
   // Step bound |d_i| <= Δ added to the QP's bounds (Δ adapts: doubled after a full step that reached it,
