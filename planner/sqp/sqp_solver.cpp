@@ -143,8 +143,9 @@ class Loop {
       const auto t0 = std::chrono::steady_clock::now();
       const std::vector<int> warm_qp = to_qp(active_, lin);
       QpResult step = solve_qp(qp, qp_options(), &warm_qp);
-      if (step.status != QpStatus::kInfeasible) own_slacks_ = false;
-      if (step.status == QpStatus::kInfeasible) {
+      if (step.status != QpStatus::kInfeasible) {
+        own_slacks_ = false;  // the elastic run, if any, is over
+      } else {
         ++stats_.elastic_steps;
         stats_.qp_iterations += step.iterations;
         const double rho = o_.elastic_penalty * std::max(1.0, merit_.penalty);
@@ -157,7 +158,7 @@ class Loop {
         // One slack first; where it removes too little, slacks of their own for the worst rows, and so for
         // the rest of this elastic run (near feasibility one slack is enough and its QP the smallest).
         ElasticResult e;
-        if (!own_slacks_ || o_.row_slacks <= 0) {
+        if (!own_slacks_) {
           e = solve_elastic(qp, lin.g, rho, qp_options());
           reached = removed(e);
           own_slacks_ = o_.row_slacks > 0 && reached < kOwnSlacksBelow;

@@ -233,6 +233,22 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
 // top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
 // with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
+// The sqp's plan of kitchen task `task` from the paper protocol's random guess `seed`.
+Plan paper_sqp_plan(int task, std::uint64_t seed) {
+  PlanOptions o;
+  o.solver.solver = Solver::kSqp;
+  o.guess = GuessMode::kPaper;
+  o.seed = seed;
+  return plan(test::kitchen_problem(task), o);
+}
+
+// Whether one of the plan's notes holds both phrases.
+bool noted(const Plan& p, const std::string& a, const std::string& b) {
+  for (const std::string& n : p.notes)
+    if (n.find(a) != std::string::npos && n.find(b) != std::string::npos) return true;
+  return false;
+}
+
 // From these random guesses both solvers first converge to plans that are feasible at every sample, with the
 // wrist through the 5 cm cupboard bottom between two of them (-79 / -82 mm): kitchen task 49 with the sqp,
 // task 33 with SLSQP. The driver (refinement.cpp) sees the tunnel in the verdict's re-sampling, solves again
@@ -242,18 +258,9 @@ TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
 // it misses by 0.04 mm). That miss is what the refinement rounds repair, so the plan is refined from the
 // denser one rather than given up with the tunnel.
 TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
-  const TrajectoryProblem problem = test::kitchen_problem(49);
-  PlanOptions o;
-  o.solver.solver = Solver::kSqp;
-  o.guess = GuessMode::kPaper;
-  o.seed = 107;
-  const Plan p = plan(problem, o);
+  const Plan p = paper_sqp_plan(49, 107);
   ASSERT_TRUE(p.success) << p.failure_reason;
-  bool said = false;
-  for (const std::string& n : p.notes)
-    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
-                    n.find("is refined from there") != std::string::npos);
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span", "is refined from there"));
   EXPECT_GE(p.check.min_clearance_m, 0.0);
   EXPECT_LT(p.trajectory.duration, 5.0);
 }
@@ -261,18 +268,9 @@ TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
 // A denser re-solve that finds no plan either leaves the first plan, and says what was tried (kitchen task 49,
 // a paper guess: 8 cm through the cupboard floor between samples, the denser solve stuck 8 cm inside).
 TEST(SqpPlanner, ADenserReSolveThatFailsTooIsSaid) {
-  const TrajectoryProblem problem = test::kitchen_problem(49);
-  PlanOptions o;
-  o.solver.solver = Solver::kSqp;
-  o.guess = GuessMode::kPaper;
-  o.seed = 66;
-  const Plan p = plan(problem, o);
+  const Plan p = paper_sqp_plan(49, 66);
   ASSERT_FALSE(p.success);
-  bool said = false;
-  for (const std::string& n : p.notes)
-    said = said || (n.find("re-solved with 20 samples per span") != std::string::npos &&
-                    n.find("that solve found no plan either") != std::string::npos);
-  EXPECT_TRUE(said);
+  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span", "that solve found no plan either"));
   EXPECT_NE(p.failure_reason.find("cupboard_bottom"), std::string::npos) << p.failure_reason;
 }
 
