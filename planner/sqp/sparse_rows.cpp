@@ -35,10 +35,6 @@ void SparseRows::append_dense_row(const double* row, int stride) {
   end_row();
 }
 
-SparseRows SparseRows::with_column(const Eigen::VectorXd& column) const {
-  return with_columns(1, std::vector<int>(static_cast<std::size_t>(rows()), 0), column);
-}
-
 SparseRows SparseRows::with_columns(int columns, const std::vector<int>& column_of,
                                     const Eigen::VectorXd& coefficient) const {
   SparseRows out;

@@ -26,11 +26,8 @@ class SparseRows {
   void end_row();
   // One row given densely (`stride` apart: 1 for a row-major row, the row count for a column-major matrix).
   void append_dense_row(const double* row, int stride);
-  // This matrix with one more column, whose entry in row i is column[i] (for the elastic slack; rows
-  // without entries stay empty).
-  SparseRows with_column(const Eigen::VectorXd& column) const;
-  // This matrix with `columns` more columns: row i gets coefficient[i] in column cols() + column_of[i], or
-  // nothing where column_of[i] < 0 (rows without entries stay empty).
+  // This matrix with `columns` more columns (elastic mode's slacks): row i gets coefficient[i] in column
+  // cols() + column_of[i], or nothing where column_of[i] < 0 (rows without entries stay empty).
   SparseRows with_columns(int columns, const std::vector<int>& column_of, const Eigen::VectorXd& coefficient) const;
 
   int rows() const { return static_cast<int>(start_.size()) - 1; }

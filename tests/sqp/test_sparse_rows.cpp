@@ -105,26 +105,11 @@ TEST(SparseRows, RowDifferenceIsTheDenseDifferenceElementByElement) {
   }
 }
 
-TEST(SparseRows, WithColumnAppendsToRowsThatHaveEntries) {
-  std::mt19937 rng(6);
-  const Eigen::MatrixXd A = banded(14, 10, rng);
-  const SparseRows S = built_by_rows(A);
-  const Eigen::VectorXd col = Eigen::VectorXd::LinSpaced(14, 1.0, 2.0);
-  const SparseRows E = S.with_column(col);
-  ASSERT_EQ(E.cols(), 11);
-  Eigen::MatrixXd want(14, 11);
-  want << A, col;
-  for (int i = 0; i < 14; ++i)
-    if (S.nonzeros(i) == 0) want(i, 10) = 0.0;  // placeholders stay placeholders
-  EXPECT_EQ(E.to_dense(), want);
-  const SparseRows D(want);
-  for (int i = 0; i < 14; ++i) EXPECT_EQ(E.norm(i), D.norm(i));
-}
-
 // Elastic mode's slacks: row i gets its coefficient in the column of its group, none where it has no group.
 TEST(SparseRows, WithColumnsPutsEachRowsCoefficientInItsGroupsColumn) {
   std::mt19937 rng(7);
-  const Eigen::MatrixXd A = banded(14, 10, rng);
+  Eigen::MatrixXd A = banded(14, 10, rng);
+  A.row(5).setZero();  // a placeholder in group 0: it must get no slack entry
   const SparseRows S = built_by_rows(A);
   const Eigen::VectorXd coefficient = Eigen::VectorXd::LinSpaced(14, -2.0, -1.0);
   std::vector<int> group(14);
@@ -135,7 +120,9 @@ TEST(SparseRows, WithColumnsPutsEachRowsCoefficientInItsGroupsColumn) {
   want.leftCols(10) = A;
   for (int i = 0; i < 14; ++i)
     if (group[i] >= 0 && S.nonzeros(i) > 0) want(i, 10 + group[i]) = coefficient[i];
-  EXPECT_EQ(E.to_dense(), want);
+  EXPECT_EQ(E.to_dense(), want);  // placeholders (rows without entries) stay placeholders
+  const SparseRows D(want);
+  for (int i = 0; i < 14; ++i) EXPECT_EQ(E.norm(i), D.norm(i));
 }
 
 }  // namespace
