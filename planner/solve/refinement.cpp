@@ -100,19 +100,21 @@ bool tunnels(const Plan& p, const DriverPolicy& policy) {
          p.check.worst.value < -policy.refine_max_penetration_m;
 }
 
-// The tunnelling plan `p` solved again from its guess with tunnel_sample_factor x the samples per span,
-// judged against `problem`: the denser plan if it passes (said in its notes), or if it misses only as
-// slightly as the refinement rounds repair (p's tunnel they cannot), else p with the work of both.
-Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& guess,
-                  const DriverPolicy& policy, Plan p) {
+// The plan `p` solved again from `from` (`origin` says which point that is) with tunnel_sample_factor x the
+// samples per span, judged against `problem`: the denser plan if it passes (said in its notes), or if it
+// misses only as slightly as the refinement rounds repair (p's tunnel they cannot), else p with the work of
+// both.
+Plan solve_denser(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& from,
+                  const char* origin, const DriverPolicy& policy, Plan p) {
   ProblemOptions dense = problem.options();
   dense.samples_per_span *= policy.tunnel_sample_factor;
   const TrajectoryProblem denser(problem.robot(), problem.scene(), problem.start(), problem.goal(), dense);
-  Plan q = chosen_plan(solve_outcome(denser, options, guess));
+  Plan q = chosen_plan(solve_outcome(denser, options, from));
   judge_against(problem, q);
   add_earlier_work(q.stats, p.stats);
   const WorstConstraint& w = p.check.worst;
-  const std::string why = "re-solved with " + std::to_string(dense.samples_per_span) + " samples per span: at " +
+  const std::string why = "re-solved with " + std::to_string(dense.samples_per_span) + " samples per span from " +
+                          origin + ": at " +
                           std::to_string(problem.options().samples_per_span) + " the plan " +
                           (w.is_clearance ? "went through " + w.obstacle : "missed " + w.name) +
                           " between samples (" + w.name + " " + std::to_string(w.value) +
@@ -153,12 +155,11 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
     return remaining.time_limit_s > 0.0;
   };
   bool denser = false;
-  const auto solve_denser_once = [&] {
+  if (!options.plain && tunnels(p, policy) && policy.tunnel_sample_factor > 1 && !cancelled()) {
+    // From the guess: a re-solve from the plan would start inside the obstacle it tunnels through.
     denser = true;
-    if (budget_left()) p = solve_denser(problem, remaining, guess, policy, std::move(p));
-  };
-  if (!options.plain && tunnels(p, policy) && policy.tunnel_sample_factor > 1 && !cancelled())
-    solve_denser_once();
+    if (budget_left()) p = solve_denser(problem, remaining, guess, "its guess", policy, std::move(p));
+  }
   // (Both solvers: the rows hold at the samples only, so either can end slightly over a limit between them.)
   const auto refine = [&] {
     for (int round = 0; round < policy.refinement_rounds && !options.plain && !p.success && p.check.finite &&
@@ -178,11 +179,23 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   refine();
   // Still acceptable at every sample but not between them after the rounds: the samples are too far apart for
   // this motion (seen at 5 samples per span, where a clearance missed by millimetres between samples moves
-  // with every re-solve). Solved once more from the guess at denser samples, as a tunnel is, and refined.
+  // with every re-solve). Solved once more at denser samples and refined: first from the plan itself, which
+  // the denser rows find next to a solution (paper protocol, sqp, 6 x 192 runs: 2 plans more, none fewer),
+  // then, if that finds no plan, from the guess, as a tunnel is (another path).
   if (!options.plain && !denser && !p.success && p.check.finite && p.check.success_loose &&
-      policy.tunnel_sample_factor > 1 && !cancelled()) {
-    solve_denser_once();
+      policy.tunnel_sample_factor > 1 && !cancelled() && budget_left()) {
+    Plan missed = p;
+    const std::vector<double> from = p.z;
+    p = solve_denser(problem, remaining, from, "that plan", policy, std::move(p));
     refine();
+    if (!p.success && !cancelled() && budget_left()) {
+      missed.stats = p.stats;  // all the work done
+      missed.notes.push_back("a re-solve with " +
+                             std::to_string(problem.options().samples_per_span * policy.tunnel_sample_factor) +
+                             " samples per span from that plan found no plan (" + p.stats.solver_status + ")");
+      p = solve_denser(problem, remaining, guess, "its guess", policy, std::move(missed));
+      refine();
+    }
   }
   if (first.has_fallback && !(p.success && p.trajectory.duration < first.fallback.trajectory.duration)) {
     first.fallback.stats = p.stats;  // all the work done

@@ -3,7 +3,7 @@
 // two of them is solved again from its guess at twice the samples per span; a plan that misses the true
 // limits only between samples, and only slightly, is re-solved from where it ended against tightened limits
 // (each judged against the original problem), and solved at twice the samples per span too when it still
-// misses between samples after those rounds; and a
+// misses between samples after those rounds (from itself, then, if that finds no plan, from its guess); and a
 // successful plan with no binding duration-dependent row is re-timed to its binding limit and solved on from
 // there (time_optimality.hpp). Internal to planner/solve.
 #include <optional>

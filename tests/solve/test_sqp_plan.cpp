@@ -253,16 +253,36 @@ bool noted(const Plan& p, const std::string& a, const std::string& b) {
 // wrist through the 5 cm cupboard bottom between two of them (-79 / -82 mm): kitchen task 49 with the sqp,
 // task 33 with SLSQP. The driver (refinement.cpp) sees the tunnel in the verdict's re-sampling, solves again
 // from the same guess at 20 samples per span, and says so; the plan is judged at the problem's 10.
-// The denser re-solve may itself end a fraction of a millimetre short between samples (kitchen task 49, a
-// paper guess: the sqp's plan goes 1.9 mm through the cupboard floor between samples; at 20 samples per span
-// it misses by 0.04 mm). That miss is what the refinement rounds repair, so the plan is refined from the
+// The denser re-solve may itself end short between samples (kitchen task 49, a paper guess: the sqp's plan
+// goes 7.8 cm through the cupboard floor between samples; at 20 samples per span, solved from the guess, the
+// elbow ends 4.9 cm short). That miss is what the refinement rounds repair, so the plan is refined from the
 // denser one rather than given up with the tunnel.
 TEST(SqpPlanner, ADenserReSolveThatMissesSlightlyIsRefinedFromThere) {
-  const Plan p = paper_sqp_plan(49, 107);
+  const Plan p = paper_sqp_plan(49, 297);
   ASSERT_TRUE(p.success) << p.failure_reason;
-  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span", "is refined from there"));
+  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span from its guess", "is refined from there"));
   EXPECT_GE(p.check.min_clearance_m, 0.0);
   EXPECT_LT(p.trajectory.duration, 5.0);
+}
+
+// A plan that misses a limit only between samples, and still does after the tightened rounds, is solved at
+// denser samples from itself first (kitchen task 1, a paper guess: the sqp's plan is 0.05 % over an
+// acceleration limit and 1 mm into the cupboard bottom between samples; before, the denser re-solve started
+// from the guess, ended at INFEASIBLE_QP, and the run failed).
+TEST(SqpPlanner, APlanThatMissesOnlyBetweenSamplesIsReSolvedDenserFromItself) {
+  const Plan p = paper_sqp_plan(1, 4373617050511323977ULL);
+  ASSERT_TRUE(p.success) << p.failure_reason;
+  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span from that plan", "missed acceleration"));
+  EXPECT_GE(p.check.min_clearance_m, 0.0);
+  EXPECT_LT(p.trajectory.duration, 3.0);  // the same motion (2.59 s), not another path
+}
+
+// Where the denser solve from the plan finds no plan, the guess is solved at denser samples as before, and the
+// notes say both (kitchen task 2, a paper guess: 2.3 cm into the counter between samples).
+TEST(SqpPlanner, ADenserReSolveFromThePlanThatFindsNoPlanFallsBackToTheGuessAndSaysSo) {
+  const Plan p = paper_sqp_plan(2, 16433841506160992638ULL);
+  EXPECT_TRUE(noted(p, "a re-solve with 20 samples per span from that plan", "found no plan"));
+  EXPECT_TRUE(noted(p, "re-solved with 20 samples per span from its guess", "counter_body"));
 }
 
 // A denser re-solve that finds no plan either leaves the first plan, and says what was tried (kitchen task 49,
@@ -317,7 +337,7 @@ TEST(SqpPlanner, APlanThatStillMissesBetweenSparseSamplesAfterTheRoundsIsSolvedA
   ASSERT_TRUE(p.success) << p.failure_reason;
   bool said = false;
   for (const std::string& n : p.notes)
-    said = said || n.find("re-solved with 10 samples per span: at 5 the plan went through") != std::string::npos;
+    said = said || n.find("re-solved with 10 samples per span from that plan: at 5 the plan went through") != std::string::npos;
   EXPECT_TRUE(said);
   EXPECT_EQ(p.stats.attempts, 1);
   EXPECT_GE(p.check.min_clearance_m, 0.0);
