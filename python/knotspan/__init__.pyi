@@ -225,6 +225,7 @@ def plan(
     time_limit: float = 60.0,
     restarts: int = 8,
     attempt_threads: int = 1,
+    coarse_control: int = 16,
     problem: ProblemOptions = ...,
 ) -> Plan: ...
 def replan(
@@ -245,6 +246,7 @@ def replan(
     time_limit: float = 60.0,
     restarts: int = 8,
     attempt_threads: int = 1,
+    coarse_control: int = 16,
     problem: ProblemOptions = ...,
 ) -> Plan:
     """Warm start from `previous` (C++ replan()); plan() with the same options when that fails."""

@@ -245,3 +245,21 @@ def test_gil_is_released(robot, scene, task0, plan0, call):
         ticks += 1
     worker.join()
     assert done.is_set() and ticks > 1000
+
+
+# --- plan() keywords -----------------------------------------------------------------------------------------
+
+def test_coarse_control_keyword_gives_the_cli_plan(robot, scene, task0, tmp_path):
+    start, goal = task0["start"]["q"], task0["goal"]["q"]
+    k32 = knotspan.ProblemOptions(num_control=32)
+    coarse = knotspan.plan(robot, scene, start, goal, solver="sqp", problem=k32)
+    direct = knotspan.plan(robot, scene, start, goal, solver="sqp", problem=k32, coarse_control=0)
+    assert coarse.success and direct.success
+    assert any(n.startswith("coarse to fine: solved with K = 16 first") for n in coarse.notes), coarse.notes
+    assert not any(n.startswith("coarse to fine") for n in direct.notes), direct.notes
+    out = run_cli("plan", "--task", "0", "--solver", "sqp", "-K", "32", "--coarse-control", "0", "--json",
+                  "--out", str(tmp_path / "cli"))
+    cli = json.loads(out)
+    assert cli.get("plan", cli)["duration_s"] == direct.duration
+    with pytest.raises(knotspan.InputError, match="coarse_control: must not be negative"):
+        knotspan.plan(robot, scene, start, goal, coarse_control=-1)
