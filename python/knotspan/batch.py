@@ -142,7 +142,8 @@ def plan_one(index: int, p: Problem) -> dict:
         plan = _k.plan(robot, scene, p.start, p.goal, start_qd=p.start_qd, start_qdd=p.start_qdd,
                        goal_qd=p.goal_qd, goal_qdd=p.goal_qdd, method=p.method, solver=p.solver, guess=p.guess,
                        seed=p.seed, time_limit=p.time_limit, restarts=p.restarts,
-                       coarse_control=p.coarse_control, problem=p.problem if p.problem is not None else _k.ProblemOptions())
+                       coarse_control=p.coarse_control,
+                       problem=p.problem if p.problem is not None else _k.ProblemOptions())
     except Exception as e:  # noqa: BLE001 - every failure is recorded, none is lost
         return failure_row(index, p, e)
     st = plan.stats
