@@ -184,9 +184,8 @@ Plan solve_refined(const TrajectoryProblem& problem, const SolverOptions& option
   // then, if that finds no plan, from the guess, as a tunnel is (another path).
   if (!options.plain && !denser && !p.success && p.check.finite && p.check.success_loose &&
       policy.tunnel_sample_factor > 1 && !cancelled() && budget_left()) {
-    Plan missed = p;
-    const std::vector<double> from = p.z;
-    p = solve_denser(problem, remaining, from, "that plan", policy, std::move(p));
+    Plan missed = p;  // kept for the re-solve from the guess; its z is the start of the first re-solve
+    p = solve_denser(problem, remaining, missed.z, "that plan", policy, std::move(p));
     refine();
     if (!p.success && !cancelled() && budget_left()) {
       missed.stats = p.stats;  // all the work done

@@ -337,7 +337,8 @@ TEST(SqpPlanner, APlanThatStillMissesBetweenSparseSamplesAfterTheRoundsIsSolvedA
   ASSERT_TRUE(p.success) << p.failure_reason;
   bool said = false;
   for (const std::string& n : p.notes)
-    said = said || n.find("re-solved with 10 samples per span from that plan: at 5 the plan went through") != std::string::npos;
+    said = said ||
+           n.find("re-solved with 10 samples per span from that plan: at 5 the plan went through") != std::string::npos;
   EXPECT_TRUE(said);
   EXPECT_EQ(p.stats.attempts, 1);
   EXPECT_GE(p.check.min_clearance_m, 0.0);
