@@ -50,6 +50,9 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(mujoco 2.2 REQUIRED)
+# IPOPT (coinor-libipopt-dev ships a pkg-config file only): the sqp's restoration, planner/solve/ipopt_feasibility.hpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 # Debian's mujocoConfig lists the qhull include folder; drop it so a machine without libqhull-dev still configures.
 get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
 list(FILTER _mj_inc EXCLUDE REGEX "libqhull")

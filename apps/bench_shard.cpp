@@ -52,6 +52,7 @@ nlohmann::json bench_configuration(const BenchConfig& c, const LoadedWorld& worl
                             {{"restarts", c.plan.restarts},
                              {"attempt_threads", c.plan.threads},
                              {"coarse_control", c.plan.coarse_control},
+                             {"restoration", restoration_name(c.plan.restoration)},
                              {"time_limit_s", c.plan.time_limit_s},
                              {"max_evaluations", s.max_evaluations},
                              {"solve_time_limit_s", s.time_limit_s},

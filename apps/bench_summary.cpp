@@ -156,6 +156,12 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
           "clearance anywhere is under a third of the solver clearance margin is re-solved once with the margin "
           "raised); the QP share is timed inside it (SLSQP's QP is not separable from NLopt and stays in \"the "
           "rest\")\n";
+  if (runs("sqp") && c.plan.restoration != Restoration::kNone &&
+      restoration_applies(Solver::kSqp, c.guess, c.plan.solver.plain))
+    os << "- restoration (sqp, `--restoration " << restoration_name(c.plan.restoration)
+       << "`): a run whose plan misses a row at its samples is solved again from a point IPOPT reaches from the "
+          "same guess that meets every row (up to 1000 IPOPT iterations on each constraint's worst sample per "
+          "knot span); its time is in the run's compute time\n";
   os << "\n| | ";
   for (const std::string& m : labels) os << m << " | ";
   os << "\n|---|";

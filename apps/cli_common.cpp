@@ -245,6 +245,21 @@ ProblemOptions ProblemArgs::resolve() const {
   return o;
 }
 
+Restoration parse_restoration_flag(const std::string& value, Solver resolved, GuessMode guess, bool plain) {
+  Restoration r = Restoration::kAuto;
+  try {
+    r = parse_restoration(value);
+  } catch (const InputError&) {
+    throw_input_error("", "--restoration", "unknown value '" + value + "' (auto, ipopt or none)");
+  }
+  if (r == Restoration::kIpopt && !restoration_applies(resolved, guess, plain))
+    throw_input_error("", "--restoration",
+                      "ipopt acts only where the sqp solves a single guess (--solver sqp --guess paper, not "
+                      "--plain); here the solver is " + std::string(solver_name(resolved)) + " with --guess " +
+                          (guess == GuessMode::kPaper ? "paper" : "default") + (plain ? " --plain" : ""));
+  return r;
+}
+
 void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3, analytic")
       ->capture_default_str();
@@ -270,6 +285,7 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
                  "SQP solver: slsqp (NLopt), sqp (knotspan's structured SQP) or auto (sqp with --guess default, "
                  "slsqp with --guess paper)")
       ->capture_default_str();
+  app.add_option("--restoration", restoration, kRestorationHelp)->capture_default_str();
 }
 
 PlanOptions SolverArgs::resolve() const {
@@ -279,6 +295,8 @@ PlanOptions SolverArgs::resolve() const {
   if (o.solver.plain && o.guess != GuessMode::kPaper)
     throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
   o.solver.solver = parse_solver(solver);
+  o.restoration = parse_restoration_flag(restoration, resolved_solver(o.solver.solver, o.guess), o.guess,
+                                         o.solver.plain);
   if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
   if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
   if (o.coarse_control < 0) throw_input_error("", "--coarse-control", "must not be negative (0: none)");

@@ -73,11 +73,21 @@ inline constexpr const char* kCoarseControlHelp =
     "default guess, sqp: solve K >= 1.25 x this first with K/2 control points (down to this many), then K "
     "from that plan refitted; 0: every K directly";
 
+inline constexpr const char* kRestorationHelp =
+    "sqp with --guess paper (one guess, no other attempt): a plan whose samples miss a row is solved again "
+    "from a point that IPOPT reaches from the same guess and that meets every row (costs seconds); auto: ipopt "
+    "there and nothing elsewhere, ipopt: the same but only accepted there, none: never";
+
+// --restoration's value for this resolved solver and guess mode: an explicit ipopt where it cannot act is
+// rejected, naming the flag.
+Restoration parse_restoration_flag(const std::string& value, Solver resolved, GuessMode guess, bool plain);
+
 struct SolverArgs {
   PlanOptions options;
   std::string method = "spdup3";
   std::string guess = "default";
   std::string solver = "auto";
+  std::string restoration = "auto";
   void add(CLI::App& app, bool with_guess);
   PlanOptions resolve() const;  // parses method and guess names
 };

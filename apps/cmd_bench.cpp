@@ -213,6 +213,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--time-limit", a->solver.options.time_limit_s,
                   "time limit of the whole plan, restarts included (s)")
       ->capture_default_str();
+  cmd->add_option("--restoration", a->solver.restoration, kRestorationHelp)->capture_default_str();
   cmd->add_flag("--plain", a->solver.options.solver.plain,
                 "with --guess paper: one plain SLSQP call per run, as the paper ran it (no knotspan driver)");
   cmd->add_option(
@@ -270,6 +271,9 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
+    for (const std::string& s : c.solvers)
+      c.plan.restoration = parse_restoration_flag(a->solver.restoration, parse_solver(s), c.guess,
+                                                  c.plan.solver.plain);
     c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first
     c.verify = a->verify;
     if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");

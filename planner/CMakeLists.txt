@@ -8,5 +8,6 @@ set_target_properties(knotspan_planner PROPERTIES EXPORT_NAME planner)
 add_library(knotspan::planner ALIAS knotspan_planner)
 target_link_libraries(knotspan_planner
   PUBLIC Eigen3::Eigen
-  PRIVATE NLopt::nlopt_cxx nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 yaml-cpp fcl assimp::assimp octomap Threads::Threads)
+  PRIVATE NLopt::nlopt_cxx nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 yaml-cpp fcl assimp::assimp octomap Threads::Threads
+  PkgConfig::IPOPT)
 target_include_directories(knotspan_planner PRIVATE $<BUILD_INTERFACE:${urdfdom_INCLUDE_DIRS}>)

@@ -3,7 +3,7 @@
 # Extra package names given as arguments are installed the same way (run-fuzz.sh adds clang).
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libnlopt-cxx-dev liburdfdom-dev libfcl-dev liboctomap-dev libassimp-dev libyaml-cpp-dev
-  nlohmann-json3-dev libtinyxml2-dev libpng-dev libcli11-dev libmujoco-dev libosmesa6-dev libgtest-dev ffmpeg gnuplot-nox python3 python3-yaml
+  nlohmann-json3-dev libtinyxml2-dev libpng-dev libcli11-dev libmujoco-dev coinor-libipopt-dev libosmesa6-dev libgtest-dev ffmpeg gnuplot-nox python3 python3-yaml
   python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib python3-tqdm pybind11-dev
   fonts-dejavu-core "$@")
 missing=()

@@ -56,6 +56,29 @@ const char* solver_name(Solver s) {
   return "?";
 }
 
+Restoration parse_restoration(const std::string& name) {
+  if (name == "auto") return Restoration::kAuto;
+  if (name == "ipopt") return Restoration::kIpopt;
+  if (name == "none") return Restoration::kNone;
+  throw_input_error("", "restoration", "unknown restoration '" + name + "' (auto, ipopt or none)");
+}
+
+const char* restoration_name(Restoration r) {
+  switch (r) {
+    case Restoration::kAuto:
+      return "auto";
+    case Restoration::kIpopt:
+      return "ipopt";
+    case Restoration::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+bool restoration_applies(Solver resolved, GuessMode guess, bool plain) {
+  return resolved == Solver::kSqp && guess == GuessMode::kPaper && !plain;
+}
+
 Solver resolved_solver(Solver s, GuessMode guess) {
   if (s != Solver::kAuto) return s;
   return guess == GuessMode::kPaper ? Solver::kSlsqp : Solver::kSqp;

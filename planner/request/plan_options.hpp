@@ -28,6 +28,16 @@ const char* solver_name(Solver s);
 // The solver kAuto stands for with this guess mode (kSlsqp and kSqp stand for themselves).
 Solver resolved_solver(Solver s, GuessMode guess);
 
+// The sqp's restoration (planner/solve/restoration.hpp) where it solves one guess and ends with a sample
+// that misses a row: kIpopt solves again from a point IPOPT reaches from that guess. kAuto: kIpopt for the
+// sqp with the paper's guess (one guess, no other attempt), none elsewhere; kIpopt is only accepted where
+// kAuto would use it (restoration_applies), so an explicit choice is never silently ignored.
+enum class Restoration { kAuto, kIpopt, kNone };
+Restoration parse_restoration(const std::string& name);  // "auto", "ipopt", "none"; throws InputError
+const char* restoration_name(Restoration r);
+// Whether the restoration can act for this (resolved) solver, guess mode and SolverOptions::plain.
+bool restoration_applies(Solver resolved, GuessMode guess, bool plain);
+
 struct SolverOptions {
   Method method = Method::kSpdup3;
   Solver solver = Solver::kAuto;  // plan()/replan() resolve it by the guess mode (resolved_solver)
@@ -63,6 +73,7 @@ struct PlanOptions {
   // K / 2 of them (down to this many, coarse to fine) and the fine solve starts from that plan refitted
   // (planner/solve/coarse_to_fine.hpp); 0 solves every K directly. SLSQP always solves directly.
   int coarse_control = 16;
+  Restoration restoration = Restoration::kAuto;
 };
 
 }  // namespace knotspan

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <random>
+#include <string>
 #include <thread>
 
 #include "planner/solve/attempt_choice.hpp"
@@ -16,6 +17,8 @@
 #include "planner/solve/plan_stats.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/solve/refinement.hpp"
+#include "planner/solve/restoration.hpp"
+#include "planner/util/errors.hpp"
 
 namespace knotspan {
 
@@ -40,7 +43,14 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
     return s;
   };
   if (options.guess == GuessMode::kPaper) {
-    Plan p = solve_refined(problem, budget(), paper_guess(problem, options.seed));  // one attempt
+    const std::vector<double> guess = paper_guess(problem, options.seed);
+    Plan p = solve_refined(problem, budget(), guess);  // one attempt
+    const bool restore = options.restoration != Restoration::kNone &&
+                         restoration_applies(options.solver.solver, options.guess, options.solver.plain);
+    if (restore && needs_restoration(p) && !(options.solver.cancel && options.solver.cancel->load())) {
+      const SolverOptions left = budget();
+      if (left.time_limit_s > 0.0) p = restored_plan(problem, left, guess, std::move(p));
+    }
     set_wall_time(p.stats, seconds_since(t0));
     return p;
   }
@@ -110,6 +120,13 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanOptions options = given;
   options.solver.solver = resolved_solver(given.solver.solver, given.guess);
+  if (given.restoration == Restoration::kIpopt &&
+      !restoration_applies(options.solver.solver, options.guess, options.solver.plain))
+    throw_input_error("", "restoration",
+                      "ipopt acts only where the sqp solves a single guess (solver sqp with guess paper, not "
+                      "plain); here the solver is " + std::string(solver_name(options.solver.solver)) +
+                          " with the " + (options.guess == GuessMode::kPaper ? "paper" : "default") + " guess" +
+                          (options.solver.plain ? ", plain" : ""));
   Plan p = plan_with(problem, options);
   // `auto` in the default mode is the sqp, and SLSQP where the sqp's attempts all fail (its restarts and
   // re-timing recover some problems the sqp does not: kitchen task 11 with the gripper, where the sqp's

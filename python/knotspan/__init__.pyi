@@ -226,6 +226,7 @@ def plan(
     restarts: int = 8,
     attempt_threads: int = 1,
     coarse_control: int = 16,
+    restoration: str = "auto",
     problem: ProblemOptions = ...,
 ) -> Plan: ...
 def replan(
@@ -247,6 +248,7 @@ def replan(
     restarts: int = 8,
     attempt_threads: int = 1,
     coarse_control: int = 16,
+    restoration: str = "auto",
     problem: ProblemOptions = ...,
 ) -> Plan:
     """Warm start from `previous` (C++ replan()); plan() with the same options when that fails."""

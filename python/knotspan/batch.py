@@ -61,6 +61,7 @@ class Problem:
     time_limit: float = 60.0
     restarts: int = 8
     coarse_control: int = 16  # sqp, default guess: coarse to fine from this many control points (0: none)
+    restoration: str = "auto"  # sqp, paper guess: IPOPT restoration ("auto", "ipopt" or "none")
     # The spline, samples and margins (None: ProblemOptions()); picklable, so it travels to the workers.
     problem: Optional[_k.ProblemOptions] = dataclasses.field(default=None, hash=False)
     task: int = -1
@@ -78,7 +79,7 @@ def problems_from_tasks(tasks_file: str = "", *, scene: str = "", robot: tuple =
                         tasks: Optional[Sequence[int]] = None, runs: int = 1, seed: int = 1,
                         methods: Sequence[str] = ("spdup3",), solvers: Sequence[str] = ("auto",),
                         guess: str = "default", time_limit: float = 60.0, restarts: int = 8,
-                        coarse_control: int = 16,
+                        coarse_control: int = 16, restoration: str = "auto",
                         problem: Optional[_k.ProblemOptions] = None) -> list[Problem]:
     """The problems of `knotspan bench` on a task file, in its row order (solver, method, task, run) and with
     its seeds: run r of task t has seed run_seed(seed, t, r) for every method. `tasks` None: every task;
@@ -99,7 +100,8 @@ def problems_from_tasks(tasks_file: str = "", *, scene: str = "", robot: tuple =
                                        goal_qd=b["qd"], goal_qdd=b["qdd"], scene=s.file, robot=probe.robot,
                                        method=method, solver=solver, guess=guess, seed=run_seed(seed, t, run),
                                        time_limit=time_limit, restarts=restarts,
-                                       coarse_control=coarse_control, problem=problem, task=t, run=run))
+                                       coarse_control=coarse_control, restoration=restoration,
+                                       problem=problem, task=t, run=run))
     return out
 
 
@@ -142,7 +144,7 @@ def plan_one(index: int, p: Problem) -> dict:
         plan = _k.plan(robot, scene, p.start, p.goal, start_qd=p.start_qd, start_qdd=p.start_qdd,
                        goal_qd=p.goal_qd, goal_qdd=p.goal_qdd, method=p.method, solver=p.solver, guess=p.guess,
                        seed=p.seed, time_limit=p.time_limit, restarts=p.restarts,
-                       coarse_control=p.coarse_control,
+                       coarse_control=p.coarse_control, restoration=p.restoration,
                        problem=p.problem if p.problem is not None else _k.ProblemOptions())
     except Exception as e:  # noqa: BLE001 - every failure is recorded, none is lost
         return failure_row(index, p, e)

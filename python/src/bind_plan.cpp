@@ -58,7 +58,7 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Bou
 
 PlanOptions plan_options(const std::string& method, const std::string& solver, const std::string& guess,
                          std::uint64_t seed, double time_limit, int restarts, int attempt_threads,
-                         int coarse_control) {
+                         int coarse_control, const std::string& restoration) {
   PlanOptions o;
   o.solver.method = parse_method(method);
   o.solver.solver = parse_solver(solver);
@@ -73,6 +73,7 @@ PlanOptions plan_options(const std::string& method, const std::string& solver, c
   o.threads = attempt_threads;
   if (coarse_control < 0) throw_input_error("", "coarse_control", "must not be negative (0: none)");
   o.coarse_control = coarse_control;
+  o.restoration = parse_restoration(restoration);  // an explicit "ipopt" where it cannot act: plan() rejects it
   return o;
 }
 
@@ -198,9 +199,9 @@ void bind_plan(py::module_& m) {
          std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
          std::optional<InArray> goal_qdd, const std::string& method, const std::string& solver,
          const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads,
-         int coarse_control, const ProblemOptions& problem) {
-        const PlanOptions options =
-            plan_options(method, solver, guess, seed, time_limit, restarts, attempt_threads, coarse_control);
+         int coarse_control, const std::string& restoration, const ProblemOptions& problem) {
+        const PlanOptions options = plan_options(method, solver, guess, seed, time_limit, restarts,
+                                                 attempt_threads, coarse_control, restoration);
         return std::make_shared<PlanResult>(
             run_plan(robot, scene, PyPlanArrays{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, problem,
                      options, method, nullptr));
@@ -210,11 +211,14 @@ void bind_plan(py::module_& m) {
       py::arg("goal_qdd") = py::none(), py::arg("method") = "spdup3", py::arg("solver") = "auto",
       py::arg("guess") = "default", py::arg("seed") = 1, py::arg("time_limit") = PlanOptions{}.time_limit_s,
       py::arg("restarts") = PlanOptions{}.restarts, py::arg("attempt_threads") = 1,
-      py::arg("coarse_control") = PlanOptions{}.coarse_control, py::arg("problem") = ProblemOptions{},
+      py::arg("coarse_control") = PlanOptions{}.coarse_control, py::arg("restoration") = "auto",
+      py::arg("problem") = ProblemOptions{},
       "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). coarse_control: with the "
       "sqp and the default guess, a problem with at least 1.25 x this many control points is first solved with "
       "half of them (down to this many) and refined from that plan; 0 solves directly (the CLI's "
-      "--coarse-control). The GIL is released while planning.");
+      "--coarse-control). restoration: 'auto', 'ipopt' or 'none' (the CLI's --restoration: with solver='sqp' "
+      "and guess='paper', a plan whose samples miss a row is solved again from a point IPOPT reaches from the "
+      "same guess; 'ipopt' anywhere else is an InputError). The GIL is released while planning.");
 
   m.def(
       "replan",
@@ -222,9 +226,9 @@ void bind_plan(py::module_& m) {
          std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
          std::optional<InArray> goal_qdd, const std::string& method, const std::string& solver,
          const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads,
-         int coarse_control, const ProblemOptions& problem) {
-        const PlanOptions options =
-            plan_options(method, solver, guess, seed, time_limit, restarts, attempt_threads, coarse_control);
+         int coarse_control, const std::string& restoration, const ProblemOptions& problem) {
+        const PlanOptions options = plan_options(method, solver, guess, seed, time_limit, restarts,
+                                                 attempt_threads, coarse_control, restoration);
         return std::make_shared<PlanResult>(
             run_plan(robot, scene, PyPlanArrays{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, problem,
                      options, method, &previous));
@@ -235,7 +239,7 @@ void bind_plan(py::module_& m) {
       py::arg("solver") = "auto", py::arg("guess") = "default", py::arg("seed") = 1,
       py::arg("time_limit") = PlanOptions{}.time_limit_s, py::arg("restarts") = PlanOptions{}.restarts,
       py::arg("attempt_threads") = 1, py::arg("coarse_control") = PlanOptions{}.coarse_control,
-      py::arg("problem") = ProblemOptions{},
+      py::arg("restoration") = "auto", py::arg("problem") = ProblemOptions{},
       "Warm start (C++ replan()): solves from `previous` carried over to the new start and goal; plan() with "
       "these options when that fails. With solver='sqp' a plan made in this process also passes its "
       "quasi-Newton model and active set. The GIL is released while planning.");

@@ -263,3 +263,22 @@ def test_coarse_control_keyword_gives_the_cli_plan(robot, scene, task0, tmp_path
     assert cli.get("plan", cli)["duration_s"] == direct.duration
     with pytest.raises(knotspan.InputError, match="coarse_control: must not be negative"):
         knotspan.plan(robot, scene, start, goal, coarse_control=-1)
+
+
+def test_restoration_keyword_gives_the_cli_plan_and_is_rejected_where_it_cannot_act(robot, scene, tmp_path):
+    # Kitchen task 42 from this paper guess: the sqp alone ends inside the counter; restored, it plans.
+    t42 = knotspan.load_tasks(knotspan.data_path("scenes/kitchen_tasks.yaml"), robot)[42]
+    start, goal = t42["start"]["q"], t42["goal"]["q"]
+    seed = 5667822086771387861
+    alone = knotspan.plan(robot, scene, start, goal, solver="sqp", guess="paper", seed=seed, restoration="none")
+    restored = knotspan.plan(robot, scene, start, goal, solver="sqp", guess="paper", seed=seed)
+    assert not alone.success and restored.success
+    assert any(n.startswith("restoration: the sqp found no plan") for n in restored.notes), restored.notes
+    out = run_cli("plan", "--task", "42", "--solver", "sqp", "--guess", "paper", "--seed", str(seed), "--json",
+                  "--out", str(tmp_path / "cli"))
+    cli = json.loads(out)
+    assert cli.get("plan", cli)["duration_s"] == restored.duration
+    with pytest.raises(knotspan.InputError, match="restoration"):
+        knotspan.plan(robot, scene, start, goal, restoration="ipopt")  # the default guess: never restored
+    with pytest.raises(knotspan.InputError, match="restoration"):
+        knotspan.plan(robot, scene, start, goal, restoration="IPOPT")

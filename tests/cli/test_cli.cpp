@@ -156,6 +156,31 @@ TEST(Cli, NoFeasiblePlanWritesNothingAndSaysWhy) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// --restoration is obeyed where it acts (the sqp with the paper guess; the plan's notes say what it did) and
+// rejected, naming the flag, where it cannot (an explicit ipopt never goes silently unused).
+TEST(Cli, RestorationIsObeyedOrRejected) {
+  const std::string out = temp_dir("cli_restore");
+  for (const std::string& args : {std::string("--restoration ipopt"), std::string("--restoration ipopt --guess paper"),
+                                  std::string("--restoration ipopt --guess paper --solver slsqp"),
+                                  std::string("--restoration ipopt --guess paper --solver sqp --plain"),
+                                  std::string("--restoration bogus --guess paper --solver sqp")}) {
+    Result r = run("plan --task 0 " + args + " --out " + out + "/rejected");
+    EXPECT_EQ(r.code, kBadInput) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("--restoration"), std::string::npos) << args << "\n" << r.out;
+    EXPECT_FALSE(fs::exists(out + "/rejected")) << args;
+  }
+  Result r = run("plan --task 42 --guess paper --solver sqp --seed 5667822086771387861 --restoration ipopt --json --out " +
+                 out + "/restored");
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  bool said = false;
+  for (const auto& n : j["plan"]["notes"]) said = said || n.get<std::string>().find("restoration: ") == 0;
+  EXPECT_TRUE(said) << j["plan"]["notes"].dump();
+  Result none = run("plan --task 42 --guess paper --solver sqp --seed 5667822086771387861 --restoration none --out " +
+                    out + "/none");
+  EXPECT_EQ(none.code, kNoPlan) << none.out;
+}
+
 TEST(Cli, VerifyOfASpedUpTrajectoryFailsAndKeepsTheEvidence) {
   const std::string out = temp_dir("cli_verify") + "/t";
   ASSERT_EQ(run("plan --task 11 --out " + out).code, 0);

@@ -1,0 +1,63 @@
+#include "planner/solve/restoration.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <utility>
+
+#include "planner/solve/elapsed.hpp"
+#include "planner/solve/ipopt_feasibility.hpp"
+#include "planner/solve/plan_stats.hpp"
+#include "planner/solve/refinement.hpp"
+
+namespace knotspan {
+
+namespace {
+
+// IPOPT iterations a restoration may take. On the 20 runs of the paper protocol's seed 1 the sqp finds no
+// plan for (2026-12-18): 300 -> 10 points that meet every row, 1000 -> 15, the slowest found after 7 s;
+// a search that finds none costs ~10 s at 1000.
+constexpr int kRestorationIterations = 1000;
+
+std::string seconds_text(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f s", s);
+  return b;
+}
+
+}  // namespace
+
+bool needs_restoration(const Plan& failed) {
+  return !failed.success && !failed.success_loose && !failed.z.empty();
+}
+
+Plan restored_plan(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& guess,
+                   Plan failed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FeasibilitySearch f = find_feasible_point(problem, options, guess, kRestorationIterations);
+  const std::string head = "restoration: the sqp found no plan from its guess (" + failed.stats.solver_status +
+                           "); IPOPT from that guess ";
+  const std::string work = std::to_string(f.iterations) + " iterations, " + seconds_text(f.seconds);
+  failed.stats.n_eval += f.evaluations;
+  SolverOptions remaining = options;
+  remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
+  if (!f.found || remaining.time_limit_s <= 0.0 || (options.cancel && options.cancel->load())) {
+    failed.notes.push_back(head + (f.found ? "met every row, but no time was left to solve from there ("
+                                           : "reached no point that meets every row (" + f.status + ", ") +
+                           work + ")");
+    return failed;
+  }
+  Plan p = solve_refined(problem, remaining, f.z);
+  add_earlier_work(p.stats, failed.stats);
+  const std::string reached = head + "met every row after " + work + "; the sqp solved from there";
+  if (!p.success) {
+    failed.stats = p.stats;  // all the work done
+    failed.notes.push_back(reached + " and found no plan either (" + p.stats.solver_status + ", worst " +
+                           p.check.worst.name + " " + std::to_string(p.check.worst.value) + ")");
+    return failed;
+  }
+  p.notes.push_back(reached);
+  return p;
+}
+
+}  // namespace knotspan
