@@ -115,7 +115,7 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   else if (c.guess == GuessMode::kPaper)
     os << "- guess: paper protocol (every control point uniform in [-1, 1] rad, absolute as in the paper"
        << ", T uniform in [0.1, 2.1] s, shared by all methods), solved by knotspan's driver, NOT plain "
-          "SLSQP: "
+          "SLSQP: with slsqp "
           "up to 12 SLSQP rounds (restarts that reset its quasi-Newton model), re-timing of stuck iterates, "
           "knotspan's own convergence test, a choice among three candidate points (end, best acceptable, "
           "best "

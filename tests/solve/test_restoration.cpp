@@ -101,10 +101,14 @@ TEST(Restoration, TheSqpSolvesFromTheRestoredPointAndTheNotesSaySo) {
 }
 
 TEST(Restoration, ASearchThatFindsNoPointLeavesTheFailedPlanAndSaysWhy) {
-  // Kitchen task 2 from this guess: IPOPT's 1000 iterations end inside the counter too.
+  // Kitchen task 2 from this guess: IPOPT's 1000 iterations end inside the counter too (in a Release build;
+  // a sanitizer build reaches the 20 s solve time limit first, and says so).
   const Plan p = plan(test::kitchen_problem(2), paper_sqp(9779311590306539827ULL, Restoration::kAuto));
   ASSERT_FALSE(p.success);
-  EXPECT_TRUE(noted(p, "IPOPT from that guess reached no point that meets every row", "1000 iterations"));
+  EXPECT_TRUE(noted(p, "IPOPT from that guess reached no point that meets every row (IPOPT iteration limit, 1000 ",
+                    "iterations") ||
+              noted(p, "IPOPT from that guess reached no point that meets every row (time limit, ", "iterations"))
+      << ::testing::PrintToString(p.notes);
   EXPECT_NE(p.failure_reason.find("counter_body"), std::string::npos) << p.failure_reason;
 }
 
