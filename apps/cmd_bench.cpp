@@ -271,7 +271,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
     c.problem = a->problem.resolve();
     c.plan = a->solver.options;
-    for (const std::string& s : c.solvers)
+    for (const std::string& s : c.solvers)  // an explicit ipopt must act for every solver of the run
       c.plan.restoration = parse_restoration_flag(a->solver.restoration, parse_solver(s), c.guess,
                                                   c.plan.solver.plain);
     c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first

@@ -5,15 +5,16 @@
 // Why IPOPT, and why only here: from the paper protocol's random guesses the sqp's elastic steps can end at
 // a local minimum of the violation (a link deep inside an obstacle in the last knot span, control points on
 // their bounds). An interior-point method moves every row at once along a barrier-smoothed path and keeps
-// the control points off their bounds, and from the same guesses it reaches points that meet every row: on
-// the 20 runs of the paper protocol's seed 1 the sqp finds no plan for, it reached 15 such points that the
-// sqp then solved to plans (measured 2026-12-18). It costs 0.5-10 s a call (IPOPT 3.11's MUMPS solves, not
-// the evaluations), so it is a restoration, never the solver.
+// the control points off their bounds, and from the same guesses it reaches points that meet every row. It
+// costs 0.3-10 s a call (IPOPT 3.11's MUMPS solves, not the evaluations), so it is a restoration, never the
+// solver.
 //
 // What IPOPT is given: the sqp's NLP (min T, the same bounds and rows) with each constraint's rows reduced to
-// their worst sample per knot span (spdup3's reduction: 10x fewer rows, 10x less time per iteration, and as
-// many restored points on those runs). It stops at the first point it evaluates where every sample's row
-// meets its acceptance tolerance: the sqp, not IPOPT, makes that point time-optimal.
+// their worst sample per knot span (spdup3's reduction). Measured on the 20 runs of the paper protocol's seed
+// 1 the sqp finds no plan for (2026-12-18): on every sample's rows, 300 iterations took ~25 s a run and ended at
+// 7 plans; on the reduced rows an iteration is ~10x cheaper, and stopping at the first point that meets every
+// sample's row, with the sqp finishing from there, 1000 iterations gave 15 plans (300: fewer points found). It
+// stops there because the sqp, not IPOPT, makes that point time-optimal (IPOPT spent half its iterations on it).
 #include <string>
 #include <vector>
 
