@@ -6,7 +6,7 @@
 // a local minimum of the violation (a link deep inside an obstacle in the last knot span, control points on
 // their bounds). An interior-point method moves every row at once along a barrier-smoothed path and keeps
 // the control points off their bounds, and from the same guesses it reaches points that meet every row. It
-// costs 0.3-10 s a call (IPOPT 3.11's MUMPS solves, not the evaluations), so it is a restoration, never the
+// costs 0.5-12 s a call (IPOPT 3.11's MUMPS solves, not the evaluations), so it is a restoration, never the
 // solver.
 //
 // What IPOPT is given: the sqp's NLP (min T, the same bounds and rows) with each constraint's rows reduced to
