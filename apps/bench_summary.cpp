@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "planner/solve/coarse_to_fine.hpp"
+#include "planner/solve/restoration.hpp"
 #include "plot.hpp"
 
 namespace knotspan::cli {
@@ -160,8 +161,10 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
       restoration_applies(Solver::kSqp, c.guess, c.plan.solver.plain))
     os << "- restoration (sqp, `--restoration " << restoration_name(c.plan.restoration)
        << "`): a run whose plan misses a row at its samples is solved again from a point IPOPT reaches from the "
-          "same guess that meets every row (up to 1000 IPOPT iterations on each constraint's worst sample per "
-          "knot span); its time is in the run's compute time\n";
+          "same guess that meets every row (up to "
+       << kRestorationIterations
+       << " IPOPT iterations on each constraint's worst sample per knot span); its time is in the run's "
+          "compute time\n";
   os << "\n| | ";
   for (const std::string& m : labels) os << m << " | ";
   os << "\n|---|";

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include "planner/solve/elapsed.hpp"
@@ -166,7 +167,7 @@ class WorstPerSpan : public Ipopt::TNLP {
   int evaluations_ = 0;
 };
 
-const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
+std::string ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
@@ -183,7 +184,7 @@ const char* ipopt_status_name(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::Search_Direction_Becomes_Too_Small:
       return "IPOPT search direction too small";
     default:
-      return "IPOPT error";
+      return "IPOPT error " + std::to_string(static_cast<int>(s));
   }
 }
 

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <utility>
 
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/ipopt_feasibility.hpp"
@@ -13,11 +12,6 @@
 namespace knotspan {
 
 namespace {
-
-// IPOPT iterations a restoration may take. On the 20 runs of the paper protocol's seed 1 the sqp finds no
-// plan for (2026-12-18): 300 -> 10 points that meet every row, 1000 -> 15, the slowest found after 7 s;
-// a search that finds none costs ~10 s at 1000.
-constexpr int kRestorationIterations = 1000;
 
 std::string seconds_text(double s) {
   char b[32];

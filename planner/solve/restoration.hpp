@@ -10,6 +10,11 @@
 
 namespace knotspan {
 
+// IPOPT iterations a restoration may take. On the 20 runs of the paper protocol's seed 1 the sqp finds no
+// plan for (2026-12-18): 300 -> 10 points that meet every row, 1000 -> 15, the slowest found after 7 s;
+// a search that finds none costs ~10 s at 1000.
+inline constexpr int kRestorationIterations = 1000;
+
 // Whether `failed` (the sqp's plan from a single guess) is one restoration is for: its samples miss a row.
 bool needs_restoration(const Plan& failed);
 

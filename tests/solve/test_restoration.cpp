@@ -14,6 +14,7 @@
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/util/errors.hpp"
 #include "support/kitchen.hpp"
+#include "support/plan_notes.hpp"
 
 namespace knotspan {
 namespace {
@@ -32,11 +33,7 @@ PlanOptions paper_sqp(std::uint64_t seed, Restoration r) {
   return o;
 }
 
-bool noted(const Plan& p, const std::string& a, const std::string& b) {
-  for (const std::string& n : p.notes)
-    if (n.find(a) != std::string::npos && n.find(b) != std::string::npos) return true;
-  return false;
-}
+using test::noted;
 
 TEST(Restoration, IpoptFromAStuckGuessReachesAPointThatMeetsEverySamplesRow) {
   const TrajectoryProblem problem = test::kitchen_problem(kTask);

@@ -16,6 +16,7 @@
 #include "planner/request/task_set.hpp"
 #include "planner/world/world.hpp"
 #include "support/kitchen.hpp"
+#include "support/plan_notes.hpp"
 #include "support/test_paths.hpp"
 
 namespace knotspan {
@@ -242,12 +243,7 @@ Plan paper_sqp_plan(int task, std::uint64_t seed) {
   return plan(test::kitchen_problem(task), o);
 }
 
-// Whether one of the plan's notes holds both phrases.
-bool noted(const Plan& p, const std::string& a, const std::string& b) {
-  for (const std::string& n : p.notes)
-    if (n.find(a) != std::string::npos && n.find(b) != std::string::npos) return true;
-  return false;
-}
+using test::noted;
 
 // From these random guesses both solvers first converge to plans that are feasible at every sample, with the
 // wrist through the 5 cm cupboard bottom between two of them (-79 / -82 mm): kitchen task 49 with the sqp,
