@@ -31,3 +31,7 @@ if(TARGET knotspan_sim)
   knotspan_test_folder(sim knotspan_sim)
 endif()
 knotspan_test_folder(cli nlohmann_json::nlohmann_json)
+# The bad-input suite: one file per class of defect, each test named for the class it stands for.
+if(TARGET knotspan_sim)
+  knotspan_test_folder(bad_input knotspan_sim nlohmann_json::nlohmann_json)
+endif()
