@@ -1,19 +1,68 @@
 #include "bench_csv.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/schema.hpp"
 
 namespace knotspan::cli {
 
+namespace {
+
+// runs.csv's columns, in the order knotspan writes them. Files of older versions lack the last ones (solver,
+// qp_s: before the solver choice, those runs are SLSQP's; timing_margin).
+const std::vector<std::string>& runs_columns() {
+  static const std::vector<std::string> c = {"method",        "task",
+                                             "run",           "seed",
+                                             "success",       "success_loose",
+                                             "compute_s",     "gradient_s",
+                                             "constraint_s",  "solver_s",
+                                             "n_eval",        "duration_s",
+                                             "max_violation", "min_clearance_m",
+                                             "solver",        "qp_s",
+                                             "timing_margin"};
+  return c;
+}
+constexpr std::size_t kRequiredRunsColumns = 14;  // method ... min_clearance_m
+
+std::vector<std::string> split(const std::string& line) {
+  std::stringstream ss(line);
+  std::vector<std::string> c;
+  for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+  return c;
+}
+
+// The header is the file's schema: each column is read by its name, so every name must be one of runs.csv's,
+// once, and the first 14 must all be there; a renamed or repeated column is refused, never read into the
+// wrong field. Returns, per known column, where it is in the file (-1: absent).
+std::vector<int> runs_header(const std::string& path, const std::string& line) {
+  const std::vector<std::string>& known = runs_columns();
+  std::vector<int> at(known.size(), -1);
+  const std::vector<std::string> header = split(line);
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const auto it = std::find(known.begin(), known.end(), header[c]);
+    if (it == known.end())
+      throw_input_error(path, "header", schema::unknown_key_message(header[c], known, "column"));
+    int& slot = at[it - known.begin()];
+    if (slot >= 0) throw_input_error(path, "header", "column '" + header[c] + "' appears twice");
+    slot = static_cast<int>(c);
+  }
+  for (std::size_t k = 0; k < kRequiredRunsColumns; ++k)
+    if (at[k] < 0) throw_input_error(path, "header", "no column '" + known[k] + "'");
+  return at;
+}
+
+}  // namespace
+
 void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
   std::ostringstream os;
-  os << "method,task,run,seed,success,success_loose,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
-        "duration_s,"
-        "max_violation,min_clearance_m,solver,qp_s,timing_margin\n";
+  for (std::size_t i = 0; i < runs_columns().size(); ++i) os << (i ? "," : "") << runs_columns()[i];
+  os << "\n";
   os.precision(9);
   for (const BenchRow& r : rows)
     os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
@@ -28,35 +77,39 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
   if (!in) throw_input_error(path, "", "cannot open for reading");
   std::vector<BenchRow> rows;
   std::string line;
-  std::getline(in, line);  // header
+  if (!std::getline(in, line)) throw_input_error(path, "header", "empty file (no header line)");
+  const std::vector<int> at = runs_header(path, line);
+  const std::size_t columns = split(line).size();
   for (int n = 2; std::getline(in, line); ++n) {
-    std::stringstream ss(line);
-    std::vector<std::string> c;
-    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
-    // 14 columns before the solver choice existed (those runs are SLSQP), 16 before timing_margin, 17 since.
-    if (c.size() != 14 && c.size() != 16 && c.size() != 17)
-      throw_input_error(path, "line " + std::to_string(n), "expected 14, 16 or 17 columns");
+    const std::vector<std::string> c = split(line);
+    if (c.size() != columns)
+      throw_input_error(path, "line " + std::to_string(n),
+                        "expected " + std::to_string(columns) + " columns like the header, got " +
+                            std::to_string(c.size()));
+    auto column = [&](const char* name) {
+      return at[std::find(runs_columns().begin(), runs_columns().end(), name) - runs_columns().begin()];
+    };
+    auto cell = [&](const char* name) -> const std::string& { return c[column(name)]; };
     try {
       BenchRow r;
-      r.method = c[0];
-      r.task = std::stoi(c[1]);
-      r.run = std::stoi(c[2]);
-      r.seed = std::stoull(c[3]);
-      r.success = c[4] == "1";
-      r.success_loose = c[5] == "1";
-      r.compute_s = std::stod(c[6]);
-      r.gradient_s = std::stod(c[7]);
-      r.constraint_s = std::stod(c[8]);
-      r.solver_s = std::stod(c[9]);
-      r.n_eval = std::stol(c[10]);
-      r.duration_s = std::stod(c[11]);
-      r.max_violation = std::stod(c[12]);
-      r.min_clearance_m = std::stod(c[13]);
-      if (c.size() >= 16) {
-        r.solver = c[14];
-        r.qp_s = std::stod(c[15]);
-      }
-      r.timing_margin = c.size() >= 17 ? std::stod(c[16]) : std::numeric_limits<double>::quiet_NaN();
+      r.method = cell("method");
+      r.task = std::stoi(cell("task"));
+      r.run = std::stoi(cell("run"));
+      r.seed = std::stoull(cell("seed"));
+      r.success = cell("success") == "1";
+      r.success_loose = cell("success_loose") == "1";
+      r.compute_s = std::stod(cell("compute_s"));
+      r.gradient_s = std::stod(cell("gradient_s"));
+      r.constraint_s = std::stod(cell("constraint_s"));
+      r.solver_s = std::stod(cell("solver_s"));
+      r.n_eval = std::stol(cell("n_eval"));
+      r.duration_s = std::stod(cell("duration_s"));
+      r.max_violation = std::stod(cell("max_violation"));
+      r.min_clearance_m = std::stod(cell("min_clearance_m"));
+      if (column("solver") >= 0) r.solver = cell("solver");
+      if (column("qp_s") >= 0) r.qp_s = std::stod(cell("qp_s"));
+      r.timing_margin = column("timing_margin") >= 0 ? std::stod(cell("timing_margin"))
+                                                     : std::numeric_limits<double>::quiet_NaN();
       rows.push_back(r);
     } catch (const std::exception&) {
       throw_input_error(path, "line " + std::to_string(n), "malformed number");

@@ -8,8 +8,10 @@
 
 #include "bench_csv.hpp"
 #include "bench_outputs.hpp"
+#include "planner/formats/file_formats.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/json_reader.hpp"
 
 namespace knotspan::cli {
 
@@ -78,14 +80,10 @@ void write_bench_configuration(const std::string& out_dir, const nlohmann::json&
 
 namespace {
 
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, "", "cannot open for reading (not a bench output folder?)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw_input_error(path, "", std::string("malformed JSON: ") + e.what());
-  }
+nlohmann::json read_configuration(const std::string& path) {
+  if (!std::ifstream(path))
+    throw_input_error(path, "", "cannot open for reading (not a bench output folder?)");
+  return read_json_checked(path, *formats::bench_configuration(), "bench configuration");
 }
 
 // Attaches a shard's verified.csv (one line per executed run, in runs.csv's order) to its rows.
@@ -120,7 +118,7 @@ std::vector<BenchRow> merge_shards(const std::vector<std::string>& dirs, const n
   std::vector<BenchRow> rows;
   for (const std::string& dir : dirs) {
     const std::string path = dir + "/" + bench_files::kConfiguration;
-    const nlohmann::json j = read_json_file(path);
+    const nlohmann::json j = read_configuration(path);
     for (const auto& [key, value] : configuration.items())
       if (!j.contains(key) || j[key].dump() != value.dump())
         throw_input_error(path, key,

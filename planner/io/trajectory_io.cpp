@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planner/formats/file_formats.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/json_reader.hpp"
 
 namespace knotspan {
 
@@ -46,7 +48,7 @@ json file_json(const RecordedFile& f) {
 void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, const Plan* plan) {
   const SplineTrajectory& t = r.trajectory;
   json j;
-  j["format"] = "knotspan-trajectory-1";
+  j["format"] = formats::kTrajectoryFormat;
   j["degree"] = t.basis.degree();
   j["num_control_points"] = t.basis.num_control();
   j["knots"] = t.basis.knots();
@@ -68,11 +70,10 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
   j["scene"] = file_json(r.models.scene);
   j["task"] = r.task_name;
   if (plan) {
-    j["solver"] = {{"name", plan->stats.solver},
-                   {"status", plan->stats.solver_status},      {"n_eval", plan->stats.n_eval},
-                   {"attempts", plan->stats.attempts},         {"compute_s", plan->stats.compute_s},
-                   {"constraint_s", plan->stats.constraint_s}, {"gradient_s", plan->stats.gradient_s},
-                   {"solver_s", plan->stats.solver_s}};
+    j["solver"] = {{"name", plan->stats.solver},           {"status", plan->stats.solver_status},
+                   {"n_eval", plan->stats.n_eval},         {"attempts", plan->stats.attempts},
+                   {"compute_s", plan->stats.compute_s},   {"constraint_s", plan->stats.constraint_s},
+                   {"gradient_s", plan->stats.gradient_s}, {"solver_s", plan->stats.solver_s}};
     json margins = json::object();
     for (const auto& [k, v] : plan->check.family_worst) margins[k] = v;
     j["worst_margins"] = margins;
@@ -176,14 +177,11 @@ JointVector joint_vector(const std::string& file, const std::string& name, const
 }  // namespace
 
 TrajectoryRecord read_trajectory_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, "", "cannot open trajectory for reading");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {
-    throw_input_error(path, "", std::string("malformed JSON: ") + e.what());
-  }
+  const json j = read_json_checked(path, *formats::trajectory(), "trajectory");
+  if (j.contains("format") && j["format"] != formats::kTrajectoryFormat)
+    throw_input_error(
+        path, "format",
+        "unknown format " + j["format"].dump() + " (this knotspan reads " + formats::kTrajectoryFormat + ")");
   TrajectoryRecord r;
   const json& deg = field(path, j, "degree");
   const json& kc = field(path, j, "num_control_points");

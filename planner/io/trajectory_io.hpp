@@ -27,7 +27,8 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& reco
 void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj,
                           const std::vector<std::string>& joints, double rate_hz = 1000.0);
 
-// Throws InputError naming the file and field for any malformed content.
+// Throws InputError naming the file and field for any malformed content: an unknown, duplicate or missing key
+// (formats::trajectory()) or an unknown `format`.
 TrajectoryRecord read_trajectory_json(const std::string& path);
 
 // Writes `text` to `path` through a temporary file in the same folder.

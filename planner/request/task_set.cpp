@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
+#include "planner/formats/file_formats.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -31,7 +33,7 @@ BoundaryState read_state(const YamlField& f, const std::vector<int>& order, int 
 }  // namespace
 
 TaskSet TaskSet::load(const std::string& file, const RobotModel& robot) {
-  YamlField root = YamlField::load_file(file);
+  YamlField root = YamlField::load_file(file, formats::task_file());
   TaskSet set;
   set.file = file;
   const int dof = robot.dof();
@@ -39,27 +41,36 @@ TaskSet TaskSet::load(const std::string& file, const RobotModel& robot) {
   if (root.has("robot") && root["robot"].as_string() != robot.name)
     root["robot"].fail("the tasks are for robot '" + root["robot"].as_string() + "', not '" + robot.name +
                        "'");
+  // Every value below is placed by this list, so it must name each of the robot's joints exactly once: a
+  // repeated name would leave another joint at 0 and plan a motion nobody wrote.
   YamlField jf = root["joints"];
   std::vector<int> order;
+  std::vector<bool> named(dof, false);
   for (std::size_t i = 0; i < jf.size(); ++i) {
     std::string n = jf.at(i).as_string();
     int idx = robot.joint_index(n);
     if (idx < 0) jf.at(i).fail("joint '" + n + "' is not a joint of robot '" + robot.name + "'");
+    if (named[idx]) jf.at(i).fail("joint '" + n + "' is listed twice");
+    named[idx] = true;
     set.joints.push_back(n);
     order.push_back(idx);
   }
-  if (static_cast<int>(order.size()) != dof)
-    jf.fail("lists " + std::to_string(order.size()) + " joints, the robot has " + std::to_string(dof));
+  for (int j = 0; j < dof; ++j)
+    if (!named[j])
+      jf.fail("does not list joint '" + robot.bodies[j].joint_name + "' of robot '" + robot.name + "'");
   std::map<std::string, BoundaryState> states;
   if (root.has("states")) {
     YamlField sf = root["states"];
     for (const std::string& k : sf.keys()) states[k] = read_state(sf[k], order, dof);
   }
   YamlField tf = root["tasks"];
+  std::set<std::string> names;
   for (std::size_t i = 0; i < tf.size(); ++i) {
     YamlField t = tf.at(i);
     Task task;
     task.name = t.has("name") ? t["name"].as_string() : "task" + std::to_string(i);
+    if (!names.insert(task.name).second)
+      (t.has("name") ? t["name"] : t).fail("duplicate task name '" + task.name + "'");
     for (const char* end : {"start", "goal"}) {
       YamlField e = t[end];
       BoundaryState s;

@@ -2,6 +2,7 @@
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "planner/formats/file_formats.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
@@ -50,6 +52,23 @@ void read_srdf(const std::string& file, RobotModel& model) {
                       std::string("malformed XML: ") + doc.ErrorStr());
   const tinyxml2::XMLElement* robot = doc.FirstChildElement("robot");
   if (!robot) throw_input_error(file, "", "no <robot> element");
+  // A misspelt element or attribute (<disable_colisions>, lnk2=) would drop a pair without a word: every
+  // element must be one SRDF defines, and the attributes of what knotspan reads must be the declared ones.
+  std::vector<std::string> element_names;
+  for (const formats::XmlElement& x : formats::srdf_elements()) element_names.push_back(x.name);
+  for (const auto* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string where =
+        std::string("<") + e->Name() + "> (line " + std::to_string(e->GetLineNum()) + ")";
+    const auto known = std::find_if(formats::srdf_elements().begin(), formats::srdf_elements().end(),
+                                    [&](const formats::XmlElement& x) { return x.name == e->Name(); });
+    if (known == formats::srdf_elements().end())
+      throw_input_error(file, where, schema::unknown_key_message(e->Name(), element_names, "element"));
+    if (known->attributes.empty()) continue;
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next())
+      if (std::find(known->attributes.begin(), known->attributes.end(), a->Name()) == known->attributes.end())
+        throw_input_error(file, where,
+                          schema::unknown_key_message(a->Name(), known->attributes, "attribute"));
+  }
   int index = 0;
   for (const auto* e = robot->FirstChildElement("disable_collisions"); e;
        e = e->NextSiblingElement("disable_collisions")) {
@@ -102,7 +121,8 @@ void read_shapes(const YamlField& side, RobotModel& model) {
     const LinkFrame& lf = model.links[s.link];
     s.kind = RobotShapeKind::kBox;
     s.box_center = lf.in_body * f["center"].as_vec3();
-    const Eigen::Matrix3d r = f.has("rpy") ? rotation_from_rpy(f["rpy"].as_vec3()) : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d r =
+        f.has("rpy") ? rotation_from_rpy(f["rpy"].as_vec3()) : Eigen::Matrix3d::Identity();
     s.box_rotation = lf.in_body.linear() * r;
     s.half_extents = f["half_extents"].as_vec3();
     if (!(s.half_extents.minCoeff() > 0.0)) f["half_extents"].fail("every half extent must be positive");
@@ -224,7 +244,7 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   model.name = urdf->getName();
 
   model.files.side = given.side.empty() ? default_side_path(urdf_file) : given.side;
-  YamlField side = YamlField::load_file(model.files.side);
+  YamlField side = YamlField::load_file(model.files.side, formats::side_file());
   model.files.srdf = !given.srdf.empty() ? given.srdf
                      : side.has("srdf")  ? resolve(model.files.side, side["srdf"].as_string())
                                          : "";

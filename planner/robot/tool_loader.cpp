@@ -5,6 +5,7 @@
 #include <cmath>
 #include <set>
 
+#include "planner/formats/file_formats.hpp"
 #include "planner/robot/tool.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -12,19 +13,7 @@ namespace knotspan {
 
 namespace {
 
-// A misspelt key would otherwise drop a mass or a shape without a word.
-void only_keys(const YamlField& f, std::initializer_list<const char*> allowed) {
-  for (const std::string& k : f.keys()) {
-    if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) != allowed.end())
-      continue;
-    std::string list;
-    for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-    f[k].fail("unknown field '" + k + "' (expected " + list + ")");
-  }
-}
-
 void read_inertia(const YamlField& f, Tool& tool) {
-  only_keys(f, {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"});
   auto get = [&](const char* k, bool required) { return required || f.has(k) ? f[k].as_number() : 0.0; };
   const double ixx = get("ixx", true), iyy = get("iyy", true), izz = get("izz", true);
   const double ixy = get("ixy", false), ixz = get("ixz", false), iyz = get("iyz", false);
@@ -49,7 +38,6 @@ void read_shapes(const YamlField& root, Tool& tool) {
   };
   // A box: centre, optional rpy (URDF's convention) and half extents along its own axes, in the tool frame.
   auto add_box = [&](const YamlField& f) {
-    only_keys(f, {"name", "center", "rpy", "half_extents"});
     ToolShape s;
     name(f, s);
     s.kind = RobotShapeKind::kBox;
@@ -61,8 +49,6 @@ void read_shapes(const YamlField& root, Tool& tool) {
     tool.shapes.push_back(s);
   };
   auto add = [&](const YamlField& f, bool sphere) {
-    only_keys(f, sphere ? std::initializer_list<const char*>{"name", "center", "radius"}
-                        : std::initializer_list<const char*>{"name", "p1", "p2", "radius"});
     ToolShape s;
     name(f, s);
     if (sphere) {
@@ -98,11 +84,7 @@ Eigen::Matrix3d rotation_from_rpy(const Eigen::Vector3d& rpy) {
 }
 
 Tool Tool::load(const std::string& file) {
-  const YamlField root = YamlField::load_file(file);
-  if (!root.is_map()) root.fail("expected a mapping (name, pose, tcp, shapes ...)");
-  only_keys(root,
-            {"name", "link", "pose", "tcp", "mass", "center_of_mass", "inertia", "capsules", "spheres",
-             "boxes"});
+  const YamlField root = YamlField::load_file(file, formats::tool());
   Tool tool;
   tool.file = file;
   tool.name = root["name"].as_string();
@@ -114,7 +96,6 @@ Tool Tool::load(const std::string& file) {
   }
   if (root.has("pose")) {
     const YamlField pose = root["pose"];
-    only_keys(pose, {"xyz", "rpy"});
     if (pose.has("xyz")) tool.pose.translation() = pose["xyz"].as_vec3();
     if (pose.has("rpy")) tool.pose.linear() = rotation_from_rpy(pose["rpy"].as_vec3());
   }

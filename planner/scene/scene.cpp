@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "planner/formats/file_formats.hpp"
 #include "planner/scene/mesh_loader.hpp"
 #include "planner/scene/occupancy_loader.hpp"
 #include "planner/util/errors.hpp"
@@ -81,16 +82,12 @@ std::string resolve_path(const YamlField& f, const std::string& scene_file) {
 }  // namespace
 
 Scene Scene::load(const std::string& file) {
-  YamlField root = YamlField::load_file(file);
+  YamlField root = YamlField::load_file(file, formats::scene());
   Scene scene;
   scene.file = file;
   scene.name = root.has("name") ? root["name"].as_string() : std::filesystem::path(file).stem().string();
   if (root.has("robot")) {
     YamlField robot = root["robot"];
-    // A misspelt key (say `tools:`) would otherwise plan without the file it names, without a word.
-    for (const std::string& k : robot.keys())
-      if (k != "urdf" && k != "side" && k != "srdf" && k != "tool" && k != "base")
-        robot[k].fail("unknown field '" + k + "' (expected urdf, side, srdf, tool, base)");
     auto resolve = [&](const char* key) -> std::string {
       if (!robot.has(key)) return "";
       std::filesystem::path p(robot[key].as_string());
@@ -176,7 +173,8 @@ Scene Scene::load(const std::string& file) {
       o.voxels = load_occupancy(o.occupancy_file, voxel_size, rotation, position, f["file"].file(),
                                 f["file"].path(), f.path() + ".voxel_size");
     } else {
-      f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule, cylinder, mesh or occupancy)");
+      f["type"].fail("unknown obstacle type '" + type +
+                     "' (box, sphere, capsule, cylinder, mesh or occupancy)");
     }
     update_bound(o);
     scene.obstacles.push_back(o);

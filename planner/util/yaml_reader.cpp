@@ -8,21 +8,81 @@
 #include <sstream>
 
 #include "planner/util/errors.hpp"
+#include "planner/util/schema_check.hpp"
 
 namespace knotspan {
 
-YamlField YamlField::load_file(const std::string& file) {
+namespace {
+
+struct YamlTree {
+  using Value = YAML::Node;
+  static schema::ValueKind kind(const Value& v) {
+    if (v.IsMap()) return schema::ValueKind::kMap;
+    if (v.IsSequence()) return schema::ValueKind::kList;
+    if (v.IsScalar()) return schema::ValueKind::kScalar;
+    return schema::ValueKind::kNull;
+  }
+  static std::string scalar(const Value& v) { return v.Scalar(); }
+  static std::size_t size(const Value& v) { return v.size(); }
+  static Value element(const Value& v, std::size_t i) { return v[i]; }
+  template <class F>
+  static void each_member(const Value& v, F f) {
+    for (auto it = v.begin(); it != v.end(); ++it) f(it->first.Scalar(), it->second);
+  }
+};
+
+// A complex key (`? [a, b]`) or a null one would make yaml-cpp throw its own exception type, and no schema
+// has such keys: refused wherever they are.
+void check_plain_keys(const YAML::Node& n, const std::string& path, const std::string& file) {
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      check_plain_keys(n[i], path + "[" + std::to_string(i) + "]", file);
+  } else if (n.IsMap()) {
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw_input_error(file, path.empty() ? "(top level)" : path,
+                          "expected plain keys, got a list, mapping or null as a key");
+      check_plain_keys(it->second, schema::member_path(path, it->first.Scalar()), file);
+    }
+  }
+}
+
+}  // namespace
+
+void check_yaml_schema(const YAML::Node& root, const schema::Node& schema, const std::string& file) {
+  check_plain_keys(root, "", file);
+  schema::check_against<YamlTree>(root, schema, "", [&](const std::string& path, const std::string& what) {
+    throw_input_error(file, path.empty() ? "(top level)" : path, what);
+  });
+}
+
+YamlField YamlField::load_file(const std::string& file, const schema::NodePtr& schema) {
   std::ifstream in(file);
   if (!in) throw_input_error(file, "", "cannot open file for reading");
   std::stringstream text;
   text << in.rdbuf();
+  YAML::Node root;
   try {
-    YAML::Node root = YAML::Load(text.str());
-    if (!root.IsMap()) throw_input_error(file, "", "expected a YAML mapping at the top level");
-    return YamlField(root, file, "");
+    root = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
     throw_input_error(file, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
   }
+  if (!root.IsMap()) throw_input_error(file, "", "expected a YAML mapping at the top level");
+  check_yaml_schema(root, *schema, file);
+  return YamlField(root, file, "", schema.get());
+}
+
+const schema::Node* YamlField::member_schema(const std::string& key) const {
+  if (!schema_) return nullptr;
+  const schema::Node* resolved = schema::resolve(*schema_, YamlTree::kind(node_));
+  std::string tag;
+  if (resolved && resolved->kind == schema::Kind::kTagged && node_[resolved->tag].IsScalar())
+    tag = node_[resolved->tag].Scalar();
+  const schema::Node* c = resolved ? schema::child(*resolved, key, tag) : nullptr;
+  if (!c)
+    throw std::logic_error(file_ + ": the reader asks for '" + schema::member_path(path_, key) +
+                           "', which the format's schema does not declare");
+  return c;
 }
 
 void YamlField::fail(const std::string& what) const {
@@ -30,21 +90,26 @@ void YamlField::fail(const std::string& what) const {
 }
 
 bool YamlField::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+  if (!node_.IsMap()) return false;
+  member_schema(key);
+  return node_[key].IsDefined() && !node_[key].IsNull();
 }
 
 YamlField YamlField::operator[](const std::string& key) const {
   if (!node_.IsMap()) fail("expected a mapping");
-  std::string child = path_.empty() ? key : path_ + "." + key;
+  const schema::Node* s = member_schema(key);
+  std::string child = schema::member_path(path_, key);
   YAML::Node n = node_[key];
   if (!n.IsDefined() || n.IsNull()) throw_input_error(file_, child, "missing required field");
-  return YamlField(n, file_, child);
+  return YamlField(n, file_, child, s);
 }
 
 YamlField YamlField::at(std::size_t index) const {
   if (!node_.IsSequence()) fail("expected a list");
   if (index >= node_.size()) fail("index " + std::to_string(index) + " out of range");
-  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]");
+  const schema::Node* list = schema_ ? schema::resolve(*schema_, schema::ValueKind::kList) : nullptr;
+  return YamlField(node_[index], file_, path_ + "[" + std::to_string(index) + "]",
+                   list ? list->element.get() : nullptr);
 }
 
 std::size_t YamlField::size() const {

@@ -1,5 +1,6 @@
 #pragma once
-// Checked reading of YAML documents: every failure names the file and the dotted field path.
+// Checked reading of YAML documents against their declared schema (planner/util/schema.hpp): every failure
+// names the file and the dotted field path.
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -7,16 +8,23 @@
 #include <string>
 #include <vector>
 
+#include "planner/util/schema.hpp"
+
 namespace knotspan {
 
-// A YAML node plus where it came from, so that errors can say "scene.yaml: obstacles[3].radius: ...".
+// A YAML node plus where it came from, so that errors can say "scene.yaml: obstacles[3].radius: ...", and the
+// schema node that describes it: asking for a key the schema does not declare is a std::logic_error (the
+// reader and its format's declaration disagree), so a file's schema is always the whole of what its reader
+// reads.
 class YamlField {
  public:
-  YamlField(YAML::Node node, std::string file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  YamlField(YAML::Node node, std::string file, std::string path, const schema::Node* schema = nullptr)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), schema_(schema) {}
 
-  // Loads a whole file; a missing, unreadable or syntactically broken file is an InputError.
-  static YamlField load_file(const std::string& file);
+  // Loads a whole file and holds it against `schema` (unknown, duplicate and missing keys, values of the
+  // wrong kind); a missing, unreadable, syntactically broken or non-conforming file is an InputError. The
+  // schema must outlive the returned field and its children.
+  static YamlField load_file(const std::string& file, const schema::NodePtr& schema);
 
   bool has(const std::string& key) const;
   YamlField operator[](const std::string& key) const;  // required member
@@ -41,10 +49,17 @@ class YamlField {
   const YAML::Node& node() const { return node_; }
 
  private:
+  // The schema node of member `key` (nullptr without a schema); throws std::logic_error when undeclared.
+  const schema::Node* member_schema(const std::string& key) const;
+
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  const schema::Node* schema_;
 };
+
+// Holds a parsed document against a schema; throws InputError naming `file` and the path.
+void check_yaml_schema(const YAML::Node& root, const schema::Node& schema, const std::string& file);
 
 // Rotation matrix from a nearly orthonormal 3x3 (rows given to ~5 digits): the nearest rotation, or an error
 // if it is a reflection or further than `tolerance` (Frobenius) from any rotation.

@@ -142,7 +142,7 @@ TEST(Tools, ABadToolOfTheSceneNamesTheSceneFileAndField) {
   edit_file(scene, "  tool: tools/g.yaml\n", "  tools: tools/g.yaml\n");
   CliResult misspelt = run_knotspan("info --scene " + scene);
   EXPECT_EQ(misspelt.code, kBadInput) << misspelt.out;
-  EXPECT_TRUE(contains(misspelt.out, scene + ": robot.tools: unknown field 'tools'")) << misspelt.out;
+  EXPECT_TRUE(contains(misspelt.out, scene + ": robot.tools: unknown key 'tools' (did you mean 'tool'?)")) << misspelt.out;
   fs::remove_all(dir);
 }
 

@@ -326,11 +326,11 @@ TEST_F(BrokenTool, BoxWithoutHalfExtents) {
 TEST_F(BrokenTool, BoxWithARadius) {
   replace("spheres:",
           "boxes:\n  - {name: b, center: [0, 0, 0.1], half_extents: [0.01, 0.01, 0.01], radius: 0.01}\nspheres:");
-  expect_error("boxes[0]", "unknown field 'radius'");
+  expect_error("boxes[0].radius", "unknown key 'radius'");
 }
 TEST_F(BrokenTool, MisspeltField) {
   replace("mass: 0.9", "mas: 0.9");
-  expect_error("mas", "unknown field 'mas'");
+  expect_error("mas", "unknown key 'mas' (did you mean 'mass'?)");
 }
 TEST_F(BrokenTool, TooManyShapesWithTheRobots) {
   std::string many = "spheres:\n";

@@ -128,7 +128,7 @@ TEST_F(BrokenFile, SceneToolResolvesBesideTheSceneWithOrWithoutARobot) {
 }
 TEST_F(BrokenFile, SceneRobotBlockRefusesUnknownFields) {
   auto f = write("s.yaml", "robot:\n  tools: g.yaml\nobstacles:\n" + box);
-  expect_error([&] { Scene::load(f); }, "robot.tools", "unknown field 'tools'");
+  expect_error([&] { Scene::load(f); }, "robot.tools", "unknown key 'tools' (did you mean 'tool'?)");
 }
 TEST_F(BrokenFile, MissingScene) {
   expect_error([] { Scene::load("/nonexistent/scene.yaml"); }, "/nonexistent/scene.yaml", "cannot open");

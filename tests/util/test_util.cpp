@@ -35,8 +35,12 @@ TEST(InputMessage, NamesFileFieldAndWhatLeavingOutEmptyParts) {
 }
 
 TEST(YamlField, ErrorsNameTheFileAndTheDottedPath) {
+  using namespace schema;
+  const NodePtr format =
+      map({required("obstacles", list(map({required("name", text()), optional("radius", number()),
+                                           optional("size", vec3()), optional("centre", vec3())})))});
   const std::string f = write("s.yaml", "obstacles:\n  - name: a\n    radius: -1\n    size: [1, 2]\n");
-  const YamlField root = YamlField::load_file(f);
+  const YamlField root = YamlField::load_file(f, format);
   const YamlField o = root["obstacles"].at(0);
   EXPECT_EQ(o["name"].as_string(), "a");
   EXPECT_DOUBLE_EQ(o["radius"].as_number(), -1.0);
@@ -50,16 +54,20 @@ TEST(YamlField, ErrorsNameTheFileAndTheDottedPath) {
 }
 
 TEST(YamlField, AMissingOrBrokenFileIsAnInputErrorNamingIt) {
+  const schema::NodePtr format = schema::map({schema::optional("a", schema::list(schema::number()))});
   const std::string absent = test::temp_dir("util") + "/absent.yaml";
-  EXPECT_NE(message_of([&] { YamlField::load_file(absent); }).find(absent), std::string::npos);
+  EXPECT_NE(message_of([&] { YamlField::load_file(absent, format); }).find(absent), std::string::npos);
   const std::string broken = write("broken.yaml", "a: [1, 2\nb: }\n");
-  EXPECT_NE(message_of([&] { YamlField::load_file(broken); }).find(broken), std::string::npos);
+  EXPECT_NE(message_of([&] { YamlField::load_file(broken, format); }).find(broken), std::string::npos);
 }
 
 TEST(YamlField, NonFiniteNumbersAndImproperRotationsAreRefused) {
   const std::string f =
-      write("n.yaml", "x: .nan\nr: [1, 0, 0, 0, 1, 0, 0, 0, -1]\nq: {quaternion: [1, 0, 0, 0]}\n");
-  const YamlField root = YamlField::load_file(f);
+      write("n.yaml", "x: .nan\nr: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]\nq: {quaternion: [1, 0, 0, 0]}\n");
+  const schema::NodePtr format =
+      schema::map({schema::required("x", schema::number()), schema::required("r", schema::rotation()),
+                   schema::required("q", schema::rotation())});
+  const YamlField root = YamlField::load_file(f, format);
   EXPECT_THROW((void)root["x"].as_number(), InputError);
   EXPECT_THROW((void)root["r"].as_rotation(), InputError);  // a reflection
   EXPECT_TRUE(root["q"].as_rotation().isIdentity(1e-15));

@@ -1,0 +1,238 @@
+#include "planner/formats/file_formats.hpp"
+
+namespace knotspan::formats {
+
+using namespace schema;
+
+const NodePtr& scene() {
+  static const NodePtr path = scalar("path (relative to the scene file)");
+  static const NodePtr robot = map({
+      optional("urdf", path, "the robot this scene is for"),
+      optional("side", path, "its side file (default <urdf stem>.collision.yaml); needs urdf"),
+      optional("srdf", path, "its SRDF (default: named by the side file); needs urdf"),
+      optional("tool", path, "the tool the robot carries here (fits any arm)"),
+      optional("base",
+               map({required("position", vec3("[x, y, z] (m)")),
+                    optional("rotation", rotation(), "maps base vectors to the world; default identity")}),
+               "pose of the URDF root link in the world"),
+  });
+  static const NodePtr obstacle = tagged(
+      "type", {required("name", text(), "unique in the scene"), required("type", text())},
+      {{"box",
+        map({required("center", vec3("[x, y, z] (m)")), required("half_extents", vec3("[hx, hy, hz] (m)")),
+             optional("rotation", rotation(), "default identity")})},
+       {"sphere", map({required("center", vec3("[x, y, z] (m)")), required("radius", number(), "m")})},
+       {"capsule", map({required("p1", vec3("[x, y, z] (m)")), required("p2", vec3("[x, y, z] (m)")),
+                        required("radius", number(), "m")})},
+       {"cylinder",
+        map({required("center", vec3("[x, y, z] (m)")), required("radius", number(), "m"),
+             required("length", number(), "m"), optional("axis", vec3(), "exactly one of axis, rotation"),
+             optional("rotation", rotation(), "its third column is the axis")})},
+       {"mesh", map({required("file", path, ".stl, .obj or .dae"),
+                     optional("scale", one_of({number(), vec3("[sx, sy, sz]")}), "default 1"),
+                     optional("center", vec3("[x, y, z] (m)"), "default 0"),
+                     optional("rotation", rotation(), "world = rotation * (scale * v) + center")})},
+       {"occupancy", map({required("file", path, "OctoMap .bt, or a point cloud .ply / .pcd"),
+                          optional("voxel_size", number(), "m; point clouds only"),
+                          optional("position", vec3("[x, y, z] (m)"), "the map frame's pose, default 0"),
+                          optional("rotation", rotation(), "default identity")})}},
+      "obstacle");
+  static const NodePtr root = map({
+      optional("name", text(), "default: the file's stem"),
+      optional("robot", robot),
+      required("obstacles", list(obstacle), "every obstacle has a unique name"),
+  });
+  return root;
+}
+
+const NodePtr& side_file() {
+  static const NodePtr self_only = boolean();
+  static const NodePtr capsule = map(
+      {required("name", text(), "unique among the robot's shapes"), required("link", text(), "a URDF link"),
+       required("p1", vec3("[x, y, z] (m, link frame)")), required("p2", vec3("[x, y, z] (m, link frame)")),
+       required("radius", number(), "m"),
+       optional("self_only", self_only, "checked against the robot only, never the scene (default false)")});
+  static const NodePtr sphere = map({required("name", text()), required("link", text()),
+                                     required("center", vec3("[x, y, z] (m, link frame)")),
+                                     required("radius", number(), "m"), optional("self_only", self_only)});
+  static const NodePtr box =
+      map({required("name", text()), required("link", text()),
+           required("center", vec3("[x, y, z] (m, link frame)")),
+           optional("rpy", vec3("[roll, pitch, yaw] (rad)"), "URDF's convention; default 0"),
+           required("half_extents", vec3("[hx, hy, hz] (m)")), optional("self_only", self_only)});
+  static const NodePtr root = map({
+      optional("srdf", scalar("path (relative to the side file)"), "self-collision pairs to skip"),
+      optional("base_link", text(), "default: the URDF's root link"),
+      required("tip_link", text(), "the end of the serial chain"),
+      required("tcp", map({required("link", text()),
+                           optional("point", vec3("[x, y, z] (m, link frame)"), "default 0"),
+                           required("speed_limit", number(), "m/s")})),
+      required("acceleration_limits", dict(number(), "joint name or 'default'"), "rad/s^2"),
+      optional("capsules", list(capsule)),
+      optional("spheres", list(sphere)),
+      optional("boxes", list(box)),
+      optional("tool", scalar("path (relative to the side file)"), "a tool file the robot carries"),
+  });
+  return root;
+}
+
+const NodePtr& tool() {
+  static const NodePtr capsule =
+      map({required("name", text(), "unique in the tool"), required("p1", vec3("[x, y, z] (m, tool frame)")),
+           required("p2", vec3("[x, y, z] (m, tool frame)")), required("radius", number(), "m")});
+  static const NodePtr sphere =
+      map({required("name", text()), required("center", vec3("[x, y, z] (m, tool frame)")),
+           required("radius", number(), "m")});
+  static const NodePtr box =
+      map({required("name", text()), required("center", vec3("[x, y, z] (m, tool frame)")),
+           optional("rpy", vec3("[roll, pitch, yaw] (rad)")),
+           required("half_extents", vec3("[hx, hy, hz] (m)"))});
+  static const NodePtr root = map({
+      required("name", text(), "the tool's link name"),
+      optional("link", text(), "the link it is mounted on (default: the robot's TCP link)"),
+      optional(
+          "pose",
+          map({optional("xyz", vec3("[x, y, z] (m)")), optional("rpy", vec3("[roll, pitch, yaw] (rad)"))}),
+          "the tool frame in the mount link's frame"),
+      required("tcp", vec3("[x, y, z] (m, tool frame)"), "the new TCP"),
+      optional("mass", number(), "kg"),
+      optional("center_of_mass", vec3("[x, y, z] (m, tool frame)"), "required with a mass"),
+      optional("inertia",
+               map({required("ixx", number()), required("iyy", number()), required("izz", number()),
+                    optional("ixy", number()), optional("ixz", number()), optional("iyz", number())}),
+               "kg m^2 about the centre of mass"),
+      optional("capsules", list(capsule)),
+      optional("spheres", list(sphere)),
+      optional("boxes", list(box)),
+  });
+  return root;
+}
+
+namespace {
+// A boundary state in a task file: a bare list (q at rest) or {q, qd, qdd}.
+NodePtr task_state() {
+  static const NodePtr n =
+      one_of({list(number(), "[q1, q2, ...] (rad, at rest)"),
+              map({required("q", list(number()), "rad"), optional("qd", list(number()), "rad/s, default 0"),
+                   optional("qdd", list(number()), "rad/s^2, default 0")})});
+  return n;
+}
+}  // namespace
+
+const NodePtr& task_file() {
+  static const NodePtr endpoint =
+      one_of({scalar("name of a state"), task_state()->alternatives[0], task_state()->alternatives[1]});
+  static const NodePtr task = map({optional("name", text(), "default task<index>; unique"),
+                                   required("start", endpoint), required("goal", endpoint)});
+  static const NodePtr root = map({
+      optional("robot", text(), "the URDF <robot name> the tasks are for"),
+      required("joints", list(text()), "the order of every value below: each of the robot's joints once"),
+      optional("states", dict(task_state(), "state name"), "named states"),
+      required("tasks", list(task)),
+  });
+  return root;
+}
+
+const NodePtr& trajectory() {
+  static const NodePtr state =
+      map({required("q", list(number()), "rad"), required("qd", list(number()), "rad/s"),
+           required("qdd", list(number()), "rad/s^2")});
+  static const NodePtr file =
+      map({required("path", text()), required("hash", text(), "FNV-1a 64 of the file")});
+  static const NodePtr file_or_none = one_of({file, null_value()});
+  static const NodePtr root = map({
+      optional("format", text(), kTrajectoryFormat),
+      required("degree", number(), "p"),
+      required("num_control_points", number(), "K"),
+      required("knots", list(number()), "clamped uniform"),
+      required("duration_s", number(), "T"),
+      required("joint_names", list(text())),
+      required("control_points", dict(list(number()), "joint name"), "K values per joint"),
+      optional("boundary", map({required("start", state), required("goal", state)}),
+               "the boundary states planned for; must agree with the spline's ends"),
+      optional("method", text()),
+      optional("robot",
+               one_of({scalar("URDF path (older files)"),
+                       map({required("urdf", file), required("side", file), optional("srdf", file_or_none),
+                            optional("tool", file_or_none)})}),
+               "the robot files planned with"),
+      optional("scene", one_of({scalar("scene path (older files)"), file})),
+      optional("task", text()),
+      optional("solver", map({optional("name", text()), optional("status", text()),
+                              optional("n_eval", number()), optional("attempts", number()),
+                              optional("compute_s", number()), optional("constraint_s", number()),
+                              optional("gradient_s", number()), optional("solver_s", number())})),
+      optional("worst_margins", dict(number(), "constraint family")),
+      optional("success", boolean()),
+      optional("success_loose", boolean()),
+      optional("success_paper", boolean(), "success_loose's name in older files; not read"),
+      optional("notes", list(text())),
+  });
+  return root;
+}
+
+const NodePtr& bench_configuration() {
+  static const NodePtr strings = list(text());
+  static const NodePtr root = map({
+      required("robot", map({required("urdf", text()), required("side", text()), required("srdf", text()),
+                             optional("tool", text())})),
+      required("scene", text()),
+      required("tasks_file", text()),
+      required("methods", strings),
+      required("solvers", strings),
+      required("tasks", list(number())),
+      required("runs", number()),
+      required("seed", number()),
+      required("guess", text()),
+      required("verify", boolean()),
+      required("problem",
+               map({required("degree", number()), required("num_control", number()),
+                    required("samples_per_span", number()), required("safety_margin_m", number()),
+                    required("solver_limit_scale", number()), required("solver_clearance_margin_m", number()),
+                    required("distance", text())})),
+      required("plan", map({required("restarts", number()), required("attempt_threads", number()),
+                            required("coarse_control", number()), required("restoration", text()),
+                            required("time_limit_s", number()), required("max_evaluations", number()),
+                            required("solve_time_limit_s", number()), required("ftol_rel", number()),
+                            required("xtol_rel", number()), required("constraint_tol", number()),
+                            required("min_duration_s", number()), required("max_duration_s", number()),
+                            required("bound_control_points", boolean()),
+                            required("skip_position_rows", boolean()), required("plain", boolean())})),
+      required("shard", map({required("index", number()), required("count", number())})),
+  });
+  return root;
+}
+
+const std::vector<XmlElement>& srdf_elements() {
+  static const std::vector<XmlElement> e = {
+      {"disable_collisions", {"link1", "link2", "reason"}, "a link pair never checked for self-collision"},
+      {"group", {}, "not read"},
+      {"group_state", {}, "not read"},
+      {"end_effector", {}, "not read"},
+      {"virtual_joint", {}, "not read"},
+      {"passive_joint", {}, "not read"},
+      {"link_sphere_approximation", {}, "not read"},
+      {"disable_default_collisions", {}, "not read (knotspan checks every pair not disabled by name)"},
+      {"enable_collisions", {}, "not read"},
+  };
+  return e;
+}
+
+const std::vector<FileFormat>& all() {
+  static const std::vector<FileFormat> f = {
+      {"scene", "obstacles and where the robot stands (scenes/*.yaml)", scene(), "scenes/kitchen.yaml"},
+      {"side file",
+       "what a URDF cannot hold: collision shapes, TCP, acceleration limits (models/*.collision.yaml)",
+       side_file(), "models/ur5e.collision.yaml"},
+      {"tool", "a tool or payload on the flange (models/tools/*.yaml)", tool(),
+       "models/tools/gripper_2f85.yaml"},
+      {"task file", "named states and start/goal pairs (scenes/*_tasks*.yaml)", task_file(),
+       "scenes/kitchen_tasks.yaml"},
+      {"trajectory.json", "a plan: the spline, its boundary states and provenance", trajectory(), ""},
+      {"bench configuration.json", "what a bench folder ran (read back by bench --merge)",
+       bench_configuration(), ""},
+  };
+  return f;
+}
+
+}  // namespace knotspan::formats
