@@ -174,6 +174,40 @@ JointVector joint_vector(const std::string& file, const std::string& name, const
   return Eigen::Map<JointVector>(v.data(), n);
 }
 
+// The record says what was planned; the spline is what runs. A verdict on the spline is only a verdict on the
+// record when its ends are the recorded boundary states, to what a JSON round trip of the control points and
+// T leaves (about 1e-13 here; the bound is far above that and far below any edit a person would make).
+void check_boundary_agrees(const std::string& path, const TrajectoryRecord& r) {
+  const SplineTrajectory& t = r.trajectory;
+  const int n = t.dof();
+  double q[kMaxJoints], qd[kMaxJoints], qdd[kMaxJoints];
+  for (const char* end : {"start", "goal"}) {
+    const bool start = std::string(end) == "start";
+    const BoundaryState& s = start ? r.start : r.goal;
+    t.evaluate(start ? 0.0 : t.duration, q, qd, qdd);
+    const struct {
+      const char* name;
+      const double* spline;
+      const JointVector& recorded;
+      const char* unit;
+    } parts[] = {{"q", q, s.q, "rad"}, {"qd", qd, s.qd, "rad/s"}, {"qdd", qdd, s.qdd, "rad/s^2"}};
+    for (const auto& part : parts)
+      for (int i = 0; i < n; ++i) {
+        const double gap = std::abs(part.spline[i] - part.recorded[i]);
+        if (gap > kBoundaryAgreement * std::max(1.0, std::abs(part.recorded[i]))) {
+          char text[256];
+          std::snprintf(text, sizeof text,
+                        "%s of joint '%s' is %.9g %s, but the spline's %s is %.9g (differs by %g; "
+                        "allowed %g relative): the record is not the trajectory",
+                        part.name, r.joint_names[i].c_str(), part.recorded[i], part.unit, end, part.spline[i],
+                        gap, kBoundaryAgreement);
+          throw_input_error(
+              path, std::string("boundary.") + end + "." + part.name + "[" + std::to_string(i) + "]", text);
+        }
+      }
+  }
+}
+
 }  // namespace
 
 TrajectoryRecord read_trajectory_json(const std::string& path) {
@@ -232,6 +266,7 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
       st.qd = joint_vector(path, base + ".qd", field(path, s, "qd"), n);
       st.qdd = joint_vector(path, base + ".qdd", field(path, s, "qdd"), n);
     }
+    check_boundary_agrees(path, r);
   } else {
     double q0[kMaxJoints], q1[kMaxJoints];
     r.trajectory.evaluate(0.0, q0, nullptr, nullptr);

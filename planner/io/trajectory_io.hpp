@@ -27,8 +27,13 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& reco
 void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj,
                           const std::vector<std::string>& joints, double rate_hz = 1000.0);
 
+// How closely the recorded boundary states must match the spline's ends (relative, with 1 as the least scale:
+// rad, rad/s, rad/s^2).
+inline constexpr double kBoundaryAgreement = 1e-9;
+
 // Throws InputError naming the file and field for any malformed content: an unknown, duplicate or missing key
-// (formats::trajectory()) or an unknown `format`.
+// (formats::trajectory()), an unknown `format`, or recorded boundary states that are not the spline's ends
+// (kBoundaryAgreement).
 TrajectoryRecord read_trajectory_json(const std::string& path);
 
 // Writes `text` to `path` through a temporary file in the same folder.
