@@ -83,6 +83,39 @@ void read_srdf(const std::string& file, RobotModel& model) {
   }
 }
 
+// urdfdom builds its tree from the joints without asking whether they form one: a joint back to an earlier
+// link (a second parent) or a cycle of joints detached from the root makes every walk down the tree endless.
+// So the joints are checked to form a tree first, in one pass over them and one bounded walk from the root.
+void check_tree(const urdf::ModelInterface& urdf, const std::string& file) {
+  std::map<std::string, std::string> parent_joint;   // child link -> the joint that moves it
+  std::multimap<std::string, std::string> children;  // parent link -> child links
+  for (const auto& [name, joint] : urdf.joints_) {
+    const std::string& child = joint->child_link_name;
+    if (child == joint->parent_link_name)
+      throw_input_error(file, "joint '" + name + "'",
+                        "its parent and child are the same link '" + child + "'");
+    const auto [it, fresh] = parent_joint.emplace(child, name);
+    if (!fresh)
+      throw_input_error(file, "link '" + child + "'",
+                        "is the child of two joints, '" + it->second + "' and '" + name +
+                            "': a kinematic loop (a URDF describes a tree; knotspan plans serial chains)");
+    children.emplace(joint->parent_link_name, child);
+  }
+  std::set<std::string> reached;
+  std::vector<std::string> stack{urdf.getRoot()->name};
+  while (!stack.empty()) {
+    const std::string link = stack.back();
+    stack.pop_back();
+    reached.insert(link);
+    for (auto [it, end] = children.equal_range(link); it != end; ++it) stack.push_back(it->second);
+  }
+  for (const auto& [child, joint] : parent_joint)
+    if (!reached.count(child))
+      throw_input_error(file, "joint '" + joint + "'",
+                        "link '" + child + "' is not below the root link '" + urdf.getRoot()->name +
+                            "': its joints form a loop detached from the tree");
+}
+
 void read_shapes(const YamlField& side, RobotModel& model) {
   std::set<std::string> names;
   // What every shape kind has: a unique name and the link (hence body) it is fixed to.
@@ -241,6 +274,7 @@ RobotModel RobotModel::load(const RobotFiles& given) {
       for (auto& entry : model->links_) entry.second->child_links.clear();
     }
   } release_child_links{urdf};
+  check_tree(*urdf, urdf_file);
   model.name = urdf->getName();
 
   model.files.side = given.side.empty() ? default_side_path(urdf_file) : given.side;
