@@ -17,10 +17,19 @@ void print_state(const LoadedWorld& w, const char* label, const BoundaryState& s
   const Eigen::Vector3d p = tcp_position(w.robot(), fs);
   ClearanceReport c = clearance(w.robot(), w.scene(), s.q.data());
   const int e = c.min_external_index;
-  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %.1f mm (%s to %s); self %.1f mm\n", label,
-              p.x(), p.y(), p.z(), c.min_external * 1e3,
-              w.robot().shapes[w.robot().external_shapes[e]].name.c_str(),
-              w.scene().obstacles[c.external[e].obstacle].name.c_str(), c.self.distance * 1e3);
+  // A scene without obstacles, or a robot whose every shape is self_only, has no nearest obstacle; a robot
+  // whose every pair is disabled has no self distance.
+  char nearest[256] = "no obstacle to measure";
+  if (w.robot().external_shapes.empty())
+    std::snprintf(nearest, sizeof nearest, "no shape checked against the scene (all self_only)");
+  else if (e >= 0 && c.external[e].obstacle >= 0)
+    std::snprintf(nearest, sizeof nearest, "%.1f mm (%s to %s)", c.min_external * 1e3,
+                  w.robot().shapes[w.robot().external_shapes[e]].name.c_str(),
+                  w.scene().obstacles[c.external[e].obstacle].name.c_str());
+  char self[64] = "no enabled pair";
+  if (c.self.pair >= 0) std::snprintf(self, sizeof self, "%.1f mm", c.self.distance * 1e3);
+  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %s; self %s\n", label, p.x(), p.y(), p.z(),
+              nearest, self);
 }
 
 }  // namespace
