@@ -251,6 +251,10 @@ const Node* child(const Node& node, const std::string& key, const std::string& t
   return nullptr;
 }
 
+std::string member_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
 std::string nearest(const std::string& word, const std::vector<std::string>& names) {
   std::string best;
   std::size_t best_d = 0;

@@ -84,6 +84,9 @@ std::vector<const Field*> fields_of(const Node& node, const std::string& tag_val
 // the key is not declared there. kDict answers its element for every key.
 const Node* child(const Node& node, const std::string& key, const std::string& tag_value);
 
+// "robot.base" + "rotation" -> "robot.base.rotation" (the paths every message names).
+std::string member_path(const std::string& path, const std::string& key);
+
 // The declared name nearest to `word` by edit distance, if near enough to be a likely misspelling ("" if
 // none).
 std::string nearest(const std::string& word, const std::vector<std::string>& names);

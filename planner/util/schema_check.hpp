@@ -8,6 +8,7 @@
 //                                                                    // throws via `fail` on a key that is no
 //                                                                    string
 // Used by yaml_reader.cpp and json_reader.cpp only.
+#include <algorithm>
 #include <functional>
 #include <set>
 #include <string>
@@ -18,10 +19,6 @@ namespace knotspan::schema {
 
 // Throws: (path, what).
 using Fail = std::function<void(const std::string& path, const std::string& what)>;
-
-inline std::string member_path(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
 
 inline std::string expected_kinds(const Node& n) {
   if (n.kind != Kind::kOneOf) {
@@ -83,7 +80,18 @@ void check_against(const typename Tree::Value& v, const Node& s, const std::stri
           if (fields_of(*node, tag_value).empty())
             fail(p, unknown_key_message(tag_value, names, noun.c_str()));
         });
-        if (!found) fail(member_path(path, node->tag), "missing required field");
+        if (!found) {
+          // Without the tag no variant applies; a key no variant knows is the likelier mistake ("tpye").
+          std::vector<std::string> any;
+          for (const Field& f : node->fields) any.push_back(f.key);
+          for (const auto& variant : node->variants)
+            for (const Field& f : variant.second->fields) any.push_back(f.key);
+          Tree::each_member(v, [&](const std::string& key, const typename Tree::Value&) {
+            if (std::find(any.begin(), any.end(), key) == any.end())
+              fail(member_path(path, key), unknown_key_message(key, any));
+          });
+          fail(member_path(path, node->tag), "missing required field");
+        }
       }
       const std::vector<const Field*> fields = fields_of(*node, tag_value);
       std::vector<std::string> names;

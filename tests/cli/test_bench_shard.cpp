@@ -71,6 +71,14 @@ TEST(BenchShard, MergedShardsEqualTheUnshardedRun) {
   const auto unsharded = run_knotspan(kConfig + dir + "/bad --merge " + dir + "/s0 " + dir + "/full");
   EXPECT_EQ(unsharded.code, 2);
   EXPECT_NE(unsharded.out.find("count 1 but"), std::string::npos) << unsharded.out;
+  // A key the configuration does not have is refused by the format's schema, not ignored.
+  std::filesystem::copy(dir + "/s0", dir + "/s0x");
+  knotspan::test::edit_file(dir + "/s0x/bench_config.json", "\"runs\":", "\"rnus\": 2, \"runs\":");
+  const auto unknown = run_knotspan(kConfig + dir + "/bad --merge " + dir + "/s0x " + dir + "/s1 " + dir + "/s2");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.out.find(dir + "/s0x/bench_config.json: rnus: unknown key 'rnus' (did you mean 'runs'?)"),
+            std::string::npos)
+      << unknown.out;
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad/runs.csv"));
 }
 
