@@ -23,7 +23,8 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "knotspan: error: unknown subcommand '%s' (see --help)\n", argv[1]);
+    std::fprintf(stderr, "knotspan: error: unknown subcommand '%s' (see --help)\n",
+                 knotspan::one_line(argv[1]).c_str());
     return kBadInput;
   }
   try {
@@ -33,13 +34,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "knotspan: error: %s (see --help)\n", e.what());
+    std::fprintf(stderr, "knotspan: error: %s (see --help)\n", knotspan::one_line(e.what()).c_str());
     return kBadInput;
   } catch (const knotspan::InputError& e) {
     std::fprintf(stderr, "knotspan: error: %s\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "knotspan: internal error: %s\n", e.what());
+    std::fprintf(stderr, "knotspan: internal error: %s\n", knotspan::one_line(e.what()).c_str());
     return kInternalError;
   }
   return exit_code;

@@ -12,7 +12,9 @@
 
 #include "planner/formats/file_formats.hpp"
 #include "planner/robot/robot_model.hpp"
+#include "planner/util/captured_output.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 #include "planner/util/yaml_reader.hpp"
 
 namespace knotspan {
@@ -170,6 +172,22 @@ void read_shapes(const YamlField& side, RobotModel& model) {
     side.fail("more than " + std::to_string(kMaxShapes) + " collision shapes");
 }
 
+// A link's mass and inertia as physics can hold them: finite, the mass in [0, kMaxLinkMass_kg] and every
+// inertia entry within kMaxLinkInertia_kgm2 (a mass of 1e300 kg would pass through RNEA as overflow and print
+// as a 300-digit number).
+void check_inertial(const urdf::Inertial& in, const std::string& file, const std::string& link) {
+  const std::string field = "link '" + link + "'.inertial";
+  if (!std::isfinite(in.mass) || in.mass < 0.0 || in.mass > kMaxLinkMass_kg)
+    throw_input_error(
+        file, field + ".mass",
+        number_text(in.mass) + " kg is not a mass in [0, " + number_text(kMaxLinkMass_kg) + "] kg");
+  for (double v : {in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz})
+    if (!std::isfinite(v) || std::abs(v) > kMaxLinkInertia_kgm2)
+      throw_input_error(file, field + ".inertia",
+                        number_text(v) + " kg m^2 is outside [-" + number_text(kMaxLinkInertia_kgm2) + ", " +
+                            number_text(kMaxLinkInertia_kgm2) + "]");
+}
+
 // Adds a rigid part (mass, centre of mass and inertia about it, in the body frame) to a body: the
 // parallel-axis theorem about the combined centre of mass.
 void lump_into(Body& b, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com) {
@@ -264,8 +282,16 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   model.files = given;
   const std::string& urdf_file = given.urdf;
   require_readable(urdf_file, "URDF");
-  urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(urdf_file);
-  if (!urdf) throw_input_error(urdf_file, "", "malformed URDF (urdfdom could not parse it)");
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    // urdfdom says why on its log (multi-line, on stderr): into the one-line error instead.
+    const UrdfdomMessages said;
+    urdf = urdf::parseURDFFile(urdf_file);
+    if (!urdf)
+      throw_input_error(
+          urdf_file, "",
+          "malformed URDF (urdfdom: " + (said.text().empty() ? "no reason given" : said.text()) + ")");
+  }
   // urdfdom links own their children through shared_ptr, so a loop of joints (which urdfdom accepts when it
   // is detached from the root) would outlive this function; every exit drops those edges.
   struct ChildLinkReleaser {
@@ -375,6 +401,7 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   // Lump every link's inertia into its body (parallel-axis theorem), in the body frame.
   for (const LinkFrame& lf : model.links) {
     auto link = urdf->getLink(lf.name);
+    if (link->inertial) check_inertial(*link->inertial, urdf_file, lf.name);
     if (lf.body < 0 || !link->inertial || link->inertial->mass <= 0.0) continue;
     const auto& in = *link->inertial;
     Eigen::Isometry3d pose = lf.in_body * to_iso(in.origin);

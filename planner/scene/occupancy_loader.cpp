@@ -12,7 +12,9 @@
 #include <memory>
 
 #include "planner/scene/point_cloud_reader.hpp"
+#include "planner/util/captured_output.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 
 namespace knotspan {
 namespace {
@@ -40,8 +42,10 @@ std::string voxel_map_from_octree(const octomap::OcTree& tree, const Eigen::Matr
     if (voxels.size() + static_cast<std::size_t>(n) * n * n > kMaxVoxels)
       return "has more than " + std::to_string(kMaxVoxels) + " occupied voxels (coarsen it)";
     const octomap::point3d c = it.getCoordinate();
-    const Eigen::Vector3d corner = Eigen::Vector3d(c.x(), c.y(), c.z()) / res - Eigen::Vector3d::Constant(0.5 * n);
-    const Eigen::Vector3i lo(static_cast<int>(std::lround(corner.x())), static_cast<int>(std::lround(corner.y())),
+    const Eigen::Vector3d corner =
+        Eigen::Vector3d(c.x(), c.y(), c.z()) / res - Eigen::Vector3d::Constant(0.5 * n);
+    const Eigen::Vector3i lo(static_cast<int>(std::lround(corner.x())),
+                             static_cast<int>(std::lround(corner.y())),
                              static_cast<int>(std::lround(corner.z())));
     for (int z = 0; z < n; ++z)
       for (int y = 0; y < n; ++y)
@@ -50,10 +54,12 @@ std::string voxel_map_from_octree(const octomap::OcTree& tree, const Eigen::Matr
   return make_voxel_map(std::move(voxels), res, rotation, position, out);
 }
 
-VoxelMap load_occupancy(const std::string& path, std::optional<double> voxel_size, const Eigen::Matrix3d& rotation,
-                        const Eigen::Vector3d& position, const std::string& file, const std::string& field,
-                        const std::string& voxel_field) {
-  auto fail = [&](const std::string& what) { throw_input_error(file, field, "occupancy map '" + path + "' " + what); };
+VoxelMap load_occupancy(const std::string& path, std::optional<double> voxel_size,
+                        const Eigen::Matrix3d& rotation, const Eigen::Vector3d& position,
+                        const std::string& file, const std::string& field, const std::string& voxel_field) {
+  auto fail = [&](const std::string& what) {
+    throw_input_error(file, field, "occupancy map '" + path + "' " + what);
+  };
   const std::string ext = lower_extension(path);
   if (ext != ".bt" && ext != ".ply" && ext != ".pcd") fail("has an unknown extension (.bt, .ply or .pcd)");
   std::error_code ec;
@@ -65,17 +71,27 @@ VoxelMap load_occupancy(const std::string& path, std::optional<double> voxel_siz
     std::ifstream in(path, std::ios::binary);
     std::string first;
     std::getline(in, first);
-    // OctoMap's own reader says why on stderr only; check the header line first for a clear message.
+    // OctoMap's own reader says why on stderr only: check the header line first for a clear message, and
+    // catch what it prints to say it in ours.
     if (first.rfind("# Octomap OcTree binary file", 0) != 0)
       fail("is not an OctoMap binary tree (its first line is not '# Octomap OcTree binary file')");
     in.seekg(0);
     tree = std::make_unique<octomap::OcTree>(0.1);
-    if (!tree->readBinary(in)) fail("cannot be read as an OctoMap binary tree");
+    bool read = false;
+    std::string said = capture_stderr([&] { read = tree->readBinary(in); });
+    if (!read) {
+      // Its lines: "Reading binary octree type OcTree", "ERROR: Tree size mismatch: ...".
+      std::string why;
+      for (std::size_t at = said.find("ERROR: "); at != std::string::npos; at = said.find("ERROR: ", at + 1))
+        why += (why.empty() ? "" : "; ") + said.substr(at + 7, said.find('\n', at) - at - 7);
+      fail("cannot be read as an OctoMap binary tree" + (why.empty() ? "" : " (OctoMap: " + why + ")"));
+    }
     if (!(tree->getResolution() > 0.0)) fail("has a resolution that is not positive");
   } else {
     if (!voxel_size) throw_input_error(file, voxel_field, "is required for a point cloud (metres)");
     if (!(*voxel_size > 0.0) || !std::isfinite(*voxel_size))
-      throw_input_error(file, voxel_field, "must be a positive number of metres (got " + std::to_string(*voxel_size) + ")");
+      throw_input_error(file, voxel_field,
+                        "must be a positive number of metres (got " + number_text(*voxel_size) + ")");
     const std::vector<Eigen::Vector3d> points = read_point_cloud(path, file, field);
     if (points.empty()) fail("holds no point");
     tree = std::make_unique<octomap::OcTree>(*voxel_size);
