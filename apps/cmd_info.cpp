@@ -5,7 +5,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/robot/kinematics.hpp"
-#include "planner/world/clearance.hpp"
+#include "planner/world/clearance_text.hpp"
 
 namespace knotspan::cli {
 
@@ -15,21 +15,8 @@ void print_state(const LoadedWorld& w, const char* label, const BoundaryState& s
   FrameState fs;
   forward_kinematics(w.robot(), s.q.data(), fs);
   const Eigen::Vector3d p = tcp_position(w.robot(), fs);
-  ClearanceReport c = clearance(w.robot(), w.scene(), s.q.data());
-  const int e = c.min_external_index;
-  // A scene without obstacles, or a robot whose every shape is self_only, has no nearest obstacle; a robot
-  // whose every pair is disabled has no self distance.
-  char nearest[256] = "no obstacle to measure";
-  if (w.robot().external_shapes.empty())
-    std::snprintf(nearest, sizeof nearest, "no shape checked against the scene (all self_only)");
-  else if (e >= 0 && c.external[e].obstacle >= 0)
-    std::snprintf(nearest, sizeof nearest, "%.1f mm (%s to %s)", c.min_external * 1e3,
-                  w.robot().shapes[w.robot().external_shapes[e]].name.c_str(),
-                  w.scene().obstacles[c.external[e].obstacle].name.c_str());
-  char self[64] = "no enabled pair";
-  if (c.self.pair >= 0) std::snprintf(self, sizeof self, "%.1f mm", c.self.distance * 1e3);
-  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; nearest obstacle %s; self %s\n", label, p.x(), p.y(), p.z(),
-              nearest, self);
+  std::printf("  %-6s tcp (%.4f, %.4f, %.4f) m; %s\n", label, p.x(), p.y(), p.z(),
+              clearance_text(w.robot(), w.scene(), s.q.data()).c_str());
 }
 
 }  // namespace
@@ -47,7 +34,7 @@ void add_info_command(CLI::App& root, int& exit_code) {
                 r.name.c_str(), r.files.urdf.c_str(), r.dof(), r.links.size(), r.shapes.size(),
                 r.external_shapes.size(), r.self_pairs.size());
     for (const Body& b : r.bodies)
-      std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.3f kg\n",
+      std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.4g kg\n",
                   b.joint_name.c_str(), b.limits.lower, b.limits.upper, b.limits.velocity,
                   b.limits.acceleration, b.limits.effort, b.mass);
     std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), origin_text(w).c_str());

@@ -9,6 +9,7 @@
 #include "planner/io/trajectory_csv.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 #include "recorded_model.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_model.hpp"
@@ -50,7 +51,7 @@ Loaded load(const Args& a) {
                       ", accelerations " + (t->accelerations_given() ? "given" : "by finite differences") +
                       ", quintic Hermite interpolation");
     if (t->time_offset() != 0.0)
-      l.notes.push_back("times shifted by " + std::to_string(-t->time_offset()) + " s to start at 0");
+      l.notes.push_back("times shifted by " + number_text(-t->time_offset()) + " s to start at 0");
     l.trajectory = std::move(t);
   } else {
     TrajectoryRecord rec = read_trajectory_json(a.trajectory);

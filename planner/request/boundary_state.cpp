@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 
 namespace knotspan {
 
@@ -29,12 +30,11 @@ void check_state(const RobotModel& robot, const BoundaryState& s, const std::str
     if (!std::isfinite(s.qd[i])) bad("velocity", s.qd[i], "is not finite");
     if (!std::isfinite(s.qdd[i])) bad("acceleration", s.qdd[i], "is not finite");
     if (s.q[i] < l.lower || s.q[i] > l.upper)
-      bad("position", s.q[i],
-          "is outside [" + std::to_string(l.lower) + ", " + std::to_string(l.upper) + "]");
+      bad("position", s.q[i], "is outside [" + number_text(l.lower) + ", " + number_text(l.upper) + "]");
     if (std::abs(s.qd[i]) > l.velocity)
-      bad("velocity", s.qd[i], "exceeds the limit " + std::to_string(l.velocity));
+      bad("velocity", s.qd[i], "exceeds the limit " + number_text(l.velocity));
     if (std::abs(s.qdd[i]) > l.acceleration)
-      bad("acceleration", s.qdd[i], "exceeds the limit " + std::to_string(l.acceleration));
+      bad("acceleration", s.qdd[i], "exceeds the limit " + number_text(l.acceleration));
   }
 }
 

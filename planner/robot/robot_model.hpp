@@ -17,6 +17,10 @@ namespace knotspan {
 constexpr int kMaxJoints = 8;
 using JointVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxJoints, 1>;
 constexpr int kMaxShapes = 16;  // collision shapes per robot, for fixed-size per-sample storage
+// The heaviest link and largest inertia entry a robot (or tool) file may give: far beyond any arm's link
+// (an industrial arm's heaviest is a few hundred kg), so only a mistake is refused.
+constexpr double kMaxLinkMass_kg = 1e4;
+constexpr double kMaxLinkInertia_kgm2 = 1e4;
 
 struct JointLimits {
   double lower = 0.0, upper = 0.0;  // rad

@@ -9,6 +9,7 @@
 #include "planner/scene/mesh_loader.hpp"
 #include "planner/scene/occupancy_loader.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 #include "planner/util/yaml_reader.hpp"
 
 namespace knotspan {
@@ -69,7 +70,7 @@ int Scene::obstacle_index(const std::string& n) const {
 namespace {
 double non_negative(const YamlField& f) {
   double v = f.as_number();
-  if (v < 0.0) f.fail("must not be negative (got " + std::to_string(v) + ")");
+  if (v < 0.0) f.fail("must not be negative (got " + number_text(v) + ")");
   return v;
 }
 
