@@ -5,7 +5,7 @@ target_link_libraries(knotspan_fuzz_support PUBLIC knotspan_planner)
 target_compile_definitions(knotspan_fuzz_support PUBLIC KNOTSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_custom_target(knotspan_fuzzers)
-foreach(_name robot scene tasks trajectory distance)
+foreach(_name robot scene tasks trajectory distance formats info)
   add_executable(fuzz_${_name} fuzz_${_name}.cpp)
   target_link_libraries(fuzz_${_name} PRIVATE knotspan_fuzz_support)
   target_link_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer)

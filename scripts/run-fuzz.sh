@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
-targets=(robot scene tasks trajectory distance)
+targets=(robot scene tasks trajectory distance formats info)
 
 bash scripts/setup-debian.sh clang libclang-rt-14-dev
 # Release-like speed, but assertions (Eigen's index checks among them) stay on: a failed assert is a finding.
