@@ -15,15 +15,12 @@ namespace knotspan {
 
 using nlohmann::json;
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw_input_error(path, "", "cannot open for writing");
-    out << text;
-    if (!out) throw_input_error(path, "", "write failed");
+void check_csv_rate(double rate_hz, const std::string& field) {
+  if (!(rate_hz > 0.0 && rate_hz <= kMaxCsvRateHz)) {
+    std::ostringstream os;
+    os << "must be in (0, " << kMaxCsvRateHz << "] Hz (got " << rate_hz << ")";
+    throw_input_error("", field, os.str());
   }
-  std::filesystem::rename(tmp, path);
 }
 
 namespace {
@@ -43,7 +40,7 @@ json file_json(const RecordedFile& f) {
 
 }  // namespace
 
-void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, const Plan* plan) {
+std::string trajectory_json_text(const TrajectoryRecord& r, const Plan* plan) {
   const SplineTrajectory& t = r.trajectory;
   json j;
   j["format"] = "knotspan-trajectory-1";
@@ -80,11 +77,15 @@ void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, c
     j["success_loose"] = plan->success_loose;
     j["notes"] = plan->notes;
   }
-  write_file_atomically(path, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
-void write_trajectory_csv(const std::string& path, const SplineTrajectory& t,
-                          const std::vector<std::string>& joints, double rate_hz) {
+void write_trajectory_json(const std::string& path, const TrajectoryRecord& r, const Plan* plan) {
+  write_file_atomically(path, trajectory_json_text(r, plan));
+}
+
+std::string trajectory_csv_text(const SplineTrajectory& t, const std::vector<std::string>& joints,
+                                double rate_hz) {
   std::ostringstream os;
   os << "t";
   for (const char* suffix : {"_q", "_qd", "_qdd"})
@@ -102,7 +103,12 @@ void write_trajectory_csv(const std::string& path, const SplineTrajectory& t,
     for (double v : qdd) os << "," << v;
     os << "\n";
   }
-  write_file_atomically(path, os.str());
+  return os.str();
+}
+
+void write_trajectory_csv(const std::string& path, const SplineTrajectory& t,
+                          const std::vector<std::string>& joints, double rate_hz) {
+  write_file_atomically(path, trajectory_csv_text(t, joints, rate_hz));
 }
 
 namespace {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/atomic_file.hpp"
 #include "planner/io/model_provenance.hpp"
 #include "planner/solve/plan.hpp"
 
@@ -22,15 +23,22 @@ struct TrajectoryRecord {
   std::string task_name;
 };
 
-// Writes atomically (temporary file + rename) so that a failure leaves nothing half-written.
+// The sampling rates trajectory.csv accepts, in Hz: a controller replays it at up to a few kHz; far above,
+// the file only grows (about 0.2 MB per second of motion per kHz for six joints).
+inline constexpr double kMaxCsvRateHz = 10000.0;
+// InputError naming `field` unless 0 < rate_hz <= kMaxCsvRateHz.
+void check_csv_rate(double rate_hz, const std::string& field);
+
+// The files' contents, for a caller that stages them (output_folder.hpp).
+std::string trajectory_json_text(const TrajectoryRecord& record, const Plan* plan);
+std::string trajectory_csv_text(const SplineTrajectory& traj, const std::vector<std::string>& joints,
+                                double rate_hz = 1000.0);
+// Each written atomically (atomic_file.hpp): a failure leaves nothing half-written; OutputError.
 void write_trajectory_json(const std::string& path, const TrajectoryRecord& record, const Plan* plan);
 void write_trajectory_csv(const std::string& path, const SplineTrajectory& traj,
                           const std::vector<std::string>& joints, double rate_hz = 1000.0);
 
 // Throws InputError naming the file and field for any malformed content.
 TrajectoryRecord read_trajectory_json(const std::string& path);
-
-// Writes `text` to `path` through a temporary file in the same folder.
-void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace knotspan
