@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "planner/spline/bspline_basis.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -9,6 +10,10 @@ namespace knotspan {
 void check_problem_options(const ProblemOptions& o) {
   if (o.degree < 3)
     throw_input_error("", "degree", "must be at least 3 (got " + std::to_string(o.degree) + ")");
+  if (o.degree > kMaxSplineDegree)
+    throw_input_error("", "degree",
+                      "must be at most " + std::to_string(kMaxSplineDegree) + " (got " + std::to_string(o.degree) +
+                          ")");
   if (o.num_control < std::max(o.degree + 1, 7))
     throw_input_error("", "K",
                       "must be at least " + std::to_string(std::max(o.degree + 1, 7)) + " for degree " +

@@ -5,9 +5,12 @@
 
 namespace knotspan {
 
+// The evaluation keeps its p + 1 basis values in fixed arrays of this size.
+inline constexpr int kMaxSplineDegree = 9;
+
 class BSplineBasis {
  public:
-  // degree >= 3 (so that acceleration is continuous); num_control >= degree + 1.
+  // 3 <= degree <= kMaxSplineDegree (3: acceleration is continuous); num_control >= degree + 1.
   BSplineBasis(int degree, int num_control);
 
   int degree() const { return p_; }
