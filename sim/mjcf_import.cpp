@@ -13,6 +13,8 @@
 #include <mutex>
 #include <sstream>
 
+#include "planner/io/atomic_file.hpp"
+#include "planner/io/interrupt_cleanup.hpp"
 #include "sim/sim_error.hpp"
 
 namespace knotspan {
@@ -62,9 +64,11 @@ std::string temp_xml_path() {
       .string();
 }
 
-// Removes the file when the import is done, however it ends.
+// Removes the file when the import is done, however it ends (an interrupt too).
 struct TempFile {
+  explicit TempFile(std::string p) : path(std::move(p)), cleanup(InterruptCleanup::remove_file(path)) {}
   std::string path;
+  InterruptCleanup cleanup;
   ~TempFile() {
     std::error_code ignored;
     std::filesystem::remove(path, ignored);
@@ -125,21 +129,17 @@ std::string import_urdf_as_mjcf(const std::string& urdf_path) {
   {
     std::lock_guard<std::mutex> lock(mujoco_compiler_mutex());
     char error[1000] = "";
-    TempFile copy{temp_xml_path()};
-    {
-      std::ofstream out(copy.path);
-      out << with_sim_compiler_options(urdf_path);
-      if (!out) throw SimError("cannot write the URDF copy " + copy.path);
-    }
+    TempFile copy(temp_xml_path());
+    // A scratch folder that cannot take it is the environment (OutputError), not a bad robot.
+    write_file_atomically(copy.path, with_sim_compiler_options(urdf_path));
     model.reset(mj_loadXML(copy.path.c_str(), nullptr, error, sizeof(error)));
     if (!model) throw SimError("MuJoCo cannot import " + urdf_path + ": " + error);
-    const std::string path = temp_xml_path();
-    const int saved = mj_saveLastXML(path.c_str(), model.get(), error, sizeof(error));
-    std::ifstream in(path);
+    const TempFile saved_copy(temp_xml_path());
+    const int saved = mj_saveLastXML(saved_copy.path.c_str(), model.get(), error, sizeof(error));
+    std::ifstream in(saved_copy.path);
     std::stringstream buffer;
     buffer << in.rdbuf();
     text = buffer.str();
-    std::filesystem::remove(path);
     if (!saved || text.empty()) throw SimError("MuJoCo cannot write the MJCF of " + urdf_path + ": " + error);
   }
   tinyxml2::XMLDocument doc;

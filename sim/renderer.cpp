@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "planner/robot/kinematics.hpp"
+#include "planner/util/errors.hpp"
 #include "sim/frame_writers.hpp"
 #include "sim/osmesa_context.hpp"
 #include "sim/sim_error.hpp"
@@ -87,8 +89,26 @@ void pose_at(const JointTrajectory& traj, const VerifyReport* executed, double t
 
 }  // namespace
 
+void check_render_options(const RenderOptions& o, int max_width, int max_height, bool as_flags) {
+  auto size = [&](int value, int max, const char* field) {
+    if (value < 2 || value > max || value % 2 != 0)
+      throw_input_error("", as_flags ? std::string("--") + field : field,
+                        "must be an even number in [2, " + std::to_string(max) + "] (got " +
+                            std::to_string(value) + ")");
+  };
+  size(o.width, max_width, "width");
+  size(o.height, max_height, "height");
+  if (!(o.fps >= 1.0 && o.fps <= kMaxRenderFps)) {
+    std::ostringstream os;
+    os << "must be in [1, " << kMaxRenderFps << "] frames per second (got " << o.fps << ")";
+    throw_input_error("", as_flags ? "--fps" : "fps", os.str());
+  }
+  if (o.video_name.empty() || o.video_name.find('/') != std::string::npos)
+    throw_input_error("", "video_name", "must be a file name without a folder (got '" + o.video_name + "')");
+}
+
 RenderStats render(const SimModel& sim, const JointTrajectory& traj, const RenderOptions& options,
-                   const VerifyReport* executed) {
+                   const VerifyReport* executed, OutputFolder* folder) {
   install_mujoco_handlers();
   const auto start = std::chrono::steady_clock::now();
   const mjModel* m = sim.model();
@@ -110,14 +130,23 @@ RenderStats render(const SimModel& sim, const JointTrajectory& traj, const Rende
       std::max(1, static_cast<int>(std::lround((traj.duration_s() + options.hold_time) * options.fps)) + 1);
   if (options.max_frames > 0) frames = std::min(frames, options.max_frames);
 
-  std::filesystem::create_directories(options.out_dir);
   RenderStats stats;
   stats.width = w;
   stats.height = h;
+  // Without a folder of the caller's, this call stages and commits its own files. Declared before the
+  // writer, so that ffmpeg is gone before an uncommitted temporary is removed.
+  if (!folder) std::filesystem::create_directories(options.out_dir);
+  std::vector<std::unique_ptr<StagedFile>> own_files;
+  auto stage = [&](const std::string& name) -> StagedFile& {
+    if (folder) return folder->stage(name);
+    own_files.push_back(std::make_unique<StagedFile>((std::filesystem::path(options.out_dir) / name).string()));
+    return *own_files.back();
+  };
   std::unique_ptr<Mp4Writer> video;
   if (options.write_video) {
-    stats.video_path = (std::filesystem::path(options.out_dir) / options.video_name).string();
-    video = std::make_unique<Mp4Writer>(stats.video_path, w, h, options.fps);
+    StagedFile& file = stage(options.video_name);
+    stats.video_path = file.path();
+    video = std::make_unique<Mp4Writer>(file, w, h, options.fps);
   }
 
   OsmesaContext gl(w, h);
@@ -157,12 +186,17 @@ RenderStats render(const SimModel& sim, const JointTrajectory& traj, const Rende
     if (video) video->write(frame);
     if (options.write_pngs) {
       char name[32];
-      std::snprintf(name, sizeof(name), "frame_%05d.png", k);
-      stats.png_paths.push_back((std::filesystem::path(options.out_dir) / name).string());
-      write_png(stats.png_paths.back(), frame, w, h);
+      std::snprintf(name, sizeof(name), kFrameFilePattern, k);
+      StagedFile& file = stage(name);
+      file.write(png_bytes(frame, w, h));
+      file.close(false);  // hundreds of frames: no descriptor held, no fsync each
+      stats.png_paths.push_back(file.path());
     }
   }
   if (video) video->close();
+  // The frames, then the video: the video's name appears last, once everything it stands for is there.
+  for (std::size_t i = options.write_video ? 1 : 0; i < own_files.size(); ++i) own_files[i]->commit();
+  if (options.write_video && !own_files.empty()) own_files.front()->commit();
   stats.frames = frames;
   stats.video_duration = frames / options.fps;
   stats.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

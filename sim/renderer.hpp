@@ -9,11 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/output_folder.hpp"
 #include "planner/spline/joint_trajectory.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verify_report.hpp"
 
 namespace knotspan {
+
+// The frame rates a video accepts: every frame costs tens of ms in software, and 240 is already 8 times the
+// default.
+inline constexpr double kMaxRenderFps = 240.0;
+// Frame files of write_pngs, by frame number.
+inline constexpr const char* kFrameFilePattern = "frame_%05d.png";
 
 struct RenderOptions {
   std::string out_dir = "renders";       // created if missing
@@ -46,8 +53,18 @@ struct RenderStats {
   std::vector<std::string> png_paths;
 };
 
-// Throws SimError (bad size, camera not found, OSMesa/GL failure, ffmpeg missing or failing).
+// InputError naming the field (with `as_flags`, the CLI's flag: --width, --height, --fps) unless the options
+// make a video: width and height even (yuv420p) in [2, max_width] x [2, max_height] (the model's offscreen
+// size, SimOptions::offscreen_width/height), fps in [1, kMaxRenderFps], a plain file name as video_name.
+// Callers that take these from users run it first; render() itself refuses the same as SimError.
+void check_render_options(const RenderOptions& options, int max_width, int max_height, bool as_flags = false);
+
+// Throws SimError (bad size, camera not found, OSMesa/GL failure, ffmpeg missing), OutputError (a file could
+// not be written; nothing half-written stays). The video and the frames are staged (atomic_file.hpp): in
+// `folder` when given, which the caller commits (options.out_dir is then unused); else in out_dir (created if
+// missing), committed when all of them are complete.
 RenderStats render(const SimModel& model, const JointTrajectory& trajectory,
-                   const RenderOptions& options = {}, const VerifyReport* executed = nullptr);
+                   const RenderOptions& options = {}, const VerifyReport* executed = nullptr,
+                   OutputFolder* folder = nullptr);
 
 }  // namespace knotspan

@@ -4,10 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "sim/gnuplot.hpp"
 #include "sim/sim_error.hpp"
 
 namespace knotspan {
@@ -49,15 +48,9 @@ json joint_json(const JointSummary& j) {
           {"saturated_steps", j.saturated_steps}};
 }
 
-std::ofstream open_for_writing(const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw SimError("cannot write " + path);
-  return out;
-}
-
 }  // namespace
 
-void write_verify_json(const VerifyReport& r, const std::string& path) {
+std::string verify_json_text(const VerifyReport& r) {
   json j;
   j["passed"] = r.passed;
   j["violations"] = json::array();
@@ -86,42 +79,48 @@ void write_verify_json(const VerifyReport& r, const std::string& path) {
                     {"goal_velocity_error", e.goal_velocity_error},
                     {"diverged", e.diverged},
                     {"warnings", e.warnings}};
-  std::ofstream out = open_for_writing(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw SimError("cannot write " + path);
+  return j.dump(2) + "\n";
 }
 
-void write_verify_csv(const VerifyReport& r, const std::string& path) {
-  std::ofstream out = open_for_writing(path);
-  out << "t";
+void write_verify_json(const VerifyReport& r, const std::string& path) {
+  write_file_atomically(path, verify_json_text(r));
+}
+
+std::string verify_csv_text(const VerifyReport& r) {
+  std::string out;
+  out.reserve(r.series.size() * (r.joints.size() * 7 + 4) * 14 + 1024);
+  out += "t";
   for (const char* field : {"q_", "qd_", "qdd_", "q_des_", "tau_cmd_", "tau_applied_", "tau_planned_"})
-    for (const JointSummary& j : r.joints) out << "," << field << j.joint;
-  out << ",tcp_speed,joint_tracking_error,tcp_tracking_error,min_contact_distance\n";
+    for (const JointSummary& j : r.joints) out += std::string(",") + field + j.joint;
+  out += ",tcp_speed,joint_tracking_error,tcp_tracking_error,min_contact_distance\n";
   char buffer[32];
   auto put = [&](double v) {
     std::snprintf(buffer, sizeof(buffer), ",%.9g", v);
-    out << buffer;
+    out += buffer;
   };
   for (const VerifySample& s : r.series) {
     std::snprintf(buffer, sizeof(buffer), "%.6f", s.t);
-    out << buffer;
+    out += buffer;
     for (const JointVector* v : {&s.q, &s.qd, &s.qdd, &s.q_des, &s.tau_cmd, &s.tau_applied, &s.tau_ff})
       for (int i = 0; i < v->size(); ++i) put((*v)[i]);
     put(s.tcp_speed);
     put(s.joint_tracking_error);
     put(s.tcp_tracking_error);
     put(s.min_contact_distance);
-    out << "\n";
+    out += "\n";
   }
-  if (!out) throw SimError("cannot write " + path);
+  return out;
 }
 
-void write_verify_plot(const VerifyReport& r, const std::string& path) {
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
-    throw SimError("cannot write " + path + ": gnuplot not found on PATH (install gnuplot-nox)");
+void write_verify_csv(const VerifyReport& r, const std::string& path) {
+  write_file_atomically(path, verify_csv_text(r));
+}
+
+void write_verify_plot(const VerifyReport& r, StagedFile& file) {
+
   // Inline datablocks keep the plot independent of verify.csv; ~2000 points are plenty for a 1200 px plot.
   const std::size_t stride = std::max<std::size_t>(1, r.series.size() / 2000);
-  std::string script = "set terminal pngcairo size 1200,900 noenhanced\nset output '" + path + "'\n";
+  std::string script = "set terminal pngcairo size 1200,900 noenhanced\n" + gnuplot_output(file);
   for (const char* block : {"torque", "velocity"}) {
     script += std::string("$") + block + " << EOD\n";
     char buffer[32];
@@ -153,14 +152,13 @@ void write_verify_plot(const VerifyReport& r, const std::string& path) {
     script += limits + "\n";
   }
   script += "unset multiplot\nset output\n";
-  std::error_code ignored;
-  std::filesystem::remove(path, ignored);
-  FILE* pipe = popen("gnuplot", "w");
-  if (!pipe) throw SimError("cannot start gnuplot for " + path);
-  std::fwrite(script.data(), 1, script.size(), pipe);
-  const int status = pclose(pipe);
-  if (status != 0 || !std::filesystem::exists(path) || std::filesystem::file_size(path) == 0)
-    throw SimError("gnuplot failed to write " + path + " (exit status " + std::to_string(status) + ")");
+  run_gnuplot(script, file);
+}
+
+void write_verify_plot(const VerifyReport& r, const std::string& path) {
+  StagedFile file(path);
+  write_verify_plot(r, file);
+  file.commit();
 }
 
 }  // namespace knotspan

@@ -2,6 +2,7 @@
 // File forms of a VerifyReport: verify.json (summary), verify.csv (per-step series), verify.png (plot).
 #include <string>
 
+#include "planner/io/atomic_file.hpp"
 #include "sim/verify_report.hpp"
 
 namespace knotspan {
@@ -12,17 +13,24 @@ inline constexpr const char* kVerifyJsonFile = "verify.json";
 inline constexpr const char* kVerifyCsvFile = "verify.csv";
 inline constexpr const char* kVerifyPlotFile = "verify.png";
 
+// Each file comes as its contents (for a caller that stages it, planner/io/output_folder.hpp) and written
+// atomically to a path (planner/io/atomic_file.hpp; OutputError when it cannot be written).
+
 // Summary: pass/fail, violations, per-joint maxima with limits, TCP/contact/tracking maxima, execution info.
-// NaN ratios are written as null. Throws SimError when the file cannot be written.
+// NaN ratios are written as null.
+std::string verify_json_text(const VerifyReport& report);
 void write_verify_json(const VerifyReport& report, const std::string& path);
 
 // Header row then one row per stored step: t, q_<j>..., qd_<j>..., qdd_<j>..., q_des_<j>..., tau_cmd_<j>...,
 // tau_applied_<j>..., tau_planned_<j>..., tcp_speed, joint_tracking_error, tcp_tracking_error,
 // min_contact_distance (capped at the contact margin).
+std::string verify_csv_text(const VerifyReport& report);
 void write_verify_csv(const VerifyReport& report, const std::string& path);
 
 // Two panels over time: commanded torque / effort limit and velocity / velocity limit per joint, with the
-// +-1 lines. Runs gnuplot (pngcairo); throws SimError if gnuplot is missing or fails.
+// +-1 lines. Runs gnuplot (pngcairo) into the staged file's temporary; throws SimError if gnuplot is missing
+// or cannot start, OutputError naming the file and gnuplot's message if it fails.
+void write_verify_plot(const VerifyReport& report, StagedFile& file);
 void write_verify_plot(const VerifyReport& report, const std::string& path);
 
 }  // namespace knotspan

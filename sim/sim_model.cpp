@@ -1,8 +1,8 @@
 #include "sim/sim_model.hpp"
 
 #include <cstring>
-#include <fstream>
 
+#include "planner/io/atomic_file.hpp"
 #include "sim/mjcf_import.hpp"
 #include "sim/sim_error.hpp"
 
@@ -67,9 +67,7 @@ SimModel SimModel::build(const World& world, const SimOptions& options) {
 }
 
 void SimModel::write_xml(const std::string& path) const {
-  std::ofstream out(path);
-  out << xml_;
-  if (!out) throw SimError("cannot write " + path);
+  write_file_atomically(path, xml_);
 }
 
 std::string SimModel::geom_name(int geom) const {

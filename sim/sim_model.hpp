@@ -29,7 +29,8 @@ class SimModel {
   double timestep() const { return model_->opt.timestep; }
   int dof() const { return world_.robot().dof(); }
 
-  // The MJCF that was compiled; write_xml saves it (e.g. <out>/model.xml), loadable by any MuJoCo >= 2.2.
+  // The MJCF that was compiled; write_xml saves it atomically (e.g. <out>/model.xml; OutputError), loadable by
+  // any MuJoCo >= 2.2.
   const std::string& xml() const { return xml_; }
   void write_xml(const std::string& path) const;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "planner/io/output_folder.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/sim_error.hpp"
@@ -209,13 +210,13 @@ VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
 VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& trajectory,
                                 const std::string& out_dir, const ExecutionOptions& execution,
                                 const VerifyOptions& options, bool write_plot) {
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path dir(out_dir);
-  model.write_xml((dir / kModelXmlFile).string());
+  OutputFolder folder(out_dir, "out_dir");
   VerifyReport report = verify(model, trajectory, execution, options);
-  write_verify_json(report, (dir / kVerifyJsonFile).string());
-  write_verify_csv(report, (dir / kVerifyCsvFile).string());
-  if (write_plot) write_verify_plot(report, (dir / kVerifyPlotFile).string());
+  folder.stage(kModelXmlFile).write(model.xml());
+  folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
+  if (write_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
+  folder.commit({kVerifyPlotFile});  // an older plot is not this run's
   return report;
 }
 
