@@ -4,12 +4,11 @@
 #include <limits>
 #include <sstream>
 
-#include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
 
-void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+std::string runs_csv_text(const std::vector<BenchRow>& rows) {
   std::ostringstream os;
   os << "method,task,run,seed,success,success_loose,compute_s,gradient_s,constraint_s,solver_s,n_eval,"
         "duration_s,"
@@ -20,7 +19,7 @@ void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) 
        << r.success_loose << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
        << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
        << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "," << r.timing_margin << "\n";
-  write_file_atomically(path, os.str());
+  return os.str();
 }
 
 std::vector<BenchRow> read_runs_csv(const std::string& path) {
@@ -65,7 +64,7 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
   return rows;
 }
 
-void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+std::string verified_csv_text(const std::vector<BenchRow>& rows) {
   std::ostringstream os;
   // One line per executed run in runs.csv's order; the solver column tells apart the runs of a
   // --solver slsqp,sqp comparison (same method, task and run).
@@ -74,7 +73,7 @@ void write_verified_csv(const std::string& path, const std::vector<BenchRow>& ro
     if (r.verified >= 0)
       os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation << ","
          << r.solver << "\n";
-  write_file_atomically(path, os.str());
+  return os.str();
 }
 
 }  // namespace knotspan::cli

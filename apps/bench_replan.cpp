@@ -51,7 +51,7 @@ std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const Task
   return rows;
 }
 
-void write_replan_csv(const std::string& path, const std::vector<ReplanRow>& rows) {
+std::string replan_csv_text(const std::vector<ReplanRow>& rows) {
   std::ostringstream os;
   os.precision(9);
   os << "task,run,cold_success,warm_success,cold_s,warm_s,cold_n_eval,warm_n_eval,cold_duration_s,"
@@ -59,7 +59,7 @@ void write_replan_csv(const std::string& path, const std::vector<ReplanRow>& row
   for (const ReplanRow& r : rows)
     os << r.task << ',' << r.run << ',' << r.cold_success << ',' << r.warm_success << ',' << r.cold_s << ','
        << r.warm_s << ',' << r.cold_eval << ',' << r.warm_eval << ',' << r.cold_T << ',' << r.warm_T << '\n';
-  write_file_atomically(path, os.str());
+  return os.str();
 }
 
 std::string replan_markdown(const std::vector<ReplanRow>& rows, const BenchConfig& c, double offset_rad) {

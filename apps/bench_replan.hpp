@@ -19,7 +19,7 @@ struct ReplanRow {
 
 std::vector<ReplanRow> run_replan_benchmark(const LoadedWorld& world, const TaskSet& tasks,
                                             const BenchConfig& config, double offset_rad);
-void write_replan_csv(const std::string& path, const std::vector<ReplanRow>& rows);
+std::string replan_csv_text(const std::vector<ReplanRow>& rows);
 std::string replan_markdown(const std::vector<ReplanRow>& rows, const BenchConfig& config, double offset_rad);
 
 }  // namespace knotspan::cli

@@ -8,7 +8,6 @@
 
 #include "bench_csv.hpp"
 #include "bench_outputs.hpp"
-#include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
@@ -69,11 +68,10 @@ nlohmann::json bench_configuration(const BenchConfig& c, const LoadedWorld& worl
   return config;
 }
 
-void write_bench_configuration(const std::string& out_dir, const nlohmann::json& configuration,
-                               const Shard& shard) {
+std::string bench_configuration_text(const nlohmann::json& configuration, const Shard& shard) {
   nlohmann::json j = configuration;
   j["shard"] = {{"index", shard.index}, {"count", shard.count}};
-  write_file_atomically(out_dir + "/" + bench_files::kConfiguration, j.dump(2) + "\n");
+  return j.dump(2) + "\n";
 }
 
 namespace {

@@ -29,9 +29,8 @@ inline bool in_shard(const Shard& shard, int pair) {
 nlohmann::json bench_configuration(const BenchConfig& config, const LoadedWorld& world,
                                    const std::string& tasks_file);
 
-// Writes <out>/bench_config.json: the configuration plus the shard.
-void write_bench_configuration(const std::string& out_dir, const nlohmann::json& configuration,
-                               const Shard& shard);
+// bench_config.json's contents: the configuration plus the shard.
+std::string bench_configuration_text(const nlohmann::json& configuration, const Shard& shard);
 
 // The rows of the shard folders `dirs` (each holding runs.csv and bench_config.json, verified.csv with
 // --verify) in the unsharded run's order. Bad input, naming the file: a configuration that differs from

@@ -5,13 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "planner/solve/coarse_to_fine.hpp"
 #include "planner/solve/restoration.hpp"
-#include "plot.hpp"
+#include "sim/gnuplot.hpp"
 
 namespace knotspan::cli {
 
@@ -244,27 +243,22 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   return os.str();
 }
 
-std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
-                              const BenchConfig& c) {
+void plot_compute_time(StagedFile& png, const std::vector<BenchRow>& rows, const BenchConfig& c) {
   auto stats = collect(rows, c);
   const std::vector<std::string> methods = column_labels(c);
-  std::ostringstream data, script;
-  const std::string dat = png + ".dat";
-  {
-    std::ofstream out(dat);
-    std::size_t longest = 0;
-    for (const auto& m : methods) longest = std::max(longest, stats[m].compute.size());
-    for (std::size_t i = 0; i < longest; ++i) {
-      for (std::size_t k = 0; k < methods.size(); ++k) {
-        const auto& v = stats[methods[k]].compute;
-        out << (i < v.size() ? std::to_string(v[i]) : std::string("NaN"))
-            << (k + 1 < methods.size() ? " " : "\n");
-      }
+  std::ostringstream script;
+  script << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n" << gnuplot_output(png);
+  // An inline datablock: no data file beside the plot.
+  script << "$times << EOD\n";
+  std::size_t longest = 0;
+  for (const auto& m : methods) longest = std::max(longest, stats[m].compute.size());
+  for (std::size_t i = 0; i < longest; ++i)
+    for (std::size_t k = 0; k < methods.size(); ++k) {
+      const auto& v = stats[methods[k]].compute;
+      script << (i < v.size() ? std::to_string(v[i]) : std::string("NaN")) << (k + 1 < methods.size() ? " " : "\n");
     }
-  }
-  script << "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
-         << "set output '" << png << "'\n"
-         << "set title 'knotspan: compute time per method (" << rows.size() << " runs)'\n"
+  script << "EOD\n";
+  script << "set title 'knotspan: compute time per method (" << rows.size() << " runs)'\n"
          << "set bmargin 5\nset ylabel 'compute time [s]'\nset logscale y\nset grid ytics\nset style fill "
             "solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset style data boxplot\nset boxwidth 0.5\nunset key\n"
@@ -278,11 +272,9 @@ std::string plot_compute_time(const std::string& png, const std::vector<BenchRow
   }
   script << ")\nset xrange [0.3:" << methods.size() + 0.7 << "]\nplot ";
   for (std::size_t k = 0; k < methods.size(); ++k)
-    script << (k ? ", " : "") << "'" << dat << "' using (" << k + 1 << "):" << k + 1 << " lc " << k + 1;
-  script << "\n";
-  std::string err = run_gnuplot(script.str());
-  std::remove(dat.c_str());
-  return err;
+    script << (k ? ", " : "") << "$times using (" << k + 1 << "):" << k + 1 << " lc " << k + 1;
+  script << "\nset output\n";
+  run_gnuplot(script.str(), png);
 }
 
 }  // namespace knotspan::cli

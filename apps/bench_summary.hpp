@@ -6,14 +6,15 @@
 #include "bench_config.hpp"
 #include "bench_row.hpp"
 #include "cli_common.hpp"
+#include "planner/io/atomic_file.hpp"
 
 namespace knotspan::cli {
 
 std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfig& config,
                              const LoadedWorld& world);
-// Box plot of compute time per method with success rates (Fig. 4). Returns "" or the failure reason.
-std::string plot_compute_time(const std::string& png, const std::vector<BenchRow>& rows,
-                              const BenchConfig& config);
+// Box plot of compute time per method with success rates (Fig. 4), drawn by gnuplot into the staged file's
+// temporary. OutputError naming the file and gnuplot's message when it fails.
+void plot_compute_time(StagedFile& png, const std::vector<BenchRow>& rows, const BenchConfig& config);
 
 // The CPU model and logical core count, for the summaries' machine line.
 std::string machine_description();

@@ -1,7 +1,9 @@
 #include "cli_common.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "planner/util/errors.hpp"
@@ -242,7 +244,19 @@ void ProblemArgs::add(CLI::App& app) {
 ProblemOptions ProblemArgs::resolve() const {
   ProblemOptions o = options;
   o.backend = parse_distance_backend(distance, "--distance");
+  check_problem_options(o);  // here, before any file is read: TrajectoryProblem would find it only later
   return o;
+}
+
+std::uint64_t parse_seed(const std::string& text, const std::string& flag) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || error != std::errc() || stop != end)
+    throw_input_error("", flag,
+                      "'" + text + "' is not an integer in [0, " +
+                          std::to_string(std::numeric_limits<std::uint64_t>::max()) + "]");
+  return seed;
 }
 
 Restoration parse_restoration_flag(const std::string& value, Solver resolved, GuessMode guess, bool plain) {
@@ -263,7 +277,7 @@ Restoration parse_restoration_flag(const std::string& value, Solver resolved, Gu
 void SolverArgs::add(CLI::App& app, bool with_guess) {
   app.add_option("--method", method, "gradient strategy: baseline, spdup1, spdup2, spdup3, analytic")
       ->capture_default_str();
-  app.add_option("--seed", options.seed, "random seed")->capture_default_str();
+  app.add_option("--seed", seed, "random seed, in [0, 2^64 - 1]")->capture_default_str();
   app.add_option("--restarts", options.restarts, "default guess: further attempts when one fails")
       ->capture_default_str();
   app.add_option("--coarse-control", options.coarse_control, kCoarseControlHelp)->capture_default_str();
@@ -290,6 +304,7 @@ void SolverArgs::add(CLI::App& app, bool with_guess) {
 
 PlanOptions SolverArgs::resolve() const {
   PlanOptions o = options;
+  o.seed = parse_seed(seed, "--seed");
   o.solver.method = parse_method(method);
   o.guess = parse_guess(guess);
   if (o.solver.plain && o.guess != GuessMode::kPaper)

@@ -65,7 +65,7 @@ struct ProblemArgs {
   ProblemOptions options;
   std::string distance = "fast";
   void add(CLI::App& app);
-  ProblemOptions resolve() const;  // parses the distance backend name
+  ProblemOptions resolve() const;  // parses the distance backend name; check_problem_options
 };
 
 // Help of --coarse-control (plan commands and bench).
@@ -82,14 +82,19 @@ inline constexpr const char* kRestorationHelp =
 // rejected, naming the flag.
 Restoration parse_restoration_flag(const std::string& value, Solver resolved, GuessMode guess, bool plain);
 
+// A seed in [0, 2^64 - 1], in decimal; anything else (a sign, a fraction, a larger number) is bad input
+// naming `flag`, never wrapped.
+std::uint64_t parse_seed(const std::string& text, const std::string& flag);
+
 struct SolverArgs {
   PlanOptions options;
+  std::string seed = "1";  // parse_seed
   std::string method = "spdup3";
   std::string guess = "default";
   std::string solver = "auto";
   std::string restoration = "auto";
   void add(CLI::App& app, bool with_guess);
-  PlanOptions resolve() const;  // parses method and guess names
+  PlanOptions resolve() const;  // parses method and guess names and the seed
 };
 
 JointVector parse_joint_list(const std::string& text, int dof, const std::string& flag);

@@ -17,17 +17,26 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/gradients/constraint_function.hpp"
-#include "planner/io/trajectory_io.hpp"
+#include "planner/io/output_folder.hpp"
 #include "planner/robot/dynamics.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/world/coherent_broad_phase.hpp"
+#include "sim/piped_program.hpp"
 #include "sim/verifier.hpp"
 
 namespace knotspan::cli {
 
 namespace {
+
+// Whether two folder names are one folder (a folder not created yet is compared by its absolute name).
+bool same_folder(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  const std::string x = a.empty() ? "." : a, y = b.empty() ? "." : b;
+  const bool same = std::filesystem::equivalent(x, y, ec);
+  return ec ? std::filesystem::weakly_canonical(x, ec) == std::filesystem::weakly_canonical(y, ec) : same;
+}
 
 // Median over batches of the per-call time (ns) of fn.
 template <typename F>
@@ -173,7 +182,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     std::string methods = "baseline,spdup1,spdup2,spdup3", tasks = "all", guess = "paper",
                 out = "renders/bench", solvers = "auto";
     int runs = 3, threads = 1;
-    std::uint64_t seed = 1;
+    std::string seed = "1";  // parse_seed
     ProblemArgs problem;
     SolverArgs solver;
     bool micro = false, verify = false;
@@ -193,7 +202,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_option("--tasks", a->tasks, "task indices, e.g. 0,5,9-12, or all (every task of the file)")
       ->capture_default_str();
   cmd->add_option("--runs", a->runs, "runs per task (random guesses)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "seed of the guesses")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "seed of the guesses, in [0, 2^64 - 1]")->capture_default_str();
   cmd->add_option("--threads", a->threads, "worker threads")->capture_default_str();
   cmd->add_option("--guess", a->guess, "paper (random guesses as in the paper) or default")
       ->capture_default_str();
@@ -239,11 +248,22 @@ void add_bench_command(CLI::App& root, int& exit_code) {
   cmd->add_flag("--micro", a->micro,
                 "only time FK, RNEA, distances, one evaluation and one Jacobian per method");
   cmd->callback([a, &exit_code] {
+    // The flags and the output folder first, before any file is read.
+    const std::uint64_t seed = parse_seed(a->seed, "--seed");
+    const ProblemOptions problem = a->problem.resolve();
+    if (!a->micro) {
+      check_output_folder(a->out, "--out");
+      for (const std::string& dir : a->merge)
+        if (same_folder(dir, a->out))
+          throw_input_error(dir, "--out",
+                            "is one of the shard folders given to --merge, whose files the merge would "
+                            "overwrite while it reads them; merge into another folder");
+    }
     LoadedWorld w = load_world(a->models);
     TaskSet tasks = TaskSet::load(a->tasks_file, w.robot());
     if (a->micro) {
-      micro_benchmark(w, tasks, a->problem.resolve());
-      micro_qp_benchmark(w, tasks, a->problem.resolve());
+      micro_benchmark(w, tasks, problem);
+      micro_qp_benchmark(w, tasks, problem);
       exit_code = kOk;
       return;
     }
@@ -265,11 +285,11 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     if (a->solver.options.coarse_control < 0)
       throw_input_error("", "--coarse-control", "must not be negative (0: none)");
     c.runs = a->runs;
-    c.seed = a->seed;
+    c.seed = seed;
     c.threads = a->threads;
     if (a->solver.options.solver.plain && c.guess != GuessMode::kPaper)
       throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
-    c.problem = a->problem.resolve();
+    c.problem = problem;
     c.plan = a->solver.options;
     for (const std::string& s : c.solvers)  // an explicit ipopt must act for every solver of the run
       c.plan.restoration = parse_restoration_flag(a->solver.restoration, parse_solver(s), c.guess,
@@ -283,15 +303,15 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     const Shard shard = a->shard.empty() ? Shard{} : parse_shard(a->shard, "--shard");
     if (a->replan_offset > 0.0 && (!a->merge.empty() || !a->shard.empty()))
       throw_input_error("", "--replan", "has no --shard or --merge");
+    // Locked before the runs: a second bench into this folder is refused at once, not hours later.
+    OutputFolder folder(a->out, "--out");
     if (a->replan_offset > 0.0) {
       std::vector<ReplanRow> rows = run_replan_benchmark(w, tasks, c, a->replan_offset);
-      std::filesystem::create_directories(a->out);
-      const std::string csv_path = a->out + "/" + bench_files::kReplanRuns,
-                        md_path = a->out + "/" + bench_files::kReplanSummary;
-      write_replan_csv(csv_path, rows);
       const std::string md = replan_markdown(rows, c, a->replan_offset);
-      write_file_atomically(md_path, md);
-      std::printf("%s\nwrote %s, %s\n", md.c_str(), csv_path.c_str(), md_path.c_str());
+      folder.stage(bench_files::kReplanRuns).write(replan_csv_text(rows));
+      folder.stage(bench_files::kReplanSummary).write(md);
+      const std::vector<std::string> written = folder.commit();
+      std::printf("%s\nwrote %s, %s\n", md.c_str(), written[0].c_str(), written[1].c_str());
       exit_code = kOk;
       return;
     }
@@ -302,23 +322,30 @@ void add_bench_command(CLI::App& root, int& exit_code) {
                                                         : run_benchmark(w, tasks, c, shard);
     for (BenchRow& r : rows)
       if (r.rows == 0) r.rows = num_constraint_rows(parse_method(r.method), check);
-    std::filesystem::create_directories(a->out);
-    const std::string runs_path = a->out + "/" + bench_files::kRuns,
-                      summary_path = a->out + "/" + bench_files::kSummary,
-                      plot_path = a->out + "/" + bench_files::kComputeTimePlot;
-    write_runs_csv(runs_path, rows);
-    if (c.verify) write_verified_csv(a->out + "/" + bench_files::kVerified, rows);
-    // A re-summarised CSV is not known to come from this configuration: no record for it.
-    if (a->from_csv.empty()) write_bench_configuration(a->out, configuration, shard);
+    folder.stage(bench_files::kRuns).write(runs_csv_text(rows));
+    if (c.verify) folder.stage(bench_files::kVerified).write(verified_csv_text(rows));
+    // A re-summarised CSV is not known to come from this configuration: no record for it, and an older record
+    // in the folder goes, unless the CSV is the folder's own runs.csv, which it still describes.
+    if (a->from_csv.empty()) folder.stage(bench_files::kConfiguration).write(bench_configuration_text(configuration, shard));
+    const bool own_runs = !a->from_csv.empty() && same_folder(std::filesystem::path(a->from_csv).parent_path().string(), a->out) &&
+                          std::filesystem::path(a->from_csv).filename() == bench_files::kRuns;
     std::string md = summary_markdown(rows, c, w);
     if (shard.count > 1)
       md += "\nShard " + a->shard + ": " + std::to_string(rows.size()) +
             " runs of the configuration; `bench --merge` joins the shards.\n";
-    write_file_atomically(summary_path, md);
-    std::string err = plot_compute_time(plot_path, rows, c);
+    folder.stage(bench_files::kSummary).write(md);
+    // The plot is optional where gnuplot is not installed (said below); once drawn, its failure counts.
+    const bool plotted = program_on_path("gnuplot");
+    if (plotted) plot_compute_time(folder.stage(bench_files::kComputeTimePlot), rows, c);
+    // Every older file of the folder goes that this run does not rewrite: it would describe other rows.
+    std::vector<std::string> replaces = {bench_files::kVerified, bench_files::kComputeTimePlot};
+    if (!own_runs) replaces.push_back(bench_files::kConfiguration);
+    folder.commit(replaces);
     std::printf("%s\n", md.c_str());
-    std::printf("wrote %s, %s%s\n", runs_path.c_str(), summary_path.c_str(),
-                err.empty() ? (", " + plot_path).c_str() : (" (no plot: " + err + ")").c_str());
+    std::printf("wrote %s, %s%s\n", folder.path(bench_files::kRuns).c_str(),
+                folder.path(bench_files::kSummary).c_str(),
+                plotted ? (", " + folder.path(bench_files::kComputeTimePlot)).c_str()
+                        : " (no plot: gnuplot not found on PATH; install gnuplot-nox)");
     exit_code = kOk;
   });
 }

@@ -4,7 +4,9 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_sets.hpp"
 #include "plan_run.hpp"
+#include "planner/io/trajectory_io.hpp"
 #include "report.hpp"
 #include "sim_bridge.hpp"
 
@@ -43,6 +45,10 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
   pa->add(*plan);
   plan->callback([pa, &exit_code] {
     auto run = run_plan(*pa);
+    if (run->plan.success) {
+      stage_trajectory(*run, *pa);
+      run->outputs = run->folder->commit(files_of_the_older_trajectory(run->out_dir));
+    }
     exit_code = report_plan(*run, *pa, "plan", nullptr);
   });
 
@@ -54,7 +60,7 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
   pva->add(*pv);
   sim->add(*pv);
   pv->callback([pva, sim, &exit_code] {
-    sim->resolve(false);  // bad verifier options fail before planning
+    sim->check(false, true, true);  // bad verifier, sim and video flags fail before planning
     // The sim model is built before anything is written: a robot MuJoCo cannot take is bad input, and
     // must not leave trajectory files behind.
     std::unique_ptr<SimModel> model;
@@ -65,7 +71,10 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
       exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);
       return;
     }
-    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, run->out_dir, *sim);
+    stage_trajectory(*run, *pva);
+    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, *run->folder, *sim);
+    run->folder->commit(files_of_the_older_trajectory(run->out_dir));
+    run->outputs = {run->folder->path(kTrajectoryJsonFile), run->folder->path(kTrajectoryCsvFile)};
     exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);
   });
 }

@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_sets.hpp"
 #include "planner/io/trajectory_csv.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
@@ -34,9 +35,13 @@ struct Loaded {
   std::string source, out_dir;
 };
 
+// The folder of the outputs, as the messages name it.
+constexpr const char* kOutField = "--out (default: the trajectory's folder)";
+
 Loaded load(const Args& a) {
   if (a.trajectory.empty() == a.csv.empty())
     throw_input_error("", "trajectory", "give either a trajectory.json or --csv FILE");
+  if (!a.out.empty()) check_output_folder(a.out, kOutField);  // before any file is read
   Loaded l;
   l.source = a.csv.empty() ? a.trajectory : a.csv;
   if (!a.csv.empty()) {
@@ -89,16 +94,18 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   add_common(*verify, *va, "verify");
   verify->add_flag("--json", va->json, "print the summary as JSON");
   verify->callback([va, &exit_code] {
+    va->sim.check(!va->csv.empty(), false, true);  // bad flags fail before any file is read
     Loaded l = load(*va);
-    va->sim.resolve(l.foreign);  // bad verifier options fail before the model is built
     SimArgs sim = va->sim;
     sim.no_video = true;
     const SimModel model = build_sim_model(l.world.world, sim);
+    OutputFolder folder(l.out_dir, kOutField);
     // verify.json names the model it ran on; the printed report has its own robot and scene lines.
     std::vector<std::string> notes = l.notes;
     notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + "), scene " +
                     l.world.scene().file + " (" + l.world.scene_origin + ")");
-    SimOutcome o = verify_and_render(model, *l.trajectory, l.out_dir, sim, l.foreign, notes);
+    SimOutcome o = verify_and_render(model, *l.trajectory, folder, sim, l.foreign, notes);
+    folder.commit(verification_files());
     if (va->json) {
       std::printf("%s\n",
                   nlohmann::json(
@@ -124,23 +131,28 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   auto pngs = std::make_shared<bool>(false);
   render_cmd->add_flag("--pngs", *pngs, "also write every frame as PNG");
   render_cmd->callback([ra, pngs, &exit_code] {
+    ra->sim.check(!ra->csv.empty(), true, false);  // bad flags fail before any file is read
+    if (ra->sim.no_video && !*pngs)
+      throw_input_error("", "--no-video", "leaves render nothing to write (add --pngs for the frames)");
     Loaded l = load(*ra);
     const SimModel model = build_sim_model(l.world.world, ra->sim);
-    RenderOptions ro;
-    ro.out_dir = l.out_dir;
-    ro.width = ra->sim.width;
-    ro.height = ra->sim.height;
-    ro.fps = ra->sim.fps;
-    ro.show_tcp_path = ra->sim.tcp_path;
+    OutputFolder folder(l.out_dir, kOutField);
+    RenderOptions ro = ra->sim.render_options();
+    ro.write_video = !ra->sim.no_video;
     ro.write_pngs = *pngs;
-    RenderStats rs = render(model, *l.trajectory, ro);
+    RenderStats rs = render(model, *l.trajectory, ro, nullptr, &folder);
+    folder.commit(video_files(folder.dir()));
     std::printf("knotspan render: %s\n", l.source.c_str());
     std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(),
                 origin_text(l.world).c_str());
     std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
     for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
-    std::printf("  %d frames %dx%d in %.2f s (%.1f frames/s)\n  output           %s\n", rs.frames, rs.width,
-                rs.height, rs.wall_time, rs.frames_per_second, rs.video_path.c_str());
+    std::printf("  %d frames %dx%d in %.2f s (%.1f frames/s)\n", rs.frames, rs.width, rs.height, rs.wall_time,
+                rs.frames_per_second);
+    if (!rs.video_path.empty()) std::printf("  output           %s\n", rs.video_path.c_str());
+    if (!rs.png_paths.empty())
+      std::printf("  output           %zu frames %s ... %s\n", rs.png_paths.size(), rs.png_paths.front().c_str(),
+                  rs.png_paths.back().c_str());
     exit_code = kOk;
   });
 }

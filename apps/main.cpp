@@ -4,10 +4,14 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "planner/io/atomic_file.hpp"
+#include "planner/io/interrupt_cleanup.hpp"
 #include "planner/util/errors.hpp"
 
 int main(int argc, char** argv) {
   using namespace knotspan::cli;
+  // SIGINT/SIGTERM remove this run's temporaries and leave the output folder as it was.
+  knotspan::install_interrupt_cleanup();
   CLI::App app{
       "knotspan: time-optimal, collision-free B-spline trajectories for robot arms, checked in MuJoCo"};
   app.require_subcommand(1);
@@ -38,6 +42,10 @@ int main(int argc, char** argv) {
   } catch (const knotspan::InputError& e) {
     std::fprintf(stderr, "knotspan: error: %s\n", e.what());
     return kBadInput;
+  } catch (const knotspan::OutputError& e) {
+    std::fprintf(stderr, "knotspan: error: %s (the output folder keeps what it held before this run)\n",
+                 e.what());
+    return kOutputFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "knotspan: internal error: %s\n", e.what());
     return kInternalError;

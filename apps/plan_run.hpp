@@ -1,11 +1,13 @@
 #pragma once
-// Planning as the commands do it: parse, load, check, plan, and write trajectory files only for a feasible
-// plan.
+// Planning as the commands do it: check every flag and the output folder, load, check, lock the output
+// folder, plan; the trajectory files are staged only for a feasible plan and appear when the command commits.
 #include <functional>
 #include <memory>
 #include <string>
 
 #include "cli_common.hpp"
+#include "planner/io/model_provenance.hpp"
+#include "planner/io/output_folder.hpp"
 #include "planner/problem/trajectory_problem.hpp"
 #include "planner/solve/plan.hpp"
 
@@ -29,12 +31,18 @@ struct PlanRun {
   std::unique_ptr<TrajectoryProblem> problem;  // built from request
   Plan plan;
   std::string out_dir, label;
-  std::vector<std::string> outputs;
+  std::unique_ptr<OutputFolder> folder;  // locked for the whole run; nothing of it appears before commit
+  ModelProvenance provenance;
+  std::vector<std::string> outputs;  // committed files
 };
 
-// Throws InputError for bad input. Never writes anything unless the plan is feasible. `check_world` runs
-// on the loaded robot and scene before planning (e.g. to build the sim model); it may throw InputError.
+// Throws InputError for bad input, all of it found before planning: the flags and the output folder first,
+// then the files. `check_world` runs on the loaded robot and scene before planning (e.g. to build the sim
+// model); it may throw InputError. Writes nothing: see stage_trajectory.
 std::unique_ptr<PlanRun> run_plan(const PlanArgs& args,
                                   const std::function<void(const LoadedWorld&)>& check_world = {});
+
+// Stages trajectory.json and trajectory.csv of a feasible plan in run.folder.
+void stage_trajectory(const PlanRun& run, const PlanArgs& args);
 
 }  // namespace knotspan::cli

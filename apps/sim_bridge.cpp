@@ -2,10 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <sstream>
 
 #include "planner/util/errors.hpp"
+#include "sim/piped_program.hpp"
 #include "sim/renderer.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/sim_model.hpp"
@@ -15,10 +15,10 @@ namespace knotspan::cli {
 
 void SimArgs::add(CLI::App& app) {
   app.add_flag("--no-video", no_video, "skip rendering the MP4");
-  app.add_option("--timestep", timestep_s, "physics step (s), at most 0.002")->capture_default_str();
-  app.add_option("--width", width, "video width (pixels)")->capture_default_str();
-  app.add_option("--height", height, "video height (pixels)")->capture_default_str();
-  app.add_option("--fps", fps, "video frame rate")->capture_default_str();
+  app.add_option("--timestep", timestep_s, "physics step (s), in [1e-05, 0.002]")->capture_default_str();
+  app.add_option("--width", width, "video width (pixels, even, at most 1280)")->capture_default_str();
+  app.add_option("--height", height, "video height (pixels, even, at most 720)")->capture_default_str();
+  app.add_option("--fps", fps, "video frame rate, in [1, 240]")->capture_default_str();
   app.add_flag("!--no-tcp-path", tcp_path, "do not draw the planned TCP path in the video");
   app.add_flag("--no-plot", no_plot, "skip verify.png (gnuplot is most of the verification's wall time)");
   app.add_option("--limit-tolerance", limit_tolerance,
@@ -55,6 +55,28 @@ VerifyOptions SimArgs::resolve(bool foreign) const {
   return o;
 }
 
+void SimArgs::check(bool foreign, bool renders, bool plots) const {
+  resolve(foreign);
+  SimOptions so;
+  so.timestep_s = timestep_s;
+  check_sim_options(so, true);
+  check_render_options(render_options(), so.offscreen_width, so.offscreen_height, true);
+  if (renders && !no_video && !program_on_path("ffmpeg"))
+    throw_input_error("", "--no-video", "not given, but ffmpeg is not on PATH: install ffmpeg or pass --no-video");
+  if (plots && !no_plot && !program_on_path("gnuplot"))
+    throw_input_error("", "--no-plot",
+                      "not given, but gnuplot is not on PATH: install gnuplot-nox or pass --no-plot");
+}
+
+RenderOptions SimArgs::render_options() const {
+  RenderOptions ro;
+  ro.width = width;
+  ro.height = height;
+  ro.fps = fps;
+  ro.show_tcp_path = tcp_path;
+  return ro;
+}
+
 namespace {
 
 std::string headline(const VerifyReport& r) {
@@ -80,10 +102,9 @@ std::string headline(const VerifyReport& r) {
 }  // namespace
 
 SimModel build_sim_model(const World& world, const SimArgs& args) {
-  if (!(args.timestep_s > 0.0 && args.timestep_s <= 0.002))
-    throw_input_error("", "--timestep", "must be in (0, 0.002] s");
   SimOptions so;
   so.timestep_s = args.timestep_s;
+  check_sim_options(so, true);
   try {
     return SimModel::build(world, so);
   } catch (const SimError& e) {
@@ -92,23 +113,20 @@ SimModel build_sim_model(const World& world, const SimArgs& args) {
   }
 }
 
-SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const std::string& out_dir,
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, OutputFolder& folder,
                              const SimArgs& args, bool foreign, const std::vector<std::string>& notes) {
   const VerifyOptions vo = args.resolve(foreign);
   std::fprintf(stderr, "knotspan: executing in MuJoCo at %.1f kHz ...\n", 1e-3 / model.timestep());
   VerifyReport report = verify(model, traj, ExecutionOptions{}, vo);
   report.notes = notes;
-  std::filesystem::create_directories(out_dir);
   SimOutcome out;
-  const std::string dir = out_dir + "/";
-  out.outputs = {dir + kModelXmlFile, dir + kVerifyJsonFile, dir + kVerifyCsvFile};
-  model.write_xml(out.outputs[0]);
-  write_verify_json(report, out.outputs[1]);
-  write_verify_csv(report, out.outputs[2]);
-  if (!args.no_plot) {
-    out.outputs.push_back(dir + kVerifyPlotFile);
-    write_verify_plot(report, out.outputs.back());
-  }
+  // The verdict is staged with the files it describes and appears after them (OutputFolder::commit).
+  folder.stage(kModelXmlFile).write(model.xml());
+  folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
+  if (!args.no_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
+  out.outputs = {folder.path(kModelXmlFile), folder.path(kVerifyJsonFile), folder.path(kVerifyCsvFile)};
+  if (!args.no_plot) out.outputs.push_back(folder.path(kVerifyPlotFile));
   out.passed = report.passed;
   out.headline = headline(report);
   out.summary = {{"passed", report.passed},
@@ -125,13 +143,7 @@ SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj,
   if (!args.no_video) {
     std::fprintf(stderr, "knotspan: rendering %dx%d at %.0f fps (OSMesa) ...\n", args.width, args.height,
                  args.fps);
-    RenderOptions ro;
-    ro.out_dir = out_dir;
-    ro.width = args.width;
-    ro.height = args.height;
-    ro.fps = args.fps;
-    ro.show_tcp_path = args.tcp_path;
-    RenderStats rs = render(model, traj, ro, &report);
+    RenderStats rs = render(model, traj, args.render_options(), &report, &folder);
     out.outputs.push_back(rs.video_path);
     out.summary["video"] = {{"path", rs.video_path},
                             {"frames", rs.frames},

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/output_folder.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/scene/scene.hpp"
 #include "planner/spline/joint_trajectory.hpp"
+#include "sim/renderer.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verifier.hpp"
 
@@ -26,6 +28,11 @@ struct SimArgs {
   void add(CLI::App& app);
   // The options the verifier runs with; `foreign`: a trajectory knotspan did not plan. Throws InputError.
   VerifyOptions resolve(bool foreign) const;
+  // Every flag of the group against its bounds (those of VerifyOptions, SimOptions and RenderOptions, named
+  // as flags), and the programs the outputs need (ffmpeg unless --no-video for a command that renders,
+  // gnuplot unless --no-plot for one that plots): InputError, before any file is read.
+  void check(bool foreign, bool renders, bool plots) const;
+  RenderOptions render_options() const;
 };
 
 struct SimOutcome {
@@ -38,9 +45,10 @@ struct SimOutcome {
 // Builds the sim model (SimError -> InputError naming the robot: a model MuJoCo cannot build is bad input).
 SimModel build_sim_model(const World& world, const SimArgs& args);
 
-// Executes and verifies, writes model.xml, verify.json, verify.csv, verify.png (unless --no-plot) and the
-// video (unless --no-video). `notes` go into verify.json and the summary.
-SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const std::string& out_dir,
+// Executes and verifies, then stages in `folder` model.xml, verify.csv, verify.png (unless --no-plot), the
+// verdict verify.json and the video (unless --no-video), for the caller to commit. `notes` go into
+// verify.json and the summary; `outputs` are the final paths.
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, OutputFolder& folder,
                              const SimArgs& args, bool foreign = false,
                              const std::vector<std::string>& notes = {});
 
