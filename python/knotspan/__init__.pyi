@@ -12,6 +12,9 @@ class InputError(ValueError):
 class SimError(RuntimeError):
     """The simulator or renderer failed (OSMesa, ffmpeg, MuJoCo)."""
 
+class OutputError(OSError):
+    """An output file could not be written (disk full, file size limit, I/O error); nothing half-written stays."""
+
 class Robot:
     def __init__(self, urdf: str, side: str = "", srdf: str = "") -> None: ...
     @property

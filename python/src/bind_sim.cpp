@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "planner/io/output_folder.hpp"
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/plan_result.hpp"
@@ -161,8 +162,8 @@ void bind_sim(py::module_& m) {
       "render",
       [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& path,
          int width, int height, double fps) {
-        py::gil_scoped_release release;
-        const SimModel model = build_model(robot, scene);
+        // As the CLI does: every argument and the path before any work.
+        check_output_file(path, "path");
         RenderOptions ro;
         const std::filesystem::path p(path);
         ro.out_dir = p.has_parent_path() ? p.parent_path().string() : ".";
@@ -170,12 +171,18 @@ void bind_sim(py::module_& m) {
         ro.width = width;
         ro.height = height;
         ro.fps = fps;
+        const SimOptions sim;
+        check_render_options(ro, sim.offscreen_width, sim.offscreen_height);
+        py::gil_scoped_release release;
+        const SimModel model = build_model(robot, scene, sim);
         const RenderStats s = render(model, plan.plan.trajectory, ro);
         return s.video_path;
       },
       py::arg("robot"), py::arg("scene"), py::arg("plan"), py::arg("path") = "video.mp4", py::kw_only(),
       py::arg("width") = 640, py::arg("height") = 480, py::arg("fps") = 30.0,
-      "Renders the planned motion to an MP4 (OSMesa + ffmpeg); returns its path. Releases the GIL.");
+      "Renders the planned motion to an MP4 (OSMesa + ffmpeg); returns its path. A path that cannot take the "
+      "file or a bad size or rate raises InputError before any work; a failed write (disk full) raises "
+      "OutputError and leaves the older file, if any. Releases the GIL.");
 }
 
 }  // namespace knotspan::python

@@ -1,4 +1,5 @@
 // The knotspan._knotspan extension; knotspan/__init__.py re-exports it with the pure-Python helpers.
+#include "planner/io/atomic_file.hpp"
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"
 #include "sim/sim_error.hpp"
@@ -8,10 +9,12 @@ namespace py = pybind11;
 namespace knotspan::python {
 
 void bind_errors(py::module_& m) {
-  // ValueError / RuntimeError bases: callers that do not know knotspan still catch them sensibly. The
+  // ValueError / RuntimeError / OSError bases: callers that do not know knotspan still catch them sensibly. The
   // message is e.what(), the same text the CLI prints.
   py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<SimError>(m, "SimError", PyExc_RuntimeError);
+  // OSError: what a failed write is in Python.
+  py::register_exception<OutputError>(m, "OutputError", PyExc_OSError);
 }
 
 }  // namespace knotspan::python

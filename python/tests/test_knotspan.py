@@ -138,8 +138,10 @@ def test_render_writes_the_video(robot, scene, plan0, tmp_path):
         pytest.skip("ffmpeg is not on PATH")
     path = knotspan.render(robot, scene, plan0, str(tmp_path / "clip.mp4"), width=160, height=120, fps=10.0)
     assert path.endswith("clip.mp4") and os.path.getsize(path) > 0
-    with pytest.raises(knotspan.SimError):
+    # yuv420p needs an even size: bad input, found before any work.
+    with pytest.raises(knotspan.InputError, match="width: must be an even number"):
         knotspan.render(robot, scene, plan0, str(tmp_path / "odd.mp4"), width=161, height=120)
+    assert not (tmp_path / "odd.mp4").exists()
 
 
 def test_gil_is_released_while_planning(robot, scene, task0):
