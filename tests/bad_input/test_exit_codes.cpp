@@ -58,7 +58,8 @@ TEST(BadInputExitCodes, NoSeedOfTheFuzzCorporaYieldsExitOne) {
   for (const fs::path& seed : corpus("tasks")) expect_not_internal("info --task 0 --tasks " + seed.string(), seed);
   // A trajectory that reads is executed too (into a scratch folder, never the source tree).
   for (const fs::path& seed : corpus("trajectory"))
-    expect_not_internal("verify " + seed.string() + " --no-plot --out " + temp_dir("exit_trajectory"), seed);
+    expect_not_internal("verify " + seed.string() + " --no-plot --timestep 0.002 --out " + temp_dir("exit_trajectory"),
+                        seed);
 }
 
 }  // namespace

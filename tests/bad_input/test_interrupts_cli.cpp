@@ -16,10 +16,11 @@
 namespace knotspan::test {
 namespace {
 
-// A folder holding a previous run's full set: trajectory, verification, plot and video.
+// A folder holding a previous run's set: trajectory, verification and video (no plot: gnuplot would be most
+// of the test's time).
 std::string previous_outputs(const std::string& tag) {
   const std::string out = temp_dir(tag) + "/t";
-  EXPECT_EQ(run_knotspan("plan-and-verify --task 0 --width 32 --height 18 --fps 1 --out " + out).code, 0);
+  EXPECT_EQ(run_knotspan("plan-and-verify --task 0 --width 32 --height 18 --fps 1 --no-plot --out " + out).code, 0);
   return out;
 }
 
@@ -35,7 +36,7 @@ template <typename Ready>
 void expect_interrupt_changes_nothing(const std::string& args, const std::string& out, int signal_number,
                                       Ready ready) {
   const auto before = folder_contents(out);
-  ASSERT_GE(before.size(), 7u);
+  ASSERT_GE(before.size(), 6u);
   KnotspanProcess run(args + " --out " + out);
   ASSERT_TRUE(run.wait_until([&] { return ready(run); })) << args << "\n" << run.output();
   ASSERT_EQ(::kill(run.pid(), signal_number), 0);

@@ -74,7 +74,7 @@ TEST(BadInputOutputLock, TwoConcurrentRunsNeverMixTheirFiles) {
 
 TEST(BadInputOutputLock, ANewRunRemovesTheOlderFilesThatNoLongerMatch) {
   const std::string out = temp_dir("lock_stale") + "/t";
-  ASSERT_EQ(run_knotspan("plan-and-verify --task 0 --width 32 --height 18 --fps 1 --out " + out).code, 0);
+  ASSERT_EQ(run_knotspan("plan-and-verify --task 0 --no-video --out " + out).code, 0);
   ASSERT_EQ(run_knotspan("render " + out + "/trajectory.json --width 32 --height 18 --fps 4 --pngs").code, 0);
   ASSERT_TRUE(fs::exists(out + "/frame_00006.png"));  // (T + 0.5 s) x 4 fps + 1 frames, T > 1 s
   ASSERT_TRUE(fs::exists(out + "/verify.png"));
