@@ -36,12 +36,14 @@ struct Loaded {
 };
 
 // The folder of the outputs, as the messages name it.
-constexpr const char* kOutField = "--out (default: the trajectory's folder)";
+std::string out_field(const Args& a) {
+  return a.out.empty() ? "the trajectory's folder (no --out)" : "--out";
+}
 
 Loaded load(const Args& a) {
   if (a.trajectory.empty() == a.csv.empty())
     throw_input_error("", "trajectory", "give either a trajectory.json or --csv FILE");
-  if (!a.out.empty()) check_output_folder(a.out, kOutField);  // before any file is read
+  if (!a.out.empty()) check_output_folder(a.out, out_field(a));  // before any file is read
   Loaded l;
   l.source = a.csv.empty() ? a.trajectory : a.csv;
   if (!a.csv.empty()) {
@@ -99,7 +101,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     SimArgs sim = va->sim;
     sim.no_video = true;
     const SimModel model = build_sim_model(l.world.world, sim);
-    OutputFolder folder(l.out_dir, kOutField);
+    OutputFolder folder(l.out_dir, out_field(*va));
     // verify.json names the model it ran on; the printed report has its own robot and scene lines.
     std::vector<std::string> notes = l.notes;
     notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + "), scene " +
@@ -136,7 +138,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
       throw_input_error("", "--no-video", "leaves render nothing to write (add --pngs for the frames)");
     Loaded l = load(*ra);
     const SimModel model = build_sim_model(l.world.world, ra->sim);
-    OutputFolder folder(l.out_dir, kOutField);
+    OutputFolder folder(l.out_dir, out_field(*ra));
     RenderOptions ro = ra->sim.render_options();
     ro.write_video = !ra->sim.no_video;
     ro.write_pngs = *pngs;

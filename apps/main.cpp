@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "knotspan: error: %s\n", e.what());
     return kBadInput;
   } catch (const knotspan::OutputError& e) {
-    std::fprintf(stderr, "knotspan: error: %s (the output folder keeps what it held before this run)\n",
-                 e.what());
+    std::fprintf(stderr, "knotspan: error: %s%s\n", e.what(),
+                 e.folder_unchanged() ? " (the output folder keeps what it held before this run)" : "");
     return kOutputFailed;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "knotspan: internal error: %s\n", e.what());

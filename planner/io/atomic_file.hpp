@@ -17,7 +17,13 @@ namespace knotspan {
 // checked before the run; see output_folder.hpp) and not an internal error: the CLI exits 5 (exit_codes.hpp).
 class OutputError : public std::runtime_error {
  public:
-  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+  explicit OutputError(const std::string& message, bool folder_unchanged = true)
+      : std::runtime_error(message), folder_unchanged_(folder_unchanged) {}
+  // False only when a commit failed after it had changed the folder (the message says how).
+  bool folder_unchanged() const { return folder_unchanged_; }
+
+ private:
+  bool folder_unchanged_;
 };
 
 // "cannot write <path>: <strerror(error)>"

@@ -202,24 +202,38 @@ bool OutputFolder::staged(const std::string& name) const {
 
 std::vector<std::string> OutputFolder::commit(const std::vector<std::string>& replaces) {
   for (Staged& s : staged_) s.file->close();  // a full disk shows here at the latest: nothing changed yet
-  auto remove = [&](const std::string& name) {
-    const std::string p = path(name);
-    struct stat st {};
-    if (::lstat(p.c_str(), &st) != 0 || S_ISDIR(st.st_mode)) return;  // absent, or not a file of ours
-    if (::unlink(p.c_str()) != 0 && errno != ENOENT)
-      throw OutputError("cannot remove the older " + p + ": " + std::strerror(errno));
-  };
-  for (const Staged& s : staged_)
-    if (s.verdict) remove(s.name);
-  for (const std::string& name : replaces)
-    if (!staged(name)) remove(name);
-  std::vector<std::string> paths;
-  for (bool verdicts : {false, true})
-    for (Staged& s : staged_)
-      if (s.verdict == verdicts) {
-        s.file->commit();
-        paths.push_back(s.file->path());
-      }
+  std::vector<std::string> removed, paths;
+  try {
+    auto remove = [&](const std::string& name) {
+      const std::string p = path(name);
+      struct stat st {};
+      if (::lstat(p.c_str(), &st) != 0 || S_ISDIR(st.st_mode)) return;  // absent, or not a file of ours
+      if (::unlink(p.c_str()) != 0 && errno != ENOENT)
+        throw OutputError("cannot remove the older " + p + ": " + std::strerror(errno));
+      removed.push_back(name);
+    };
+    for (const Staged& s : staged_)
+      if (s.verdict) remove(s.name);
+    for (const std::string& name : replaces)
+      if (!staged(name)) remove(name);
+    for (bool verdicts : {false, true})
+      for (Staged& s : staged_)
+        if (s.verdict == verdicts) {
+          s.file->commit();
+          paths.push_back(s.file->path());
+        }
+  } catch (const OutputError& e) {
+    if (removed.empty() && paths.empty()) throw;
+    auto list = [](const std::vector<std::string>& v) {
+      std::string s;
+      for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+      return s;
+    };
+    throw OutputError(std::string(e.what()) + "; the folder changed before that (removed: " +
+                          (removed.empty() ? "none" : list(removed)) + "; in place: " +
+                          (paths.empty() ? "none" : list(paths)) + "; no new verdict)",
+                      false);
+  }
   return paths;
 }
 

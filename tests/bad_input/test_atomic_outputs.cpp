@@ -12,8 +12,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bad_input/output_support.hpp"
@@ -108,6 +111,30 @@ TEST(BadInputAtomicOutputs, AFailedVideoKeepsTheEarlierVideoAndExitsFive) {
   EXPECT_TRUE(folder_contents(out) == before);
   EXPECT_TRUE(temporaries_in(out).empty());
   EXPECT_TRUE(processes_mentioning(out).empty());
+}
+
+// SIGKILL leaves no chance to clean up: the next run that takes the folder removes the temporaries of dead
+// processes (never those of live ones, which may be a library call that takes no lock).
+TEST(BadInputAtomicOutputs, TheTemporaryOfAKilledRunIsRemovedByTheNextRunInItsFolder) {
+  const std::string out = temp_dir("atomic_killed") + "/t";
+  ASSERT_EQ(run_knotspan("plan --task 0 --out " + out).code, 0);
+  KnotspanProcess killed("render " + out + "/trajectory.json --width 1280 --height 720 --fps 240");
+  ASSERT_TRUE(killed.wait_until([&] { return !temporaries_in(out).empty(); })) << killed.output();
+  ::kill(killed.pid(), SIGKILL);
+  killed.wait();
+  // ffmpeg, left with the end of its input, finishes into the temporary and exits.
+  for (int i = 0; i < 3000 && !processes_mentioning(out).empty(); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(processes_mentioning(out).empty());
+  const std::vector<std::string> left = temporaries_in(out);
+  ASSERT_EQ(left.size(), 1u);
+  const std::string live = "." + std::string("video.mp4.knotspan-") + std::to_string(::getpid()) + "-abcdef.mp4";
+  std::ofstream(out + "/" + live) << "a live writer's bytes";
+  ASSERT_EQ(run_knotspan("plan --task 1 --out " + out).code, 0);
+  EXPECT_FALSE(fs::exists(out + "/" + left[0])) << "the killed run's temporary stays";
+  EXPECT_TRUE(fs::exists(out + "/" + live)) << "a live process's temporary was removed";
+  EXPECT_FALSE(fs::exists(out + "/video.mp4"));
+  fs::remove(out + "/" + live);
 }
 
 // ffmpeg 5 exits 0 after a failed trailer write, so the video's own structure decides: a whole MP4 passes,
