@@ -6,7 +6,6 @@
 #include <sstream>
 #include <vector>
 
-#include "planner/io/trajectory_io.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/schema.hpp"
 
@@ -59,7 +58,7 @@ std::vector<int> runs_header(const std::string& path, const std::string& line) {
 
 }  // namespace
 
-void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+std::string runs_csv_text(const std::vector<BenchRow>& rows) {
   std::ostringstream os;
   for (std::size_t i = 0; i < runs_columns().size(); ++i) os << (i ? "," : "") << runs_columns()[i];
   os << "\n";
@@ -69,7 +68,7 @@ void write_runs_csv(const std::string& path, const std::vector<BenchRow>& rows) 
        << r.success_loose << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
        << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
        << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "," << r.timing_margin << "\n";
-  write_file_atomically(path, os.str());
+  return os.str();
 }
 
 std::vector<BenchRow> read_runs_csv(const std::string& path) {
@@ -118,7 +117,7 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
   return rows;
 }
 
-void write_verified_csv(const std::string& path, const std::vector<BenchRow>& rows) {
+std::string verified_csv_text(const std::vector<BenchRow>& rows) {
   std::ostringstream os;
   // One line per executed run in runs.csv's order; the solver column tells apart the runs of a
   // --solver slsqp,sqp comparison (same method, task and run).
@@ -127,7 +126,7 @@ void write_verified_csv(const std::string& path, const std::vector<BenchRow>& ro
     if (r.verified >= 0)
       os << r.method << "," << r.task << "," << r.run << "," << r.verified << "," << r.first_violation << ","
          << r.solver << "\n";
-  write_file_atomically(path, os.str());
+  return os.str();
 }
 
 }  // namespace knotspan::cli
