@@ -279,7 +279,7 @@ TEST_F(BrokenTool, NameOfAnExistingLink) {
 }
 TEST_F(BrokenTool, NegativeMass) {
   replace("mass: 0.9", "mass: -0.9");
-  expect_error("mass", "must not be negative");
+  expect_error("mass", "-0.9 kg is not a mass in [0, 10000] kg");
 }
 TEST_F(BrokenTool, MassWithoutCentreOfMass) {
   replace("center_of_mass: [0, 0, 0.06]\n", "");
