@@ -71,8 +71,8 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
       exit_code = report_plan(*run, *pva, "plan-and-verify", nullptr);
       return;
     }
-    stage_trajectory(*run, *pva);
-    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, *run->folder, *sim);
+    const RecordedFile judged = stage_trajectory(*run, *pva);
+    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, judged, *run->folder, *sim);
     run->folder->commit(files_of_the_older_trajectory(run->out_dir));
     run->outputs = {run->folder->path(kTrajectoryJsonFile), run->folder->path(kTrajectoryCsvFile)};
     exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);

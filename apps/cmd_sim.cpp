@@ -9,6 +9,7 @@
 #include "output_sets.hpp"
 #include "planner/io/trajectory_csv.hpp"
 #include "planner/io/trajectory_io.hpp"
+#include "planner/util/content_hash.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/number_text.hpp"
 #include "recorded_model.hpp"
@@ -34,6 +35,7 @@ struct Loaded {
   std::vector<std::string> notes;
   bool foreign = false;  // not planned by knotspan (--csv)
   std::string source, out_dir;
+  RecordedFile judged;  // the file read, by path and content hash
 };
 
 // The folder of the outputs, as the messages name it.
@@ -47,6 +49,8 @@ Loaded load(const Args& a) {
   if (!a.out.empty()) check_output_folder(a.out, out_field(a));  // before any file is read
   Loaded l;
   l.source = a.csv.empty() ? a.trajectory : a.csv;
+  // Hashed before it is read, so that the verdict's record names no newer content than the one judged.
+  l.judged = {std::filesystem::absolute(l.source).lexically_normal().string(), file_content_hash(l.source)};
   if (!a.csv.empty()) {
     if (a.force_model) throw_input_error("", "--force-model", "only applies to a trajectory.json");
     l.world = load_world(a.models);
@@ -107,7 +111,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     std::vector<std::string> notes = l.notes;
     notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + "), scene " +
                     l.world.scene().file + " (" + l.world.scene_origin + ")");
-    SimOutcome o = verify_and_render(model, *l.trajectory, folder, sim, l.foreign, notes);
+    SimOutcome o = verify_and_render(model, *l.trajectory, l.judged, folder, sim, l.foreign, notes);
     folder.commit(verification_files());
     if (va->json) {
       std::printf("%s\n",
@@ -154,8 +158,8 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
                 rs.frames_per_second);
     if (!rs.video_path.empty()) std::printf("  output           %s\n", rs.video_path.c_str());
     if (!rs.png_paths.empty())
-      std::printf("  output           %zu frames %s ... %s\n", rs.png_paths.size(), rs.png_paths.front().c_str(),
-                  rs.png_paths.back().c_str());
+      std::printf("  output           %zu frames %s ... %s\n", rs.png_paths.size(),
+                  rs.png_paths.front().c_str(), rs.png_paths.back().c_str());
     exit_code = kOk;
   });
 }

@@ -1,9 +1,11 @@
 #include "plan_run.hpp"
 
 #include <cstdio>
+#include <filesystem>
 
 #include "planner/io/trajectory_io.hpp"
 #include "planner/solve/planner.hpp"
+#include "planner/util/content_hash.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan::cli {
@@ -15,7 +17,8 @@ void PlanArgs::add(CLI::App& app) {
   solver.add(app, true);
   app.add_option("--out", out_dir, "output folder (default renders/<scene>_task<N>)");
   app.add_flag("--json", json, "print the summary as JSON");
-  app.add_option("--csv-rate", csv_rate_hz, "sampling rate of trajectory.csv (Hz), at most 10000")->capture_default_str();
+  app.add_option("--csv-rate", csv_rate_hz, "sampling rate of trajectory.csv (Hz), at most 10000")
+      ->capture_default_str();
 }
 
 std::unique_ptr<PlanRun> run_plan(const PlanArgs& a,
@@ -48,7 +51,7 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& a,
   return run;
 }
 
-void stage_trajectory(const PlanRun& run, const PlanArgs& a) {
+RecordedFile stage_trajectory(const PlanRun& run, const PlanArgs& a) {
   TrajectoryRecord rec{run.plan.trajectory,
                        run.world.robot().joint_names(),
                        run.task.start,
@@ -56,9 +59,12 @@ void stage_trajectory(const PlanRun& run, const PlanArgs& a) {
                        a.solver.method,
                        run.provenance,
                        run.label};
-  run.folder->stage(kTrajectoryJsonFile).write(trajectory_json_text(rec, &run.plan));
+  const std::string json = trajectory_json_text(rec, &run.plan);
+  run.folder->stage(kTrajectoryJsonFile).write(json);
   run.folder->stage(kTrajectoryCsvFile)
       .write(trajectory_csv_text(run.plan.trajectory, rec.joint_names, a.csv_rate_hz));
+  return {std::filesystem::absolute(run.folder->path(kTrajectoryJsonFile)).lexically_normal().string(),
+          content_hash(json)};
 }
 
 }  // namespace knotspan::cli

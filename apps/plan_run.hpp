@@ -43,6 +43,6 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& args,
                                   const std::function<void(const LoadedWorld&)>& check_world = {});
 
 // Stages trajectory.json and trajectory.csv of a feasible plan in run.folder.
-void stage_trajectory(const PlanRun& run, const PlanArgs& args);
+RecordedFile stage_trajectory(const PlanRun& run, const PlanArgs& args);
 
 }  // namespace knotspan::cli

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 #include "sim/piped_program.hpp"
 #include "sim/renderer.hpp"
 #include "sim/report_writers.hpp"
@@ -62,7 +63,8 @@ void SimArgs::check(bool foreign, bool renders, bool plots) const {
   check_sim_options(so, true);
   check_render_options(render_options(), so.offscreen_width, so.offscreen_height, true);
   if (renders && !no_video && !program_on_path("ffmpeg"))
-    throw_input_error("", "--no-video", "not given, but ffmpeg is not on PATH: install ffmpeg or pass --no-video");
+    throw_input_error("", "--no-video",
+                      "not given, but ffmpeg is not on PATH: install ffmpeg or pass --no-video");
   if (plots && !no_plot && !program_on_path("gnuplot"))
     throw_input_error("", "--no-plot",
                       "not given, but gnuplot is not on PATH: install gnuplot-nox or pass --no-plot");
@@ -93,7 +95,7 @@ std::string headline(const VerifyReport& r) {
     const Violation& v = r.violations.front();
     os << "; first: " << v.check << " " << v.subject << " at t = " << v.first_time << " s (worst "
        << v.worst_value;
-    if (std::isfinite(v.ratio)) os << ", " << v.ratio << "x its limit";
+    if (std::isfinite(v.ratio)) os << ", " << ratio_text(v.ratio) << "x its limit";
     os << ")";
   }
   return os.str();
@@ -113,12 +115,14 @@ SimModel build_sim_model(const World& world, const SimArgs& args) {
   }
 }
 
-SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, OutputFolder& folder,
-                             const SimArgs& args, bool foreign, const std::vector<std::string>& notes) {
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const RecordedFile& judged,
+                             OutputFolder& folder, const SimArgs& args, bool foreign,
+                             const std::vector<std::string>& notes) {
   const VerifyOptions vo = args.resolve(foreign);
   std::fprintf(stderr, "knotspan: executing in MuJoCo at %.1f kHz ...\n", 1e-3 / model.timestep());
   VerifyReport report = verify(model, traj, ExecutionOptions{}, vo);
   report.notes = notes;
+  report.trajectory = judged;
   SimOutcome out;
   // The verdict is staged with the files it describes and appears after them (OutputFolder::commit).
   folder.stage(kModelXmlFile).write(model.xml());

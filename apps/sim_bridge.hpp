@@ -48,8 +48,9 @@ SimModel build_sim_model(const World& world, const SimArgs& args);
 // Executes and verifies, then stages in `folder` model.xml, verify.csv, verify.png (unless --no-plot), the
 // verdict verify.json and the video (unless --no-video), for the caller to commit. `notes` go into
 // verify.json and the summary; `outputs` are the final paths.
-SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, OutputFolder& folder,
-                             const SimArgs& args, bool foreign = false,
+// `judged` is the file `traj` was read from (or was staged as), named in verify.json.
+SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const RecordedFile& judged,
+                             OutputFolder& folder, const SimArgs& args, bool foreign = false,
                              const std::vector<std::string>& notes = {});
 
 }  // namespace knotspan::cli

@@ -53,6 +53,8 @@ json joint_json(const JointSummary& j) {
 std::string verify_json_text(const VerifyReport& r) {
   json j;
   j["passed"] = r.passed;
+  if (!r.trajectory.path.empty())
+    j["trajectory"] = {{"path", r.trajectory.path}, {"hash", r.trajectory.hash}};
   j["violations"] = json::array();
   for (const Violation& v : r.violations) j["violations"].push_back(violation_json(v));
   j["joints"] = json::array();
@@ -117,7 +119,6 @@ void write_verify_csv(const VerifyReport& r, const std::string& path) {
 }
 
 void write_verify_plot(const VerifyReport& r, StagedFile& file) {
-
   // Inline datablocks keep the plot independent of verify.csv; ~2000 points are plenty for a 1200 px plot.
   const std::size_t stride = std::max<std::size_t>(1, r.series.size() / 2000);
   std::string script = "set terminal pngcairo size 1200,900 noenhanced\n" + gnuplot_output(file);

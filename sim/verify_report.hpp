@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/io/model_provenance.hpp"
 #include "sim/executor.hpp"
 
 namespace knotspan {
@@ -64,6 +65,9 @@ struct VerifySample {
 
 struct VerifyReport {
   bool passed = false;
+  // The trajectory file judged and its content hash, written to verify.json so that a verdict names exactly
+  // what it is about; empty for a trajectory that never was a file (the library's verify() of a plan).
+  RecordedFile trajectory;
   std::vector<Violation> violations;  // ordered by first_time
   std::vector<JointSummary> joints;
   double tcp_speed_limit = 0.0, max_tcp_speed = 0.0;

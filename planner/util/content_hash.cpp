@@ -25,9 +25,12 @@ std::string file_content_hash(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw_input_error(path, "", "read failed");
+  return content_hash(buffer.str());
+}
+
+std::string content_hash(const std::string& bytes) {
   char text[40];
-  std::snprintf(text, sizeof(text), "fnv1a64:%016llx",
-                static_cast<unsigned long long>(fnv1a64(buffer.str())));
+  std::snprintf(text, sizeof(text), "fnv1a64:%016llx", static_cast<unsigned long long>(fnv1a64(bytes)));
   return text;
 }
 

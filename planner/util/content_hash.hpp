@@ -9,6 +9,9 @@ namespace knotspan {
 
 std::uint64_t fnv1a64(const std::string& bytes);
 
+// "fnv1a64:<16 hex digits>" of `bytes` (a file's text before it is written).
+std::string content_hash(const std::string& bytes);
+
 // "fnv1a64:<16 hex digits>" of the file's bytes. Throws InputError naming the file when it cannot be read.
 std::string file_content_hash(const std::string& path);
 

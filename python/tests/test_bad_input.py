@@ -35,3 +35,15 @@ def test_a_scene_with_a_misspelt_key_is_refused(tmp_path):
                                      "half_extents: [0.1, 0.1, 0.1], rotatoin: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]}\n")
     with pytest.raises(knotspan.InputError, match=r"obstacles\[0\]\.rotatoin: unknown key .*did you mean 'rotation'"):
         knotspan.Scene(path)
+
+
+def test_a_urdf_with_a_kinematic_loop_is_refused(tmp_path):
+    import shutil
+    for name in ("ur5e.urdf", "ur5e.collision.yaml", "ur5e.srdf"):
+        shutil.copy(knotspan.data_path(f"models/{name}"), tmp_path / name)
+    urdf = tmp_path / "ur5e.urdf"
+    urdf.write_text(urdf.read_text().replace(
+        "</robot>", '<joint name="loop_back" type="fixed"><parent link="tool0"/>'
+                    '<child link="shoulder_link"/></joint>\n</robot>'))
+    with pytest.raises(knotspan.InputError, match="is the child of two joints, 'loop_back' and 'shoulder_pan_joint'"):
+        knotspan.Robot(str(urdf))
