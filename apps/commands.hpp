@@ -7,4 +7,5 @@ void add_info_command(CLI::App& root, int& exit_code);
 void add_plan_commands(CLI::App& root, int& exit_code);  // plan, plan-and-verify
 void add_sim_commands(CLI::App& root, int& exit_code);   // verify, render
 void add_bench_command(CLI::App& root, int& exit_code);
+void add_formats_command(CLI::App& root, int& exit_code);
 }  // namespace knotspan::cli

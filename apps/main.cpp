@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = kOk;
   add_info_command(app, exit_code);
+  add_formats_command(app, exit_code);
   add_plan_commands(app, exit_code);
   add_sim_commands(app, exit_code);
   add_bench_command(app, exit_code);

@@ -60,13 +60,17 @@ std::string summary(const Node& n) {
     case Kind::kNull:
       return "nothing (null)";
     case Kind::kList:
-      return !n.what.empty() ? n.what : "list of " + summary(*n.element);
+      if (!n.what.empty()) return n.what;
+      return n.element->kind == Kind::kMap || n.element->kind == Kind::kTagged
+                 ? "list"
+                 : "list of " + summary(*n.element);
     case Kind::kMap:
     case Kind::kTagged:
       return "mapping";
     case Kind::kDict:
       return "mapping of " + n.what;
     case Kind::kOneOf: {
+      if (!n.what.empty()) return n.what;
       std::string s;
       for (const NodePtr& a : n.alternatives) s += (s.empty() ? "" : " | ") + summary(*a);
       return s;
@@ -90,7 +94,7 @@ void describe_node(const Node& n, int indent, std::ostringstream& os) {
     case Kind::kNull:
       return;
     case Kind::kList:
-      if (n.element->kind != Kind::kScalar) {
+      if (n.element->kind == Kind::kMap || n.element->kind == Kind::kTagged) {
         os << pad << "- each:\n";
         describe_node(*n.element, indent + 2, os);
       }
@@ -110,11 +114,10 @@ void describe_node(const Node& n, int indent, std::ostringstream& os) {
       }
       return;
     case Kind::kOneOf:
+      if (!n.what.empty()) return;
       for (const NodePtr& a : n.alternatives)
         if (a->kind == Kind::kMap || a->kind == Kind::kTagged || a->kind == Kind::kDict) {
           os << pad << "# as a mapping:\n";
-          describe_node(*a, indent, os);
-        } else if (a->kind == Kind::kList) {
           describe_node(*a, indent, os);
         }
       return;
@@ -170,8 +173,9 @@ NodePtr tagged(std::string tag, std::vector<Field> common,
   return make(std::move(n));
 }
 
-NodePtr one_of(std::vector<NodePtr> alternatives) {
+NodePtr one_of(std::vector<NodePtr> alternatives, std::string what) {
   Node n;
+  n.what = std::move(what);
   n.kind = Kind::kOneOf;
   n.alternatives = std::move(alternatives);
   return make(std::move(n));
@@ -207,7 +211,8 @@ NodePtr vec3(std::string what) {
 NodePtr rotation() {
   static const NodePtr n =
       one_of({list(vec3("[r1, r2, r3]"), "[[3 numbers], [3], [3]] (row-major)"),
-              map({required("quaternion", list(number(), "[w, x, y, z]"), "unit quaternion")})});
+              map({required("quaternion", list(number(), "[w, x, y, z]"), "unit quaternion")})},
+             "[[r11, r12, r13], [r21, r22, r23], [r31, r32, r33]] (row-major) or {quaternion: [w, x, y, z]}");
   return n;
 }
 

@@ -59,7 +59,8 @@ NodePtr dict(NodePtr element, std::string what);
 // `what` names the thing the tag's value chooses, for errors ("unknown obstacle type 'cone'").
 NodePtr tagged(std::string tag, std::vector<Field> common,
                std::vector<std::pair<std::string, NodePtr>> variants, std::string what = "");
-NodePtr one_of(std::vector<NodePtr> alternatives);
+// `what`, when given, is how the documentation names the value (its alternatives are then not spelt out).
+NodePtr one_of(std::vector<NodePtr> alternatives, std::string what = "");
 Field required(std::string key, NodePtr value, std::string doc = "");
 Field optional(std::string key, NodePtr value, std::string doc = "");
 

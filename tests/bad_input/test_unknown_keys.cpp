@@ -296,3 +296,19 @@ TEST(BadInputUnknownKeys, TheCliRefusesAMisspeltKeyWithExitTwoAndOneLine) {
 
 }  // namespace
 }  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+TEST(BadInputUnknownKeys, TheDocumentedFormatsAreTheSchemasTheReadersEnforce) {
+  const test::CliResult r = test::run_knotspan("formats");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string doc = test::read_text(test::source_path("docs/formats.md"));
+  const std::string marker = "prints one.\n\n";
+  ASSERT_NE(doc.find(marker), std::string::npos);
+  EXPECT_EQ(doc.substr(doc.find(marker) + marker.size()), r.out)
+      << "docs/formats.md is stale: regenerate its body with `knotspan formats`";
+}
+
+}  // namespace
+}  // namespace knotspan
