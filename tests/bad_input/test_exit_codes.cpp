@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli/cli_support.hpp"
@@ -21,7 +22,8 @@ namespace fs = std::filesystem;
 
 std::vector<fs::path> corpus(const std::string& target) {
   std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(source_path("fuzz/corpus/" + target))) files.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(source_path("fuzz/corpus/" + target)))
+    files.push_back(e.path());
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -49,17 +51,38 @@ TEST(BadInputExitCodes, NoSeedOfTheFuzzCorporaYieldsExitOne) {
     const std::string fuzzed = dir + names[pick % 3];
     std::ofstream(fuzzed, std::ios::binary) << bytes.substr(1);
     std::string args = "info --task 0";
-    if (pick % 3 == 0) args += " --robot " + fuzzed + " --side " + dir + "/ur5e.collision.yaml --srdf " + dir + "/ur5e.srdf";
-    if (pick % 3 == 1) args += " --side " + fuzzed + ((pick / 3) % 2 == 1 ? "" : " --srdf " + dir + "/ur5e.srdf");
+    if (pick % 3 == 0)
+      args += " --robot " + fuzzed + " --side " + dir + "/ur5e.collision.yaml --srdf " + dir + "/ur5e.srdf";
+    if (pick % 3 == 1)
+      args += " --side " + fuzzed + ((pick / 3) % 2 == 1 ? "" : " --srdf " + dir + "/ur5e.srdf");
     if (pick % 3 == 2) args += " --srdf " + fuzzed;
     expect_not_internal(args, seed);
   }
   for (const fs::path& seed : corpus("scene")) expect_not_internal("info --scene " + seed.string(), seed);
-  for (const fs::path& seed : corpus("tasks")) expect_not_internal("info --task 0 --tasks " + seed.string(), seed);
+  for (const fs::path& seed : corpus("tasks"))
+    expect_not_internal("info --task 0 --tasks " + seed.string(), seed);
   // A trajectory that reads is executed too (into a scratch folder, never the source tree).
   for (const fs::path& seed : corpus("trajectory"))
-    expect_not_internal("verify " + seed.string() + " --no-plot --timestep 0.002 --out " + temp_dir("exit_trajectory"),
-                        seed);
+    expect_not_internal(
+        "verify " + seed.string() + " --no-plot --timestep 0.002 --out " + temp_dir("exit_trajectory"), seed);
+  // fuzz_formats' and fuzz_info's seeds: the first byte picks the format, the rest is the file, read here by
+  // the command that reads that format (formats::all()'s order: scene, side file, tool, task file,
+  // trajectory.json; the bench configuration is read by bench --merge only and is left to the bench tests).
+  const char* by_format[] = {"info --scene ", "info --side ", "info --tool ", "info --tasks ",
+                             "verify --no-plot "};
+  const char* by_info[] = {"info --scene ", "info --side ", "info --tasks "};
+  for (const auto& [target, commands, count] :
+       {std::tuple<const char*, const char**, int>{"formats", by_format, 5}, {"info", by_info, 3}})
+    for (const fs::path& seed : corpus(target)) {
+      const std::string bytes = bytes_of(seed);
+      if (bytes.empty()) continue;
+      const int pick = static_cast<unsigned char>(bytes[0]) % (std::string(target) == "formats" ? 6 : 3);
+      if (pick >= count) continue;
+      const std::string dir = temp_dir("exit_formats");
+      const std::string file = dir + "/" + seed.filename().string() + (pick == 4 ? ".json" : ".yaml");
+      std::ofstream(file, std::ios::binary) << bytes.substr(1);
+      expect_not_internal(commands[pick] + file + (pick == 4 ? " --out " + dir : ""), seed);
+    }
 }
 
 }  // namespace
