@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "cli/cli_support.hpp"
+#include "support/input_error_message.hpp"
 #include "planner/io/trajectory_csv.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/request/task_set.hpp"
@@ -19,14 +20,7 @@
 namespace knotspan {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test::message_of;
 
 std::string write(const std::string& dir, const std::string& name, const std::string& text) {
   const std::string path = dir + "/" + name;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/cli_support.hpp"
+#include "support/input_error_message.hpp"
 #include "planner/formats/file_formats.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/request/task_set.hpp"
@@ -111,14 +112,7 @@ void collect(const Node& s, const json& doc, const json::json_pointer& at, const
   }
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test::message_of;
 
 // A misspelling one edit away: the middle two letters swapped (or a letter doubled where they are equal).
 std::string misspelt(const std::string& key) {

@@ -6,19 +6,13 @@
 #include "planner/util/errors.hpp"
 #include "planner/util/sign.hpp"
 #include "planner/util/yaml_reader.hpp"
+#include "support/input_error_message.hpp"
 #include "support/test_paths.hpp"
 
 namespace knotspan {
 namespace {
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using test::message_of;
 
 std::string write(const std::string& name, const std::string& text) {
   const std::string path = test::temp_dir("util") + "/" + name;
