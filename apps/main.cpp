@@ -1,12 +1,14 @@
 // knotspan: time-optimal B-spline trajectories for robot arms, checked by physics.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "planner/io/atomic_file.hpp"
 #include "planner/io/interrupt_cleanup.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/version.hpp"
 
 int main(int argc, char** argv) {
   using namespace knotspan::cli;
@@ -14,6 +16,7 @@ int main(int argc, char** argv) {
   knotspan::install_interrupt_cleanup();
   CLI::App app{
       "knotspan: time-optimal, collision-free B-spline trajectories for robot arms, checked in MuJoCo"};
+  app.set_version_flag("--version", std::string("knotspan ") + knotspan::version());
   app.require_subcommand(1);
   int exit_code = kOk;
   add_info_command(app, exit_code);
@@ -37,6 +40,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "knotspan: error: %s (see --help)\n", knotspan::one_line(e.what()).c_str());

@@ -11,3 +11,6 @@ target_link_libraries(knotspan_planner
   PRIVATE NLopt::nlopt_cxx nlohmann_json::nlohmann_json ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 yaml-cpp fcl assimp::assimp octomap Threads::Threads
   PkgConfig::IPOPT)
 target_include_directories(knotspan_planner PRIVATE $<BUILD_INTERFACE:${urdfdom_INCLUDE_DIRS}>)
+# The version's one source is project(knotspan VERSION ...); only version.cpp sees it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/util/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS KNOTSPAN_VERSION="${PROJECT_VERSION}")

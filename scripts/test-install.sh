@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build into a fresh prefix, builds examples/cpp against it with find_package(knotspan), runs it
 # (plans and verifies a kitchen task), and runs the installed `knotspan info` (it must find share/knotspan).
+# The installed package, program and library report the version of CMakeLists.txt's project(knotspan VERSION).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -d build ] || bash scripts/build.sh
@@ -10,7 +11,16 @@ trap 'rm -rf "$prefix" "$example"' EXIT
 cmake --install build --prefix "$prefix" >/dev/null
 cmake -S examples/cpp -B "$example" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$example" -j"$(nproc)" >/dev/null
-"$example/plan_kitchen" 0
+version="$(sed -n 's/^project(knotspan VERSION \([0-9.]*\) .*/\1/p' CMakeLists.txt)"
+[ -n "$version" ] || { echo "no project(knotspan VERSION x.y.z) in CMakeLists.txt" >&2; exit 1; }
+out="$("$example/plan_kitchen" 0)"
+echo "$out"
+grep -q "^knotspan $version, task 0 " <<<"$out" || { echo "the installed library is not version $version" >&2; exit 1; }
+config_version="$prefix/lib/cmake/knotspan/knotspanConfigVersion.cmake"
+grep -q "PACKAGE_VERSION \"$version\"" "$config_version" ||
+  { echo "$config_version does not hold version $version" >&2; exit 1; }
+[ "$("$prefix/bin/knotspan" --version)" = "knotspan $version" ] ||
+  { echo "the installed knotspan --version is not $version" >&2; exit 1; }
 # Headers: the public ones, each compiling on its own from the prefix, and of the internal ones only those they
 # include (cmake/install_public_headers.cmake): a solver internal is not installed.
 grep -h '#include "' examples/cpp/*.cpp | grep -v '"knotspan/' && { echo "examples/cpp includes internal headers" >&2; exit 1; }

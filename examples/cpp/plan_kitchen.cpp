@@ -9,6 +9,7 @@
 #include "knotspan/errors.hpp"
 #include "knotspan/plan.hpp"
 #include "knotspan/verify.hpp"
+#include "knotspan/version.hpp"
 #include "knotspan/world.hpp"
 
 int main(int argc, char** argv) {
@@ -25,9 +26,9 @@ int main(int argc, char** argv) {
                         std::to_string(index) + " is outside 0.." + std::to_string(tasks.tasks.size() - 1));
     const Task& task = tasks.tasks[index];
     const Plan p = plan(PlanRequest(world, task.start, task.goal));
-    std::printf("task %d (%s): %s, T = %.3f s, %.3f s compute, %ld evaluations\n", index, task.name.c_str(),
-                p.success ? "feasible" : p.failure_reason.c_str(), p.trajectory.duration, p.stats.compute_s,
-                p.stats.n_eval);
+    std::printf("knotspan %s, task %d (%s): %s, T = %.3f s, %.3f s compute, %ld evaluations\n", version(),
+                index, task.name.c_str(), p.success ? "feasible" : p.failure_reason.c_str(),
+                p.trajectory.duration, p.stats.compute_s, p.stats.n_eval);
     if (!p.success) return 3;
     const VerifyReport report = verify(SimModel::build(world), p.trajectory);
     std::printf("MuJoCo: %s (%zu violations)\n", report.passed ? "PASSED" : "FAILED",

@@ -6,4 +6,5 @@
 #include "knotspan/robot.hpp"
 #include "knotspan/scene.hpp"
 #include "knotspan/verify.hpp"
+#include "knotspan/version.hpp"
 #include "knotspan/world.hpp"

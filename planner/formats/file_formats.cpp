@@ -142,6 +142,7 @@ const NodePtr& trajectory() {
   static const NodePtr file_or_none = one_of({file, null_value()});
   static const NodePtr root = map({
       optional("format", text(), kTrajectoryFormat),
+      optional("knotspan_version", text(), "x.y.z of the knotspan that wrote the file; older files lack it"),
       required("degree", number(), "p"),
       required("num_control_points", number(), "K"),
       required("knots", list(number()), "clamped uniform"),

@@ -7,11 +7,13 @@
 #include <fstream>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 
 #include "planner/formats/file_formats.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/json_reader.hpp"
+#include "planner/util/version.hpp"
 
 namespace knotspan {
 
@@ -46,6 +48,7 @@ std::string trajectory_json_text(const TrajectoryRecord& r, const Plan* plan) {
   const SplineTrajectory& t = r.trajectory;
   json j;
   j["format"] = formats::kTrajectoryFormat;
+  j["knotspan_version"] = version();
   j["degree"] = t.basis.degree();
   j["num_control_points"] = t.basis.num_control();
   j["knots"] = t.basis.knots();
@@ -222,6 +225,12 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     throw_input_error(
         path, "format",
         "unknown format " + j["format"].dump() + " (this knotspan reads " + formats::kTrajectoryFormat + ")");
+  // Not read further (the format says how to read the file), but a value that is no version is a broken file.
+  if (j.contains("knotspan_version") &&
+      !(j["knotspan_version"].is_string() &&
+        std::regex_match(j["knotspan_version"].get<std::string>(), std::regex(R"(\d+\.\d+\.\d+)"))))
+    throw_input_error(path, "knotspan_version",
+                      "expected a version x.y.z, got " + j["knotspan_version"].dump());
   TrajectoryRecord r;
   const json& deg = field(path, j, "degree");
   const json& kc = field(path, j, "num_control_points");

@@ -6,6 +6,8 @@ import numpy.typing as npt
 
 ArrayLike = Union[npt.NDArray[np.float64], Sequence[float]]
 
+__version__: str  # "x.y.z", the version `knotspan --version` prints and every trajectory.json records
+
 class InputError(ValueError):
     """Bad input; the message names the file and field, as the CLI prints it."""
 

@@ -1,6 +1,7 @@
 // The knotspan._knotspan extension; knotspan/__init__.py re-exports it with the pure-Python helpers.
 #include "planner/io/atomic_file.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/version.hpp"
 #include "python/src/bindings.hpp"
 #include "sim/sim_error.hpp"
 
@@ -21,6 +22,8 @@ void bind_errors(py::module_& m) {
 
 PYBIND11_MODULE(_knotspan, m) {
   m.doc() = "knotspan: time-optimal robot arm trajectories (B-spline + SQP), verified in MuJoCo";
+  // The same version as knotspan --version and the CMake package: CMake's project(knotspan VERSION ...).
+  m.attr("__version__") = knotspan::version();
   knotspan::python::bind_errors(m);
   knotspan::python::bind_options(m);  // first: plan() and verify() default to these types
   knotspan::python::bind_models(m);

@@ -1,0 +1,8 @@
+#pragma once
+// knotspan's version, x.y.z. Its one source is CMake's project(knotspan VERSION ...): the CLI's --version,
+// the installed CMake package, Python's knotspan.__version__ and every trajectory.json take it from here.
+namespace knotspan {
+
+const char* version();
+
+}  // namespace knotspan
