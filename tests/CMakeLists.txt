@@ -35,3 +35,10 @@ knotspan_test_folder(cli nlohmann_json::nlohmann_json)
 if(TARGET knotspan_sim)
   knotspan_test_folder(bad_input knotspan_sim nlohmann_json::nlohmann_json)
 endif()
+# The documentation (tests/docs, pytest): the generated benchmark tables equal their data in docs/bench/, every
+# relative link resolves, the README stays a front door, the changelog starts at this version. Debian's Python.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME docs_tests
+  COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+set_tests_properties(docs_tests PROPERTIES TIMEOUT 120 LABELS docs ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
