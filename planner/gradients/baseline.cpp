@@ -19,12 +19,13 @@ class Baseline final : public PointwiseConstraints {
     const int m = num_rows(), nz = problem_.num_z();
     std::copy(z, z + nz, z_.begin());
     for (int c = 0; c < nz; ++c) {
+      if (stop_now()) return;  // two full evaluations a column: the time limit is seen between them
       const double h = central_step(z[c]);
       z_[c] = z[c] + h;
-      knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+      if (!evaluate_into(z_.data(), scratch_)) return;
       for (int r = 0; r < m; ++r) jac[static_cast<std::ptrdiff_t>(r) * nz + c] = scratch_.g.data()[r];
       z_[c] = z[c] - h;
-      knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+      if (!evaluate_into(z_.data(), scratch_)) return;
       z_[c] = z[c];
       for (int r = 0; r < m; ++r) {
         double& d = jac[static_cast<std::ptrdiff_t>(r) * nz + c];

@@ -9,9 +9,13 @@ namespace knotspan {
 
 void ConstraintFunction::evaluate(const double* z, double* values, double* jacobian) {
   ++timers.evaluations;
+  stopped_ = false;
   {
     ScopedTimer t(timers.constraint_s);
-    knotspan::evaluate(problem_, limits_, z, eval_);
+    if (!knotspan::evaluate(problem_, limits_, z, eval_, nullptr, &deadline_)) {
+      stopped_ = true;  // neither values nor Jacobian are z's
+      return;
+    }
     write_values(values);
   }
   if (jacobian) jacobian_after_values(z, jacobian);
@@ -19,6 +23,7 @@ void ConstraintFunction::evaluate(const double* z, double* values, double* jacob
 
 void ConstraintFunction::jacobian_after_values(const double* z, double* jacobian) {
   ScopedTimer t(timers.gradient_s);
+  stopped_ = false;
   write_jacobian(z, jacobian);
 }
 

@@ -9,6 +9,7 @@
 
 #include "planner/problem/evaluation.hpp"
 #include "planner/request/plan_options.hpp"
+#include "planner/util/deadline.hpp"
 
 namespace knotspan {
 
@@ -32,6 +33,11 @@ class ConstraintFunction {
   // For a row of the solver's vector: which sample and which row within the sample it stands for at the last
   // evaluation (used to report the worst constraint).
   virtual void locate(int row, int& sample, int& row_in_sample) const = 0;
+  // An evaluation, and a Jacobian by finite differences on z (baseline, spdup1: 2 N_z full evaluations),
+  // stop part-way at this deadline; stopped() then says that the last values or Jacobian are not whole, and
+  // the caller must not use them.
+  void stop_by(const Deadline& deadline) { deadline_ = deadline; }
+  bool stopped() const { return stopped_; }
   ConstraintTimers timers;
 
  protected:
@@ -43,9 +49,20 @@ class ConstraintFunction {
   virtual void write_values(double* values) = 0;
   // The Jacobian at z (num_rows() x N_z, row-major), with eval_ still holding z's evaluation.
   virtual void write_jacobian(const double* z, double* jacobian) = 0;
+  // For write_jacobian's finite differences: true (and stopped()) once the deadline has passed.
+  bool stop_now() { return stopped_ = stopped_ || deadline_.passed(); }
+  // One full evaluation of z into e for a finite difference; false (and stopped()) when the deadline cut it.
+  bool evaluate_into(const double* z, Evaluation& e) {
+    if (!knotspan::evaluate(problem_, limits_, z, e, nullptr, &deadline_)) stopped_ = true;
+    return !stopped_;
+  }
   const TrajectoryProblem& problem_;
   const LimitSet& limits_;
   Evaluation eval_;
+
+ private:
+  Deadline deadline_;
+  bool stopped_ = false;
 };
 
 std::unique_ptr<ConstraintFunction> make_constraint_function(Method m, const TrajectoryProblem& problem,

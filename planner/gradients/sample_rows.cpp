@@ -38,7 +38,8 @@ void SampleRows::values(const double* z, double* g) {
   }
   ++timers_.evaluations;
   ScopedTimer t(timers_.constraint_s);
-  knotspan::evaluate(problem_, limits_, z, eval_, far_.empty() ? nullptr : far_.data());
+  // Cut short at the deadline: g is not z's, and the caller, seeing the deadline passed, does not use it.
+  knotspan::evaluate(problem_, limits_, z, eval_, far_.empty() ? nullptr : far_.data(), &deadline_);
   std::copy(eval_.g.data(), eval_.g.data() + eval_.g.size(), g);
 }
 

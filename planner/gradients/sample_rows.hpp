@@ -35,6 +35,12 @@ class SampleRows {
   // support only (timed as gradient time).
   void jacobian(const std::vector<int>& rows, sqp::SparseRows& J);
   const ConstraintTimers& timers() const { return full_ ? full_->timers : timers_; }
+  // values(), and the finite-difference Jacobians of baseline and spdup1, stop part-way at this deadline
+  // (ConstraintFunction::stop_by); the caller sees it passed and uses neither.
+  void stop_by(const Deadline& deadline) {
+    deadline_ = deadline;
+    if (full_) full_->stop_by(deadline);
+  }
 
  private:
   const TrajectoryProblem& problem_;
@@ -45,6 +51,7 @@ class SampleRows {
   std::vector<double> z_, full_jac_, far_;
   Evaluation eval_;
   ConstraintTimers timers_;
+  Deadline deadline_;
   std::vector<Families> needed_;
   RowSensitivity sens_;
 };

@@ -31,11 +31,11 @@ class Spdup1 final : public PointwiseConstraints {
     std::copy(z, z + nz, z_.begin());
     const double ht = central_step(z[tc]);
     z_[tc] = z[tc] + ht;
-    knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+    if (!evaluate_into(z_.data(), scratch_)) return;
     for (int i = 0; i < problem_.num_samples(); ++i)
       for (int r = 0; r < R; ++r) at(i, r, tc) = scratch_.g(r, i);
     z_[tc] = z[tc] - ht;
-    knotspan::evaluate(problem_, limits_, z_.data(), scratch_);
+    if (!evaluate_into(z_.data(), scratch_)) return;
     for (int i = 0; i < problem_.num_samples(); ++i)
       for (int r = 0; r < R; ++r) at(i, r, tc) = (at(i, r, tc) - scratch_.g(r, i)) / (2.0 * ht);
 
@@ -44,6 +44,7 @@ class Spdup1 final : public PointwiseConstraints {
     SampleValues v;
     for (int j = 0; j < n; ++j) {
       for (int k : problem_.mutable_controls()) {
+        if (stop_now()) return;  // the time limit is seen between columns
         const int col = problem_.z_index(j, k);
         const double saved = C(k, j);
         const double h = central_step(saved);  // the same step as the baseline's on this z entry

@@ -20,17 +20,21 @@ void set_spline(const TrajectoryProblem& problem, const double* z, Evaluation& o
 
 }  // namespace
 
-void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
-              const double* far) {
+bool evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
+              const double* far, const Deadline* stop) {
+  // Samples between two looks at the clock: a clock read is ~1 % of the cheapest sample's evaluation.
+  constexpr int kSamplesPerClockRead = 8;
   set_spline(problem, z, out);
   const SampleContext& ctx = problem.context();
   out.broad.reset(ctx.layout.n_external, static_cast<int>(ctx.scene->obstacles.size()));
   for (int i = 0; i < problem.num_samples(); ++i) {
+    if (stop && i % kSamplesPerClockRead == kSamplesPerClockRead - 1 && stop->passed()) return false;
     problem.sample_state(out.C, out.T, problem.samples()[i], out.states[i]);
     evaluate_values(ctx, out.states[i], out.values[i], &out.broad,
                     far ? far + static_cast<std::ptrdiff_t>(i) * ctx.layout.n_external : nullptr);
     constraint_rows(ctx, limits, out.states[i], out.values[i], out.g.col(i).data());
   }
+  return true;
 }
 
 void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/problem/trajectory_problem.hpp"
+#include "planner/util/deadline.hpp"
 
 namespace knotspan {
 
@@ -22,8 +23,11 @@ struct Evaluation {
 
 // `far`, if given: num_samples x n_external distances, sample-major, passed on to evaluate_values (a shape
 // certainly farther than its far from every obstacle reads "none within far"); null: every distance exact.
-void evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
-              const double* far = nullptr);
+// `stop`, if given: the evaluation ends part-way once that deadline has passed (seen every few samples: one
+// sample near a large mesh scans all its triangles) and returns false; `out` then holds only part of z's rows
+// and must not be used. True: every sample evaluated.
+bool evaluate(const TrajectoryProblem& problem, const LimitSet& limits, const double* z, Evaluation& out,
+              const double* far = nullptr, const Deadline* stop = nullptr);
 // States and motion values only (evaluate_motion: frames, torques, TCP speed; no distances, no rows).
 void evaluate_motion(const TrajectoryProblem& problem, const double* z, Evaluation& out);
 

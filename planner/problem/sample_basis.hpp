@@ -11,7 +11,8 @@ struct SampleBasis {
   double u = 0.0;
   int first = 0;  // first non-zero control point
   int span = 0;
-  std::array<double, 10> b0{}, b1{}, b2{};  // basis and u-derivatives for control points first .. first + p
+  std::array<double, kMaxSplineDegree + 1> b0{}, b1{},
+      b2{};  // basis and u-derivatives for first .. first + p
 
   // sum over the non-zero basis functions of M(first + r, col) times b0, b1, b2 (value and u-derivatives of
   // the spline whose control points are column col of M).

@@ -1,5 +1,10 @@
 #include "planner/request/plan_options.hpp"
 
+#include <cmath>
+#include <cstdio>
+
+#include "planner/request/problem_options.hpp"
+#include "planner/spline/trajectory.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -82,6 +87,59 @@ bool restoration_applies(Solver resolved, GuessMode guess, bool plain) {
 Solver resolved_solver(Solver s, GuessMode guess) {
   if (s != Solver::kAuto) return s;
   return guess == GuessMode::kPaper ? Solver::kSlsqp : Solver::kSqp;
+}
+
+namespace {
+
+std::string seconds(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g s", s);
+  return b;
+}
+
+void int_range(const std::string& field, int value, int lowest, int largest, const char* what) {
+  if (value < lowest)
+    throw_input_error("", field,
+                      std::string(lowest == 0   ? "must not be negative"
+                                  : lowest == 1 ? "must be positive"
+                                                : "must be at least " + std::to_string(lowest)) +
+                          " (got " + std::to_string(value) + ")");
+  if (value > largest)
+    throw_input_error("", field,
+                      std::to_string(value) + " is above the largest supported " + std::to_string(largest) +
+                          " (" + what + ")");
+}
+
+void tolerance(const std::string& field, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v)) throw_input_error("", field, "must be a finite number >= 0");
+}
+
+}  // namespace
+
+void check_plan_options(const PlanOptions& o, const PlanOptionNames& names) {
+  int_range(names.restarts, o.restarts, 0, kMaxRestarts, "attempts after the first");
+  int_range(names.threads, o.threads, 1, kMaxAttemptThreads, "attempts at a time");
+  if (o.coarse_control != 0)
+    int_range(names.coarse_control, o.coarse_control, 7, kMaxControlPoints,
+              "control points of the coarsest level; 0: none");
+  int_range(names.max_evaluations, o.solver.max_evaluations, 1, kMaxEvaluations, "evaluations per solve");
+  if (!(o.time_limit_s > 0.0) || std::isnan(o.time_limit_s))
+    throw_input_error("", names.time_limit, "must be a positive number of seconds");
+  if (o.time_limit_s > kMaxTimeLimit_s)
+    throw_input_error(
+        "", names.time_limit,
+        seconds(o.time_limit_s) + " is above the largest supported " + seconds(kMaxTimeLimit_s));
+  if (!(o.solver.time_limit_s > 0.0))
+    throw_input_error("", "solver time limit", "must be a positive number of seconds");
+  tolerance(names.ftol, o.solver.ftol_rel);
+  tolerance(names.xtol, o.solver.xtol_rel);
+  tolerance("constraint tolerance", o.solver.constraint_tol);
+  if (!(o.solver.min_duration_s > 0.0 && o.solver.min_duration_s < o.solver.max_duration_s))
+    throw_input_error("", "min duration", "must be positive and below the max duration");
+  if (!(o.solver.max_duration_s <= kMaxTrajectoryDuration_s))
+    throw_input_error("", "max duration",
+                      seconds(o.solver.max_duration_s) + " is above the largest supported " +
+                          seconds(kMaxTrajectoryDuration_s) + " (kMaxTrajectoryDuration_s)");
 }
 
 }  // namespace knotspan

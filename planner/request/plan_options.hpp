@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/util/deadline.hpp"
+
 namespace knotspan {
 
 // The gradient strategies of the paper, plus `analytic` (no finite differences).
@@ -42,7 +44,8 @@ struct SolverOptions {
   Method method = Method::kSpdup3;
   Solver solver = Solver::kAuto;  // plan()/replan() resolve it by the guess mode (resolved_solver)
   int max_evaluations = 400;   // NLopt maxeval: SQP iterations including line-search points
-  double time_limit_s = 20.0;  // per solve
+  // Per solve (one attempt with its repairs): it ends by this long after it starts, or by `deadline`.
+  double time_limit_s = 20.0;
   double ftol_rel = 1e-6;
   double xtol_rel = 1e-6;
   double constraint_tol = 1e-9;
@@ -56,6 +59,10 @@ struct SolverOptions {
   bool skip_position_rows = true;
   // Set by another thread when this solve's result is no longer needed: it stops at the next evaluation.
   const std::atomic<bool>* cancel = nullptr;
+  // When the whole call must end: plan() and replan() set it from PlanOptions::time_limit_s (keeping an
+  // earlier one a caller set), and every stage below stops by it as by `cancel`: the path search, each
+  // solve, QP and finite-difference Jacobian, the re-solves and the verdict. None by default.
+  Deadline deadline;
   // The paper's protocol exactly: one SLSQP call with NLopt's own stopping tests, every row (position rows
   // included), no bounds on the control points, and NLopt's answer judged as it is: no restarts, re-timing,
   // candidate choice or re-solves (the lower bound on T stays, a negative duration is no trajectory).
@@ -68,12 +75,41 @@ struct PlanOptions {
   std::uint64_t seed = 1;
   int restarts = 8;            // default mode: further attempts from new guesses when one fails
   int threads = 1;             // default mode: attempts run this many at a time (same result for any count)
-  double time_limit_s = 60.0;  // the whole plan() call, restarts included; each attempt gets what is left
+  // The whole plan() or replan() call, set-up, restarts and repairs included (SolverOptions::deadline).
+  double time_limit_s = 60.0;
   // Default mode with the sqp: a problem with at least 1.25 x this many control points is first solved with
   // K / 2 of them (down to this many, coarse to fine) and the fine solve starts from that plan refitted
   // (planner/solve/coarse_to_fine.hpp); 0 solves every K directly. SLSQP always solves directly.
   int coarse_control = 16;
   Restoration restoration = Restoration::kAuto;
 };
+
+// Upper bounds on what a request may ask (README, "Bounds"): budgets and counts far above the defaults and
+// what the benchmarks use (8 restarts, 1-8 threads, 400 evaluations, 60 s), beyond which a value is a slip
+// rather than a wish, and checked before any work.
+// - restarts: each is one more attempt (a full solve) kept until the choice; the time limit ends them first.
+// - attempt threads: each holds an attempt's problem and solver memory at once (kPlanMemory x threads).
+// - max evaluations: a cap on each solve's work (the time limit ends it first at any realistic value).
+// - time limit: one day; a longer call is not a planning call.
+inline constexpr int kMaxRestarts = 1000;
+inline constexpr int kMaxAttemptThreads = 64;
+inline constexpr int kMaxEvaluations = 1000000;
+inline constexpr double kMaxTimeLimit_s = 86400.0;
+
+// What a front end calls each checked field in its messages: the C++ field by default, the CLI its flags
+// (--restarts, ...), Python its keywords (restarts, ...).
+struct PlanOptionNames {
+  std::string restarts = "restarts";
+  std::string threads = "threads";
+  std::string coarse_control = "coarse control";
+  std::string max_evaluations = "max evaluations";
+  std::string time_limit = "time limit";
+  std::string ftol = "ftol";
+  std::string xtol = "xtol";
+};
+
+// Throws InputError naming the field (by `names`) and, for a value beyond them, the bound. plan() and
+// replan() run it; the CLI and the Python module run it on input with their own names.
+void check_plan_options(const PlanOptions& options, const PlanOptionNames& names = {});
 
 }  // namespace knotspan

@@ -21,7 +21,26 @@ struct ProblemOptions {
   DistanceBackend backend = DistanceBackend::kFast;
 };
 
-// Throws InputError naming the field (K, degree, samples per span, ...) when the options define no problem.
+// Upper bounds on a problem's size (README, "Bounds"), far above what the shipped tasks, benchmarks and tests
+// use (K <= 32, samples per span <= 40, twice that in a denser re-solve). Why these numbers, with
+// n = (K - 6) dof + 1 variables and N = samples_per_span (K - degree) samples:
+// - K: the sqp's quasi-Newton model and its QP's factors are dense n x n matrices, and the QP's Cholesky
+//   factorisation (O(n^3)) is one step the time limit cannot interrupt. At K = 256 and 8 joints n = 2001:
+//   32 MB a matrix, ~0.1 s a factorisation (measured: sqp_bounds in README).
+// - samples per span: each sample costs ~14 kB (its rows, Jacobian and tables) and its share of every
+//   evaluation; at 100 and K = 256, N = 25100 samples is ~350 MB and ~10 ms an evaluation (kitchen, UR5e).
+// The memory of a plan() call this bounds is stated in kPlanMemory (planner/request/memory_bound.hpp).
+inline constexpr int kMaxControlPoints = 256;
+inline constexpr int kMaxSamplesPerSpan = 100;
+
+// The fewest control points a problem of this degree takes: degree + 1 for the basis, and 7 so that one is
+// left free between the three at each end that pin the boundary states.
+inline int smallest_control_points(int degree) {
+  return degree + 1 > 7 ? degree + 1 : 7;
+}
+
+// Throws InputError naming the field (K, degree, samples per span, ...) when the options define no problem
+// or one beyond the bounds above (naming the bound).
 // TrajectoryProblem runs it; callers that take options from users (the Python module) run it on input.
 void check_problem_options(const ProblemOptions& options);
 

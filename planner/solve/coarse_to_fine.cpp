@@ -6,8 +6,10 @@
 #include <string>
 
 #include "planner/solve/elapsed.hpp"
+#include "planner/solve/initial_guess.hpp"
 #include "planner/solve/plan_stats.hpp"
 #include "planner/solve/refinement.hpp"
+#include "planner/solve/time_optimality.hpp"
 
 namespace knotspan {
 
@@ -57,25 +59,57 @@ std::vector<double> refit_guess(const TrajectoryProblem& fine, const SplineTraje
   return z;
 }
 
-Plan solve_coarse_to_fine(const TrajectoryProblem& problem, const SolverOptions& options, int coarse,
+namespace {
+
+// This problem's plan when the deadline (or a cancellation) ended the call at a coarser level: a coarse plan
+// that passed, refitted, judged while the deadline's grace lasts (it often passes at this level too); else
+// the straight line, not judged. Either way the plan returned is this problem's, and says what happened.
+Plan unsolved(const TrajectoryProblem& problem, const SolverOptions& options, const TrajectoryProblem& level,
+              const Plan& coarse, const std::string& why) {
+  Plan p;
+  p.stats = coarse.stats;
+  p.notes = problem.notes();
+  if (coarse.success) {
+    p.z = refit_guess(problem, coarse.trajectory);
+    p.trajectory = problem.trajectory(p.z.data());
+    p.check = check_feasibility(problem, p.trajectory, options.deadline);
+  } else {
+    p.z = straight_line_guess(problem, duration_estimate(problem));
+    p.trajectory = problem.trajectory(p.z.data());
+    p.check.timed_out = true;
+    p.check.worst.name = "time limit (not judged)";
+  }
+  p.success = p.check.success;
+  p.success_loose = p.check.success_loose;
+  if (p.success)
+    p.timing = timing_margin(problem, p.z.data());
+  else
+    describe_failure(p);
+  p.notes.push_back("coarse to fine: " + k_text(level) + " " +
+                    (coarse.success
+                         ? "planned, and the call's time ran out: its plan refitted to " + k_text(problem) +
+                               (p.success ? " passed the verdict as it is" : " was not solved further")
+                         : why + ", and the call's time ran out before " + k_text(problem) + " was solved"));
+  return p;
+}
+
+}  // namespace
+
+Plan solve_coarse_to_fine(const TrajectoryProblem& problem, const SolverOptions& given, int coarse,
                           const LevelGuess& guess) {
+  const SolverOptions options = stage_options(given);
   const int Kc = coarser_control(problem.basis().num_control(), coarse);
   if (Kc == 0) return solve_refined(problem, options, guess(problem));
-  const auto t0 = std::chrono::steady_clock::now();
-  // Every solve shares the one budget: one that starts with none left stops at once with its guess judged,
-  // so the plan returned is always this problem's.
-  auto remaining = [&] {
-    SolverOptions s = options;
-    s.time_limit_s = options.time_limit_s - seconds_since(t0);
-    return s;
-  };
+  // Every solve shares the one deadline: one that starts after it stops at once with its guess judged (in
+  // the deadline's grace), so the plan returned is always this problem's.
   ProblemOptions co = problem.options();
   co.num_control = Kc;
   const TrajectoryProblem level(problem.robot(), problem.scene(), problem.start(), problem.goal(), co);
   Plan c = solve_coarse_to_fine(level, options, coarse, guess);
   std::string why = "found no plan (" + c.failure_reason + ")";
+  if (must_stop(options)) return unsolved(problem, options, level, c, why);
   if (c.success) {
-    Plan f = solve_refined(problem, remaining(), refit_guess(problem, c.trajectory));
+    Plan f = solve_refined(problem, options, refit_guess(problem, c.trajectory));
     add_earlier_level(f.stats, c.stats);
     if (f.success) {
       f.notes.push_back("coarse to fine: solved with " + k_text(level) + " first, its plan refitted to " +
@@ -83,9 +117,13 @@ Plan solve_coarse_to_fine(const TrajectoryProblem& problem, const SolverOptions&
       return f;
     }
     why = "planned, but the " + k_text(problem) + " solve from it did not (" + f.failure_reason + ")";
+    if (must_stop(options)) {  // a direct solve would stop at once: this is the plan
+      f.notes.push_back("coarse to fine: " + k_text(level) + " " + why);
+      return f;
+    }
     c = std::move(f);
   }
-  Plan d = solve_refined(problem, remaining(), guess(problem));
+  Plan d = solve_refined(problem, options, guess(problem));
   add_earlier_level(d.stats, c.stats);
   d.notes.push_back("coarse to fine: " + k_text(level) + " " + why + "; solved directly");
   return d;

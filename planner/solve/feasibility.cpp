@@ -155,8 +155,22 @@ struct Check {
 
 }  // namespace
 
+namespace {
+
+// Samples between two looks at the clock: a clock read is ~1 % of the cheapest sample's check, and a
+// sample near a large mesh scans all its triangles (~1.6 ms at 65536).
+constexpr int kSamplesPerClockRead = 8;
+
+void time_out(FeasibilityReport& report) {
+  report = FeasibilityReport{};
+  report.timed_out = true;
+  report.worst.name = "time limit (the verdict was cut short)";
+}
+
+}  // namespace
+
 FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
-                                    int refine) {
+                                    int refine, const Deadline& deadline) {
   FeasibilityReport report;
   report.max_violation = -std::numeric_limits<double>::infinity();
   report.min_clearance_m = std::numeric_limits<double>::infinity();
@@ -168,6 +182,10 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
     return report;
   }
   check.describe_rows();
+  if (deadline.grace_passed()) {  // before the re-sampling grid's tables are built
+    time_out(report);
+    return report;
+  }
   const int fine = problem.num_samples() * refine;
   // The problem's basis tables (planning samples, and the shared re-sampling grid) serve traj only if it
   // has the problem's basis (the knots follow from degree and size).
@@ -179,7 +197,14 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   // evaluated once and judged twice, in the order of the two passes.
   std::vector<int> planned(static_cast<std::size_t>(std::max(fine, 0)) + 1, -1);
   std::vector<Evaluated> at_planning(problem.samples().size());
+  const auto out_of_time = [&](std::size_t i) {
+    return i % kSamplesPerClockRead == kSamplesPerClockRead - 1 && deadline.grace_passed();
+  };
   for (std::size_t i = 0; i < problem.samples().size(); ++i) {
+    if (out_of_time(i)) {
+      time_out(report);
+      return report;
+    }
     const SampleBasis& b = problem.samples()[i];
     check.evaluate(traj, b.u, same_basis ? &b : nullptr, true, at_planning[i]);
     check.judge(at_planning[i], true);
@@ -188,6 +213,10 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   }
   Evaluated scratch;
   for (int k = 0; k <= fine; ++k) {
+    if (out_of_time(static_cast<std::size_t>(k))) {
+      time_out(report);
+      return report;
+    }
     if (planned[k] >= 0) {
       check.judge(at_planning[planned[k]], false);
       continue;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "planner/problem/trajectory_problem.hpp"
+#include "planner/util/deadline.hpp"
 
 namespace knotspan {
 
@@ -22,6 +23,9 @@ struct FeasibilityReport {
   // Loose: normalised rows <= 0.01 and clearance >= -0.01 m, at the planning samples only (not the paper's).
   bool success_loose = false;
   bool finite = true;          // no NaN/inf anywhere
+  // The deadline's grace ended before every sample was judged: no verdict (success and success_loose are
+  // false, worst.name says "time limit").
+  bool timed_out = false;
   double max_violation = 0.0;  // max normalised kinematic/dynamic row (<= 0 feasible)
   double min_clearance_m = 0.0;
   std::map<std::string, double> family_worst;  // per family: max normalised row, or min clearance (m)
@@ -33,7 +37,13 @@ struct FeasibilityReport {
 constexpr double kRowTolerance = 1e-9;
 constexpr double kClearanceTolerance = 1e-9;
 
+// `deadline`: the check stops when its grace has passed (Deadline::grace_passed), as a report with
+// timed_out set; a plan solved until the deadline is still judged within that grace.
 FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
-                                    int refine = 10);
+                                    int refine = 10, const Deadline& deadline = {});
+inline FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const SplineTrajectory& traj,
+                                           const Deadline& deadline) {
+  return check_feasibility(problem, traj, 10, deadline);
+}
 
 }  // namespace knotspan

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "planner/problem/evaluation.hpp"
+#include "planner/problem/sample_evaluation.hpp"
 #include "planner/robot/dynamics.hpp"
 
 namespace knotspan {
@@ -57,16 +57,24 @@ std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std:
 
 namespace {
 
-// The factor by which the duration of the sampled trajectory must grow to meet the scaled limits.
-double duration_factor(const TrajectoryProblem& problem, const Evaluation& e, double fraction) {
+// The factor by which the duration of the trajectory of z must grow to meet the scaled limits. Sample by
+// sample (the motion values only, as evaluate_motion gives them): a whole Evaluation (~3.5 kB a sample)
+// would cost more to allocate than to fill at many samples.
+double duration_factor(const TrajectoryProblem& problem, const double* z, double fraction) {
   const RobotModel& robot = problem.robot();
   const LimitSet& lim = problem.solver_limits();
+  const SampleContext& ctx = problem.context();
   const int n = problem.dof();
+  const double T = z[problem.t_index()];
+  Eigen::MatrixXd C;
+  problem.control_points(z, C);
+  SampleState s;
+  SampleValues v;
   std::array<double, kMaxJoints> zero{}, gravity{};
   double f = 0.0;
   for (int i = 0; i < problem.num_samples(); ++i) {
-    const SampleState& s = e.states[i];
-    const SampleValues& v = e.values[i];
+    problem.sample_state(C, T, problem.samples()[i], s);
+    evaluate_motion(ctx, s, v);
     rnea(robot, v.fs, zero.data(), zero.data(), gravity.data());
     for (int j = 0; j < n; ++j) {
       f = std::max({f, std::abs(s.qd[j]) / (fraction * lim.qd_max[j]),
@@ -86,13 +94,10 @@ double duration_factor(const TrajectoryProblem& problem, const Evaluation& e, do
 
 std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vector<double> z,
                                       double fraction, double min_T, double max_T) {
-  Evaluation e;
-  e.resize(problem);
   double& T = z[problem.t_index()];
   if (!(T > 0.0) || !std::isfinite(T)) T = duration_estimate(problem);
   for (int iteration = 0; iteration < 4; ++iteration) {
-    evaluate_motion(problem, z.data(), e);  // duration_factor reads no distance
-    const double f = duration_factor(problem, e, fraction);
+    const double f = duration_factor(problem, z.data(), fraction);  // reads no distance
     if (!(f > 0.0) || !std::isfinite(f)) break;
     const double next = std::clamp(T * f, min_T, max_T);
     const bool settled = std::abs(next - T) <= 1e-3 * T;

@@ -149,6 +149,7 @@ class WorstPerSpan : public Ipopt::TNLP {
       }
     }
     if (!g_.allFinite()) return false;
+    if (nlp_.should_stop()) return true;  // g_ may be cut short: nothing is found from it (IPOPT stops next)
     if (!found_ && (g_.array() <= nlp_.tolerances().array()).all()) {
       found_ = true;
       feasible_ = z_;
@@ -203,7 +204,10 @@ FeasibilitySearch find_feasible_point(const TrajectoryProblem& problem, const So
   app->Options()->SetStringValue("sb", "yes");  // no banner on stdout
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetIntegerValue("max_iter", max_iterations);
-  app->Options()->SetNumericValue("max_cpu_time", std::max(1e-3, options.time_limit_s));
+  // CPU seconds (IPOPT's measure): never more than the wall time to the deadline; the intermediate callback
+  // stops at the deadline itself (KnotspanNlp::should_stop).
+  app->Options()->SetNumericValue(
+      "max_cpu_time", std::max(1e-3, std::min(1e9, stage_options(options).deadline.remaining_s())));
   app->Options()->SetNumericValue("tol", 1e-6);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-6);
   std::istringstream no_options;  // never an ipopt.opt of the working directory

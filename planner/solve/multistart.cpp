@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <cstdio>
+#include <mutex>
 #include <random>
 #include <string>
 #include <thread>
 
 #include "planner/solve/attempt_choice.hpp"
 #include "planner/solve/coarse_to_fine.hpp"
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
@@ -32,25 +36,19 @@ std::uint64_t attempt_seed(std::uint64_t seed, int attempt) {
   return x ^ (x >> 31);
 }
 
-// plan() with the solver resolved.
+// plan() with the solver resolved and options.solver.deadline the call's.
 Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   const DriverPolicy& policy = kDriverPolicy;
-  // Each attempt may use what is left of the overall budget, so no request outlives its time limit.
-  auto budget = [&] {
-    SolverOptions s = options.solver;
-    s.time_limit_s = std::min(s.time_limit_s, options.time_limit_s - seconds_since(t0));
-    return s;
-  };
+  // Each attempt ends by its own time limit or the call's deadline, whichever comes first.
+  auto budget = [&] { return stage_options(options.solver); };
   if (options.guess == GuessMode::kPaper) {
     const std::vector<double> guess = paper_guess(problem, options.seed);
     Plan p = solve_refined(problem, budget(), guess);  // one attempt
     const bool restore = options.restoration != Restoration::kNone &&
                          restoration_applies(options.solver.solver, options.guess, options.solver.plain);
-    if (restore && needs_restoration(p) && !(options.solver.cancel && options.solver.cancel->load())) {
-      const SolverOptions left = budget();
-      if (left.time_limit_s > 0.0) p = restored_plan(problem, left, guess, std::move(p));
-    }
+    if (restore && needs_restoration(p) && !must_stop(options.solver))
+      p = restored_plan(problem, budget(), guess, std::move(p));
     set_wall_time(p.stats, seconds_since(t0));
     return p;
   }
@@ -71,8 +69,13 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   // The sqp solves many control points coarse to fine (coarse_to_fine.hpp); SLSQP stays as it was.
   const int coarse = options.solver.solver == Solver::kSqp ? options.coarse_control : 0;
   auto attempt = [&](int a, const std::atomic<bool>* cancel) {
+    SolverOptions so = budget();
+    if (cancel) so.cancel = cancel;
     std::mt19937_64 rng(attempt_seed(options.seed, a));
-    const std::vector<JointVector> path = find_path(problem, rng);
+    PathSearchOptions search;
+    search.deadline = so.deadline;
+    search.cancel = so.cancel;
+    const std::vector<JointVector> path = find_path(problem, rng, search);
     // The attempt's guess shaped to any level's basis, each from the same random draws.
     const LevelGuess guess = [&, drawn = rng](const TrajectoryProblem& level) {
       std::mt19937_64 r = drawn;
@@ -82,15 +85,13 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
       if (a == 0) return straight;  // clear (or no path found): the straight line
       return timed(level, perturbed_guess(level, straight, policy.perturbation_step * a, r));  // not it again
     };
-    SolverOptions so = budget();
-    so.cancel = cancel;
     return solve_coarse_to_fine(problem, so, coarse, guess);
   };
   AttemptChoice choice(policy.good_enough_factor * T0);
   const int attempts = 1 + std::max(0, options.restarts);
   const int threads = std::clamp(options.threads, 1, attempts);
   for (int first = 0; first < attempts && !choice.decided(); first += threads) {
-    if (first > 0 && seconds_since(t0) >= options.time_limit_s) break;
+    if (first > 0 && must_stop(options.solver)) break;
     const int count = std::min(threads, attempts - first);
     std::vector<Plan> batch(count);
     if (count == 1) {
@@ -100,13 +101,25 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
       // attempt order): those are cancelled, which cannot change the result.
       std::vector<std::atomic<bool>> cancel(count);
       for (auto& c : cancel) c = false;
+      std::mutex m;
+      std::condition_variable done;
+      int running = count;
       std::vector<std::thread> workers;
       for (int i = 0; i < count; ++i)
         workers.emplace_back([&, i] {
           batch[i] = attempt(first + i, &cancel[i]);
           if (choice.good_enough(batch[i]))
             for (int j = i + 1; j < count; ++j) cancel[j] = true;
+          const std::lock_guard<std::mutex> lock(m);
+          --running;
+          done.notify_one();
         });
+      // Each worker sees its batch's flag only: the caller's cancellation is passed on to all of them.
+      const std::atomic<bool>* caller = options.solver.cancel;
+      for (std::unique_lock<std::mutex> lock(m); running > 0;)
+        if (!done.wait_for(lock, std::chrono::milliseconds(20), [&] { return running == 0; }) && caller &&
+            caller->load())
+          for (auto& c : cancel) c = true;
       for (std::thread& w : workers) w.join();
     }
     for (Plan& next : batch) choice.offer(std::move(next));
@@ -114,11 +127,40 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   return choice.take(seconds_since(t0));
 }
 
+// A coarse level below the smallest K of the problem's degree would be no problem at all.
+void check_coarse_control(const TrajectoryProblem& problem, const PlanOptions& o) {
+  const int smallest = smallest_control_points(problem.basis().degree());
+  if (o.coarse_control > 0 && o.coarse_control < smallest)
+    throw_input_error("", "coarse control",
+                      std::to_string(o.coarse_control) + " is below the smallest K for degree " +
+                          std::to_string(problem.basis().degree()) + " (" + std::to_string(smallest) +
+                          "; 0: no coarse level)");
+}
+
+// A call whose deadline passed says so: every stage still at work then was stopped. A plan that passed the
+// verdict is still a plan (judged at every sample), but may not be the shortest; a failure names the limit.
+void say_time_limit(Plan& p, const PlanOptions& o) {
+  if (!o.solver.deadline.passed()) return;
+  char limit[48];
+  std::snprintf(limit, sizeof limit, "%g s", o.time_limit_s);
+  p.notes.push_back(
+      std::string("time limit: the call's deadline (") + limit +
+      ") passed and stopped the stages still at work" +
+      (p.success ? "; this plan passed the verdict, but a shorter one may have been found in more time"
+                 : ""));
+  if (!p.success && p.failure_reason.rfind("time limit", 0) != 0)
+    p.failure_reason = std::string("time limit (") + limit + ") reached; " + p.failure_reason;
+}
+
 }  // namespace
 
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  check_plan_options(given);
+  check_coarse_control(problem, given);
   PlanOptions options = given;
+  // The call's deadline: every attempt, repair and the SLSQP fallback below end by it.
+  options.solver.deadline = given.solver.deadline.earlier(Deadline::after(given.time_limit_s));
   options.solver.solver = resolved_solver(given.solver.solver, given.guess);
   if (given.restoration == Restoration::kIpopt &&
       !restoration_applies(options.solver.solver, options.guess, options.solver.plain))
@@ -127,16 +169,24 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
                       "plain); here the solver is " + std::string(solver_name(options.solver.solver)) +
                           " with the " + (options.guess == GuessMode::kPaper ? "paper" : "default") + " guess" +
                           (options.solver.plain ? ", plain" : ""));
+  check_dense_work(problem, options.solver);  // before any work
   Plan p = plan_with(problem, options);
   // `auto` in the default mode is the sqp, and SLSQP where the sqp's attempts all fail (its restarts and
   // re-timing recover some problems the sqp does not: kitchen task 11 with the gripper, where the sqp's
   // samples straddle a box edge the small finger dips past between them). Said in the notes; an explicit
   // --solver is obeyed as given.
-  if (p.success || given.solver.solver != Solver::kAuto || options.solver.solver != Solver::kSqp) return p;
+  if (p.success || given.solver.solver != Solver::kAuto || options.solver.solver != Solver::kSqp ||
+      must_stop(options.solver)) {
+    say_time_limit(p, options);
+    return p;
+  }
   PlanOptions slsqp = options;
   slsqp.solver.solver = Solver::kSlsqp;
-  slsqp.time_limit_s = given.time_limit_s - seconds_since(t0);
-  if (slsqp.time_limit_s <= 0.0 || (given.solver.cancel && given.solver.cancel->load())) return p;
+  const std::string too_big = dense_work_excess(problem, slsqp.solver);
+  if (!too_big.empty()) {
+    p.notes.push_back("solver auto: sqp found no plan; slsqp not tried: " + too_big);
+    return p;
+  }
   Plan q = plan_with(problem, slsqp);
   add_earlier_work(q.stats, p.stats);
   q.stats.attempts += p.stats.attempts;
@@ -144,6 +194,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   q.stats.qp_iterations += p.stats.qp_iterations;
   set_wall_time(q.stats, seconds_since(t0));
   q.notes.push_back("solver auto: sqp found no plan (" + p.failure_reason + "); planned with slsqp");
+  say_time_limit(q, options);
   return q;
 }
 

@@ -59,6 +59,10 @@ struct Tree {
   }
 };
 
+bool must_end(const PathSearchOptions& o) {
+  return (o.cancel && o.cancel->load(std::memory_order_relaxed)) || o.deadline.passed();
+}
+
 enum class Extend { kTrapped, kAdvanced, kReached };
 
 Extend extend(const TrajectoryProblem& p, Tree& tree, const JointVector& target, const PathSearchOptions& o) {
@@ -75,7 +79,7 @@ Extend extend(const TrajectoryProblem& p, Tree& tree, const JointVector& target,
 
 void shortcut(const TrajectoryProblem& p, std::vector<JointVector>& path, std::mt19937_64& rng,
               const PathSearchOptions& o) {
-  for (int k = 0; k < o.shortcut_attempts && path.size() > 2; ++k) {
+  for (int k = 0; k < o.shortcut_attempts && path.size() > 2 && !must_end(o); ++k) {
     std::uniform_int_distribution<std::size_t> pick(0, path.size() - 1);
     std::size_t i = pick(rng), j = pick(rng);
     if (i > j) std::swap(i, j);
@@ -101,7 +105,7 @@ std::vector<JointVector> find_path(const TrajectoryProblem& p, std::mt19937_64& 
   Tree* from = &a;
   Tree* to = &b;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  while (static_cast<int>(a.nodes.size() + b.nodes.size()) < 2 * o.max_nodes) {
+  while (static_cast<int>(a.nodes.size() + b.nodes.size()) < 2 * o.max_nodes && !must_end(o)) {
     JointVector q(s.size());
     for (int j = 0; j < robot.dof(); ++j) q[j] = lo[j] + unit(rng) * (hi[j] - lo[j]);
     if (extend(p, *from, q, o) != Extend::kTrapped) {

@@ -2,10 +2,12 @@
 // A collision-free joint-space path for initial guesses when straight lines fail: RRT-Connect (Kuffner and
 // LaValle, 2000) with the planner's exact clearance check, then random shortcutting. Beyond the paper: SQP
 // then only has to make the path fast and smooth, not find its way out of a dishwasher.
+#include <atomic>
 #include <random>
 #include <vector>
 
 #include "planner/problem/trajectory_problem.hpp"
+#include "planner/util/deadline.hpp"
 
 namespace knotspan {
 
@@ -15,6 +17,9 @@ struct PathSearchOptions {
   int max_nodes = 4000;     // per tree
   int shortcut_attempts = 80;
   double sampling_margin_rad = 1.5;  // samples within the start-goal box grown by this (and the joint limits)
+  // The search ends (with no path, or its path not shortcut further) at the deadline or when `cancel` is set.
+  Deadline deadline;
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Is q clear of the scene and of itself by the solver's clearances?

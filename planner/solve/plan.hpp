@@ -50,6 +50,11 @@ struct Plan {
 
 // failure_reason of a plan that missed the verdict: the worst constraint, where, and how the solver ended.
 inline void describe_failure(Plan& plan) {
+  if (plan.check.timed_out) {
+    plan.failure_reason = "time limit: the plan could not be judged at every sample in time; solver " +
+                          plan.stats.solver_status;
+    return;
+  }
   const WorstConstraint& w = plan.check.worst;
   plan.failure_reason = "worst constraint " + w.name + (w.obstacle.empty() ? "" : " (" + w.obstacle + ")") +
                         " = " + std::to_string(w.value) + (w.is_clearance ? " m" : "") +

@@ -4,8 +4,11 @@
 namespace knotspan {
 
 Plan plan(const PlanRequest& request) {
+  // The deadline runs from here: building the problem is part of the call.
+  PlanOptions options = request.plan;
+  options.solver.deadline = request.plan.solver.deadline.earlier(Deadline::after(request.plan.time_limit_s));
   const TrajectoryProblem problem(request);
-  return plan(problem, request.plan);
+  return plan(problem, options);
 }
 
 }  // namespace knotspan

@@ -1,6 +1,5 @@
 #include "planner/solve/restoration.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -25,23 +24,21 @@ bool needs_restoration(const Plan& failed) {
   return !failed.success && !failed.success_loose && !failed.z.empty();
 }
 
-Plan restored_plan(const TrajectoryProblem& problem, const SolverOptions& options, const std::vector<double>& guess,
-                   Plan failed) {
-  const auto t0 = std::chrono::steady_clock::now();
+Plan restored_plan(const TrajectoryProblem& problem, const SolverOptions& given,
+                   const std::vector<double>& guess, Plan failed) {
+  const SolverOptions options = stage_options(given);
   const FeasibilitySearch f = find_feasible_point(problem, options, guess, kRestorationIterations);
   const std::string head = "restoration: the sqp found no plan from its guess (" + failed.stats.solver_status +
                            "); IPOPT from that guess ";
   const std::string work = std::to_string(f.iterations) + " iterations, " + seconds_text(f.seconds);
   failed.stats.n_eval += f.evaluations;
-  SolverOptions remaining = options;
-  remaining.time_limit_s = options.time_limit_s - seconds_since(t0);
-  if (!f.found || remaining.time_limit_s <= 0.0 || (options.cancel && options.cancel->load())) {
+  if (!f.found || must_stop(options)) {
     failed.notes.push_back(head + (f.found ? "met every row, but no time was left to solve from there ("
                                            : "reached no point that meets every row (" + f.status + ", ") +
                            work + ")");
     return failed;
   }
-  Plan p = solve_refined(problem, remaining, f.z);
+  Plan p = solve_refined(problem, options, f.z);
   add_earlier_work(p.stats, failed.stats);
   const std::string reached = head + "met every row after " + work + "; the sqp solved from there";
   if (!p.success) {

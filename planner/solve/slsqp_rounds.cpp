@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <nlopt.hpp>
 
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/plan_stats.hpp"
@@ -53,14 +54,15 @@ std::vector<const std::vector<double>*> candidate_order(const std::vector<double
 
 SolveOutcome choose_candidate(const TrajectoryProblem& problem,
                               const std::vector<const std::vector<double>*>& candidates,
-                              const std::vector<double>& end, const DriverPolicy& policy) {
+                              const std::vector<double>& end, const DriverPolicy& policy,
+                              const Deadline& deadline) {
   SolveOutcome out;
   Plan& plan = out.end;
   const int t = problem.t_index();
   Plan end_plan;
   for (const std::vector<double>* c : candidates) {
     SplineTrajectory traj = problem.trajectory(c->data());
-    FeasibilityReport check = check_feasibility(problem, traj);
+    FeasibilityReport check = check_feasibility(problem, traj, deadline);
     if (c == &end) {
       end_plan.z = end;
       end_plan.trajectory = traj;
@@ -98,7 +100,7 @@ bool debug_rounds() {
 // One SLSQP call from z with what is left of the budget; z is NLopt's answer afterwards. Sets the solver
 // status (and solver_rows) in `stats` and returns NLopt's result (FAILURE when it threw).
 nlopt::result run_round(SqpCallback& cb, const SolverBounds& bounds, const SolverOptions& o,
-                        long evaluations_used, double elapsed_s, std::vector<double>& z, PlanStats& stats) {
+                        long evaluations_used, std::vector<double>& z, PlanStats& stats) {
   nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(bounds.lower.size()));
   opt.set_lower_bounds(bounds.lower);
   opt.set_upper_bounds(bounds.upper);
@@ -106,7 +108,9 @@ nlopt::result run_round(SqpCallback& cb, const SolverBounds& bounds, const Solve
   opt.add_inequality_mconstraint(SqpCallback::constraints, &cb,
                                  std::vector<double>(cb.num_solver_rows(), o.constraint_tol));
   opt.set_maxeval(static_cast<int>(o.max_evaluations - evaluations_used));
-  opt.set_maxtime(o.time_limit_s - elapsed_s);
+  // NLopt reads a maxtime <= 0 as none; the callback stops at the deadline too (it is seen at evaluations).
+  const double left_s = o.deadline.remaining_s();
+  opt.set_maxtime(std::isfinite(left_s) ? std::max(left_s, 1e-6) : 0.0);
   opt.set_ftol_rel(o.ftol_rel);
   opt.set_xtol_rel(o.xtol_rel);
   stats.solver_rows = cb.num_solver_rows();
@@ -118,7 +122,10 @@ nlopt::result run_round(SqpCallback& cb, const SolverBounds& bounds, const Solve
   } catch (const nlopt::roundoff_limited&) {
     stats.solver_status = "ROUNDOFF_LIMITED";
   } catch (const nlopt::forced_stop&) {
-    stats.solver_status = cb.converged() ? "CONVERGED" : cb.cancelled() ? "CANCELLED" : "FORCED_STOP";
+    stats.solver_status = cb.converged()   ? "CONVERGED"
+                          : cb.cancelled() ? "CANCELLED"
+                          : cb.timed_out() ? "MAXTIME_REACHED"
+                                           : "FORCED_STOP";
   } catch (const std::exception& e) {
     stats.solver_status = std::string("FAILURE: ") + e.what();
   }
@@ -136,8 +143,8 @@ void resume_from_iterate(const SqpCallback& cb, std::vector<double>& z) {
 
 // The run is over whatever the round achieved: converged, cancelled, non-finite, or out of budget.
 bool run_is_over(const SqpCallback& cb, nlopt::result result) {
-  return cb.converged() || cb.cancelled() || !cb.nonfinite().empty() || result == nlopt::MAXEVAL_REACHED ||
-         result == nlopt::MAXTIME_REACHED;
+  return cb.converged() || cb.cancelled() || cb.timed_out() || !cb.nonfinite().empty() ||
+         result == nlopt::MAXEVAL_REACHED || result == nlopt::MAXTIME_REACHED;
 }
 
 // Stuck infeasible, often with joint accelerations many times their limits and a T that SLSQP's
@@ -157,16 +164,15 @@ bool retime_stuck(const TrajectoryProblem& problem, const SolverOptions& o, cons
 // The SLSQP rounds from z (already within the bounds); z ends where the last round left it. Sets the
 // solver status and rows in `stats`.
 void run_rounds(const TrajectoryProblem& problem, const SolverOptions& o, const DriverPolicy& policy,
-                const SolverBounds& bounds, ConstraintFunction& fn, SqpCallback& cb,
-                std::chrono::steady_clock::time_point t0, std::vector<double>& z, PlanStats& stats) {
+                const SolverBounds& bounds, ConstraintFunction& fn, SqpCallback& cb, std::vector<double>& z,
+                PlanStats& stats) {
   stats.solver = solver_name(Solver::kSlsqp);
   stats.solver_status = "MAXTIME_REACHED";  // unless a round runs
   RoundProgress progress;
   for (int round = 0; round < policy.max_rounds; ++round) {
     const long used = fn.timers.evaluations;
-    const double elapsed = seconds_since(t0);
-    if (used >= o.max_evaluations || elapsed >= o.time_limit_s) break;
-    const nlopt::result result = run_round(cb, bounds, o, used, elapsed, z, stats);
+    if (used >= o.max_evaluations || o.deadline.passed()) break;
+    const nlopt::result result = run_round(cb, bounds, o, used, z, stats);
     if (debug_rounds())
       std::fprintf(stderr, "slsqp round %d ended: %s at T=%.4f, evals=%ld\n", round,
                    stats.solver_status.c_str(), z[problem.t_index()], fn.timers.evaluations);
@@ -187,8 +193,10 @@ void run_rounds(const TrajectoryProblem& problem, const SolverOptions& o, const 
 
 }  // namespace
 
-SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
+SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& given,
+                           std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
+  const SolverOptions o = stage_options(given);
   const DriverPolicy& policy = kDriverPolicy;
   SolveOutcome out;
   // kAuto here (solve() called directly, no guess mode): the default mode's solver.
@@ -196,7 +204,9 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
     out.end = solve_with_sqp(problem, o, std::move(z));
     return out;
   }
+  check_dense_work(problem, o);
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
+  fn->stop_by(o.deadline);
   const bool bounded = o.bound_control_points && !o.plain;
   const SolverBounds bounds = solver_bounds(problem, o, bounded);
   for (int i = 0; i < problem.num_z(); ++i) {
@@ -204,15 +214,15 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
     z[i] = std::clamp(z[i], bounds.lower[i], bounds.upper[i]);
   }
 
-  SqpCallback cb(*fn, problem, o.skip_position_rows && bounded, o.cancel, !o.plain);
+  SqpCallback cb(*fn, problem, o.skip_position_rows && bounded, o.cancel, !o.plain, o.deadline);
   PlanStats stats;
-  run_rounds(problem, o, policy, bounds, *fn, cb, t0, z, stats);
+  run_rounds(problem, o, policy, bounds, *fn, cb, z, stats);
 
   const bool nonfinite = !cb.nonfinite().empty();
   if (!nonfinite)
     out = choose_candidate(
         problem, candidate_order(z, cb.best_acceptable(), cb.best_feasible(), problem.t_index(), o.plain), z,
-        policy);
+        policy, o.deadline);
   Plan& plan = out.end;
   plan.stats = stats;
   if (nonfinite)

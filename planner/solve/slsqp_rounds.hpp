@@ -55,9 +55,10 @@ std::vector<const std::vector<double>*> candidate_order(const std::vector<double
 // The first of `candidates` (shortest first; `end` among them) that passes the verdict is the plan when it
 // is at most policy.fallback_slack longer than `end`; otherwise it is kept as the fallback and the plan is
 // `end` with its miss. Sets z, trajectory, check and success of the plans; stats, notes, timing and
-// failure_reason are left to the caller.
+// failure_reason are left to the caller. The verdicts stop at the deadline's grace end (check_feasibility).
 SolveOutcome choose_candidate(const TrajectoryProblem& problem,
                               const std::vector<const std::vector<double>*>& candidates,
-                              const std::vector<double>& end, const DriverPolicy& policy);
+                              const std::vector<double>& end, const DriverPolicy& policy,
+                              const Deadline& deadline = {});
 
 }  // namespace knotspan

@@ -15,11 +15,17 @@ constexpr double kHover = 3e-3;
 
 }  // namespace
 
+bool SqpCallback::out_of_time() {
+  if (deadline_.passed() || fn_.stopped()) timed_out_ = true;
+  return timed_out_;
+}
+
 SqpCallback::SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
-                         const std::atomic<bool>* cancel, bool stop_on_convergence)
+                         const std::atomic<bool>* cancel, bool stop_on_convergence, const Deadline& deadline)
     : fn_(fn),
       problem_(problem),
       cancel_(cancel),
+      deadline_(deadline),
       m_full_(fn.num_rows()),
       t_index_(problem.t_index()),
       values_(m_full_),
@@ -66,7 +72,9 @@ void SqpCallback::constraints(unsigned m, double* result, unsigned n, const doub
                               void* data) {
   auto* cb = static_cast<SqpCallback*>(data);
   if (cb->cancelled()) throw nlopt::forced_stop();
+  if (cb->out_of_time()) throw nlopt::forced_stop();
   cb->fn_.evaluate(x, cb->values_.data(), grad ? cb->jacobian_.data() : nullptr);
+  if (cb->fn_.stopped() && cb->out_of_time()) throw nlopt::forced_stop();  // its Jacobian is not whole
   double worst = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < cb->m_full_; ++i) {
     const double v = cb->values_[i];

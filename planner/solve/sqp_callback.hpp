@@ -26,9 +26,11 @@ constexpr double kAcceptClearance_m = 5e-4;
 
 class SqpCallback {
  public:
-  // stop_on_convergence = false leaves stopping to NLopt's own tests (the paper's protocol).
+  // stop_on_convergence = false leaves stopping to NLopt's own tests (the paper's protocol). At `deadline`
+  // (as at `cancel`) the next evaluation stops SLSQP, and so does a Jacobian cut short by it.
   SqpCallback(ConstraintFunction& fn, const TrajectoryProblem& problem, bool skip_position_rows,
-              const std::atomic<bool>* cancel = nullptr, bool stop_on_convergence = true);
+              const std::atomic<bool>* cancel = nullptr, bool stop_on_convergence = true,
+              const Deadline& deadline = {});
 
   // Evaluates every row at z (sets last_worst()).
   void evaluate_at(const double* z);
@@ -48,6 +50,8 @@ class SqpCallback {
     stalled_ = 0;
   }
   bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  // Stopped by the deadline (an evaluation found it passed).
+  bool timed_out() const { return timed_out_; }
   const std::string& nonfinite() const { return nonfinite_; }
   // Shortest point that met every row exactly, and shortest acceptable one (empty if none yet).
   const std::vector<double>& best_feasible() const { return best_feasible_; }
@@ -59,11 +63,14 @@ class SqpCallback {
 
  private:
   bool acceptable(const double* values) const;
+  bool out_of_time();  // sets timed_out_
   void track(const double* x, unsigned n, bool with_gradient);
 
   ConstraintFunction& fn_;
   const TrajectoryProblem& problem_;
   const std::atomic<bool>* cancel_;
+  Deadline deadline_;
+  bool timed_out_ = false;
   int m_full_, t_index_;
   std::vector<int> rows_;
   std::vector<double> values_, jacobian_;

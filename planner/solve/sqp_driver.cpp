@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/plan_stats.hpp"
@@ -33,7 +34,7 @@ Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge
   Plan plan;
   plan.z.assign(r.z.data(), r.z.data() + r.z.size());
   plan.trajectory = judge.trajectory(plan.z.data());
-  plan.check = check_feasibility(judge, plan.trajectory);
+  plan.check = check_feasibility(judge, plan.trajectory, o.deadline);
   plan.success = plan.check.success;
   plan.success_loose = plan.check.success_loose;
   plan.stats.solver = solver_name(Solver::kSqp);
@@ -63,9 +64,10 @@ double clearance_excess(const TrajectoryProblem& problem, const Plan& p) {
 
 }  // namespace
 
-Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
+Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& given, std::vector<double> z0,
                     const sqp::SqpWarmStart* warm) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const SolverOptions o = stage_options(given);
+  check_dense_work(problem, o);
   const DriverPolicy& policy = kDriverPolicy;
   Plan p = solve_once(problem, problem, o, std::move(z0), warm);
   const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;
@@ -78,11 +80,9 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
   // refinement.cpp repairs any solve, on top of the raised margin.
   Plan last = p;
   for (int round = 0; round <= policy.refinement_rounds; ++round) {
-    SolverOptions remaining = o;
-    remaining.time_limit_s = o.time_limit_s - seconds_since(t0);
-    if (remaining.time_limit_s <= 0.0 || (o.cancel && o.cancel->load())) break;
+    if (must_stop(o)) break;
     const TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
-    Plan q = solve_once(tighter, problem, remaining, last.z, last.sqp_warm.get());
+    Plan q = solve_once(tighter, problem, o, last.z, last.sqp_warm.get());
     add_earlier_work(q.stats, last.stats);
     last = std::move(q);
     if (last.success) break;

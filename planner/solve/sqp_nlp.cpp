@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/solve/elapsed.hpp"
 #include "planner/solve/solver_bounds.hpp"
 #include "planner/solve/sqp_callback.hpp"
 
@@ -12,7 +13,8 @@ KnotspanNlp::KnotspanNlp(const TrajectoryProblem& problem, const SolverOptions& 
     : problem_(problem),
       fn_(o.method, problem, problem.solver_limits()),
       options_(o),
-      t0_(std::chrono::steady_clock::now()) {
+      deadline_(stage_options(o).deadline) {
+  fn_.stop_by(deadline_);
   const int nz = problem.num_z(), m = fn_.num_rows(), R = problem.rows_per_sample();
   const bool skip = o.skip_position_rows && o.bound_control_points;
   std::vector<double> tol;
@@ -95,8 +97,7 @@ std::vector<int> KnotspanNlp::element_variables(int span) const {
 
 bool KnotspanNlp::should_stop() {
   if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return true;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count() >=
-         options_.time_limit_s;
+  return deadline_.passed();
 }
 
 }  // namespace knotspan

@@ -1,10 +1,9 @@
 #pragma once
 // A knotspan problem seen as an sqp::Nlp: min T over z, every sample's rows (sample_rows.hpp) but the
 // position rows (left to the control-point bounds, as for SLSQP), per-row acceptance tolerances of
-// sqp_callback.hpp, the same control-point bounds as SLSQP, and a stop test for the time limit and
-// cancellation.
+// sqp_callback.hpp, the same control-point bounds as SLSQP, and a stop test for the deadline (the options'
+// own, or time_limit_s from construction, whichever comes first) and cancellation.
 #include <atomic>
-#include <chrono>
 
 #include "planner/gradients/sample_rows.hpp"
 #include "planner/solve/plan.hpp"
@@ -41,7 +40,7 @@ class KnotspanNlp : public sqp::Nlp {
   const TrajectoryProblem& problem_;
   SampleRows fn_;
   const SolverOptions& options_;
-  std::chrono::steady_clock::time_point t0_;
+  Deadline deadline_;
   std::vector<int> rows_;  // Nlp row -> row of fn_
   Eigen::VectorXd cost_, lower_, upper_, tolerances_;
   std::vector<double> values_, far_;

@@ -1,27 +1,38 @@
 #include "planner/solve/time_optimality.hpp"
 
+#include <array>
 #include <limits>
 
-#include "planner/problem/evaluation.hpp"
+#include "planner/problem/sample_evaluation.hpp"
 
 namespace knotspan {
 
 TimingMargin timing_margin(const TrajectoryProblem& problem, const double* z) {
-  Evaluation e;
-  evaluate(problem, problem.solver_limits(), z, e);
+  // Sample by sample, with the motion values only: the duration-dependent rows read no distance, and a
+  // whole Evaluation (~3.5 kB a sample) would cost more to allocate than to fill at many samples.
+  const SampleContext& ctx = problem.context();
   const RowLayout& L = problem.layout();
+  const double T = z[problem.t_index()];
+  Eigen::MatrixXd C;
+  problem.control_points(z, C);
+  SampleState s;
+  SampleValues v;
+  std::array<double, kMaxRowsPerSample> g{};
   TimingMargin m;
   m.value = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < problem.num_samples(); ++i)
+  for (int i = 0; i < problem.num_samples(); ++i) {
+    problem.sample_state(C, T, problem.samples()[i], s);
+    evaluate_motion(ctx, s, v);
+    constraint_rows(ctx, problem.solver_limits(), s, v, g.data());
     for (int r = 0; r < L.rows(); ++r) {
       if (!depends_on_duration(row_family(L, r))) continue;
-      const double g = e.g(r, i);
-      if (g > m.value) {
-        m.value = g;
+      if (g[r] > m.value) {
+        m.value = g[r];
         m.row = problem.row_name(r);
-        m.time_s = problem.samples()[i].u * e.T;
+        m.time_s = problem.samples()[i].u * T;
       }
     }
+  }
   return m;
 }
 

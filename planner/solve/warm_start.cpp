@@ -2,6 +2,7 @@
 // fails.
 #include <chrono>
 
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/plan_stats.hpp"
@@ -37,17 +38,22 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const 
   return replan(problem, options, previous.trajectory, previous.sqp_warm.get());
 }
 
-Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous,
+Plan replan(const TrajectoryProblem& problem, const PlanOptions& given, const SplineTrajectory& previous,
             const sqp::SqpWarmStart* warm) {
   const auto t0 = std::chrono::steady_clock::now();
+  check_plan_options(given);
+  // One deadline for the whole call: the warm start and the plan() it may fall back to share it.
+  PlanOptions options = given;
+  options.solver.deadline = given.solver.deadline.earlier(Deadline::after(given.time_limit_s));
   const bool compatible =
       previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof();
   std::vector<double> z =
       compatible ? problem.z_from(previous) : straight_line_guess(problem, duration_estimate(problem));
   if (compatible) blend_to_new_ends(problem, previous, z);
   // The SQP also carries over its quasi-Newton model and active set (same z layout: same K and dof).
-  SolverOptions solver = options.solver;
+  SolverOptions solver = stage_options(options.solver);
   solver.solver = resolved_solver(solver.solver, options.guess);
+  check_dense_work(problem, solver);  // before any work
   Plan p = solver.solver == Solver::kSqp ? solve_with_sqp(problem, solver, z, compatible ? warm : nullptr)
                                          : solve_refined(problem, solver, z);
   if (p.success) return p;

@@ -8,7 +8,7 @@
 namespace knotspan {
 
 namespace {
-constexpr int kMaxDegree = 9;
+constexpr int kMaxDegree = kMaxSplineDegree;
 }
 
 BSplineBasis::BSplineBasis(int degree, int num_control) : p_(degree), K_(num_control) {

@@ -5,9 +5,13 @@
 
 namespace knotspan {
 
+// The highest degree a basis takes: its evaluation tables, and SampleBasis's (sample_basis.hpp), hold
+// degree + 1 <= 10 values. A quintic (5) is what the planner uses; 9 leaves room for C^7 trajectories.
+inline constexpr int kMaxSplineDegree = 9;
+
 class BSplineBasis {
  public:
-  // degree >= 3 (so that acceleration is continuous); num_control >= degree + 1.
+  // degree in [3, kMaxSplineDegree] (3: acceleration is continuous); num_control >= degree + 1.
   BSplineBasis(int degree, int num_control);
 
   int degree() const { return p_; }

@@ -9,6 +9,12 @@
 
 namespace knotspan {
 
+// The longest trajectory knotspan plans, reads or replays (README, "Bounds"): a file's duration_s, a CSV's
+// time span, SolverOptions::max_duration_s. An arm's motion takes seconds (the planner's own upper bound on
+// T is 120 s); what bounds a longer one is its replay: physics steps (sim/executor.hpp), CSV rows and video
+// frames all grow with it, and 300 s at the default 1 kHz is 300,500 steps.
+inline constexpr double kMaxTrajectoryDuration_s = 300.0;
+
 // final: calls on a SplineTrajectory itself (the planner's hot loops) are not virtual.
 struct SplineTrajectory final : JointTrajectory {
   BSplineBasis basis{5, 16};

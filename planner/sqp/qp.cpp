@@ -20,6 +20,8 @@ const char* qp_status_name(QpStatus s) {
       return "QP iteration limit";
     case QpStatus::kNotConvex:
       return "QP Hessian not positive definite";
+    case QpStatus::kStopped:
+      return "QP stopped";
   }
   return "?";
 }
@@ -38,7 +40,12 @@ constexpr double kDualZero = 1e-14;
 class DualActiveSet {
  public:
   DualActiveSet(const QpView& qp, const QpOptions& o)
-      : qp_(qp), n_(static_cast<int>(qp.c.size())), m_(qp.A.rows()), tol_(o.feasibility_tol), rows_(qp.A) {
+      : qp_(qp),
+        n_(static_cast<int>(qp.c.size())),
+        m_(qp.A.rows()),
+        tol_(o.feasibility_tol),
+        stop_(o.stop),
+        rows_(qp.A) {
     max_iter_ = o.max_iterations > 0 ? o.max_iterations : 10 * (m_ + 2 * n_) + 10;
     in_active_.assign(m_ + 2 * n_, 0);
     // Constraints that some d can violate. An all-zero row with b >= 0 holds for every d (the SQP's
@@ -53,6 +60,10 @@ class DualActiveSet {
 
   QpResult run(const std::vector<int>* warm) {
     QpResult r;
+    if (ask_stop()) {
+      r.status = QpStatus::kStopped;
+      return finish(r);
+    }
     // J = L⁻ᵀ, so J Jᵀ = H⁻¹; later columns are rotated so that Jᵀ N_A = [R; 0].
     if (!inverse_cholesky_factor(qp_.H, J_)) {
       r.status = QpStatus::kNotConvex;
@@ -64,7 +75,7 @@ class DualActiveSet {
     x_ = x0_;
     floor_.setConstant(m_, -kInf);
     if (warm) warm_start(*warm);
-    r.status = main_loop();
+    r.status = warm && ask_stop() ? QpStatus::kStopped : main_loop();
     return finish(r);
   }
 
@@ -172,8 +183,11 @@ class DualActiveSet {
   // feasible by dropping the most negative multiplier until none is left; the dual loop finishes from there.
   void warm_start(const std::vector<int>& warm) {
     Eigen::VectorXd d(n_);
-    for (int k : warm)
+    int tried = 0;
+    for (int k : warm) {
+      if ((++tried & 15) == 0 && ask_stop()) return;
       if (exists(k) && (k >= m_ || rows_.nonzeros(k) > 0)) add_guess(k, d);
+    }
     if (q_ == 0) return;
     equality_point();
     // Dual feasibility: drop the most negative multiplier until none is left.
@@ -185,7 +199,7 @@ class DualActiveSet {
           most = u_[i];
           worst = i;
         }
-      if (worst < 0) break;
+      if (worst < 0 || stopped()) break;
       drop(worst);
       ++iterations_;
       equality_point();
@@ -230,6 +244,7 @@ class DualActiveSet {
       double up = 0.0;  // multiplier of p
       while (true) {
         if (++iterations_ > max_iter_) return QpStatus::kIterationLimit;
+        if (stopped()) return QpStatus::kStopped;
         project(p, d);
         z.noalias() = J_.rightCols(n_ - q_) * d.tail(n_ - q_);
         if (q_ > 0) r.head(q_) = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solve(d.head(q_));
@@ -287,9 +302,14 @@ class DualActiveSet {
     return r;
   }
 
+  bool ask_stop() const { return stop_ && stop_(); }
+  // Every 16th active-set change asks the stop hook (a clock read is ~1 % of one change at n = 60).
+  bool stopped() const { return (iterations_ & 15) == 0 && ask_stop(); }
+
   const QpView qp_;  // references only
   int n_, m_;
   double tol_;
+  const std::function<bool()>& stop_;
   int max_iter_ = 0;
   const SparseRows& rows_;
   std::vector<int> candidates_;

@@ -17,6 +17,7 @@
 // Simple bounds are rows too, but with unit normals their products cost one column read of J (no matrix).
 // No code from other QP libraries was used; this follows the paper's algorithm.
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,7 +43,7 @@ struct QpProblem {
   Eigen::VectorXd lower, upper;
 };
 
-enum class QpStatus { kOptimal, kInfeasible, kIterationLimit, kNotConvex };
+enum class QpStatus { kOptimal, kInfeasible, kIterationLimit, kNotConvex, kStopped };
 const char* qp_status_name(QpStatus s);
 
 // Constraint indices used for active sets: 0..m-1 rows, m+j lower bound of d_j, m+n+j upper bound of d_j.
@@ -62,6 +63,9 @@ struct QpResult {
 struct QpOptions {
   double feasibility_tol = 1e-10;  // on violation / |normal| (rows are normalised, bounds have unit normals)
   int max_iterations = 0;          // 0: 10 (m + 2n)
+  // Asked before the factorisation and every few active-set changes (each O(n^2)): true ends the QP with
+  // kStopped (the SQP's time limit or cancellation; at n ~ 2000 a QP can otherwise run for seconds).
+  std::function<bool()> stop;
 };
 
 // warm: active set guess (indices as above; unknown or out-of-range entries are ignored).

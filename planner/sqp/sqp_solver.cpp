@@ -121,8 +121,15 @@ class Loop {
       if (warm->step_bound > 0.0) delta_ = warm->step_bound;
     }
     if (o_.relax_far_rows) nlp_.relax_far_rows(o_.activity, active_rows(active_));
-    if (!evaluate(z, g)) return finish(SqpStatus::kNonFinite);
-    if (!linearise(g, active_rows(active_), lin)) return finish(SqpStatus::kNonFinite);
+    const bool finite_start = evaluate(z, g);
+    if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // an evaluation may be cut short by it
+    if (!finite_start) return finish(SqpStatus::kNonFinite);
+    {
+      const bool finite = linearise(g, active_rows(active_), lin);
+      // A Jacobian cut short by the stop (finite differences check it per column) is not used.
+      if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
+      if (!finite) return finish(SqpStatus::kNonFinite);
+    }
 
     Eigen::MatrixXd H;
     Eigen::VectorXd b, qp_lower, qp_upper;
@@ -180,6 +187,7 @@ class Loop {
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
+      if (step.status == QpStatus::kStopped) return finish(SqpStatus::kStopped);
       if (step.status != QpStatus::kOptimal) {
         if (std::getenv("KNOTSPAN_DEBUG_SQP"))
           std::fprintf(stderr, "sqp it %d: QP %s after %d iterations (%zu rows, elastic %d)\n", stats_.iterations,
@@ -294,6 +302,7 @@ class Loop {
         if (stats_.evaluations >= o_.max_evaluations) return finish(SqpStatus::kIterationLimit);
         zt = (z + alpha * d).cwiseMax(lo).cwiseMin(up);
         const bool finite = evaluate(zt, gt);
+        if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // gt may be cut short: z, g stand
         const double phi = finite ? merit_.value(c.dot(zt), gt) : std::numeric_limits<double>::infinity();
         if (finite && sufficient_decrease(phi_ref, dphi, alpha, phi)) {
           accepted = true;
@@ -317,7 +326,15 @@ class Loop {
         delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
       history_.push_back({c.dot(z), violation});
       if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
-      if (!linearise(gt, carried, lint)) return finish(SqpStatus::kNonFinite);
+      {
+        const bool finite = linearise(gt, carried, lint);
+        if (nlp_.should_stop()) {  // the accepted point, without the model update a cut Jacobian would spoil
+          z = zt;
+          g.swap(gt);
+          return finish(SqpStatus::kStopped);
+        }
+        if (!finite) return finish(SqpStatus::kNonFinite);
+      }
       if (reached == 1.0) {
         // The objective is linear: the Lagrangian's gradient change is the constraints' alone.
         // Elastic multipliers carry the elastic penalty ρ: their curvature pairs would wreck the model.
@@ -343,6 +360,7 @@ class Loop {
   QpOptions qp_options() const {
     QpOptions q;
     q.feasibility_tol = o_.qp_feasibility_tol;
+    q.stop = [this] { return nlp_.should_stop(); };
     return q;
   }
   bool step_bound_active(const Eigen::VectorXd& d) const { return d.cwiseAbs().maxCoeff() >= 0.999 * delta_; }

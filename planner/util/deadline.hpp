@@ -1,0 +1,63 @@
+#pragma once
+// The time by which a call's work must end. plan() and replan() set one from their time limit and hand it,
+// by value, to every stage below them (attempts, path search, solves, QPs, finite differences, re-solves,
+// the verdict), so that each stops by the same clock instead of recomputing what is left of its own share.
+//
+// Two ends: work (searching, solving, repairing) stops at the deadline; judging what the work found (the
+// verdict on a plan, which a solve stopped by the deadline still needs) may go on for a grace period after
+// it, max(kMinGrace_s, kGraceShare x the time limit). So a call with limit T returns a judged plan, or says
+// that it ran out of time, by about T + max(0.4 s, 0.08 T): within the promised 10 % or 0.5 s.
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace knotspan {
+
+class Deadline {
+ public:
+  using Clock = std::chrono::steady_clock;
+  static constexpr double kMinGrace_s = 0.4;
+  static constexpr double kGraceShare = 0.08;
+  // Beyond this a time limit is none (the clock's ticks would overflow): 30 years.
+  static constexpr double kNever_s = 1e9;
+
+  Deadline() = default;  // none: never passes
+
+  // `seconds` from now, with its grace; zero or less has passed already; NaN and anything from kNever_s on
+  // are none.
+  static Deadline after(double seconds) {
+    Deadline d;
+    if (!(seconds < kNever_s)) return d;
+    seconds = std::max(seconds, 0.0);
+    d.end_ = Clock::now() + ticks(seconds);
+    d.judge_end_ = d.end_ + ticks(std::max(kMinGrace_s, kGraceShare * seconds));
+    return d;
+  }
+
+  bool none() const { return end_ == Clock::time_point::max(); }
+  // Work must stop.
+  bool passed() const { return !none() && Clock::now() >= end_; }
+  // Judging must stop too.
+  bool grace_passed() const { return judge_end_ != Clock::time_point::max() && Clock::now() >= judge_end_; }
+  // Seconds of work left (0 once passed, infinity for none).
+  double remaining_s() const {
+    if (none()) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(end_ - Clock::now()).count());
+  }
+  // Both ends the earlier of the two.
+  Deadline earlier(const Deadline& other) const {
+    Deadline d;
+    d.end_ = std::min(end_, other.end_);
+    d.judge_end_ = std::min(judge_end_, other.judge_end_);
+    return d;
+  }
+
+ private:
+  static Clock::duration ticks(double seconds) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+  }
+  Clock::time_point end_ = Clock::time_point::max();
+  Clock::time_point judge_end_ = Clock::time_point::max();
+};
+
+}  // namespace knotspan
