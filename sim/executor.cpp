@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "planner/robot/dynamics.hpp"
+#include "planner/util/errors.hpp"
 #include "sim/sim_error.hpp"
 
 namespace knotspan {
@@ -29,6 +31,17 @@ std::vector<std::string> warning_counts(const mjData* d) {
 
 }  // namespace
 
+void check_physics_steps(double duration_s, double settle_s, double timestep_s) {
+  const double steps = (duration_s + settle_s) / timestep_s;
+  if (!(steps <= static_cast<double>(kMaxPhysicsSteps))) {
+    std::ostringstream os;
+    os << duration_s << " s + " << settle_s << " s settling at a " << timestep_s << " s step is "
+       << std::ceil(steps) << " steps, above the largest supported " << kMaxPhysicsSteps
+       << " (kMaxPhysicsSteps)";
+    throw_input_error("", "physics steps", os.str());
+  }
+}
+
 ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const ExecutionOptions& options,
                         const StepObserver& observer) {
   install_mujoco_handlers();
@@ -38,6 +51,7 @@ ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const 
     throw SimError("trajectory has " + std::to_string(traj.dof()) + " joints, the sim model " +
                    std::to_string(n));
   if (!(traj.duration_s() > 0.0)) throw SimError("trajectory duration must be positive");
+  check_physics_steps(traj.duration_s(), options.settle_time, sim.model()->opt.timestep);
   const mjModel* m = sim.model();
   SimData data(sim);
   mjData* d = data.get();

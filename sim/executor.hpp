@@ -39,6 +39,16 @@ struct ExecutionOptions {
   bool feedback = true;                   // false: feed-forward only (for tests and diagnosis)
 };
 
+// The most physics steps one execution takes (README, "Bounds"): (duration + settle_time) / timestep.
+// A step costs ~60 us here (MuJoCo and the verifier) and ~1 kB of the verifier's series and verify.csv when
+// every step is kept (VerifyOptions::csv_stride 1): ~30 s and ~0.5 GB at the bound, which the longest
+// trajectory (spline/trajectory.hpp, 300 s) at the default 1 ms step stays within.
+inline constexpr long kMaxPhysicsSteps = 500000;
+
+// Throws InputError (field "physics steps") when a trajectory of `duration_s` with `settle_s` after it
+// takes more than kMaxPhysicsSteps steps of `timestep_s`, naming the bound. execute() runs it first.
+void check_physics_steps(double duration_s, double settle_s, double timestep_s);
+
 // One physics step, in planner joint order. All quantities refer to the state at time t.
 struct StepRecord {
   int step = 0;

@@ -24,6 +24,7 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
   report_.limit_tolerance = options.limit_tolerance;
   // The series is most of the verifier's memory traffic; growing it step by step copies it ~12 times.
   const double settle = ExecutionOptions{}.settle_time;
+  check_physics_steps(trajectory_duration, settle, model.timestep());  // before the reserve below
   if (options.keep_series)
     report_.series.reserve(static_cast<std::size_t>((trajectory_duration + settle) / model.timestep()) /
                                std::max(1, options.csv_stride) +
@@ -201,6 +202,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
 
 VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
                     const ExecutionOptions& execution, const VerifyOptions& options) {
+  check_physics_steps(trajectory.duration_s(), execution.settle_time, model.timestep());
   Verifier verifier(model, trajectory.duration_s(), options);
   const ExecutionResult result = execute(model, trajectory, execution, verifier.observer());
   return verifier.finish(result);
@@ -209,6 +211,7 @@ VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
 VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& trajectory,
                                 const std::string& out_dir, const ExecutionOptions& execution,
                                 const VerifyOptions& options, bool write_plot) {
+  check_physics_steps(trajectory.duration_s(), execution.settle_time, model.timestep());  // nothing written
   std::filesystem::create_directories(out_dir);
   const std::filesystem::path dir(out_dir);
   model.write_xml((dir / kModelXmlFile).string());

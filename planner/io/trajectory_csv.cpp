@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "planner/spline/trajectory.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -120,7 +121,16 @@ SampledTrajectory read_trajectory_csv(const std::string& path, const std::vector
         throw_input_error(path, where + ", column " + header[c], "'" + v[c] + "' is not finite");
       return x;
     };
+    if (static_cast<long>(t.size()) >= kMaxTrajectorySamples)
+      throw_input_error(path, where,
+                        "more than " + std::to_string(kMaxTrajectorySamples) +
+                            " samples, the largest supported (kMaxTrajectorySamples)");
     const double time = number(0);
+    if (!t.empty() && time - t.front() > kMaxTrajectoryDuration_s)
+      throw_input_error(path, where + ", column t",
+                        "time " + v[0] + " s is more than the largest supported " +
+                            std::to_string(static_cast<int>(kMaxTrajectoryDuration_s)) +
+                            " s after the first sample (kMaxTrajectoryDuration_s)");
     if (!t.empty() && !(time > t.back()))
       throw_input_error(
           path, where + ", column t",

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planner/request/problem_options.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -191,9 +192,14 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     throw_input_error(path, "degree", "expected integers");
   // Range-checked before narrowing to int, which would wrap 4294967299 to 3 and accept it.
   const std::int64_t p64 = deg.get<std::int64_t>(), K64 = kc.get<std::int64_t>();
-  if (p64 < 3 || p64 > 9) throw_input_error(path, "degree", "must be in [3, 9], got " + deg.dump());
-  if (K64 < p64 + 1 || K64 > 10000)
-    throw_input_error(path, "num_control_points", "must be in [degree + 1, 10000]");
+  // The bounds of the planner's own options (a trajectory file records one of its plans).
+  if (p64 < 3 || p64 > kMaxSplineDegree)
+    throw_input_error(path, "degree",
+                      "must be in [3, " + std::to_string(kMaxSplineDegree) + "], got " + deg.dump());
+  if (K64 < p64 + 1 || K64 > kMaxControlPoints)
+    throw_input_error(path, "num_control_points",
+                      "must be in [degree + 1, " + std::to_string(kMaxControlPoints) +
+                          "] (the largest -K), got " + kc.dump());
   const int p = static_cast<int>(p64), K = static_cast<int>(K64);
   r.trajectory.basis = BSplineBasis(p, K);
   std::vector<double> knots = numbers(path, "knots", field(path, j, "knots"));
@@ -205,6 +211,11 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
       throw_input_error(path, "knots[" + std::to_string(i) + "]", "not a clamped uniform knot vector");
   r.trajectory.duration = number(path, "duration_s", field(path, j, "duration_s"));
   if (!(r.trajectory.duration > 0.0)) throw_input_error(path, "duration_s", "must be positive");
+  if (r.trajectory.duration > kMaxTrajectoryDuration_s)
+    throw_input_error(path, "duration_s",
+                      j["duration_s"].dump() + " s is above the largest supported " +
+                          std::to_string(static_cast<int>(kMaxTrajectoryDuration_s)) +
+                          " s (kMaxTrajectoryDuration_s: a replay's physics steps and rows grow with it)");
   const json& names = field(path, j, "joint_names");
   if (!names.is_array() || names.empty() || names.size() > static_cast<std::size_t>(kMaxJoints))
     throw_input_error(path, "joint_names",
