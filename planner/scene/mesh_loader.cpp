@@ -14,6 +14,7 @@
 #include <map>
 #include <tuple>
 
+#include "planner/scene/scene_bounds.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -26,10 +27,20 @@ Mesh load_mesh(const std::string& path, const Eigen::Vector3d& scale, const Eige
   if (ext != ".stl" && ext != ".obj" && ext != ".dae") fail("has an unknown extension (.stl, .obj or .dae)");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) fail("does not exist or is not a file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxMeshFileBytes)
+    fail("is " + std::to_string(bytes) + " bytes, above the largest supported " +
+         std::to_string(kMaxMeshFileBytes) + " (kMaxMeshFileBytes; assimp reads it whole)");
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene) fail(std::string("cannot be read: ") + importer.GetErrorString());
+  std::size_t faces = 0;  // counted before any is kept
+  for (unsigned k = 0; k < scene->mNumMeshes; ++k) faces += scene->mMeshes[k]->mNumFaces;
+  if (faces > kMaxMeshTriangles)
+    fail("has " + std::to_string(faces) + " faces, above the largest supported " +
+         std::to_string(kMaxMeshTriangles) +
+         " triangles (kMaxMeshTriangles; every sample near a mesh scans them all)");
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;
   std::map<std::tuple<double, double, double>, int> index;

@@ -12,13 +12,12 @@
 #include <memory>
 
 #include "planner/scene/point_cloud_reader.hpp"
+#include "planner/scene/scene_bounds.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
 namespace {
 
-// MuJoCo, the merge and the FCL reference all scale with the voxels; beyond this a map wants coarsening.
-constexpr std::size_t kMaxVoxels = std::size_t{1} << 22;
 constexpr int kTreeDepth = 16;  // OctoMap's fixed depth: 2^16 voxels along each axis
 
 std::string lower_extension(const std::string& path) {
@@ -38,7 +37,8 @@ std::string voxel_map_from_octree(const octomap::OcTree& tree, const Eigen::Matr
     // A pruned leaf at depth d stands for 2^(16 - d) voxels along each axis, from its lower corner.
     const int n = 1 << (kTreeDepth - static_cast<int>(it.getDepth()));
     if (voxels.size() + static_cast<std::size_t>(n) * n * n > kMaxVoxels)
-      return "has more than " + std::to_string(kMaxVoxels) + " occupied voxels (coarsen it)";
+      return "has more than " + std::to_string(kMaxVoxels) +
+             " occupied voxels, the largest supported (kMaxVoxels; coarsen it)";
     const octomap::point3d c = it.getCoordinate();
     const Eigen::Vector3d corner = Eigen::Vector3d(c.x(), c.y(), c.z()) / res - Eigen::Vector3d::Constant(0.5 * n);
     const Eigen::Vector3i lo(static_cast<int>(std::lround(corner.x())), static_cast<int>(std::lround(corner.y())),
@@ -60,6 +60,10 @@ VoxelMap load_occupancy(const std::string& path, std::optional<double> voxel_siz
   if (!std::filesystem::is_regular_file(path, ec)) fail("does not exist or is not a file");
   std::unique_ptr<octomap::OcTree> tree;
   if (ext == ".bt") {
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxOccupancyFileBytes)
+      fail("is " + std::to_string(bytes) + " bytes, above the largest supported " +
+           std::to_string(kMaxOccupancyFileBytes) + " (kMaxOccupancyFileBytes; OctoMap reads it whole)");
     if (voxel_size)
       throw_input_error(file, voxel_field, "must not be given for an OctoMap (.bt has its own resolution)");
     std::ifstream in(path, std::ios::binary);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner/scene/scene_bounds.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -125,7 +126,15 @@ void keep(std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p) {
   if (p.allFinite()) points.push_back(p);
 }
 
-constexpr long long kMaxReserve = 1 << 22;  // a header's count is not trusted with memory before the data
+constexpr long long kMaxReserve =
+    kMaxCloudPoints;  // a header's count is not trusted with memory before the data
+
+// The header's point count, before any data is read.
+void check_count(Reader& r, long long n) {
+  if (n > kMaxCloudPoints)
+    r.fail("declares " + std::to_string(n) + " points, above the largest supported " +
+           std::to_string(kMaxCloudPoints) + " (kMaxCloudPoints)");
+}
 
 std::vector<Eigen::Vector3d> read_ply(Reader& r) {
   std::string line;
@@ -186,6 +195,7 @@ std::vector<Eigen::Vector3d> read_ply(Reader& r) {
     if (xyz[k] < 0) r.fail(std::string("has no scalar vertex property ") + name[k]);
   }
   auto value = [&](const Scalar& s) { return ascii ? r.ascii() : r.binary(s, big); };
+  check_count(r, vertex->count);
   std::vector<Eigen::Vector3d> points;
   for (auto e = elements.begin(); e <= vertex; ++e) {
     const bool is_vertex = e == vertex;
@@ -264,7 +274,9 @@ std::vector<Eigen::Vector3d> read_pcd(Reader& r) {
   for (int k = 0; k < 3; ++k)
     if (xyz[k] < 0) r.fail(std::string("has no field ") + "xyz"[k]);
   if (width < 0 && declared < 0) r.fail("has neither WIDTH nor POINTS");
+  if (width > kMaxCloudPoints || height > kMaxCloudPoints) check_count(r, std::max(width, height));
   const long long n = declared >= 0 ? declared : width * height;
+  check_count(r, n);
   if (data == "binary_compressed") r.fail("has DATA binary_compressed, which is not read (save it as binary or ascii)");
   if (data != "ascii" && data != "binary") r.fail("has DATA '" + data + "' (ascii or binary)");
   const bool ascii = data == "ascii";

@@ -7,6 +7,7 @@
 
 #include "planner/scene/mesh_loader.hpp"
 #include "planner/scene/occupancy_loader.hpp"
+#include "planner/scene/scene_bounds.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -111,7 +112,11 @@ Scene Scene::load(const std::string& file) {
     }
   }
   YamlField list = root["obstacles"];
+  if (list.size() > static_cast<std::size_t>(kMaxObstacles))
+    list.fail(std::to_string(list.size()) + " obstacles, above the largest supported " +
+              std::to_string(kMaxObstacles) + " (kMaxObstacles)");
   std::set<std::string> names;
+  std::size_t triangles = 0, voxels = 0;  // over every mesh, every occupancy map of the scene
   for (std::size_t i = 0; i < list.size(); ++i) {
     YamlField f = list.at(i);
     Obstacle o;
@@ -162,6 +167,11 @@ Scene Scene::load(const std::string& file) {
       const Eigen::Matrix3d rotation =
           f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
       o.mesh = load_mesh(o.mesh_file, scale, rotation, center, f["file"].file(), f["file"].path());
+      triangles += o.mesh.triangles.size();
+      if (triangles > kMaxMeshTriangles)
+        f["file"].fail("brings the scene's mesh triangles to " + std::to_string(triangles) +
+                       ", above the largest supported " + std::to_string(kMaxMeshTriangles) +
+                       " (kMaxMeshTriangles, over all its meshes)");
     } else if (type == "occupancy") {
       // One obstacle for the whole map rather than one box obstacle per voxel: the scene-level broad phase
       // then tests one bounding box, and the map's own hierarchy prunes the voxels (thousands of box
@@ -175,6 +185,11 @@ Scene Scene::load(const std::string& file) {
           f.has("rotation") ? f["rotation"].as_rotation() : Eigen::Matrix3d::Identity();
       o.voxels = load_occupancy(o.occupancy_file, voxel_size, rotation, position, f["file"].file(),
                                 f["file"].path(), f.path() + ".voxel_size");
+      voxels += o.voxels.voxel_count;
+      if (voxels > kMaxVoxels)
+        f["file"].fail("brings the scene's occupied voxels to " + std::to_string(voxels) +
+                       ", above the largest supported " + std::to_string(kMaxVoxels) +
+                       " (kMaxVoxels, over all its maps)");
     } else {
       f["type"].fail("unknown obstacle type '" + type + "' (box, sphere, capsule, cylinder, mesh or occupancy)");
     }
