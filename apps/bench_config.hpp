@@ -21,6 +21,17 @@ struct BenchConfig {
   bool verify = false;  // execute every successful plan in MuJoCo
 };
 
+// Upper bounds of a benchmark (README, "Bounds"), far above the paper protocol's 64 tasks x 18 runs x 5
+// methods x 2 solvers (11,520 plans): every plan is a row kept in memory until the summary (~1 kB), and each
+// worker thread plans with its own problem and solver memory.
+inline constexpr int kMaxBenchRuns = 1000;       // --runs, per task
+inline constexpr int kMaxBenchThreads = 64;      // --threads
+inline constexpr long kMaxBenchPlans = 1000000;  // solvers x methods x tasks x runs
+
+// Throws InputError naming the flag: runs and threads within their bounds, and no more plans than
+// kMaxBenchPlans.
+void check_bench_config(const BenchConfig& c);
+
 // Column label of a row in the summary and the plot: the method, plus the solver when several are compared.
 std::string column_label(const BenchConfig& c, const std::string& method, const std::string& solver);
 std::vector<std::string> column_labels(const BenchConfig& c);

@@ -297,13 +297,7 @@ PlanOptions SolverArgs::resolve() const {
   o.solver.solver = parse_solver(solver);
   o.restoration = parse_restoration_flag(restoration, resolved_solver(o.solver.solver, o.guess), o.guess,
                                          o.solver.plain);
-  if (o.restarts < 0) throw_input_error("", "--restarts", "must not be negative");
-  if (o.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
-  if (o.coarse_control < 0) throw_input_error("", "--coarse-control", "must not be negative (0: none)");
-  if (o.solver.max_evaluations < 1) throw_input_error("", "--max-evaluations", "must be positive");
-  if (!(o.time_limit_s > 0.0)) throw_input_error("", "--time-limit", "must be positive");
-  if (!(o.solver.ftol_rel >= 0.0) || !(o.solver.xtol_rel >= 0.0))
-    throw_input_error("", "--ftol/--xtol", "must not be negative");
+  check_plan_options(o, kPlanFlagNames);
   return o;
 }
 

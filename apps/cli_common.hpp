@@ -82,6 +82,11 @@ inline constexpr const char* kRestorationHelp =
 // rejected, naming the flag.
 Restoration parse_restoration_flag(const std::string& value, Solver resolved, GuessMode guess, bool plain);
 
+// The flags the CLI's messages name for check_plan_options.
+inline const PlanOptionNames kPlanFlagNames{
+    "--restarts", "--attempt-threads", "--coarse-control", "--max-evaluations", "--time-limit", "--ftol",
+    "--xtol"};
+
 struct SolverArgs {
   PlanOptions options;
   std::string method = "spdup3";

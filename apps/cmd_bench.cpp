@@ -19,6 +19,7 @@
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/robot/dynamics.hpp"
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/util/errors.hpp"
@@ -259,14 +260,11 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     const int n_tasks = static_cast<int>(tasks.tasks.size());
     c.tasks = parse_index_list(a->tasks == "all" ? "0-" + std::to_string(n_tasks - 1) : a->tasks, n_tasks,
                                "--tasks");
-    if (a->runs < 1) throw_input_error("", "--runs", "must be positive");
-    if (a->threads < 1) throw_input_error("", "--threads", "must be positive");
-    if (a->solver.options.threads < 1) throw_input_error("", "--attempt-threads", "must be positive");
-    if (a->solver.options.coarse_control < 0)
-      throw_input_error("", "--coarse-control", "must not be negative (0: none)");
     c.runs = a->runs;
     c.seed = a->seed;
     c.threads = a->threads;
+    check_bench_config(c);
+    check_plan_options(a->solver.options, kPlanFlagNames);
     if (a->solver.options.solver.plain && c.guess != GuessMode::kPaper)
       throw_input_error("", "--plain", "only with --guess paper (the paper's protocol)");
     c.problem = a->problem.resolve();
@@ -276,6 +274,17 @@ void add_bench_command(CLI::App& root, int& exit_code) {
                                                   c.plan.solver.plain);
     c.plan.solver.solver = parse_solver(c.solvers.front());  // --replan uses the first
     c.verify = a->verify;
+    {  // every solver and method of the run within the dense-work bounds, before any plan
+      const TrajectoryProblem probe(w.world, tasks.tasks[c.tasks[0]].start, tasks.tasks[c.tasks[0]].goal,
+                                    c.problem);
+      for (const std::string& s : c.solvers)
+        for (const std::string& m : c.methods) {
+          SolverOptions so = c.plan.solver;
+          so.solver = parse_solver(s);
+          so.method = parse_method(m);
+          check_dense_work(probe, so);
+        }
+    }
     if (a->replan_offset < 0.0) throw_input_error("", "--replan", "must be positive");
     if (!a->merge.empty() + !a->from_csv.empty() + !a->shard.empty() > 1)
       throw_input_error("", a->merge.empty() ? "--shard" : "--merge",
