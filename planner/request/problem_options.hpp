@@ -29,9 +29,22 @@ struct ProblemOptions {
 //   32 MB a matrix, ~0.1 s a factorisation (measured: sqp_bounds in README).
 // - samples per span: each sample costs ~14 kB (its rows, Jacobian and tables) and its share of every
 //   evaluation; at 100 and K = 256, N = 25100 samples is ~350 MB and ~10 ms an evaluation (kitchen, UR5e).
-// The memory of a plan() call this bounds is stated in kPlanMemory (planner/request/memory_bound.hpp).
 inline constexpr int kMaxControlPoints = 256;
 inline constexpr int kMaxSamplesPerSpan = 100;
+
+// The memory of one plan() call (one attempt thread) beyond the program and its scene, as measured (kitchen,
+// UR5e, K 16-256, 10-100 samples per span; tests/bad_input/test_memory_bound.cpp holds the CLI to it at the
+// bounds): ~16 kB a sample (evaluation buffers, the verdict's tables, the sqp's rows) and ~64 bytes per
+// variable squared (the sqp's dense quasi-Newton model and its copies, the QP's factors). SLSQP and the
+// finite-difference strategies add their dense Jacobians, bounded in planner/solve/dense_work.hpp
+// (dense_jacobian_bytes); each further attempt thread adds it all again. At the bounds (K = 256, 100
+// samples per span, 8 joints) 16 kB x 25,100 + 64 B x 2001^2 = 0.66 GB; the CLI itself with the kitchen
+// is ~70 MB, and scene_bounds.hpp bounds what a scene adds.
+inline constexpr double kPlanBytesPerSample = 16e3;
+inline constexpr double kPlanBytesPerVariableSquared = 64.0;
+inline double plan_memory_bytes(double num_samples, double num_variables) {
+  return kPlanBytesPerSample * num_samples + kPlanBytesPerVariableSquared * num_variables * num_variables;
+}
 
 // The fewest control points a problem of this degree takes: degree + 1 for the basis, and 7 so that one is
 // left free between the three at each end that pin the boundary states.

@@ -68,6 +68,15 @@ double slsqp_qp_work(const TrajectoryProblem& problem, const SolverOptions& o) {
   return (slsqp_rows(problem, o) + 2.0 * n) * n * n;
 }
 
+double dense_jacobian_bytes(const TrajectoryProblem& problem, const SolverOptions& o) {
+  const double n = problem.num_z();
+  double bytes = 0.0;
+  if (finite_differences(o.method))
+    bytes += 8.0 * static_cast<double>(problem.num_samples()) * problem.rows_per_sample() * n;
+  if (slsqp(o)) bytes += 3.0 * 8.0 * num_constraint_rows(o.method, problem) * n;
+  return bytes;
+}
+
 std::string dense_work_excess(const TrajectoryProblem& problem, const SolverOptions& o) {
   return excess(problem, o).what;
 }

@@ -26,6 +26,11 @@ inline constexpr double kMaxDenseJacobianEntries = 16777216.0;  // 2^24
 // SLSQP's QP work per iteration for `problem` with these options: (rows + 2 variables) x variables^2.
 double slsqp_qp_work(const TrajectoryProblem& problem, const SolverOptions& options);
 
+// The bytes of the dense Jacobians the options' solver and method hold for `problem`: every sample's rows
+// x variables for baseline and spdup1, and SLSQP's own (its rows x variables, held by knotspan, NLopt and
+// SLSQP's workspace: three times); 0 for the sqp with spdup2, spdup3 or analytic.
+double dense_jacobian_bytes(const TrajectoryProblem& problem, const SolverOptions& options);
+
 // Empty when the options' solver (kAuto: the sqp) and method can take `problem` within the bounds, else what
 // is over, naming the bound (one line, for an InputError or a plan's note).
 std::string dense_work_excess(const TrajectoryProblem& problem, const SolverOptions& options);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -192,13 +193,28 @@ FeasibilityReport check_feasibility(const TrajectoryProblem& problem, const Spli
   const bool same_basis = traj.basis.degree() == problem.basis().degree() &&
                           traj.basis.num_control() == problem.basis().num_control();
   const std::shared_ptr<const std::vector<SampleBasis>> grid =
-      same_basis && fine >= 1 ? grid_basis(problem.basis(), fine) : nullptr;
+      same_basis && fine >= 1 ? grid_basis(problem.basis(), fine, [&] { return deadline.grace_passed(); })
+                              : nullptr;
+  if (same_basis && fine >= 1 && !grid) {  // its grace ended while the tables were built
+    time_out(report);
+    return report;
+  }
   // A planning sample that is also a re-sampling point (the same u exactly, so the same t and state) is
   // evaluated once and judged twice, in the order of the two passes.
   std::vector<int> planned(static_cast<std::size_t>(std::max(fine, 0)) + 1, -1);
   std::vector<Evaluated> at_planning(problem.samples().size());
+  // Out of time: the grace has passed, or the pace so far says it will pass before the last sample (a
+  // verdict that cannot finish gives up at once rather than at the end of the grace).
+  const auto t0 = std::chrono::steady_clock::now();
+  const double total = static_cast<double>(problem.samples().size()) + fine + 1;
+  double done = 0.0;
   const auto out_of_time = [&](std::size_t i) {
-    return i % kSamplesPerClockRead == kSamplesPerClockRead - 1 && deadline.grace_passed();
+    ++done;
+    if (i % kSamplesPerClockRead != kSamplesPerClockRead - 1 || deadline.none()) return false;
+    const double left_s = deadline.grace_remaining_s();
+    if (left_s <= 0.0) return true;
+    const double spent_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return done >= 8 * kSamplesPerClockRead && spent_s / done * (total - done) > left_s;
   };
   for (std::size_t i = 0; i < problem.samples().size(); ++i) {
     if (out_of_time(i)) {

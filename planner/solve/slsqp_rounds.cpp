@@ -193,6 +193,30 @@ void run_rounds(const TrajectoryProblem& problem, const SolverOptions& o, const 
 
 }  // namespace
 
+Plan stopped_before_solving(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z,
+                            Solver solver) {
+  const SolverBounds bounds = solver_bounds(problem, o, o.bound_control_points && !o.plain);
+  for (int i = 0; i < problem.num_z(); ++i) {
+    if (!std::isfinite(z[i])) z[i] = 0.0;
+    z[i] = std::clamp(z[i], bounds.lower[i], bounds.upper[i]);
+  }
+  Plan p;
+  p.z = std::move(z);
+  p.trajectory = problem.trajectory(p.z.data());
+  p.check = check_feasibility(problem, p.trajectory, o.deadline);
+  p.success = p.check.success;
+  p.success_loose = p.check.success_loose;
+  p.stats.solver = solver_name(solver);
+  p.stats.solver_status = o.cancel && o.cancel->load() ? "CANCELLED" : "STOPPED";
+  p.stats.attempts = 1;
+  p.notes = problem.notes();
+  if (p.success)
+    p.timing = timing_margin(problem, p.z.data());
+  else
+    describe_failure(p);
+  return p;
+}
+
 SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& given,
                            std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -205,6 +229,10 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
     return out;
   }
   check_dense_work(problem, o);
+  if (must_stop(o)) {
+    out.end = stopped_before_solving(problem, o, std::move(z), Solver::kSlsqp);
+    return out;
+  }
   auto fn = make_constraint_function(o.method, problem, problem.solver_limits());
   fn->stop_by(o.deadline);
   const bool bounded = o.bound_control_points && !o.plain;
@@ -231,7 +259,7 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
     describe_failure(plan);
   plan.notes = problem.notes();
   // Against the limits this solve aimed at (a re-solve aims at tightened ones).
-  if (!plan.z.empty()) plan.timing = timing_margin(problem, plan.z.data());
+  if (!plan.z.empty() && !plan.check.timed_out) plan.timing = timing_margin(problem, plan.z.data());
   if (out.has_fallback) out.fallback.timing = timing_margin(problem, out.fallback.z.data());
   plan.stats.n_eval = fn->timers.evaluations;
   plan.stats.constraint_s = fn->timers.constraint_s;

@@ -25,6 +25,12 @@ struct SolveOutcome {
 SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& options,
                            std::vector<double> z);
 
+// The plan of a solve asked for after its deadline passed (or its cancellation): z within the solver's bounds
+// as it is, judged in the deadline's grace, and no solver set up (at the largest sizes that alone is a
+// fraction of a second). Both solvers' solves start with it.
+Plan stopped_before_solving(const TrajectoryProblem& problem, const SolverOptions& options,
+                            std::vector<double> z, Solver solver);
+
 // The plan an outcome stands for when there is no repair: its end point when that passed (or there is no
 // fallback), else the fallback.
 Plan chosen_plan(SolveOutcome outcome);

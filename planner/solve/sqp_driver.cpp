@@ -9,6 +9,7 @@
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/plan_stats.hpp"
 #include "planner/solve/refinement.hpp"
+#include "planner/solve/slsqp_rounds.hpp"
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/solve/time_optimality.hpp"
 #include "planner/sqp/sqp_solver.hpp"
@@ -29,7 +30,7 @@ Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge
     if (!std::isfinite(z[i])) z[i] = 0.0;
   sqp::SqpOptions so;
   so.max_evaluations = o.max_evaluations;
-  const sqp::SqpResult r = sqp::solve_sqp(nlp, z, so, warm);
+  sqp::SqpResult r = sqp::solve_sqp(nlp, z, so, warm);
 
   Plan plan;
   plan.z.assign(r.z.data(), r.z.data() + r.z.size());
@@ -40,8 +41,8 @@ Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge
   plan.stats.solver = solver_name(Solver::kSqp);
   plan.stats.solver_status = sqp::sqp_status_name(r.status);
   if (!plan.success) describe_failure(plan);
-  plan.timing = timing_margin(judge, plan.z.data());
-  plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(r.warm);
+  if (!plan.check.timed_out) plan.timing = timing_margin(judge, plan.z.data());  // none for an unjudged plan
+  plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(std::move(r.warm));
   plan.notes = judge.notes();
   plan.stats.n_eval = nlp.timers().evaluations;
   plan.stats.constraint_s = nlp.timers().constraint_s;
@@ -68,6 +69,7 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& given
                     const sqp::SqpWarmStart* warm) {
   const SolverOptions o = stage_options(given);
   check_dense_work(problem, o);
+  if (must_stop(o)) return stopped_before_solving(problem, o, std::move(z0), Solver::kSqp);
   const DriverPolicy& policy = kDriverPolicy;
   Plan p = solve_once(problem, problem, o, std::move(z0), warm);
   const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;

@@ -65,8 +65,9 @@ class DualActiveSet {
       return finish(r);
     }
     // J = L⁻ᵀ, so J Jᵀ = H⁻¹; later columns are rotated so that Jᵀ N_A = [R; 0].
-    if (!inverse_cholesky_factor(qp_.H, J_)) {
-      r.status = QpStatus::kNotConvex;
+    const FactorStatus factor = inverse_cholesky_factor(qp_.H, J_, stop_);
+    if (factor != FactorStatus::kDone) {
+      r.status = factor == FactorStatus::kStopped ? QpStatus::kStopped : QpStatus::kNotConvex;
       return finish(r);
     }
     R_.setZero(n_, n_);

@@ -103,7 +103,7 @@ class Loop {
       res.warm.penalty = merit_.penalty;
       res.warm.step_bound = delta_;
       res.stats = stats_;
-      return res;
+      return std::move(res);  // once per run: its matrices are not copied again
     };
     std::vector<std::vector<int>> elements;
     for (int e = 0; o_.partitioned_model && e < nlp_.num_elements(); ++e)

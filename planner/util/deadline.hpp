@@ -6,7 +6,8 @@
 // Two ends: work (searching, solving, repairing) stops at the deadline; judging what the work found (the
 // verdict on a plan, which a solve stopped by the deadline still needs) may go on for a grace period after
 // it, max(kMinGrace_s, kGraceShare x the time limit). So a call with limit T returns a judged plan, or says
-// that it ran out of time, by about T + max(0.4 s, 0.08 T): within the promised 10 % or 0.5 s.
+// that it ran out of time, by about T + max(0.25 s, 0.05 T) and the one step in progress at the deadline
+// (a QP's factorisation, a few samples of an evaluation): within the promised 10 % or 0.5 s.
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -16,20 +17,19 @@ namespace knotspan {
 class Deadline {
  public:
   using Clock = std::chrono::steady_clock;
-  static constexpr double kMinGrace_s = 0.4;
-  static constexpr double kGraceShare = 0.08;
+  static constexpr double kMinGrace_s = 0.25;
+  static constexpr double kGraceShare = 0.05;
   // Beyond this a time limit is none (the clock's ticks would overflow): 30 years.
   static constexpr double kNever_s = 1e9;
 
   Deadline() = default;  // none: never passes
 
-  // `seconds` from now, with its grace; zero or less has passed already; NaN and anything from kNever_s on
-  // are none.
+  // `seconds` from now (zero or less: passed already), with its grace from there; NaN and anything from
+  // kNever_s on are none.
   static Deadline after(double seconds) {
     Deadline d;
     if (!(seconds < kNever_s)) return d;
-    seconds = std::max(seconds, 0.0);
-    d.end_ = Clock::now() + ticks(seconds);
+    d.end_ = Clock::now() + ticks(std::max(seconds, -kNever_s));
     d.judge_end_ = d.end_ + ticks(std::max(kMinGrace_s, kGraceShare * seconds));
     return d;
   }
@@ -43,6 +43,11 @@ class Deadline {
   double remaining_s() const {
     if (none()) return std::numeric_limits<double>::infinity();
     return std::max(0.0, std::chrono::duration<double>(end_ - Clock::now()).count());
+  }
+  // Seconds until judging must stop too (0 once passed, infinity for none).
+  double grace_remaining_s() const {
+    if (judge_end_ == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(judge_end_ - Clock::now()).count());
   }
   // Both ends the earlier of the two.
   Deadline earlier(const Deadline& other) const {
