@@ -364,6 +364,10 @@ std::string build_mjcf(const World& w, const SimOptions& options) {
   const Scene& scene = w.scene();
   if (!(options.timestep_s > 0.0 && options.timestep_s <= 2e-3))
     throw SimError("sim timestep must be in (0, 0.002] s, got " + format_number(options.timestep_s));
+  for (const int side : {options.offscreen_width, options.offscreen_height})
+    if (side < 1 || side > kMaxOffscreenSide)
+      throw SimError("offscreen framebuffer side must be in [1, " + std::to_string(kMaxOffscreenSide) +
+                     "] pixels, got " + std::to_string(side));
   if (!(options.contact_margin_m >= 0.0)) throw SimError("contact margin must not be negative");
   tinyxml2::XMLDocument doc;
   const std::string imported = import_urdf_as_mjcf(robot.files.urdf);

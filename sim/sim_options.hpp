@@ -2,6 +2,10 @@
 // How the MuJoCo model of a robot in a scene is built (see mjcf_builder.hpp).
 namespace knotspan {
 
+// The largest side of MuJoCo's offscreen framebuffer (README, "Bounds"): it holds colour and depth for each
+// of its samples, ~32 bytes a pixel, so 4096 x 4096 is ~0.5 GB (4K video is 3840 x 2160).
+inline constexpr int kMaxOffscreenSide = 4096;
+
 struct SimOptions {
   // Physics step; the executor runs its controller at this rate. Must be in (0, 2 ms]: the PD gains
   // (executor.hpp) and the between-sample checks assume a step well below the planner's sample spacing.

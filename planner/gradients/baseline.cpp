@@ -11,9 +11,7 @@ namespace {
 
 class Baseline final : public PointwiseConstraints {
  public:
-  Baseline(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) {
-    scratch_.resize(p);
-  }
+  Baseline(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) {}
 
   void write_jacobian(const double* z, double* jac) override {
     const int m = num_rows(), nz = problem_.num_z();

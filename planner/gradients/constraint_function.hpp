@@ -41,10 +41,9 @@ class ConstraintFunction {
   ConstraintTimers timers;
 
  protected:
+  // eval_ is sized at the first evaluation (which the deadline may stop part-way).
   ConstraintFunction(const TrajectoryProblem& problem, const LimitSet& limits)
-      : problem_(problem), limits_(limits) {
-    eval_.resize(problem);
-  }
+      : problem_(problem), limits_(limits) {}
   // The strategy's num_rows() values from eval_, which holds the evaluation of z.
   virtual void write_values(double* values) = 0;
   // The Jacobian at z (num_rows() x N_z, row-major), with eval_ still holding z's evaluation.

@@ -27,8 +27,7 @@ SampleRows::SampleRows(Method method, const TrajectoryProblem& problem, const Li
       full_jac_.resize(static_cast<std::size_t>(full_->num_rows()) * problem.num_z());
       break;
   }
-  if (!full_) eval_.resize(problem);
-}
+}  // eval_ is sized at the first values() (which the deadline may stop part-way)
 
 void SampleRows::values(const double* z, double* g) {
   std::copy(z, z + problem_.num_z(), z_.begin());
@@ -66,6 +65,10 @@ void SampleRows::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
   std::size_t k = 0;  // rows are ascending, so a sample's rows are consecutive
   for (int i = 0; i < problem_.num_samples(); ++i) {
     if (!wanted[i]) continue;
+    if (i % 8 == 7 && deadline_.passed()) {  // the rest left empty: every row is there, none is used
+      for (; k < rows.size(); ++k) J.end_row();
+      return;
+    }
     const SampleBasis& b = problem_.samples()[i];
     sensitivity_(problem_, limits_, eval_.states[i], eval_.values[i], every_sample_ ? all : needed_[i], sens_);
     state_time_derivative(problem_, b, eval_.states[i], eval_.dC_dT, eval_.T, sens_);

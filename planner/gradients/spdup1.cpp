@@ -13,7 +13,6 @@ namespace {
 class Spdup1 final : public PointwiseConstraints {
  public:
   Spdup1(const TrajectoryProblem& p, const LimitSet& l) : PointwiseConstraints(p, l), z_(p.num_z()) {
-    scratch_.resize(p);
     g1_.resize(p.rows_per_sample());
   }
 

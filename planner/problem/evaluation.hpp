@@ -1,6 +1,7 @@
 #pragma once
 // One full constraint evaluation of z: control points, the state at every sample, the physical values and the
-// normalised rows. Buffers are sized once per problem and reused (no allocation per evaluation).
+// normalised rows. Buffers are sized once per problem, at the first evaluation, and reused (no allocation
+// per evaluation).
 #include <Eigen/Core>
 #include <vector>
 
@@ -17,7 +18,10 @@ struct Evaluation {
   Eigen::MatrixXd g;  // rows_per_sample x num_samples: column i holds sample i's rows
   CoherentBroadPhase broad;
 
-  void resize(const TrajectoryProblem& problem);
+  // Sizes the buffers for `problem`. The values are ~3.5 kB a sample (88 MB at the size bounds), and
+  // touching fresh memory costs ~10 us a page here (~0.2 s at the bounds): they grow in steps, and with
+  // `stop` passed the sizing ends part-way (false); the next call goes on from there.
+  bool resize(const TrajectoryProblem& problem, const Deadline* stop = nullptr);
   const double* rows(int sample) const { return g.data() + static_cast<std::ptrdiff_t>(sample) * g.rows(); }
 };
 

@@ -119,7 +119,10 @@ void tolerance(const std::string& field, double v) {
 void check_plan_options(const PlanOptions& o, const PlanOptionNames& names) {
   int_range(names.restarts, o.restarts, 0, kMaxRestarts, "attempts after the first");
   int_range(names.threads, o.threads, 1, kMaxAttemptThreads, "attempts at a time");
-  if (o.coarse_control != 0)
+  if (o.coarse_control < 0)
+    throw_input_error("", names.coarse_control,
+                      "must not be negative (got " + std::to_string(o.coarse_control) + "; 0: none)");
+  if (o.coarse_control > 0)
     int_range(names.coarse_control, o.coarse_control, 7, kMaxControlPoints,
               "control points of the coarsest level; 0: none");
   int_range(names.max_evaluations, o.solver.max_evaluations, 1, kMaxEvaluations, "evaluations per solve");

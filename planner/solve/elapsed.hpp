@@ -12,12 +12,13 @@ inline double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The options a stage starting now runs with: its deadline is the caller's or time_limit_s from now,
-// whichever comes first. Every stage starts with this and hands the result down unchanged, so the stages
-// nested in it (which start later) all keep the one deadline, and a stage called on its own (a test, a
-// direct solve()) still ends time_limit_s after it started.
+// whichever comes first, and passes at once when `cancel` is set (so the verdict stops too). Every stage
+// starts with this and hands the result down unchanged, so the stages nested in it (which start later) all
+// keep the one deadline, and a stage called on its own (a test, a direct solve()) still ends time_limit_s
+// after it started.
 inline SolverOptions stage_options(const SolverOptions& o) {
   SolverOptions s = o;
-  s.deadline = o.deadline.earlier(Deadline::after(o.time_limit_s));
+  s.deadline = o.deadline.earlier(Deadline::after(o.time_limit_s)).cancelled_by(o.cancel);
   return s;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "planner/problem/sample_evaluation.hpp"
 #include "planner/robot/dynamics.hpp"
@@ -60,7 +61,8 @@ namespace {
 // The factor by which the duration of the trajectory of z must grow to meet the scaled limits. Sample by
 // sample (the motion values only, as evaluate_motion gives them): a whole Evaluation (~3.5 kB a sample)
 // would cost more to allocate than to fill at many samples.
-double duration_factor(const TrajectoryProblem& problem, const double* z, double fraction) {
+double duration_factor(const TrajectoryProblem& problem, const double* z, double fraction,
+                       const Deadline* stop) {
   const RobotModel& robot = problem.robot();
   const LimitSet& lim = problem.solver_limits();
   const SampleContext& ctx = problem.context();
@@ -73,6 +75,7 @@ double duration_factor(const TrajectoryProblem& problem, const double* z, double
   std::array<double, kMaxJoints> zero{}, gravity{};
   double f = 0.0;
   for (int i = 0; i < problem.num_samples(); ++i) {
+    if (stop && i % 64 == 63 && stop->passed()) return std::numeric_limits<double>::quiet_NaN();
     problem.sample_state(C, T, problem.samples()[i], s);
     evaluate_motion(ctx, s, v);
     rnea(robot, v.fs, zero.data(), zero.data(), gravity.data());
@@ -93,11 +96,11 @@ double duration_factor(const TrajectoryProblem& problem, const double* z, double
 }  // namespace
 
 std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vector<double> z,
-                                      double fraction, double min_T, double max_T) {
+                                      double fraction, double min_T, double max_T, const Deadline* stop) {
   double& T = z[problem.t_index()];
   if (!(T > 0.0) || !std::isfinite(T)) T = duration_estimate(problem);
   for (int iteration = 0; iteration < 4; ++iteration) {
-    const double f = duration_factor(problem, z.data(), fraction);  // reads no distance
+    const double f = duration_factor(problem, z.data(), fraction, stop);  // reads no distance; NaN: stopped
     if (!(f > 0.0) || !std::isfinite(f)) break;
     const double next = std::clamp(T * f, min_T, max_T);
     const bool settled = std::abs(next - T) <= 1e-3 * T;

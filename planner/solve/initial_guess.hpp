@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/problem/trajectory_problem.hpp"
+#include "planner/util/deadline.hpp"
 
 namespace knotspan {
 
@@ -28,8 +29,11 @@ std::vector<double> perturbed_guess(const TrajectoryProblem& problem, const std:
 // velocity, acceleration, torque and TCP-speed limits at every sample: joint speeds scale with 1/T,
 // accelerations with 1/T^2 and torques as gravity + (T0/T)^2 (tau(T0) - gravity). Iterated, because boundary
 // control points move with T when a boundary state is not at rest. Collision rows do not depend on T and are
-// left to the solver. Returns z with that duration (clamped to [min_T, max_T]).
+// left to the solver. Returns z with that duration (clamped to [min_T, max_T]). `stop`, if given and passed,
+// ends the timing part-way (every 64 samples it is asked; 4 passes over 25,100 samples are ~0.2 s): z then
+// has the duration reached so far, for a solve that will itself stop at once.
 std::vector<double> time_scaled_guess(const TrajectoryProblem& problem, std::vector<double> z,
-                                      double fraction, double min_T, double max_T);
+                                      double fraction, double min_T, double max_T,
+                                      const Deadline* stop = nullptr);
 
 }  // namespace knotspan

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "planner/solve/attempt_choice.hpp"
+#include "planner/solve/call_end.hpp"
 #include "planner/solve/coarse_to_fine.hpp"
 #include "planner/solve/dense_work.hpp"
 #include "planner/solve/driver_policy.hpp"
@@ -22,6 +23,7 @@
 #include "planner/solve/planner.hpp"
 #include "planner/solve/refinement.hpp"
 #include "planner/solve/restoration.hpp"
+#include "planner/solve/slsqp_rounds.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan {
@@ -42,6 +44,13 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   const DriverPolicy& policy = kDriverPolicy;
   // Each attempt ends by its own time limit or the call's deadline, whichever comes first.
   auto budget = [&] { return stage_options(options.solver); };
+  if (must_stop(options.solver)) {  // nothing to plan in: the straight line, judged in the grace
+    Plan p = stopped_before_solving(problem, options.solver,
+                                    straight_line_guess(problem, duration_estimate(problem)),
+                                    options.solver.solver);
+    set_wall_time(p.stats, seconds_since(t0));
+    return p;
+  }
   if (options.guess == GuessMode::kPaper) {
     const std::vector<double> guess = paper_guess(problem, options.seed);
     Plan p = solve_refined(problem, budget(), guess);  // one attempt
@@ -63,14 +72,17 @@ Plan plan_with(const TrajectoryProblem& problem, const PlanOptions& options) {
   // dynamic limits instead of spending its first iterations finding the time scale.
   auto timed = [&](const TrajectoryProblem& level, std::vector<double> z) {
     return time_scaled_guess(level, std::move(z), policy.guess_limit_fraction, options.solver.min_duration_s,
-                             options.solver.max_duration_s);
+                             options.solver.max_duration_s, &options.solver.deadline);
   };
   const std::vector<double> line = timed(problem, straight_line_guess(problem, T0));
   // The sqp solves many control points coarse to fine (coarse_to_fine.hpp); SLSQP stays as it was.
   const int coarse = options.solver.solver == Solver::kSqp ? options.coarse_control : 0;
   auto attempt = [&](int a, const std::atomic<bool>* cancel) {
     SolverOptions so = budget();
-    if (cancel) so.cancel = cancel;
+    if (cancel) {  // the batch's flag (the caller's is passed on to it)
+      so.cancel = cancel;
+      so.deadline = so.deadline.cancelled_by(cancel);
+    }
     std::mt19937_64 rng(attempt_seed(options.seed, a));
     PathSearchOptions search;
     search.deadline = so.deadline;
@@ -137,21 +149,6 @@ void check_coarse_control(const TrajectoryProblem& problem, const PlanOptions& o
                           "; 0: no coarse level)");
 }
 
-// A call whose deadline passed says so: every stage still at work then was stopped. A plan that passed the
-// verdict is still a plan (judged at every sample), but may not be the shortest; a failure names the limit.
-void say_time_limit(Plan& p, const PlanOptions& o) {
-  if (!o.solver.deadline.passed()) return;
-  char limit[48];
-  std::snprintf(limit, sizeof limit, "%g s", o.time_limit_s);
-  p.notes.push_back(
-      std::string("time limit: the call's deadline (") + limit +
-      ") passed and stopped the stages still at work" +
-      (p.success ? "; this plan passed the verdict, but a shorter one may have been found in more time"
-                 : ""));
-  if (!p.success && p.failure_reason.rfind("time limit", 0) != 0)
-    p.failure_reason = std::string("time limit (") + limit + ") reached; " + p.failure_reason;
-}
-
 }  // namespace
 
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
@@ -160,7 +157,8 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   check_coarse_control(problem, given);
   PlanOptions options = given;
   // The call's deadline: every attempt, repair and the SLSQP fallback below end by it.
-  options.solver.deadline = given.solver.deadline.earlier(Deadline::after(given.time_limit_s));
+  options.solver.deadline =
+      given.solver.deadline.earlier(Deadline::after(given.time_limit_s)).cancelled_by(given.solver.cancel);
   options.solver.solver = resolved_solver(given.solver.solver, given.guess);
   if (given.restoration == Restoration::kIpopt &&
       !restoration_applies(options.solver.solver, options.guess, options.solver.plain))
@@ -177,7 +175,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   // --solver is obeyed as given.
   if (p.success || given.solver.solver != Solver::kAuto || options.solver.solver != Solver::kSqp ||
       must_stop(options.solver)) {
-    say_time_limit(p, options);
+    say_how_the_call_ended(p, options);
     return p;
   }
   PlanOptions slsqp = options;
@@ -194,7 +192,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   q.stats.qp_iterations += p.stats.qp_iterations;
   set_wall_time(q.stats, seconds_since(t0));
   q.notes.push_back("solver auto: sqp found no plan (" + p.failure_reason + "); planned with slsqp");
-  say_time_limit(q, options);
+  say_how_the_call_ended(q, options);
   return q;
 }
 

@@ -2,6 +2,7 @@
 // fails.
 #include <chrono>
 
+#include "planner/solve/call_end.hpp"
 #include "planner/solve/dense_work.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
@@ -44,7 +45,8 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& given, const Sp
   check_plan_options(given);
   // One deadline for the whole call: the warm start and the plan() it may fall back to share it.
   PlanOptions options = given;
-  options.solver.deadline = given.solver.deadline.earlier(Deadline::after(given.time_limit_s));
+  options.solver.deadline =
+      given.solver.deadline.earlier(Deadline::after(given.time_limit_s)).cancelled_by(given.solver.cancel);
   const bool compatible =
       previous.control.rows() == problem.basis().num_control() && previous.dof() == problem.dof();
   std::vector<double> z =
@@ -57,6 +59,10 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& given, const Sp
   Plan p = solver.solver == Solver::kSqp ? solve_with_sqp(problem, solver, z, compatible ? warm : nullptr)
                                          : solve_refined(problem, solver, z);
   if (p.success) return p;
+  if (must_stop(options.solver)) {  // no time for the fallback: the warm start's plan, and why
+    say_how_the_call_ended(p, options);
+    return p;
+  }
   Plan fallback = plan(problem, options);
   add_failed_warm_start(fallback.stats, p.stats, seconds_since(t0));
   return fallback;

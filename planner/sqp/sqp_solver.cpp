@@ -97,7 +97,9 @@ class Loop {
       res.status = s;
       res.z = z;
       res.g = g;
-      res.warm.hessian = model_.matrix();
+      // Not for a stopped run (n^2 doubles, 18 MB at n = 1500, copied while the caller waits): nothing that
+      // continues from one reads it, only the micro benchmark and tests of converged runs.
+      if (s != SqpStatus::kStopped) res.warm.hessian = model_.matrix();
       res.warm.elements = model_.element_matrices();
       res.warm.active = active_;
       res.warm.penalty = merit_.penalty;
@@ -108,6 +110,7 @@ class Loop {
     std::vector<std::vector<int>> elements;
     for (int e = 0; o_.partitioned_model && e < nlp_.num_elements(); ++e)
       elements.push_back(nlp_.element_variables(e));
+    if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // before the n x n model is assembled
     model_.reset(n_, o_.initial_hessian_scale, std::move(elements));
     merit_.set_weights(nlp_.tolerances());
     row_element_.assign(m_, 0);

@@ -32,7 +32,7 @@ const char* sqp_status_name(SqpStatus s);
 
 // What replan() hands to the next solve: the model and the last active set.
 struct SqpWarmStart {
-  Eigen::MatrixXd hessian;               // the assembled model (for inspection and the micro benchmark)
+  Eigen::MatrixXd hessian;  // the assembled model (for inspection and the micro benchmark); empty if stopped
   std::vector<Eigen::MatrixXd> elements;  // the model per element; empty: start from the scaled identity
   std::vector<int> active;  // Nlp numbering: row i, or num_rows + j / num_rows + n + j for z_j's bounds
   double penalty = 0.0;

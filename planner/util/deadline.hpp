@@ -8,7 +8,11 @@
 // it, max(kMinGrace_s, kGraceShare x the time limit). So a call with limit T returns a judged plan, or says
 // that it ran out of time, by about T + max(0.25 s, 0.05 T) and the one step in progress at the deadline
 // (a QP's factorisation, a few samples of an evaluation): within the promised 10 % or 0.5 s.
+//
+// A deadline may also be brought forward by a flag another thread sets (a cancellation, Ctrl-C in Python):
+// from then on both ends have passed, so every stage, the verdict included, stops at its next check.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <limits>
 
@@ -33,27 +37,34 @@ class Deadline {
     d.judge_end_ = d.end_ + ticks(std::max(kMinGrace_s, kGraceShare * seconds));
     return d;
   }
+  // The same deadline, passed (both ends) as soon as *cancel is true; a null cancel changes nothing. It
+  // replaces any flag this one had.
+  Deadline cancelled_by(const std::atomic<bool>* cancel) const {
+    Deadline d = *this;
+    if (cancel) d.cancel_ = cancel;
+    return d;
+  }
 
-  bool none() const { return end_ == Clock::time_point::max(); }
+  // Never passes (no time and no flag).
+  bool none() const { return end_ == Clock::time_point::max() && !cancel_; }
   // Work must stop.
-  bool passed() const { return !none() && Clock::now() >= end_; }
+  bool passed() const { return cancelled() || time_up(); }
+  // The time itself has come (whatever the flag says).
+  bool time_up() const { return end_ != Clock::time_point::max() && Clock::now() >= end_; }
   // Judging must stop too.
-  bool grace_passed() const { return judge_end_ != Clock::time_point::max() && Clock::now() >= judge_end_; }
+  bool grace_passed() const {
+    return cancelled() || (judge_end_ != Clock::time_point::max() && Clock::now() >= judge_end_);
+  }
   // Seconds of work left (0 once passed, infinity for none).
-  double remaining_s() const {
-    if (none()) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, std::chrono::duration<double>(end_ - Clock::now()).count());
-  }
+  double remaining_s() const { return left_s(end_); }
   // Seconds until judging must stop too (0 once passed, infinity for none).
-  double grace_remaining_s() const {
-    if (judge_end_ == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, std::chrono::duration<double>(judge_end_ - Clock::now()).count());
-  }
-  // Both ends the earlier of the two.
+  double grace_remaining_s() const { return left_s(judge_end_); }
+  // Both ends the earlier of the two; this one's flag, else the other's.
   Deadline earlier(const Deadline& other) const {
     Deadline d;
     d.end_ = std::min(end_, other.end_);
     d.judge_end_ = std::min(judge_end_, other.judge_end_);
+    d.cancel_ = cancel_ ? cancel_ : other.cancel_;
     return d;
   }
 
@@ -61,8 +72,15 @@ class Deadline {
   static Clock::duration ticks(double seconds) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   }
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
+  double left_s(Clock::time_point end) const {
+    if (cancelled()) return 0.0;
+    if (end == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, std::chrono::duration<double>(end - Clock::now()).count());
+  }
   Clock::time_point end_ = Clock::time_point::max();
   Clock::time_point judge_end_ = Clock::time_point::max();
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 }  // namespace knotspan

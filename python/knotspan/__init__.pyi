@@ -53,7 +53,8 @@ class Scene:
 class ProblemOptions:
     """What is optimised and against which limits (planner/request/problem_options.hpp). Every assignment is
     checked: a bad value raises InputError naming the field (K for num_control) and leaves the options as they
-    were. Picklable; == compares every field."""
+    were. Bounds: degree 3..9, num_control up to 256, samples_per_span 1..100, finite margins. Picklable; ==
+    compares every field."""
     def __init__(
         self,
         *,
@@ -98,7 +99,7 @@ class VerifyOptions:
     csv_stride: int
 
 class SimOptions:
-    """How the MuJoCo model is built (sim/sim_options.hpp)."""
+    """How the MuJoCo model is built (sim/sim_options.hpp); offscreen sides up to 4096 pixels."""
     def __init__(
         self,
         *,
@@ -113,7 +114,8 @@ class SimOptions:
     offscreen_height: int
 
 class ExecutionOptions:
-    """How the plan is executed: settle time, goal tolerances, the PD controller (sim/executor.hpp)."""
+    """How the plan is executed: settle time (at most 300 s), goal tolerances, the PD controller
+    (sim/executor.hpp)."""
     def __init__(
         self,
         *,
@@ -162,7 +164,8 @@ class Plan:
     def joint_names(self) -> list[str]: ...
     def sample(
         self, rate: float = 1000.0
-    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+    ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(t, q, qd, qdd) at `rate` Hz, at most 300,000 samples (InputError beyond)."""
     def to_json(self) -> str: ...
     @staticmethod
     def from_json(text: str) -> Plan: ...
@@ -228,7 +231,10 @@ def plan(
     coarse_control: int = 16,
     restoration: str = "auto",
     problem: ProblemOptions = ...,
-) -> Plan: ...
+) -> Plan:
+    """Time-optimal trajectory from start to goal. time_limit (s, up to 86400) bounds the whole call; restarts up
+    to 1000, attempt_threads up to 64, coarse_control 0 or 7..256 (InputError beyond, before any work). Ctrl-C
+    stops the plan and raises KeyboardInterrupt within 0.2 s."""
 def replan(
     robot: Robot,
     scene: Scene,
@@ -251,7 +257,8 @@ def replan(
     restoration: str = "auto",
     problem: ProblemOptions = ...,
 ) -> Plan:
-    """Warm start from `previous` (C++ replan()); plan() with the same options when that fails."""
+    """Warm start from `previous` (C++ replan()); plan() with the same options when that fails, both within the
+    one time_limit. Ctrl-C stops it and raises KeyboardInterrupt within 0.2 s."""
 def verify(
     robot: Robot,
     scene: Scene,

@@ -10,9 +10,11 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/request/problem_options.hpp"
+#include "planner/spline/trajectory.hpp"
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"
 #include "sim/executor.hpp"
@@ -139,12 +141,23 @@ void check_sim(const SimOptions& o) {
   if (!(o.timestep_s > 0.0 && o.timestep_s <= 2e-3))
     throw_input_error("", "timestep_s", "must be in (0, 0.002] s");
   finite_non_negative(o.contact_margin_m, "contact_margin_m");
-  if (o.offscreen_width < 1) throw_input_error("", "offscreen_width", "must be positive");
-  if (o.offscreen_height < 1) throw_input_error("", "offscreen_height", "must be positive");
+  for (const auto& [side, name] :
+       {std::pair{o.offscreen_width, "offscreen_width"}, std::pair{o.offscreen_height, "offscreen_height"}}) {
+    if (side < 1) throw_input_error("", name, "must be positive");
+    if (side > kMaxOffscreenSide)
+      throw_input_error("", name,
+                        std::to_string(side) + " is above the largest supported " +
+                            std::to_string(kMaxOffscreenSide) + " pixels (kMaxOffscreenSide)");
+  }
 }
 
 void check_execution(const ExecutionOptions& o) {
   finite_non_negative(o.settle_time, "settle_time");
+  if (o.settle_time > kMaxTrajectoryDuration_s)
+    throw_input_error("", "settle_time",
+                      std::to_string(o.settle_time) + " s is above the largest supported " +
+                          std::to_string(static_cast<int>(kMaxTrajectoryDuration_s)) +
+                          " s (kMaxTrajectoryDuration_s; its physics steps count like the trajectory's)");
   finite_positive(o.goal_position_tolerance, "goal_position_tolerance");
   finite_positive(o.goal_velocity_tolerance, "goal_velocity_tolerance");
   finite_positive(o.bandwidth, "bandwidth");

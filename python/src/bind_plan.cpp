@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -10,9 +11,11 @@
 #include "planner/io/model_provenance.hpp"
 #include "planner/problem/trajectory_problem.hpp"
 #include "planner/solve/planner.hpp"
+#include "planner/spline/sampled_trajectory.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/world/clearance.hpp"
 #include "python/src/bindings.hpp"
+#include "python/src/interruptible.hpp"
 #include "python/src/numpy_convert.hpp"
 #include "python/src/plan_result.hpp"
 
@@ -64,16 +67,15 @@ PlanOptions plan_options(const std::string& method, const std::string& solver, c
   o.solver.solver = parse_solver(solver);
   o.guess = parse_guess(guess);
   o.seed = seed;
-  if (!(time_limit > 0.0) || !std::isfinite(time_limit))
-    throw_input_error("", "time_limit", "must be positive");
   o.time_limit_s = time_limit;
-  if (restarts < 0) throw_input_error("", "restarts", "must not be negative");
   o.restarts = restarts;
-  if (attempt_threads < 1) throw_input_error("", "attempt_threads", "must be positive");
   o.threads = attempt_threads;
-  if (coarse_control < 0) throw_input_error("", "coarse_control", "must not be negative (0: none)");
   o.coarse_control = coarse_control;
   o.restoration = parse_restoration(restoration);  // an explicit "ipopt" where it cannot act: plan() rejects it
+  // The C++ bounds (plan_options.hpp), named by the keywords, before any work.
+  static const PlanOptionNames kKeywords{
+      "restarts", "attempt_threads", "coarse_control", "max evaluations", "time_limit", "ftol", "xtol"};
+  check_plan_options(o, kKeywords);
   return o;
 }
 
@@ -92,18 +94,20 @@ PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PyPlanAr
   r.record.joint_names = robot.joint_names();
   r.record.method = method;
   r.record.task_name = "python";
-  py::gil_scoped_release release;  // after the numpy reads, before the long part
-  check_collision_free(robot, scene, r.record.start, "start");
-  check_collision_free(robot, scene, r.record.goal, "goal");
-  const PlanRequest request(world, r.record.start, r.record.goal, problem_options, options);
-  if (previous) {
+  // After the numpy reads, the long part: on a thread of its own, stopped by Ctrl-C (interruptible.hpp).
+  std::atomic<bool> cancel{false};
+  PlanOptions cancellable = options;
+  cancellable.solver.cancel = &cancel;
+  r.plan = interruptible(cancel, [&] {
+    check_collision_free(robot, scene, r.record.start, "start");
+    check_collision_free(robot, scene, r.record.goal, "goal");
+    const PlanRequest request(world, r.record.start, r.record.goal, problem_options, cancellable);
+    if (!previous) return plan(request);
     const TrajectoryProblem problem(request);
     // From the whole Plan when it was planned here (the sqp solver then reuses its model and active set);
     // a plan loaded from JSON has only its trajectory.
-    r.plan = replan(problem, request.plan, previous->plan);
-  } else {
-    r.plan = plan(request);
-  }
+    return replan(problem, request.plan, previous->plan);
+  });
   r.has_verdict = true;
   return r;
 }
@@ -112,8 +116,15 @@ py::tuple sample(const PlanResult& r, double rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw_input_error("", "rate", "must be positive");
   const SplineTrajectory& tr = r.plan.trajectory;
   const double T = tr.duration;
-  // At least both ends; the last sample is exactly T.
-  const auto n = static_cast<py::ssize_t>(std::max(2.0, std::ceil(T * rate_hz) + 1.0));
+  // At least both ends; the last sample is exactly T. As many as a trajectory CSV may hold, at most.
+  const double samples = std::max(2.0, std::ceil(T * rate_hz) + 1.0);
+  if (samples > kMaxTrajectorySamples)
+    throw_input_error("", "rate",
+                      std::to_string(rate_hz) + " Hz gives " +
+                          std::to_string(static_cast<long long>(samples)) +
+                          " samples of this plan, above the largest supported " +
+                          std::to_string(kMaxTrajectorySamples) + " (kMaxTrajectorySamples)");
+  const auto n = static_cast<py::ssize_t>(samples);
   const py::ssize_t dof = tr.dof();
   py::array_t<double> t(n), q({n, dof}), qd({n, dof}), qdd({n, dof});
   double* pt = t.mutable_data();
@@ -174,7 +185,8 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("method", [](const PlanResult& r) { return r.record.method; })
       .def_property_readonly("joint_names", [](const PlanResult& r) { return r.record.joint_names; })
       .def("sample", &sample, py::arg("rate") = 1000.0,
-           "(t, q, qd, qdd) at `rate` Hz from 0 to duration inclusive; q etc. are (n, dof).")
+           "(t, q, qd, qdd) at `rate` Hz from 0 to duration inclusive; q etc. are (n, dof); at most 300,000 "
+           "samples (kMaxTrajectorySamples).")
       .def("to_json", &to_json, "The trajectory.json text (the CLI's format).")
       .def_static("from_json", &from_json, py::arg("text"))
       .def("__repr__", [](const PlanResult& r) {
@@ -213,12 +225,17 @@ void bind_plan(py::module_& m) {
       py::arg("restarts") = PlanOptions{}.restarts, py::arg("attempt_threads") = 1,
       py::arg("coarse_control") = PlanOptions{}.coarse_control, py::arg("restoration") = "auto",
       py::arg("problem") = ProblemOptions{},
-      "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). coarse_control: with the "
-      "sqp and the default guess, a problem with at least 1.25 x this many control points is first solved with "
+      "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). coarse_control: with "
+      "the "
+      "sqp and the default guess, a problem with at least 1.25 x this many control points is first solved "
+      "with "
       "half of them (down to this many) and refined from that plan; 0 solves directly (the CLI's "
       "--coarse-control). restoration: 'auto', 'ipopt' or 'none' (the CLI's --restoration: with solver='sqp' "
-      "and guess='paper', a plan whose samples miss a row is solved again from a point IPOPT reaches from the "
-      "same guess; 'ipopt' anywhere else is an InputError). The GIL is released while planning.");
+      "and guess='paper', a plan whose samples miss a row is solved again from a point IPOPT reaches from "
+      "the "
+      "same guess; 'ipopt' anywhere else is an InputError). time_limit bounds the whole call. The GIL is "
+      "released "
+      "while planning, and Ctrl-C stops the plan and raises KeyboardInterrupt within 0.2 s.");
 
   m.def(
       "replan",
@@ -242,7 +259,8 @@ void bind_plan(py::module_& m) {
       py::arg("restoration") = "auto", py::arg("problem") = ProblemOptions{},
       "Warm start (C++ replan()): solves from `previous` carried over to the new start and goal; plan() with "
       "these options when that fails. With solver='sqp' a plan made in this process also passes its "
-      "quasi-Newton model and active set. The GIL is released while planning.");
+      "quasi-Newton model and active set. The GIL is released while planning, and Ctrl-C stops it and raises "
+      "KeyboardInterrupt within 0.2 s.");
 }
 
 }  // namespace knotspan::python
