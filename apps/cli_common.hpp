@@ -85,6 +85,10 @@ Restoration parse_restoration_flag(const std::string& value, Solver resolved, Gu
 // A seed in [0, 2^64 - 1], in decimal; anything else (a sign, a fraction, a larger number) is bad input
 // naming `flag`, never wrapped.
 std::uint64_t parse_seed(const std::string& text, const std::string& flag);
+// The flags the CLI's messages name for check_plan_options.
+inline const PlanOptionNames kPlanFlagNames{
+    "--restarts", "--attempt-threads", "--coarse-control", "--max-evaluations", "--time-limit", "--ftol",
+    "--xtol"};
 
 struct SolverArgs {
   PlanOptions options;

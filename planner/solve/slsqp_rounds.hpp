@@ -25,6 +25,12 @@ struct SolveOutcome {
 SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& options,
                            std::vector<double> z);
 
+// The plan of a solve asked for after its deadline passed (or its cancellation): z within the solver's bounds
+// as it is, judged in the deadline's grace, and no solver set up (at the largest sizes that alone is a
+// fraction of a second). Both solvers' solves start with it.
+Plan stopped_before_solving(const TrajectoryProblem& problem, const SolverOptions& options,
+                            std::vector<double> z, Solver solver);
+
 // The plan an outcome stands for when there is no repair: its end point when that passed (or there is no
 // fallback), else the fallback.
 Plan chosen_plan(SolveOutcome outcome);
@@ -55,9 +61,10 @@ std::vector<const std::vector<double>*> candidate_order(const std::vector<double
 // The first of `candidates` (shortest first; `end` among them) that passes the verdict is the plan when it
 // is at most policy.fallback_slack longer than `end`; otherwise it is kept as the fallback and the plan is
 // `end` with its miss. Sets z, trajectory, check and success of the plans; stats, notes, timing and
-// failure_reason are left to the caller.
+// failure_reason are left to the caller. The verdicts stop at the deadline's grace end (check_feasibility).
 SolveOutcome choose_candidate(const TrajectoryProblem& problem,
                               const std::vector<const std::vector<double>*>& candidates,
-                              const std::vector<double>& end, const DriverPolicy& policy);
+                              const std::vector<double>& end, const DriverPolicy& policy,
+                              const Deadline& deadline = {});
 
 }  // namespace knotspan

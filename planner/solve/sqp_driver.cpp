@@ -4,10 +4,12 @@
 #include <cmath>
 #include <optional>
 
+#include "planner/solve/dense_work.hpp"
 #include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/plan_stats.hpp"
 #include "planner/solve/refinement.hpp"
+#include "planner/solve/slsqp_rounds.hpp"
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/solve/time_optimality.hpp"
 #include "planner/sqp/sqp_solver.hpp"
@@ -28,19 +30,19 @@ Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge
     if (!std::isfinite(z[i])) z[i] = 0.0;
   sqp::SqpOptions so;
   so.max_evaluations = o.max_evaluations;
-  const sqp::SqpResult r = sqp::solve_sqp(nlp, z, so, warm);
+  sqp::SqpResult r = sqp::solve_sqp(nlp, z, so, warm);
 
   Plan plan;
   plan.z.assign(r.z.data(), r.z.data() + r.z.size());
   plan.trajectory = judge.trajectory(plan.z.data());
-  plan.check = check_feasibility(judge, plan.trajectory);
+  plan.check = check_feasibility(judge, plan.trajectory, o.deadline);
   plan.success = plan.check.success;
   plan.success_loose = plan.check.success_loose;
   plan.stats.solver = solver_name(Solver::kSqp);
   plan.stats.solver_status = sqp::sqp_status_name(r.status);
   if (!plan.success) describe_failure(plan);
-  plan.timing = timing_margin(judge, plan.z.data());
-  plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(r.warm);
+  if (!plan.check.timed_out) plan.timing = timing_margin(judge, plan.z.data());  // none for an unjudged plan
+  plan.sqp_warm = std::make_shared<sqp::SqpWarmStart>(std::move(r.warm));
   plan.notes = judge.notes();
   plan.stats.n_eval = nlp.timers().evaluations;
   plan.stats.constraint_s = nlp.timers().constraint_s;
@@ -63,9 +65,11 @@ double clearance_excess(const TrajectoryProblem& problem, const Plan& p) {
 
 }  // namespace
 
-Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z0,
+Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& given, std::vector<double> z0,
                     const sqp::SqpWarmStart* warm) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const SolverOptions o = stage_options(given);
+  check_dense_work(problem, o);
+  if (must_stop(o)) return stopped_before_solving(problem, o, std::move(z0), Solver::kSqp);
   const DriverPolicy& policy = kDriverPolicy;
   Plan p = solve_once(problem, problem, o, std::move(z0), warm);
   const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;
@@ -78,11 +82,9 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& o, st
   // refinement.cpp repairs any solve, on top of the raised margin.
   Plan last = p;
   for (int round = 0; round <= policy.refinement_rounds; ++round) {
-    SolverOptions remaining = o;
-    remaining.time_limit_s = o.time_limit_s - seconds_since(t0);
-    if (remaining.time_limit_s <= 0.0 || (o.cancel && o.cancel->load())) break;
+    if (must_stop(o)) break;
     const TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
-    Plan q = solve_once(tighter, problem, remaining, last.z, last.sqp_warm.get());
+    Plan q = solve_once(tighter, problem, o, last.z, last.sqp_warm.get());
     add_earlier_work(q.stats, last.stats);
     last = std::move(q);
     if (last.success) break;

@@ -5,12 +5,13 @@
 
 namespace knotspan {
 
-// The evaluation keeps its p + 1 basis values in fixed arrays of this size.
+// The highest degree a basis takes: its evaluation tables, and SampleBasis's (sample_basis.hpp), hold
+// degree + 1 <= 10 values. A quintic (5) is what the planner uses; 9 leaves room for C^7 trajectories.
 inline constexpr int kMaxSplineDegree = 9;
 
 class BSplineBasis {
  public:
-  // 3 <= degree <= kMaxSplineDegree (3: acceleration is continuous); num_control >= degree + 1.
+  // degree in [3, kMaxSplineDegree] (3: acceleration is continuous); num_control >= degree + 1.
   BSplineBasis(int degree, int num_control);
 
   int degree() const { return p_; }

@@ -46,11 +46,11 @@ TEST(BadInputValidateFirst, EveryOutOfRangeFlagIsRefusedBeforeAnyFileIsRead) {
   const std::string o = " --out " + out;
   const std::vector<Case> cases = {
       // ProblemOptions (check_problem_options), found before the files, not by the spline after planning.
-      {"plan --degree 10" + kNoScene + o, "degree: must be at most 9"},
+      {"plan --degree 10" + kNoScene + o, "degree: 10 is above the largest supported 9"},
       {"plan --degree 2" + kNoScene + o, "degree: must be at least 3"},
       {"plan -K 3" + kNoScene + o, "K: must be at least"},
       {"plan --samples-per-span 0" + kNoScene + o, "samples per span"},
-      {"bench --degree 10" + kNoScene + o, "degree: must be at most 9"},
+      {"bench --degree 10" + kNoScene + o, "degree: 10 is above the largest supported 9"},
       // Seeds: [0, 2^64 - 1], refused outside rather than wrapped.
       {"plan --seed -1" + kNoScene + o, "--seed: '-1' is not an integer"},
       {"plan --seed 18446744073709551616" + kNoScene + o, "--seed: '18446744073709551616'"},
@@ -71,7 +71,7 @@ TEST(BadInputValidateFirst, EveryOutOfRangeFlagIsRefusedBeforeAnyFileIsRead) {
       {"plan-and-verify --timestep 0" + kNoScene + o, "--timestep: must be in [1e-05, 0.002]"},
       {"plan-and-verify --timestep 0.01" + kNoScene + o, "--timestep: must be in [1e-05, 0.002]"},
       {"plan-and-verify --limit-tolerance -1" + kNoScene + o, "--limit-tolerance"},
-      {"plan-and-verify --degree 10" + kNoScene + o, "degree: must be at most 9"},
+      {"plan-and-verify --degree 10" + kNoScene + o, "degree: 10 is above the largest supported 9"},
       {"verify --timestep 1e-9" + kNoTrajectory + o, "--timestep: must be in"},
       {"verify --max-tcp-tracking-error 0" + kNoTrajectory + o, "--max-tcp-tracking-error"},
       {"render --width 0" + kNoTrajectory + o, "--width: must be an even number"},
