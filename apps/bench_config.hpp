@@ -21,7 +21,7 @@ struct BenchConfig {
   bool verify = false;  // execute every successful plan in MuJoCo
 };
 
-// Upper bounds of a benchmark (README, "Bounds"), far above the paper protocol's 64 tasks x 18 runs x 5
+// Upper bounds of a benchmark (docs/cli.md, "Bounds"), far above the paper protocol's 64 tasks x 18 runs x 5
 // methods x 2 solvers (11,520 plans): every plan is a row kept in memory until the summary (~1 kB), and each
 // worker thread plans with its own problem and solver memory.
 inline constexpr int kMaxBenchRuns = 1000;       // --runs, per task

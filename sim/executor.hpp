@@ -39,7 +39,7 @@ struct ExecutionOptions {
   bool feedback = true;                   // false: feed-forward only (for tests and diagnosis)
 };
 
-// The most physics steps one execution takes (README, "Bounds"): (duration + settle_time) / timestep.
+// The most physics steps one execution takes (docs/cli.md, "Bounds"): (duration + settle_time) / timestep.
 // A step costs ~60 us here (MuJoCo and the verifier) and ~1 kB of the verifier's series and verify.csv when
 // every step is kept (VerifyOptions::csv_stride 1): ~30 s and ~0.5 GB at the bound, which the longest
 // trajectory (spline/trajectory.hpp, 300 s) at the default 1 ms step stays within.

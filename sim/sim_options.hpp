@@ -6,7 +6,7 @@ namespace knotspan {
 // lose their footing (below); below 10 us a run only takes longer (100 times the default's steps).
 inline constexpr double kMinTimestep_s = 1e-5;
 inline constexpr double kMaxTimestep_s = 2e-3;
-// The largest side of MuJoCo's offscreen framebuffer (README, "Bounds"): it holds colour and depth for each
+// The largest side of MuJoCo's offscreen framebuffer (docs/cli.md, "Bounds"): it holds colour and depth for each
 // of its samples, ~32 bytes a pixel, so 4096 x 4096 is ~0.5 GB (4K video is 3840 x 2160).
 inline constexpr int kMaxOffscreenSide = 4096;
 

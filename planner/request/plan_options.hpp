@@ -84,7 +84,7 @@ struct PlanOptions {
   Restoration restoration = Restoration::kAuto;
 };
 
-// Upper bounds on what a request may ask (README, "Bounds"): budgets and counts far above the defaults and
+// Upper bounds on what a request may ask (docs/cli.md, "Bounds"): budgets and counts far above the defaults and
 // what the benchmarks use (8 restarts, 1-8 threads, 400 evaluations, 60 s), beyond which a value is a slip
 // rather than a wish, and checked before any work.
 // - restarts: each is one more attempt (a full solve) kept until the choice; the time limit ends them first.

@@ -21,12 +21,12 @@ struct ProblemOptions {
   DistanceBackend backend = DistanceBackend::kFast;
 };
 
-// Upper bounds on a problem's size (README, "Bounds"), far above what the shipped tasks, benchmarks and tests
+// Upper bounds on a problem's size (docs/cli.md, "Bounds"), far above what the shipped tasks, benchmarks and tests
 // use (K <= 32, samples per span <= 40, twice that in a denser re-solve). Why these numbers, with
 // n = (K - 6) dof + 1 variables and N = samples_per_span (K - degree) samples:
 // - K: the sqp's quasi-Newton model and its QP's factors are dense n x n matrices, and the QP's Cholesky
 //   factorisation (O(n^3)) is one step the time limit cannot interrupt. At K = 256 and 8 joints n = 2001:
-//   32 MB a matrix, ~0.1 s a factorisation (measured: sqp_bounds in README).
+//   32 MB a matrix, ~0.1 s a factorisation (measured here).
 // - samples per span: each sample costs ~14 kB (its rows, Jacobian and tables) and its share of every
 //   evaluation; at 100 and K = 256, N = 25100 samples is ~350 MB and ~10 ms an evaluation (kitchen, UR5e).
 inline constexpr int kMaxControlPoints = 256;

@@ -1,5 +1,5 @@
 #pragma once
-// Upper bounds on a scene's size (README, "Bounds"), checked as its files are read and before what they
+// Upper bounds on a scene's size (docs/cli.md, "Bounds"), checked as its files are read and before what they
 // hold is kept, far above the shipped scenes (at most 14 obstacles, 60 mesh triangles, a cloud of 61,383
 // points in 19,708 voxels). What each bounds:
 // - obstacles: the broad phase tests each against every robot shape at every sample.

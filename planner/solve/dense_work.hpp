@@ -1,6 +1,6 @@
 #pragma once
 // The dense work of a solve: work the time limit cannot interrupt, and memory that grows with rows x
-// variables. Two parts of the planner hold such work, and each has a bound (README, "Bounds"), checked
+// variables. Two parts of the planner hold such work, and each has a bound (docs/cli.md, "Bounds"), checked
 // before a solve begins:
 // - SLSQP (NLopt) solves each iteration's QP inside NLopt, densely: a least-squares problem with its rows and
 //   both bounds of every variable as rows, ~(rows + 2 variables) x variables^2 operations that neither the

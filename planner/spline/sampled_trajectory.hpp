@@ -12,7 +12,7 @@
 
 namespace knotspan {
 
-// The most samples a trajectory CSV may hold (README, "Bounds"): one a millisecond over the longest
+// The most samples a trajectory CSV may hold (docs/cli.md, "Bounds"): one a millisecond over the longest
 // trajectory (kMaxTrajectoryDuration_s, spline/trajectory.hpp). Each costs ~200 bytes here and as much
 // again while the file is read: ~120 MB at the bound.
 inline constexpr int kMaxTrajectorySamples = 300000;

@@ -9,7 +9,7 @@
 
 namespace knotspan {
 
-// The longest trajectory knotspan plans, reads or replays (README, "Bounds"): a file's duration_s, a CSV's
+// The longest trajectory knotspan plans, reads or replays (docs/cli.md, "Bounds"): a file's duration_s, a CSV's
 // time span, SolverOptions::max_duration_s. An arm's motion takes seconds (the planner's own upper bound on
 // T is 120 s); what bounds a longer one is its replay: physics steps (sim/executor.hpp), CSV rows and video
 // frames all grow with it, and 300 s at the default 1 kHz is 300,500 steps.

@@ -2,7 +2,7 @@
 was accepted and plan() raised a plain ValueError), or an absurd size or budget accepted at all.
 Rule: every options class validates in its constructor, setters and unpickling with the C++ checks
 (check_problem_options, check_plan_options, the verifier's and simulator's), and raises InputError naming the
-field and, for a size or budget, its bound (README, "Bounds"); plan() and replan() check their keywords and
+field and, for a size or budget, its bound (docs/cli.md, "Bounds"); plan() and replan() check their keywords and
 the dense-work bounds before any work, and Plan.sample() its sample count."""
 import json
 import pickle

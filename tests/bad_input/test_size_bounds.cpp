@@ -1,7 +1,7 @@
 // Class of defect: a size-like input without an upper bound, so that an absurd value runs for minutes, ends
 // in bad_alloc or exhausts memory instead of being refused (-K 100000, --samples-per-span 1000000, a
 // trajectory of 1e9 s, a scene of a million triangles).
-// Rule: every size-like input has a documented upper bound (README, "Bounds"), far above anything the shipped
+// Rule: every size-like input has a documented upper bound (docs/cli.md, "Bounds"), far above anything the shipped
 // tasks and benchmarks use, checked before any work: exit 2, one line naming the field and the bound,
 // nothing written. The bounds live beside what they bound (problem_options.hpp, plan_options.hpp,
 // dense_work.hpp, spline/trajectory.hpp, sampled_trajectory.hpp, sim/executor.hpp, scene_bounds.hpp,
