@@ -104,7 +104,10 @@ TEST(BadInputMemoryBound, TheLargestFiniteDifferenceJacobianStaysWithinTheDocume
   so.method = knotspan::Method::kBaseline;
   expect_within_bound(
       po, so,
-      {"--task", "0", "-K", "64", "--samples-per-span", "20", "--method", "baseline", "--time-limit", "2"});
+      // One evaluation per solve rather than a short time limit: on a loaded machine a 2 s limit ended the
+      // call before the Jacobian was built (peak 74 MB of the 206 MB bound, against 192 MB unloaded).
+      {"--task", "0", "-K", "64", "--samples-per-span", "20", "--method", "baseline", "--max-evaluations", "1",
+       "--restarts", "0", "--time-limit", "60"});
 }
 
 }  // namespace
