@@ -7,7 +7,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "output_sets.hpp"
-#include "planner/io/trajectory_csv.hpp"
+#include "planner/io/foreign_trajectory.hpp"
 #include "planner/io/trajectory_io.hpp"
 #include "planner/util/content_hash.hpp"
 #include "planner/util/errors.hpp"
@@ -54,10 +54,11 @@ Loaded load(const Args& a) {
   if (!a.csv.empty()) {
     if (a.force_model) throw_input_error("", "--force-model", "only applies to a trajectory.json");
     l.world = load_world(a.models);
-    auto t = std::make_unique<SampledTrajectory>(read_trajectory_csv(a.csv, l.world.robot().joint_names()));
+    auto t =
+        std::make_unique<SampledTrajectory>(read_foreign_trajectory(a.csv, l.world.robot().joint_names()));
     l.foreign = true;
-    l.notes.push_back("trajectory from " + a.csv +
-                      " (not planned by knotspan): " + std::to_string(t->samples()) +
+    l.notes.push_back("trajectory from " + a.csv + " (" + foreign_format_name(foreign_format_of(a.csv)) +
+                      ", not planned by knotspan): " + std::to_string(t->samples()) +
                       " samples, velocities " + (t->velocities_given() ? "given" : "by finite differences") +
                       ", accelerations " + (t->accelerations_given() ? "given" : "by finite differences") +
                       ", quintic Hermite interpolation");
@@ -86,7 +87,8 @@ void add_common(CLI::App& cmd, Args& a, const char* what) {
   cmd.add_option("trajectory", a.trajectory, "trajectory.json written by plan");
   cmd.add_option("--csv", a.csv,
                  std::string("another planner's trajectory to ") + what +
-                     ": CSV with t,<joint>_q...[,<joint>_qd...][,<joint>_qdd...] (or bare <joint> columns)");
+                     ": CSV with t,<joint>_q...[,<joint>_qd...][,<joint>_qdd...] (or bare <joint> columns); "
+                     ".yaml/.yml a ROS 2 JointTrajectory; .script/.urscript a URScript servoj program");
   cmd.add_option("--out", a.out, "output folder (default: the trajectory's folder)");
   cmd.add_flag("--force-model", a.force_model,
                "run on a --robot/--scene that differs from the one recorded in trajectory.json (and say so)");

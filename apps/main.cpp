@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_plan_commands(app, exit_code);
   add_sim_commands(app, exit_code);
   add_bench_command(app, exit_code);
+  add_export_command(app, exit_code);
   // CLI11 would only say "a subcommand is required"; name the word it did not know.
   auto known = [&](const char* name) {
     for (const CLI::App* sub : app.get_subcommands({}))

@@ -172,6 +172,25 @@ const NodePtr& trajectory() {
   return root;
 }
 
+const NodePtr& ros_joint_trajectory() {
+  static const NodePtr seconds = map({required("sec", number(), "s, an integer"),
+                                      required("nanosec", number(), "ns, an integer in [0, 1e9)")});
+  static const NodePtr values = list(number());
+  static const NodePtr point = map({
+      required("positions", values, "rad, in joint_names' order"),
+      optional("velocities", values, "rad/s: [] or one per joint, in every point or in none"),
+      optional("accelerations", values, "rad/s^2: [] or one per joint, in every point or in none"),
+      optional("effort", values, "not read"),
+      required("time_from_start", seconds, "strictly increasing"),
+  });
+  static const NodePtr root = map({
+      optional("header", map({optional("stamp", seconds, "not read"), optional("frame_id", text(), "not read")})),
+      required("joint_names", list(text()), "each of the robot's joints once, in any order"),
+      required("points", list(point), "at least 2"),
+  });
+  return root;
+}
+
 const NodePtr& bench_configuration() {
   static const NodePtr strings = list(text());
   static const NodePtr root = map({
@@ -232,6 +251,8 @@ const std::vector<FileFormat>& all() {
       {"trajectory.json", "a plan: the spline, its boundary states and provenance", trajectory(), ""},
       {"bench configuration.json", "what a bench folder ran (read back by bench --merge)",
        bench_configuration(), ""},
+      {"ROS 2 JointTrajectory", "trajectory_msgs/JointTrajectory as ros2 topic echo prints it (verify --csv)",
+       ros_joint_trajectory(), ""},
   };
   return f;
 }

@@ -16,6 +16,8 @@ const schema::NodePtr& tool();        // a tool file (planner/robot/tool_loader.
 const schema::NodePtr& task_file();   // a task set (planner/request/task_set.cpp)
 const schema::NodePtr& trajectory();  // trajectory.json (planner/io/trajectory_io.cpp)
 const schema::NodePtr& bench_configuration();  // a bench folder's configuration.json (apps/bench_shard.cpp)
+// trajectory_msgs/JointTrajectory as YAML (planner/io/ros_joint_trajectory.cpp)
+const schema::NodePtr& ros_joint_trajectory();
 
 // The one value trajectory.json's `format` may have (older files without it are read as this).
 inline constexpr const char* kTrajectoryFormat = "knotspan-trajectory-1";

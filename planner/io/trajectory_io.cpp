@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "planner/formats/file_formats.hpp"
+#include "planner/io/command_times.hpp"
 #include "planner/request/problem_options.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/json_reader.hpp"
@@ -97,10 +98,8 @@ std::string trajectory_csv_text(const SplineTrajectory& t, const std::vector<std
     for (const std::string& n : joints) os << "," << n << suffix;
   os << "\n" << std::setprecision(10);
   const int n = t.dof();
-  const long steps = std::max(1L, static_cast<long>(std::ceil(t.duration * rate_hz)));
   std::vector<double> q(n), qd(n), qdd(n);
-  for (long k = 0; k <= steps; ++k) {
-    const double time = std::min(t.duration, k / rate_hz);
+  for (const double time : command_times(t.duration, rate_hz)) {
     t.evaluate(time, q.data(), qd.data(), qdd.data());
     os << time;
     for (double v : q) os << "," << v;

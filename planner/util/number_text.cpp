@@ -23,4 +23,13 @@ std::string ratio_text(double r) {
   return number_text(r, 17);
 }
 
+std::string exact_number_text(double v) {
+  if (!std::isfinite(v)) return number_text(v);
+  for (int digits = 1; digits < 17; ++digits) {
+    const std::string s = number_text(v, digits);
+    if (std::strtod(s.c_str(), nullptr) == v) return s;
+  }
+  return number_text(v, 17);
+}
+
 }  // namespace knotspan

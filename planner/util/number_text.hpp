@@ -12,4 +12,8 @@ std::string number_text(double v, int digits = 6);
 // 1 (1.0005 prints "1.0005", never "1" or "1.001").
 std::string ratio_text(double r);
 
+// The fewest %g digits that read back as exactly v (1.94822, not 1.9482200000000001): for files that
+// hand numbers on to other programs.
+std::string exact_number_text(double v);
+
 }  // namespace knotspan

@@ -172,6 +172,12 @@ class Plan:
     ) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
         """(t, q, qd, qdd) at `rate` Hz, at most 300,000 samples (InputError beyond)."""
     def to_json(self) -> str: ...
+    def to_csv(self, rate: float = 1000.0) -> str:
+        """The command stream as CSV (t,<joint>_q,_qd,_qdd), what `verify --csv` reads."""
+    def to_ros2(self, rate: float = 100.0) -> str:
+        """A trajectory_msgs/JointTrajectory as YAML (ros2 topic echo's form)."""
+    def to_urscript(self, rate: float = 500.0, lookahead_time: float = 0.1, gain: float = 300.0) -> str:
+        """A URScript program of servoj targets for a UR arm (6 joints)."""
     @staticmethod
     def from_json(text: str) -> Plan: ...
 

@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "planner/io/model_provenance.hpp"
+#include "planner/io/ros_joint_trajectory.hpp"
+#include "planner/io/trajectory_io.hpp"
+#include "planner/io/urscript_servoj.hpp"
 #include "planner/problem/trajectory_problem.hpp"
 #include "planner/solve/planner.hpp"
 #include "planner/spline/sampled_trajectory.hpp"
@@ -188,6 +191,33 @@ void bind_plan(py::module_& m) {
            "(t, q, qd, qdd) at `rate` Hz from 0 to duration inclusive; q etc. are (n, dof); at most 300,000 "
            "samples (kMaxTrajectorySamples).")
       .def("to_json", &to_json, "The trajectory.json text (the CLI's format).")
+      .def(
+          "to_csv",
+          [](const PlanResult& r, double rate) {
+            check_csv_rate(rate, "rate");
+            return trajectory_csv_text(r.plan.trajectory, r.record.joint_names, rate);
+          },
+          py::arg("rate") = 1000.0, "The command stream as CSV, t,<joint>_q,_qd,_qdd at `rate` Hz.")
+      .def(
+          "to_ros2",
+          [](const PlanResult& r, double rate) {
+            check_csv_rate(rate, "rate");
+            return ros_joint_trajectory_text(r.plan.trajectory, r.record.joint_names, rate, "");
+          },
+          py::arg("rate") = 100.0, "A trajectory_msgs/JointTrajectory as YAML (ros2 topic echo's form).")
+      .def(
+          "to_urscript",
+          [](const PlanResult& r, double rate, double lookahead_time, double gain) {
+            ServojOptions o;
+            o.rate_hz = rate;
+            o.lookahead_time_s = lookahead_time;
+            o.gain = gain;
+            check_servoj_options(o);
+            return urscript_servoj_text(r.plan.trajectory, r.record.joint_names, o,
+                                        r.record.task_name.empty() ? "plan" : r.record.task_name);
+          },
+          py::arg("rate") = 500.0, py::arg("lookahead_time") = 0.1, py::arg("gain") = 300.0,
+          "A URScript program of servoj targets (6 joints).")
       .def_static("from_json", &from_json, py::arg("text"))
       .def("__repr__", [](const PlanResult& r) {
         std::ostringstream os;

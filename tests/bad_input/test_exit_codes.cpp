@@ -67,21 +67,25 @@ TEST(BadInputExitCodes, NoSeedOfTheFuzzCorporaYieldsExitOne) {
         "verify " + seed.string() + " --no-plot --timestep 0.002 --out " + temp_dir("exit_trajectory"), seed);
   // fuzz_formats' and fuzz_info's seeds: the first byte picks the format, the rest is the file, read here by
   // the command that reads that format (formats::all()'s order: scene, side file, tool, task file,
-  // trajectory.json; the bench configuration is read by bench --merge only and is left to the bench tests).
-  const char* by_format[] = {"info --scene ", "info --side ", "info --tool ", "info --tasks ",
-                             "verify --no-plot "};
-  const char* by_info[] = {"info --scene ", "info --side ", "info --tasks "};
-  for (const auto& [target, commands, count] :
-       {std::tuple<const char*, const char**, int>{"formats", by_format, 5}, {"info", by_info, 3}})
+  // trajectory.json, bench configuration, ROS 2 JointTrajectory; the bench configuration is read by
+  // bench --merge only and is left to the bench tests).
+  const std::vector<std::string> by_format = {"info --scene ", "info --side ", "info --tool ", "info --tasks ",
+                                              "verify --no-plot ", "", "verify --no-plot --csv "};
+  const std::vector<std::string> by_info = {"info --scene ", "info --side ", "info --tasks "};
+  for (const auto& [target, commands] :
+       {std::pair<const char*, const std::vector<std::string>*>{"formats", &by_format}, {"info", &by_info}})
     for (const fs::path& seed : corpus(target)) {
       const std::string bytes = bytes_of(seed);
       if (bytes.empty()) continue;
-      const int pick = static_cast<unsigned char>(bytes[0]) % (std::string(target) == "formats" ? 6 : 3);
-      if (pick >= count) continue;
+      const std::size_t pick = static_cast<unsigned char>(bytes[0]) % commands->size();
+      const std::string& command = (*commands)[pick];
+      if (command.empty()) continue;
+      const bool json = std::string(target) == "formats" && pick == 4;
       const std::string dir = temp_dir("exit_formats");
-      const std::string file = dir + "/" + seed.filename().string() + (pick == 4 ? ".json" : ".yaml");
+      const std::string file = dir + "/" + seed.filename().string() + (json ? ".json" : ".yaml");
       std::ofstream(file, std::ios::binary) << bytes.substr(1);
-      expect_not_internal(commands[pick] + file + (pick == 4 ? " --out " + dir : ""), seed);
+      const bool verifies = command.rfind("verify", 0) == 0;
+      expect_not_internal(command + file + (verifies ? " --out " + dir : ""), seed);
     }
 }
 

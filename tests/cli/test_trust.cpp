@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "cli_support.hpp"
@@ -244,6 +245,32 @@ TEST(Trust, Ros2JointTrajectoryConverterFeedsVerifyCsv) {
   EXPECT_EQ(b.code, kBadInput) << b.out;
   EXPECT_TRUE(contains(b.out, "bad.yaml: points[11].time_from_start: 1.0 s does not increase")) << b.out;
   EXPECT_FALSE(fs::exists(dir + "/bad.csv"));
+}
+
+TEST(Trust, EveryExportOfAPlanReadsBackThroughVerifyCsvAndPasses) {
+  const std::string dir = temp_dir("trust_export");
+  const std::string out = plan_into(dir, "");
+  for (const auto& [format, file, form] :
+       {std::tuple<const char*, const char*, const char*>{"csv", "stream.csv", "(CSV,"},
+        {"ros2", "message.yaml", "(ROS 2 JointTrajectory YAML,"},
+        {"urscript", "program.script", "(URScript servoj,"}}) {
+    const std::string path = out + "/export/" + file;
+    CliResult e = run_knotspan("export " + out + "/trajectory.json --format " + format + " --out " + path);
+    ASSERT_EQ(e.code, kOk) << e.out;
+    CliResult v = run_knotspan("verify --csv " + path + " --no-plot --out " + dir + "/verify_" + format);
+    EXPECT_EQ(v.code, kOk) << format << ": " << v.out;
+    EXPECT_TRUE(contains(v.out, form)) << v.out;
+  }
+  // The ROS 2 example message, read directly.
+  CliResult r = run_knotspan("verify --csv " + source_path("examples/ros2/kitchen_task0_joint_trajectory.yaml") +
+                             " --no-plot --out " + dir + "/verify_example");
+  EXPECT_EQ(r.code, kOk) << r.out;
+  // Bad flags before anything is read or written.
+  CliResult g = run_knotspan("export " + out + "/trajectory.json --format urscript --gain 5 --out " + dir +
+                             "/never.script");
+  EXPECT_EQ(g.code, kBadInput) << g.out;
+  EXPECT_TRUE(contains(g.out, "--gain: must be in [100, 2000]")) << g.out;
+  EXPECT_FALSE(fs::exists(dir + "/never.script"));
 }
 
 TEST(Trust, VerifierBoundsAreOptionsAndThePhysicsTimeIsReported) {
