@@ -67,6 +67,8 @@ nlohmann::json bench_configuration(const BenchConfig& c, const LoadedWorld& worl
                              {"plain", s.plain}}}};
   if (!world.robot().files.tool.empty())
     config["robot"]["tool"] = world.robot().files.tool;  // absent: no tool
+  if (world.robot().payload.declared())  // absent: none declared
+    config["robot"]["payload"] = payload_values(world.robot().payload);
   return config;
 }
 

@@ -42,6 +42,10 @@ void ModelArgs::add(CLI::App& app) {
                  "robot.tool, else the side file's tool, if any; replacing one is said in the report): the "
                  "TCP and its speed limit move to the tool's TCP, its mass loads the joints, its shapes are "
                  "checked");
+  app.add_option("--payload", payload,
+                 "MASS[,CX,CY,CZ[,IXX,IYY,IZZ,IXY,IXZ,IYZ]]: what the robot carries at its TCP (kg; centre of "
+                 "mass in m in the TCP frame, default the TCP; inertia about it in kg m^2, default 0); default: "
+                 "the scene's robot.payload, else none");
   app.add_option("--scene", scene, "scene YAML (default: scenes/kitchen.yaml)");
 }
 
@@ -59,6 +63,9 @@ bool same_file(const std::string& a, const std::string& b) {
 
 LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
   LoadedWorld w;
+  // The flag is read before any file: a bad value is the flag's error, whatever the files hold.
+  const std::optional<Payload> flag_payload =
+      a.payload.empty() ? std::nullopt : std::optional<Payload>(parse_payload(a.payload, "--payload"));
   const std::string scene_file = a.scene.empty() ? default_path("scenes/kitchen.yaml") : a.scene;
   Scene scene = Scene::load(scene_file);
   w.scene_origin = a.scene.empty() ? "default scene" : given_by.empty() ? "--scene" : given_by;
@@ -93,9 +100,24 @@ LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
                         : flag + ", replacing robot.tool " + scene_tool + " of the scene file " + scene_file;
   else if (!scene_tool.empty())
     files.tool = scene_tool;
+  // The payload: --payload, else the record's (recorded_payload), else the scene's robot.payload; the origin
+  // says which, and that --payload replaced the scene's.
+  Payload payload;
+  const Payload scene_payload = a.scene_tool ? s.robot_payload : Payload{};
+  if (flag_payload) {
+    payload = *flag_payload;
+    w.payload_origin = !scene_payload.declared() || scene_payload == payload
+                           ? "--payload"
+                           : "--payload, replacing robot.payload of the scene file " + scene_file;
+  } else if (a.recorded_payload) {
+    payload = *a.recorded_payload;
+  } else if (scene_payload.declared()) {
+    payload = scene_payload;
+    w.payload_origin = "robot.payload of the scene file " + scene_file;
+  }
   RobotModel model;
   try {
-    model = RobotModel::load(files);
+    model = RobotModel::load(files, payload);
   } catch (const InputError& e) {
     // Every error of a tool file (unreadable, a bad field, a mount link this robot lacks) starts with its
     // path; one the scene named is the scene's error too.
@@ -112,13 +134,15 @@ LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
 }
 
 std::string origin_text(const LoadedWorld& w) {
-  return w.robot_origin + (w.tool_origin.empty() ? std::string() : "; tool: " + w.tool_origin);
+  return w.robot_origin + (w.tool_origin.empty() ? std::string() : "; tool: " + w.tool_origin) +
+         (w.payload_origin.empty() ? std::string() : "; payload: " + w.payload_origin);
 }
 
 std::string robot_files_text(const RobotModel& r) {
   return "urdf " + r.files.urdf + ", side " + r.files.side + ", srdf " +
          (r.files.srdf.empty() ? std::string("none") : r.files.srdf) +
-         (r.files.tool.empty() ? std::string() : ", tool " + r.files.tool);
+         (r.files.tool.empty() ? std::string() : ", tool " + r.files.tool) + ", payload " +
+         payload_text(r.payload);
 }
 
 nlohmann::json world_json(const LoadedWorld& w) {
@@ -133,6 +157,9 @@ nlohmann::json world_json(const LoadedWorld& w) {
     j["robot"]["tool"] = f.tool;
     j["robot"]["tool_origin"] = w.tool_origin;
   }
+  const Payload& p = w.robot().payload;
+  j["robot"]["payload"] = p.declared() ? nlohmann::json(payload_values(p)) : nlohmann::json(nullptr);
+  if (p.declared()) j["robot"]["payload_origin"] = w.payload_origin;
   return j;
 }
 

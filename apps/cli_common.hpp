@@ -2,6 +2,7 @@
 // What every subcommand shares: loading the robot, scene and task from the command line, and output helpers.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "planner/request/problem_options.hpp"
@@ -20,9 +21,11 @@ std::string default_path(const std::string& relative);
 // Empty means "not given": load_world resolves the defaults, so a command can tell what the user chose.
 struct ModelArgs {
   std::string robot, side, srdf, tool, scene;
-  // Not a flag: false ignores the scene's robot.tool (a recorded plan runs with the tool its record names,
-  // or with none).
+  std::string payload;  // --payload MASS[,CX,CY,CZ[,IXX,IYY,IZZ,IXY,IXZ,IYZ]]
+  // Not flags: false ignores the scene's robot.tool and robot.payload (a recorded plan runs with the tool
+  // and payload its record names, or with none), and the payload a record names.
   bool scene_tool = true;
+  std::optional<Payload> recorded_payload;
   void add(CLI::App& app);
   bool robot_given() const { return !robot.empty() || !side.empty() || !srdf.empty() || !tool.empty(); }
 };
@@ -32,6 +35,7 @@ struct LoadedWorld {
   World world;  // world.robot().files: the URDF, side file and SRDF actually loaded
   std::string robot_origin, scene_origin;  // why these files, e.g. "robot named by the scene file"
   std::string tool_origin;                 // why this tool (empty: no tool), e.g. "robot.tool of the scene ..."
+  std::string payload_origin;              // why this payload (empty: none declared)
   const RobotModel& robot() const { return world.robot(); }
   const Scene& scene() const { return world.scene(); }
 };
@@ -43,9 +47,10 @@ struct LoadedWorld {
 // in the origins (default: the command-line flags). The World stands the robot on the scene's base pose.
 LoadedWorld load_world(const ModelArgs& args, const std::string& given_by = "");
 
-// robot_origin, and with a tool "; tool: <tool_origin>": the parenthesis after robot_files_text.
+// robot_origin, and with a tool "; tool: <tool_origin>" and a payload "; payload: <payload_origin>": the
+// parenthesis after robot_files_text.
 std::string origin_text(const LoadedWorld& world);
-// "urdf <path>, side <path>, srdf <path or none>[, tool <path>]" of a loaded robot.
+// "urdf <path>, side <path>, srdf <path or none>[, tool <path>], payload <payload_text>" of a loaded robot.
 std::string robot_files_text(const RobotModel& robot);
 // The robot and scene files a command ran with, for --json summaries.
 nlohmann::json world_json(const LoadedWorld& world);

@@ -58,7 +58,8 @@ RecordedFile stage_trajectory(const PlanRun& run, const PlanArgs& a) {
                        run.task.goal,
                        a.solver.method,
                        run.provenance,
-                       run.label};
+                       run.label,
+                       run.world.robot().payload};
   const std::string json = trajectory_json_text(rec, &run.plan);
   run.folder->stage(kTrajectoryJsonFile).write(json);
   run.folder->stage(kTrajectoryCsvFile)

@@ -105,6 +105,8 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
   const bool recorded_tool = args.tool.empty() && !p.tool.path.empty() && std::filesystem::exists(p.tool.path);
   if (recorded_tool) use.tool = p.tool.path;
   use.scene_tool = false;
+  // The payload planned for, unless --payload replaces it (compared below).
+  if (args.payload.empty()) use.recorded_payload = rec.payload;
   if (args.scene.empty() && recorded_scene_usable) use.scene = p.scene.path;
   out.world = load_world(use);
   if (recorded_tool) out.world.tool_origin = "recorded in " + file;
@@ -112,6 +114,7 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
     out.world.robot_origin =
         "recorded in " + file + (args.robot_given() ? ", with --side/--srdf/--tool" : "");
   if (args.scene.empty() && recorded_scene_usable) out.world.scene_origin = "recorded in " + file;
+  if (args.payload.empty() && rec.payload.declared()) out.world.payload_origin = "recorded in " + file;
 
   // A robot or scene from the command line must be the model the plan was made for.
   std::vector<std::pair<std::string, std::string>> differences;  // flag, what
@@ -134,6 +137,10 @@ RecordedWorld world_for_trajectory(const std::string& file, const TrajectoryReco
       differences.emplace_back(
           "--robot", "robot " + f.urdf + " is not the robot " + file + " was planned with: " + what);
   }
+  if (out.world.robot().payload != rec.payload)
+    differences.emplace_back("--payload", "payload " + payload_text(out.world.robot().payload) +
+                                              " is not the payload " + file + " was planned for (" +
+                                              payload_text(rec.payload) + ")");
   if (!args.scene.empty()) {
     const std::string d = hash_difference("scene", out.world.scene().file, p.scene, true);
     if (!d.empty()) differences.emplace_back("--scene", d + "; " + file + " was planned in another scene");

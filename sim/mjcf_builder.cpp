@@ -2,6 +2,8 @@
 
 #include <tinyxml2.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -266,6 +268,20 @@ void set_box(XMLElement* g, const Eigen::Vector3d& center, const Eigen::Matrix3d
   g->SetAttribute("size", vec(half_extents).c_str());
 }
 
+// MuJoCo refuses a body whose inertia has an eigenvalue below ~1e-15 (a point mass: a tool or payload
+// declared without inertia). Such an inertia gets kMinMujocoInertia on every axis; against the planner's
+// exact zero that changes the torques by 1e-9 times the accelerations (under 1e-7 N m), far below what the
+// tests hold MuJoCo's inverse dynamics to RNEA (1e-6 N m).
+constexpr double kMinMujocoInertia_kgm2 = 1e-9;
+void set_full_inertia(XMLElement* inertial, Eigen::Matrix3d I) {
+  if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues().minCoeff() < kMinMujocoInertia_kgm2)
+    I += kMinMujocoInertia_kgm2 * Eigen::Matrix3d::Identity();
+  inertial->SetAttribute("fullinertia", (format_number(I(0, 0)) + " " + format_number(I(1, 1)) + " " +
+                                         format_number(I(2, 2)) + " " + format_number(I(0, 1)) + " " +
+                                         format_number(I(0, 2)) + " " + format_number(I(1, 2)))
+                                            .c_str());
+}
+
 // The attached tool: a body welded to its mount link's body at the tool pose, carrying the tool's mass and
 // visual copies of its shapes (the renderer draws group 1 as the robot; the collision geoms come with the
 // robot's shapes, on this body, found by the tool's link name).
@@ -283,11 +299,7 @@ void add_tool_body(XMLElement* world, const RobotModel& robot) {
     XMLElement* inertial = add(body, "inertial");
     inertial->SetAttribute("pos", vec(tool.com).c_str());
     inertial->SetAttribute("mass", format_number(tool.mass).c_str());
-    const Eigen::Matrix3d& I = tool.inertia_com;
-    inertial->SetAttribute("fullinertia", (format_number(I(0, 0)) + " " + format_number(I(1, 1)) + " " +
-                                           format_number(I(2, 2)) + " " + format_number(I(0, 1)) + " " +
-                                           format_number(I(0, 2)) + " " + format_number(I(1, 2)))
-                                              .c_str());
+    set_full_inertia(inertial, tool.inertia_com);
   }
   for (const ToolShape& s : tool.shapes) {
     XMLElement* g = add(body, "geom");
@@ -301,6 +313,23 @@ void add_tool_body(XMLElement* world, const RobotModel& robot) {
     g->SetAttribute("density", 0);
     g->SetAttribute("rgba", "0.35 0.35 0.38 1");
   }
+}
+
+// The declared payload (payload.hpp): a massive body without geoms welded to the TCP link's body at the TCP
+// point, axes the TCP link's, as the planner lumps it into the TCP's body.
+void add_payload_body(XMLElement* world, const RobotModel& robot) {
+  const Payload& p = robot.payload;
+  if (!p.declared()) return;
+  const LinkFrame& tcp_link = robot.links[robot.tcp_link];
+  XMLElement* tcp_body = find_body(world, tcp_link.name);
+  if (!tcp_body) throw SimError("payload: TCP link '" + tcp_link.name + "' has no MuJoCo body");
+  XMLElement* body = add(tcp_body, "body");
+  body->SetAttribute("name", kPayloadBody);
+  body->SetAttribute("pos", vec(robot.tcp_point).c_str());
+  XMLElement* inertial = add(body, "inertial");
+  inertial->SetAttribute("pos", vec(p.com_m).c_str());
+  inertial->SetAttribute("mass", format_number(p.mass_kg).c_str());
+  set_full_inertia(inertial, p.inertia_kgm2);
 }
 
 void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& robot,
@@ -396,6 +425,7 @@ std::string build_mjcf(const World& w, const SimOptions& options) {
   mount->SetAttribute("quat", quat(scene.base_pose.linear()).c_str());
   mount->InsertEndChild(robot_root);  // moves the imported tree under the mount
   add_tool_body(world, robot);
+  add_payload_body(world, robot);
   add_robot_shapes(root, world, robot, options);
   add_obstacles(root, world, scene, options);
   add_camera_and_lights(world, robot, scene);

@@ -27,6 +27,7 @@ inline constexpr const char* kSceneGeomPrefix = "scene/";
 inline constexpr const char* kOverviewCamera = "overview";
 inline constexpr const char* kTcpSite = "tcp";
 inline constexpr const char* kBaseMountBody = "robot/base_mount";
+inline constexpr const char* kPayloadBody = "robot/payload";  // the declared payload, welded at the TCP
 // Geom groups, for toggling visibility when rendering.
 inline constexpr int kSceneGeomGroup = 0;
 inline constexpr int kRobotVisualGroup = 1;

@@ -4,6 +4,24 @@ namespace knotspan::formats {
 
 using namespace schema;
 
+namespace {
+// A rigid part's inertia about its centre of mass, as tool files and scenes write it.
+NodePtr inertia() {
+  static const NodePtr n =
+      map({required("ixx", number()), required("iyy", number()), required("izz", number()),
+           optional("ixy", number()), optional("ixz", number()), optional("iyz", number())});
+  return n;
+}
+// A payload at the TCP (planner/robot/payload.hpp).
+NodePtr payload() {
+  static const NodePtr n =
+      map({required("mass", number(), "kg"),
+           optional("center_of_mass", vec3("[x, y, z] (m, TCP frame)"), "default: the TCP"),
+           optional("inertia", inertia(), "kg m^2 about the centre of mass, TCP axes; default 0")});
+  return n;
+}
+}  // namespace
+
 const NodePtr& scene() {
   static const NodePtr path = scalar("path (relative to the scene file)");
   static const NodePtr robot = map({
@@ -11,6 +29,7 @@ const NodePtr& scene() {
       optional("side", path, "its side file (default <urdf stem>.collision.yaml); needs urdf"),
       optional("srdf", path, "its SRDF (default: named by the side file); needs urdf"),
       optional("tool", path, "the tool the robot carries here (fits any arm)"),
+      optional("payload", payload(), "what the robot carries at its TCP here (after the tool)"),
       optional("base",
                map({required("position", vec3("[x, y, z] (m)")),
                     optional("rotation", rotation(), "maps base vectors to the world; default identity")}),
@@ -97,10 +116,7 @@ const NodePtr& tool() {
       required("tcp", vec3("[x, y, z] (m, tool frame)"), "the new TCP"),
       optional("mass", number(), "kg"),
       optional("center_of_mass", vec3("[x, y, z] (m, tool frame)"), "required with a mass"),
-      optional("inertia",
-               map({required("ixx", number()), required("iyy", number()), required("izz", number()),
-                    optional("ixy", number()), optional("ixz", number()), optional("iyz", number())}),
-               "kg m^2 about the centre of mass"),
+      optional("inertia", inertia(), "kg m^2 about the centre of mass"),
       optional("capsules", list(capsule)),
       optional("spheres", list(sphere)),
       optional("boxes", list(box)),
@@ -158,6 +174,11 @@ const NodePtr& trajectory() {
                             optional("tool", file_or_none)})}),
                "the robot files planned with"),
       optional("scene", one_of({scalar("scene path (older files)"), file})),
+      optional("payload",
+               one_of({map({required("mass_kg", number()), required("center_of_mass_m", list(number()), "TCP frame"),
+                            required("inertia_kgm2", list(number()), "ixx, iyy, izz, ixy, ixz, iyz")}),
+                       null_value()}),
+               "the payload planned for; null or absent (older files): none"),
       optional("task", text()),
       optional("solver", map({optional("name", text()), optional("status", text()),
                               optional("n_eval", number()), optional("attempts", number()),
@@ -195,7 +216,8 @@ const NodePtr& bench_configuration() {
   static const NodePtr strings = list(text());
   static const NodePtr root = map({
       required("robot", map({required("urdf", text()), required("side", text()), required("srdf", text()),
-                             optional("tool", text())})),
+                             optional("tool", text()),
+                             optional("payload", list(number()), "mass, centre of mass, inertia (payload.hpp)")})),
       required("scene", text()),
       required("tasks_file", text()),
       required("methods", strings),

@@ -70,6 +70,14 @@ std::string trajectory_json_text(const TrajectoryRecord& r, const Plan* plan) {
                 {"srdf", file_json(r.models.srdf)}};
   if (!r.models.tool.path.empty()) j["robot"]["tool"] = file_json(r.models.tool);  // absent: no tool
   j["scene"] = file_json(r.models.scene);
+  if (r.payload.declared()) {
+    const std::vector<double> v = payload_values(r.payload);
+    j["payload"] = {{"mass_kg", v[0]},
+                    {"center_of_mass_m", std::vector<double>(v.begin() + 1, v.begin() + 4)},
+                    {"inertia_kgm2", std::vector<double>(v.begin() + 4, v.end())}};
+  } else {
+    j["payload"] = nullptr;
+  }
   j["task"] = r.task_name;
   if (plan) {
     j["solver"] = {{"name", plan->stats.solver},           {"status", plan->stats.solver_status},
@@ -305,6 +313,19 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
   r.method = text("method");
   r.models = read_provenance(path, j);
   r.task_name = text("task");
+  if (j.contains("payload") && j["payload"].is_object()) {
+    const json& p = j["payload"];
+    std::vector<double> v{number(path, "payload.mass_kg", p["mass_kg"])};
+    const std::vector<double> com = numbers(path, "payload.center_of_mass_m", p["center_of_mass_m"]);
+    const std::vector<double> inertia = numbers(path, "payload.inertia_kgm2", p["inertia_kgm2"]);
+    if (com.size() != 3) throw_input_error(path, "payload.center_of_mass_m", "expected 3 numbers [x, y, z]");
+    if (inertia.size() != 6)
+      throw_input_error(path, "payload.inertia_kgm2", "expected 6 numbers [ixx, iyy, izz, ixy, ixz, iyz]");
+    v.insert(v.end(), com.begin(), com.end());
+    v.insert(v.end(), inertia.begin(), inertia.end());
+    r.payload = payload_from_values(v, path, "payload");
+    if (!r.payload.declared()) throw_input_error(path, "payload.mass_kg", "must be positive (null: no payload)");
+  }
   return r;
 }
 

@@ -21,6 +21,7 @@ struct TrajectoryRecord {
   std::string method;
   ModelProvenance models;  // written as `robot` {urdf, side, srdf} and `scene`, each {path, hash}
   std::string task_name;
+  Payload payload;  // planned for; written as `payload` (null: none)
 };
 
 // The sampling rates trajectory.csv accepts, in Hz: a controller replays it at up to a few kHz; far above,

@@ -11,6 +11,8 @@
 #include <set>
 
 #include "planner/formats/file_formats.hpp"
+#include "planner/robot/body_lumping.hpp"
+#include "planner/robot/payload.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/util/captured_output.hpp"
 #include "planner/util/errors.hpp"
@@ -188,19 +190,6 @@ void check_inertial(const urdf::Inertial& in, const std::string& file, const std
                             number_text(kMaxLinkInertia_kgm2) + "]");
 }
 
-// Adds a rigid part (mass, centre of mass and inertia about it, in the body frame) to a body: the
-// parallel-axis theorem about the combined centre of mass.
-void lump_into(Body& b, double mass, const Eigen::Vector3d& com, const Eigen::Matrix3d& inertia_com) {
-  double m_new = b.mass + mass;
-  Eigen::Vector3d com_new = (b.mass * b.com + mass * com) / m_new;
-  auto shift = [](double m, const Eigen::Vector3d& d) {
-    return m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  };
-  b.inertia_com = b.inertia_com + shift(b.mass, b.com - com_new) + inertia_com + shift(mass, com - com_new);
-  b.mass = m_new;
-  b.com = com_new;
-}
-
 // The tool becomes a link welded to its mount link; the TCP moves to the tool's TCP point, its mass joins
 // the mount link's body and its shapes follow the robot's (named "<tool>/<shape>").
 void attach_tool(const Tool& tool, RobotModel& model) {
@@ -277,7 +266,7 @@ void build_pairs(RobotModel& model) {
 
 }  // namespace
 
-RobotModel RobotModel::load(const RobotFiles& given) {
+RobotModel RobotModel::load(const RobotFiles& given, const Payload& payload) {
   RobotModel model;
   model.files = given;
   const std::string& urdf_file = given.urdf;
@@ -437,6 +426,7 @@ RobotModel RobotModel::load(const RobotFiles& given) {
                      : side.has("tool")  ? resolve(model.files.side, side["tool"].as_string())
                                          : "";
   if (!model.files.tool.empty()) attach_tool(Tool::load(model.files.tool), model);
+  attach_payload(payload, model);
   if (!model.files.srdf.empty()) read_srdf(model.files.srdf, model);
   build_pairs(model);
   return model;

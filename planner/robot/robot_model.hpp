@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/robot/payload.hpp"
 #include "planner/robot/robot_shape.hpp"
 #include "planner/robot/tool.hpp"
 
@@ -74,8 +75,9 @@ struct RobotFiles {
 
 class RobotModel {
  public:
-  // Throws InputError naming the file and field for any bad input.
-  static RobotModel load(const RobotFiles& files);
+  // Throws InputError naming the file and field for any bad input. `payload` is carried at the TCP (after
+  // the tool; payload.hpp).
+  static RobotModel load(const RobotFiles& files, const Payload& payload = Payload{});
   static RobotModel load(const std::string& urdf_path) { return load(RobotFiles{urdf_path, "", "", ""}); }
 
   int dof() const { return static_cast<int>(bodies.size()); }
@@ -106,6 +108,7 @@ class RobotModel {
   std::optional<Tool> tool;  // as read from its file (files.tool)
   int tool_link = -1;        // the tool's own link in `links`, welded to its mount link
   int tool_mount_link = -1;  // the link it is mounted on (the tool file's `link`, or the side file's TCP link)
+  Payload payload;           // lumped into the TCP's body (payload.hpp)
 };
 
 }  // namespace knotspan

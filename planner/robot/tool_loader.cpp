@@ -1,11 +1,11 @@
 // Tool::load: a tool file (YAML) -> Tool. Every number is checked here; attaching happens in
 // RobotModel::load.
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "planner/formats/file_formats.hpp"
+#include "planner/robot/rigid_inertia.hpp"
 #include "planner/robot/robot_model.hpp"
 #include "planner/robot/tool.hpp"
 #include "planner/util/number_text.hpp"
@@ -14,25 +14,6 @@
 namespace knotspan {
 
 namespace {
-
-void read_inertia(const YamlField& f, Tool& tool) {
-  auto get = [&](const char* k, bool required) { return required || f.has(k) ? f[k].as_number() : 0.0; };
-  const double ixx = get("ixx", true), iyy = get("iyy", true), izz = get("izz", true);
-  const double ixy = get("ixy", false), ixz = get("ixz", false), iyz = get("iyz", false);
-  for (double v : {ixx, iyy, izz, ixy, ixz, iyz})
-    if (std::abs(v) > kMaxLinkInertia_kgm2)
-      f.fail(number_text(v) + " kg m^2 is outside [-" + number_text(kMaxLinkInertia_kgm2) + ", " +
-             number_text(kMaxLinkInertia_kgm2) + "]");
-  Eigen::Matrix3d I;
-  I << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
-  // A rigid body's inertia about its centre of mass is positive semi-definite and its principal moments
-  // satisfy the triangle inequality; MuJoCo refuses anything else, so the planner must too.
-  const Eigen::Vector3d m = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
-  const double tol = 1e-12 * std::max(1.0, m.cwiseAbs().maxCoeff());
-  if (m.minCoeff() < -tol) f.fail("not positive semi-definite (principal moments " + number_text(m[0]) + ")");
-  if (m[0] + m[1] < m[2] - tol) f.fail("principal moments violate the triangle inequality (a + b >= c)");
-  tool.inertia_com = I;
-}
 
 void read_shapes(const YamlField& root, Tool& tool) {
   std::set<std::string> names;
@@ -107,14 +88,13 @@ Tool Tool::load(const std::string& file) {
   tool.tcp = root["tcp"].as_vec3();
   if (root.has("mass")) {
     tool.mass = root["mass"].as_number();
-    if (tool.mass < 0.0 || tool.mass > kMaxLinkMass_kg)
-      root["mass"].fail(number_text(tool.mass) + " kg is not a mass in [0, " + number_text(kMaxLinkMass_kg) +
-                        "] kg");
+    const std::string problem = mass_problem(tool.mass);
+    if (!problem.empty()) root["mass"].fail(problem);
   }
   if (tool.mass > 0.0) {
     // A payload with a mass but no centre of mass would put it at the tool frame's origin: say where it is.
     tool.com = root["center_of_mass"].as_vec3();
-    if (root.has("inertia")) read_inertia(root["inertia"], tool);
+    if (root.has("inertia")) tool.inertia_com = read_rigid_inertia(root["inertia"]);
   } else {
     for (const char* k : {"center_of_mass", "inertia"})
       if (root.has(k)) root[k].fail("given for a tool without mass (add 'mass: <kg>')");

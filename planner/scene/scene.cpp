@@ -101,6 +101,7 @@ Scene Scene::load(const std::string& file) {
     scene.robot_side = resolve("side");
     scene.robot_srdf = resolve("srdf");
     scene.robot_tool = resolve("tool");
+    if (robot.has("payload")) scene.robot_payload = read_payload(robot["payload"]);
     if (scene.robot_urdf.empty() && !(scene.robot_side.empty() && scene.robot_srdf.empty()))
       robot[scene.robot_side.empty() ? "srdf" : "side"].fail("needs robot.urdf beside it");
     if (robot.has("base")) {

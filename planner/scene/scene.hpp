@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/robot/payload.hpp"
 #include "planner/geometry/mesh.hpp"
 #include "planner/geometry/shapes.hpp"
 #include "planner/geometry/voxel_map.hpp"
@@ -41,6 +42,8 @@ struct Scene {
   // is only a path here (the scene does not read tools: planner/robot does, and the CLI names robot.tool of
   // this file in any error of it).
   std::string robot_tool;
+  // The payload the robot carries here (robot.payload; payload.hpp); mass 0: none declared.
+  Payload robot_payload;
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
   std::vector<Obstacle> obstacles;
 

@@ -31,7 +31,8 @@ TEST(Tools, PlanRecordsTheToolAndVerifyRunsOnItAndRefusesAChangedOne) {
   // verify without flags: the recorded tool, named in the report's list of files.
   CliResult v = run_knotspan("verify " + out + "/trajectory.json --no-plot");
   EXPECT_EQ(v.code, kOk) << v.out;
-  EXPECT_TRUE(contains(v.out, ", tool " + fs::absolute(tool).lexically_normal().string() + " (recorded in"))
+  EXPECT_TRUE(contains(v.out, ", tool " + fs::absolute(tool).lexically_normal().string() +
+                                  ", payload none declared (recorded in"))
       << v.out;
   const nlohmann::json report = read_json(out + "/verify.json");
   ASSERT_FALSE(report["notes"].empty());
@@ -87,8 +88,9 @@ TEST(Tools, SceneNamesTheToolRelativeToItselfAndThePlanRecordsIt) {
   const std::string scene = scene_with_tool(dir), tool = dir + "/tools/g.yaml";
   CliResult i = run_knotspan("info --scene " + scene);
   EXPECT_EQ(i.code, kOk) << i.out;
-  EXPECT_TRUE(contains(i.out, ", tool " + tool + " (default robot; tool: robot.tool of the scene file " + scene +
-                                  ")"))
+  EXPECT_TRUE(contains(i.out, ", tool " + tool +
+                                  ", payload none declared (default robot; tool: robot.tool of the scene file " +
+                                  scene + ")"))
       << i.out;
   EXPECT_TRUE(contains(i.out, "tool gripper_2f85 on tool0: 0.925 kg")) << i.out;
   const std::string out = dir + "/plan";
@@ -113,8 +115,9 @@ TEST(Tools, ToolFlagReplacesTheScenesToolAndSaysSo) {
   edit_file(other, "mass: 0.925", "mass: 1.5");
   CliResult i = run_knotspan("info --scene " + scene + " --tool " + other);
   EXPECT_EQ(i.code, kOk) << i.out;
-  EXPECT_TRUE(contains(i.out, ", tool " + other + " (default robot, --side/--srdf/--tool; tool: --tool, replacing "
-                                  "robot.tool " + dir + "/tools/g.yaml of the scene file " + scene + ")"))
+  EXPECT_TRUE(contains(i.out, ", tool " + other +
+                                  ", payload none declared (default robot, --side/--srdf/--tool; tool: --tool, "
+                                  "replacing robot.tool " + dir + "/tools/g.yaml of the scene file " + scene + ")"))
       << i.out;
   EXPECT_TRUE(contains(i.out, "1.500 kg")) << i.out;
   // --tool naming the scene's own tool replaces nothing.

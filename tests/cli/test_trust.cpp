@@ -50,7 +50,8 @@ TEST(Trust, VerifyWithoutFlagsRunsOnTheRecordedRobotNotTheDefault) {
   CliResult r = run_knotspan("verify " + out + "/trajectory.json --no-plot");
   EXPECT_EQ(r.code, kOk) << r.out;
   EXPECT_TRUE(
-      contains(r.out, "side " + dir + "/ur5e.collision.yaml, srdf " + dir + "/ur5e.srdf (recorded in"))
+      contains(r.out, "side " + dir + "/ur5e.collision.yaml, srdf " + dir +
+                          "/ur5e.srdf, payload none declared (recorded in"))
       << r.out;
   // The same plan on the real UR5e exceeds its acceleration limits: the difference is refused ...
   CliResult d =
@@ -117,7 +118,7 @@ TEST(Trust, ASceneNamingItsRobotIsPlannedWithThatRobotAndAConflictingRobotIsRefu
   CliResult info = run_knotspan("info --scene " + dir + "/kitchen.yaml");
   EXPECT_EQ(info.code, kOk) << info.out;
   EXPECT_TRUE(contains(info.out, "files: urdf " + robot + ", side " + dir + "/ur5e.collision.yaml, srdf " +
-                                     dir + "/ur5e.srdf (robot named by the scene file"))
+                                     dir + "/ur5e.srdf, payload none declared (robot named by the scene file"))
       << info.out;
   EXPECT_TRUE(contains(info.out, "20.94 rad/s^2")) << info.out;
   const std::string out = plan_into(dir, "--scene " + dir + "/kitchen.yaml");
