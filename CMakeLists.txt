@@ -61,6 +61,7 @@ find_library(OSMESA_LIBRARY NAMES OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 include(GNUInstallDirs)  # before the subdirectories: apps/ installs into CMAKE_INSTALL_BINDIR
+include(cmake/report_pages.cmake)  # before sim/: the report pages' scripts it compiles in
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(apps)

@@ -72,7 +72,16 @@ void add_plan_commands(CLI::App& root, int& exit_code) {
       return;
     }
     const RecordedFile judged = stage_trajectory(*run, *pva);
-    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, judged, *run->folder, *sim);
+    RunFacts facts;
+    facts.title = run->world.scene().name + " " + run->label;
+    facts.robot = robot_files_text(run->world.robot()) + " (" + origin_text(run->world) + ")";
+    facts.scene = run->world.scene().file + " (" + run->world.scene_origin + ")";
+    facts.method = pva->solver.method;
+    facts.solver = run->plan.stats.solver;
+    facts.status = run->plan.stats.solver_status;
+    facts.duration_s = run->plan.trajectory.duration;
+    facts.compute_s = run->plan.stats.compute_s;
+    SimOutcome outcome = verify_and_render(*model, run->plan.trajectory, judged, *run->folder, *sim, facts);
     run->folder->commit(files_of_the_older_trajectory(run->out_dir));
     run->outputs = {run->folder->path(kTrajectoryJsonFile), run->folder->path(kTrajectoryCsvFile)};
     exit_code = report_plan(*run, *pva, "plan-and-verify", &outcome);

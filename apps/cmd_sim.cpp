@@ -36,6 +36,7 @@ struct Loaded {
   bool foreign = false;  // not planned by knotspan (--csv)
   std::string source, out_dir;
   RecordedFile judged;  // the file read, by path and content hash
+  RunFacts facts;       // report.html's header: what the file records of its plan
 };
 
 // The folder of the outputs, as the messages name it.
@@ -63,6 +64,8 @@ Loaded load(const Args& a) {
                       ", quintic Hermite interpolation");
     if (t->time_offset() != 0.0)
       l.notes.push_back("times shifted by " + number_text(-t->time_offset()) + " s to start at 0");
+    l.facts.title = "trajectory from " + a.csv;
+    l.facts.duration_s = t->duration_s();
     l.trajectory = std::move(t);
   } else {
     TrajectoryRecord rec = read_trajectory_json(a.trajectory);
@@ -74,7 +77,15 @@ Loaded load(const Args& a) {
           a.trajectory, "joint_names",
           "do not match the robot's joints (" + std::to_string(l.world.robot().dof()) + " joints)");
     l.trajectory = std::make_unique<SplineTrajectory>(rec.trajectory);
+    l.facts.title = rec.task_name.empty() ? a.trajectory : rec.task_name + " (" + a.trajectory + ")";
+    l.facts.method = rec.method;
+    l.facts.solver = rec.solver;
+    l.facts.status = rec.solver_status;
+    l.facts.compute_s = rec.compute_s;
+    l.facts.duration_s = rec.trajectory.duration;
   }
+  l.facts.robot = robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + ")";
+  l.facts.scene = l.world.scene().file + " (" + l.world.scene_origin + ")";
   l.out_dir = a.out.empty() ? std::filesystem::path(l.source).parent_path().string() : a.out;
   if (l.out_dir.empty()) l.out_dir = ".";
   return l;
@@ -111,7 +122,7 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
     std::vector<std::string> notes = l.notes;
     notes.push_back("robot " + robot_files_text(l.world.robot()) + " (" + origin_text(l.world) + "), scene " +
                     l.world.scene().file + " (" + l.world.scene_origin + ")");
-    SimOutcome o = verify_and_render(model, *l.trajectory, l.judged, folder, sim, l.foreign, notes);
+    SimOutcome o = verify_and_render(model, *l.trajectory, l.judged, folder, sim, l.facts, l.foreign, notes);
     folder.commit(verification_files());
     if (va->json) {
       std::printf("%s\n",

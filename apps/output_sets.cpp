@@ -5,6 +5,7 @@
 
 #include "sim/renderer.hpp"
 #include "sim/report_writers.hpp"
+#include "sim/run_page.hpp"
 
 namespace knotspan::cli {
 
@@ -21,7 +22,7 @@ bool is_frame_name(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> verification_files() {
-  return {kModelXmlFile, kVerifyJsonFile, kVerifyCsvFile, kVerifyPlotFile};
+  return {kModelXmlFile, kVerifyJsonFile, kVerifyCsvFile, kVerifyPlotFile, kReportPageFile};
 }
 
 std::vector<std::string> video_files(const std::string& dir) {

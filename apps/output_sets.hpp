@@ -8,7 +8,7 @@
 
 namespace knotspan::cli {
 
-// model.xml, verify.json, verify.csv, verify.png
+// model.xml, verify.json, verify.csv, verify.png, report.html
 std::vector<std::string> verification_files();
 // video.mp4 and the frame_NNNNN.png files in `dir`
 std::vector<std::string> video_files(const std::string& dir);

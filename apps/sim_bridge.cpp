@@ -116,8 +116,8 @@ SimModel build_sim_model(const World& world, const SimArgs& args) {
 }
 
 SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const RecordedFile& judged,
-                             OutputFolder& folder, const SimArgs& args, bool foreign,
-                             const std::vector<std::string>& notes) {
+                             OutputFolder& folder, const SimArgs& args, const RunFacts& facts,
+                             bool foreign, const std::vector<std::string>& notes) {
   const VerifyOptions vo = args.resolve(foreign);
   std::fprintf(stderr, "knotspan: executing in MuJoCo at %.1f kHz ...\n", 1e-3 / model.timestep());
   VerifyReport report = verify(model, traj, ExecutionOptions{}, vo);
@@ -128,9 +128,11 @@ SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj,
   folder.stage(kModelXmlFile).write(model.xml());
   folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
   if (!args.no_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  folder.stage(kReportPageFile).write(run_page_text(model, report, vo, facts));
   folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
   out.outputs = {folder.path(kModelXmlFile), folder.path(kVerifyJsonFile), folder.path(kVerifyCsvFile)};
   if (!args.no_plot) out.outputs.push_back(folder.path(kVerifyPlotFile));
+  out.outputs.push_back(folder.path(kReportPageFile));
   out.passed = report.passed;
   out.headline = headline(report);
   out.summary = {{"passed", report.passed},

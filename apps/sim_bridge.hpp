@@ -11,6 +11,7 @@
 #include "planner/scene/scene.hpp"
 #include "planner/spline/joint_trajectory.hpp"
 #include "sim/renderer.hpp"
+#include "sim/run_page.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verifier.hpp"
 
@@ -45,12 +46,13 @@ struct SimOutcome {
 // Builds the sim model (SimError -> InputError naming the robot: a model MuJoCo cannot build is bad input).
 SimModel build_sim_model(const World& world, const SimArgs& args);
 
-// Executes and verifies, then stages in `folder` model.xml, verify.csv, verify.png (unless --no-plot), the
-// verdict verify.json and the video (unless --no-video), for the caller to commit. `notes` go into
-// verify.json and the summary; `outputs` are the final paths.
-// `judged` is the file `traj` was read from (or was staged as), named in verify.json.
+// Executes and verifies, then stages in `folder` model.xml, verify.csv, verify.png (unless --no-plot),
+// report.html (the run as a page, sim/run_page.hpp, with `facts` in its header), the verdict verify.json and
+// the video (unless --no-video), for the caller to commit. `notes` go into verify.json and the summary;
+// `outputs` are the final paths. `judged` is the file `traj` was read from (or was staged as), named in
+// verify.json.
 SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj, const RecordedFile& judged,
-                             OutputFolder& folder, const SimArgs& args, bool foreign = false,
-                             const std::vector<std::string>& notes = {});
+                             OutputFolder& folder, const SimArgs& args, const RunFacts& facts,
+                             bool foreign = false, const std::vector<std::string>& notes = {});
 
 }  // namespace knotspan::cli

@@ -22,6 +22,7 @@ json violation_json(const Violation& v) {
   return {{"check", v.check},
           {"subject", v.subject},
           {"first_time", v.first_time},
+          {"last_time", v.last_time},
           {"worst_time", v.worst_time},
           {"worst_value", number(v.worst_value)},
           {"limit", number(v.limit)},

@@ -54,7 +54,7 @@ void Verifier::judge(const char* check, const std::string& subject, double t, do
     Violation v;
     v.check = check;
     v.subject = subject;
-    v.first_time = v.worst_time = t;
+    v.first_time = v.worst_time = v.last_time = t;
     v.worst_value = value;
     v.limit = limit;
     v.ratio = ratio;
@@ -62,6 +62,7 @@ void Verifier::judge(const char* check, const std::string& subject, double t, do
   }
   Violation& v = it->second;
   ++v.steps;
+  v.last_time = t;
   const bool worse = std::isnan(ratio) ? value > v.worst_value : ratio > v.ratio;
   if (worse) {
     v.worst_time = t;
@@ -170,7 +171,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kGoal;
     v.subject = "final_state";
-    v.first_time = v.worst_time = execution.sim_time;
+    v.first_time = v.worst_time = v.last_time = execution.sim_time;
     v.worst_value = execution.goal_position_error;
     v.steps = 1;
     open_.emplace(std::string(check::kGoal), v);
@@ -179,7 +180,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kSimulation;
     v.subject = "diverged";
-    v.first_time = v.worst_time = execution.sim_time;
+    v.first_time = v.worst_time = v.last_time = execution.sim_time;
     v.steps = 1;
     open_.emplace(std::string(check::kSimulation), v);
   }
@@ -188,7 +189,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kSimulation;
     v.subject = execution.warnings[i];
-    v.first_time = v.worst_time = 0.0;
+    v.first_time = v.worst_time = v.last_time = 0.0;
     v.steps = 1;
     open_.emplace(std::string(check::kSimulation) + "|warning" + std::to_string(i), v);
   }

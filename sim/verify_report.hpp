@@ -32,6 +32,7 @@ struct Violation {
   std::string check;
   std::string subject;
   double first_time = 0.0;   // s, first step in violation
+  double last_time = 0.0;    // s, last step in violation (the steps between need not all be)
   double worst_time = 0.0;   // s, step of the worst value
   double worst_value = 0.0;  // raw: N m, rad, rad/s, rad/s^2, m/s, m (collisions: penetration depth)
   double limit = 0.0;        // the bound that worst_value crossed (collisions: 0)

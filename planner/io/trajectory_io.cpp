@@ -295,6 +295,14 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
   r.method = text("method");
   r.models = read_provenance(path, j);
   r.task_name = text("task");
+  if (j.contains("solver") && j["solver"].is_object()) {
+    const json& solver = j["solver"];
+    if (solver.contains("name") && solver["name"].is_string()) r.solver = solver["name"].get<std::string>();
+    if (solver.contains("status") && solver["status"].is_string())
+      r.solver_status = solver["status"].get<std::string>();
+    if (solver.contains("compute_s") && solver["compute_s"].is_number())
+      r.compute_s = solver["compute_s"].get<double>();
+  }
   return r;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Trajectory files: trajectory.json (the spline itself, with its provenance) and trajectory.csv (a dense
 // sampling that any tool or controller can replay).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ struct TrajectoryRecord {
   std::string method;
   ModelProvenance models;  // written as `robot` {urdf, side, srdf} and `scene`, each {path, hash}
   std::string task_name;
+  // Read back from the `solver` block of a planned file (written from the Plan, not from these); empty and
+  // NaN when the file has none.
+  std::string solver, solver_status;
+  double compute_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // The sampling rates trajectory.csv accepts, in Hz: a controller replays it at up to a few kHz; far above,

@@ -91,6 +91,7 @@ py::dict violation_dict(const Violation& v) {
   d["check"] = v.check;
   d["subject"] = v.subject;
   d["first_time"] = v.first_time;
+  d["last_time"] = v.last_time;
   d["worst_time"] = v.worst_time;
   d["worst_value"] = v.worst_value;
   d["limit"] = v.limit;
