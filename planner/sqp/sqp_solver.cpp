@@ -97,17 +97,20 @@ class Loop {
       res.status = s;
       res.z = z;
       res.g = g;
-      res.warm.hessian = model_.matrix();
+      // Not for a stopped run (n^2 doubles, 18 MB at n = 1500, copied while the caller waits): nothing that
+      // continues from one reads it, only the micro benchmark and tests of converged runs.
+      if (s != SqpStatus::kStopped) res.warm.hessian = model_.matrix();
       res.warm.elements = model_.element_matrices();
       res.warm.active = active_;
       res.warm.penalty = merit_.penalty;
       res.warm.step_bound = delta_;
       res.stats = stats_;
-      return res;
+      return std::move(res);  // once per run: its matrices are not copied again
     };
     std::vector<std::vector<int>> elements;
     for (int e = 0; o_.partitioned_model && e < nlp_.num_elements(); ++e)
       elements.push_back(nlp_.element_variables(e));
+    if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // before the n x n model is assembled
     model_.reset(n_, o_.initial_hessian_scale, std::move(elements));
     merit_.set_weights(nlp_.tolerances());
     row_element_.assign(m_, 0);
@@ -121,8 +124,15 @@ class Loop {
       if (warm->step_bound > 0.0) delta_ = warm->step_bound;
     }
     if (o_.relax_far_rows) nlp_.relax_far_rows(o_.activity, active_rows(active_));
-    if (!evaluate(z, g)) return finish(SqpStatus::kNonFinite);
-    if (!linearise(g, active_rows(active_), lin)) return finish(SqpStatus::kNonFinite);
+    const bool finite_start = evaluate(z, g);
+    if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // an evaluation may be cut short by it
+    if (!finite_start) return finish(SqpStatus::kNonFinite);
+    {
+      const bool finite = linearise(g, active_rows(active_), lin);
+      // A Jacobian cut short by the stop (finite differences check it per column) is not used.
+      if (nlp_.should_stop()) return finish(SqpStatus::kStopped);
+      if (!finite) return finish(SqpStatus::kNonFinite);
+    }
 
     Eigen::MatrixXd H;
     Eigen::VectorXd b, qp_lower, qp_upper;
@@ -180,6 +190,7 @@ class Loop {
       }
       stats_.qp_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       stats_.qp_iterations += step.iterations;
+      if (step.status == QpStatus::kStopped) return finish(SqpStatus::kStopped);
       if (step.status != QpStatus::kOptimal) {
         if (std::getenv("KNOTSPAN_DEBUG_SQP"))
           std::fprintf(stderr, "sqp it %d: QP %s after %d iterations (%zu rows, elastic %d)\n", stats_.iterations,
@@ -294,6 +305,7 @@ class Loop {
         if (stats_.evaluations >= o_.max_evaluations) return finish(SqpStatus::kIterationLimit);
         zt = (z + alpha * d).cwiseMax(lo).cwiseMin(up);
         const bool finite = evaluate(zt, gt);
+        if (nlp_.should_stop()) return finish(SqpStatus::kStopped);  // gt may be cut short: z, g stand
         const double phi = finite ? merit_.value(c.dot(zt), gt) : std::numeric_limits<double>::infinity();
         if (finite && sufficient_decrease(phi_ref, dphi, alpha, phi)) {
           accepted = true;
@@ -317,7 +329,15 @@ class Loop {
         delta_ = std::min(o_.max_step_bound, 2.0 * delta_);
       history_.push_back({c.dot(z), violation});
       if (static_cast<int>(history_.size()) > kNonMonotone) history_.erase(history_.begin());
-      if (!linearise(gt, carried, lint)) return finish(SqpStatus::kNonFinite);
+      {
+        const bool finite = linearise(gt, carried, lint);
+        if (nlp_.should_stop()) {  // the accepted point, without the model update a cut Jacobian would spoil
+          z = zt;
+          g.swap(gt);
+          return finish(SqpStatus::kStopped);
+        }
+        if (!finite) return finish(SqpStatus::kNonFinite);
+      }
       if (reached == 1.0) {
         // The objective is linear: the Lagrangian's gradient change is the constraints' alone.
         // Elastic multipliers carry the elastic penalty ρ: their curvature pairs would wreck the model.
@@ -343,6 +363,7 @@ class Loop {
   QpOptions qp_options() const {
     QpOptions q;
     q.feasibility_tol = o_.qp_feasibility_tol;
+    q.stop = [this] { return nlp_.should_stop(); };
     return q;
   }
   bool step_bound_active(const Eigen::VectorXd& d) const { return d.cwiseAbs().maxCoeff() >= 0.999 * delta_; }
