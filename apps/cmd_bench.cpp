@@ -13,6 +13,7 @@
 #include "bench_replan.hpp"
 #include "bench_runner.hpp"
 #include "bench_shard.hpp"
+#include "bench_page.hpp"
 #include "bench_summary.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -209,7 +210,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", a->out,
                   std::string("output folder for ") + bench_files::kRuns + ", " + bench_files::kSummary +
-                      ", " + bench_files::kComputeTimePlot)
+                      ", " + bench_files::kReportPage + ", " + bench_files::kComputeTimePlot)
       ->capture_default_str();
   cmd->add_option("--attempt-threads", a->solver.options.threads,
                   "default guess: attempts of one run in parallel (results do not depend on it)")
@@ -343,6 +344,7 @@ void add_bench_command(CLI::App& root, int& exit_code) {
       md += "\nShard " + a->shard + ": " + std::to_string(rows.size()) +
             " runs of the configuration; `bench --merge` joins the shards.\n";
     folder.stage(bench_files::kSummary).write(md);
+    folder.stage(bench_files::kReportPage).write(bench_page_text(rows, c, w));
     // The plot is optional where gnuplot is not installed (said below); once drawn, its failure counts.
     const bool plotted = program_on_path("gnuplot");
     if (plotted) plot_compute_time(folder.stage(bench_files::kComputeTimePlot), rows, c);
@@ -351,8 +353,8 @@ void add_bench_command(CLI::App& root, int& exit_code) {
     if (!own_runs) replaces.push_back(bench_files::kConfiguration);
     folder.commit(replaces);
     std::printf("%s\n", md.c_str());
-    std::printf("wrote %s, %s%s\n", folder.path(bench_files::kRuns).c_str(),
-                folder.path(bench_files::kSummary).c_str(),
+    std::printf("wrote %s, %s, %s%s\n", folder.path(bench_files::kRuns).c_str(),
+                folder.path(bench_files::kSummary).c_str(), folder.path(bench_files::kReportPage).c_str(),
                 plotted ? (", " + folder.path(bench_files::kComputeTimePlot)).c_str()
                         : " (no plot: gnuplot not found on PATH; install gnuplot-nox)");
     exit_code = kOk;

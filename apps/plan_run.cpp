@@ -52,13 +52,14 @@ std::unique_ptr<PlanRun> run_plan(const PlanArgs& a,
 }
 
 RecordedFile stage_trajectory(const PlanRun& run, const PlanArgs& a) {
-  TrajectoryRecord rec{run.plan.trajectory,
-                       run.world.robot().joint_names(),
-                       run.task.start,
-                       run.task.goal,
-                       a.solver.method,
-                       run.provenance,
-                       run.label};
+  TrajectoryRecord rec;
+  rec.trajectory = run.plan.trajectory;
+  rec.joint_names = run.world.robot().joint_names();
+  rec.start = run.task.start;
+  rec.goal = run.task.goal;
+  rec.method = a.solver.method;
+  rec.models = run.provenance;
+  rec.task_name = run.label;
   const std::string json = trajectory_json_text(rec, &run.plan);
   run.folder->stage(kTrajectoryJsonFile).write(json);
   run.folder->stage(kTrajectoryCsvFile)

@@ -225,13 +225,13 @@ std::string header_html(const SimModel& sim, const VerifyReport& r, const RunFac
   std::string h = "<h1>knotspan report: " + html_escape(facts.title.empty() ? "verified run" : facts.title) +
                   "</h1>\n";
   if (r.passed) {
-    h += "<div class=\"verdict passed\" id=\"verdict\">PASSED in MuJoCo<span class=\"first\">no violated check "
+    h += "<div class=\"verdict passed\" id=\"verdict\">PASSED in MuJoCo\n<span class=\"first\">no violated check "
          "(limit tolerance " + number_text(r.limit_tolerance) + ")</span></div>\n";
   } else {
     h += "<div class=\"verdict failed\" id=\"verdict\">FAILED in MuJoCo: " + std::to_string(r.violations.size()) +
          " violated check(s)";
     if (!r.violations.empty())
-      h += "<span class=\"first\">" + html_escape(first_violation_text(r.violations.front())) + "</span>";
+      h += "\n<span class=\"first\">" + html_escape(first_violation_text(r.violations.front())) + "</span>";
     h += "</div>\n";
   }
   auto fact = [&](const std::string& name, const std::string& value, bool wide = false) {

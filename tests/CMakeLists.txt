@@ -42,3 +42,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME docs_tests
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs)
 set_tests_properties(docs_tests PROPERTIES TIMEOUT 120 LABELS docs ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# report.html in a real browser (tests/report): the pages of a real plan-and-verify, verify and bench, loaded
+# by Debian's Chromium through playwright-core (the build's report/node_modules). Skipped (exit 77) when
+# /usr/bin/chromium is absent; not registered in a build without the report scripts (cmake/report_pages.cmake).
+if(TARGET knotspan_sim AND KNOTSPAN_REPORT_NODE_MODULES)
+  add_test(NAME report_page_browser
+    COMMAND ${KNOTSPAN_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_page.cjs $<TARGET_FILE:knotspan>
+            ${PROJECT_BINARY_DIR}/report_test ${PROJECT_BINARY_DIR}/report_test/report.png)
+  set_tests_properties(report_page_browser PROPERTIES TIMEOUT 300 LABELS report SKIP_RETURN_CODE 77
+    ENVIRONMENT "NODE_PATH=${KNOTSPAN_REPORT_NODE_MODULES}")
+endif()

@@ -5,14 +5,14 @@ import 'uplot/dist/uPlot.min.css';
 import uPlot from 'uplot';
 import { el, pageData, palette } from './data.js';
 
-function groups(rows) {
-  const by = new Map();
-  for (const r of rows) {
-    const key = `${r.method} / ${r.solver}`;
-    if (!by.has(key)) by.set(key, []);
-    by.get(key).push(r);
+// The rows per method (and solver, when several ran), in the summary's column order.
+function groups(data) {
+  const by = new Map(data.groups.map((g) => [g, []]));
+  for (const r of data.rows) {
+    if (!by.has(r.group)) by.set(r.group, []);
+    by.get(r.group).push(r);
   }
-  return [...by.entries()];
+  return [...by.entries()].filter(([, rows]) => rows.length > 0);
 }
 
 function ecdfChart(parent, grouped, width) {
@@ -61,7 +61,7 @@ function main() {
   const data = pageData();
   const app = document.getElementById('app');
   if (!data || !app) return;
-  const grouped = groups(data.rows);
+  const grouped = groups(data);
   const width = Math.max(360, app.clientWidth - 8);
   const cdf = el('section', { id: 'compute-cdf' });
   const dur = el('section', { id: 'duration-per-task' });

@@ -74,7 +74,9 @@ function timePlugin(clock) {
 
 // family: {key, title, unit, names[], values[] (base64 float32 per series), limits[], shade (mask), note}
 export function familyChart(parent, t, family, clock) {
-  const box = el('section', { class: 'family', 'data-family': family.key });
+  const shade = mask(family.shade);
+  const box = el('section', { class: 'family', 'data-family': family.key,
+    'data-shaded-bins': String(shade.filter((s) => s).length) });
   box.append(el('h3', {}, family.title + (family.unit ? ` [${family.unit}]` : '')));
   if (family.note) box.append(el('p', { class: 'note' }, family.note));
   parent.append(box);
@@ -94,7 +96,7 @@ export function familyChart(parent, t, family, clock) {
     axes: [{ label: 't [s]' }, {}],
     legend: { live: true },
     cursor: { drag: { x: false, y: false } },
-    plugins: [shadingPlugin(mask(family.shade)), limitPlugin(family.limits), timePlugin(clock)],
+    plugins: [shadingPlugin(shade), limitPlugin(family.limits), timePlugin(clock)],
   };
   const chart = new uPlot(opts, [t, ...values], box);
   return chart;

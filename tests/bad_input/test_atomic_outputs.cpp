@@ -33,8 +33,8 @@ constexpr int kOutputFailed = 5;
 
 // The files of a plan-and-verify --no-video run, in the order it stages them (verify.json, the verdict, is
 // put in place last but staged last too).
-const std::vector<std::string> kStagedInOrder = {"trajectory.json", "trajectory.csv", "model.xml",
-                                                 "verify.csv",      "verify.png",     "verify.json"};
+const std::vector<std::string> kStagedInOrder = {"trajectory.json", "trajectory.csv", "model.xml",  "verify.csv",
+                                                 "verify.png",      "report.html",    "verify.json"};
 
 // One run into `out` under a file size limit that stops it at `expected`: exit 5 naming the file and the
 // reason, no verdict claimed, the earlier files byte for byte, no temporary.
