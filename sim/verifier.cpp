@@ -7,6 +7,7 @@
 #include "planner/io/output_folder.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "sim/report_writers.hpp"
+#include "sim/run_page.hpp"
 #include "sim/sim_error.hpp"
 
 namespace knotspan {
@@ -219,6 +220,10 @@ VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& tr
   folder.stage(kModelXmlFile).write(model.xml());
   folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
   if (write_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  RunFacts facts;  // a library call knows the trajectory, not the plan behind it
+  facts.title = "verified run";
+  facts.duration_s = trajectory.duration_s();
+  folder.stage(kReportPageFile).write(run_page_text(model, report, options, facts));
   folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
   folder.commit({kVerifyPlotFile});  // an older plot is not this run's
   return report;

@@ -68,8 +68,8 @@ VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
                     const ExecutionOptions& execution = {}, const VerifyOptions& options = {});
 
 // verify(), then writes into out_dir (created if missing, locked for the call: planner/io/output_folder.hpp):
-// model.xml, verify.csv, and verify.png when write_plot (needs gnuplot on PATH; throws SimError naming it
-// otherwise), verify.json last; all or none of them (OutputError, InputError for a folder in use or unusable).
+// model.xml, verify.csv, verify.png when write_plot (needs gnuplot on PATH; throws SimError naming it
+// otherwise), report.html (sim/run_page.hpp), verify.json last; all or none of them (OutputError, InputError for a folder in use or unusable).
 // For the video of the same run: render(model, trajectory, options, &report) with options.out_dir = out_dir.
 VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& trajectory,
                                 const std::string& out_dir, const ExecutionOptions& execution = {},

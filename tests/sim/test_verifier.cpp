@@ -57,7 +57,7 @@ TEST(Verifier, SlowCollisionFreePlanTracksWithinAMillimetreAndPasses) {
   EXPECT_EQ(r.execution.steps, steps);
 
   // The files the plan-and-verify command ships.
-  for (const char* f : {"model.xml", "verify.json", "verify.csv", "verify.png"})
+  for (const char* f : {"model.xml", "verify.json", "verify.csv", "verify.png", "report.html"})
     EXPECT_GT(fs::exists(out + "/" + f) ? fs::file_size(out + "/" + f) : 0, 100u) << f;
   std::ifstream json_in(out + "/verify.json");
   const nlohmann::json j = nlohmann::json::parse(json_in);
