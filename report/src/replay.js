@@ -102,27 +102,22 @@ export class Replay {
     }
     this.jointViolated = data.joint_violated.map(mask);
     this.setFrame(0);
-    // Frame the scene and the robot's sweep.
+    // Frame the robot's sweep (every drawn body and the TCP over all frames), seen along the video's camera
+    // axis when there is one: the obstacles around it stay in view, and zooming out shows the rest.
     const sweep = new THREE.Box3();
     const p = new THREE.Vector3();
     for (let k = 0; k < this.frames; ++k) sweep.expandByPoint(p.fromArray(this.tcpExecuted, 3 * k));
-    box.union(sweep);
-    const centre = box.getCenter(new THREE.Vector3());
-    const size = box.getSize(new THREE.Vector3()).length() || 2;
+    for (let o = 0; o + 2 < this.poses.length; o += 7) sweep.expandByPoint(p.fromArray(this.poses, o));
+    if (sweep.isEmpty()) sweep.copy(box);
+    const centre = sweep.getCenter(new THREE.Vector3());
+    const size = Math.max(0.6, sweep.getSize(new THREE.Vector3()).length());
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    if (data.camera) {  // the video's camera, looking at the point nearest the scene's centre on its axis
-      const pos = new THREE.Vector3().fromArray(data.camera.pos);
-      const forward = new THREE.Vector3().fromArray(data.camera.forward).normalize();
-      this.camera.position.copy(pos);
-      this.camera.up.fromArray(data.camera.up);
-      this.camera.fov = data.camera.fovy;
-      const reach = Math.max(0.2, centre.clone().sub(pos).dot(forward));
-      this.controls.target.copy(pos.clone().addScaledVector(forward, reach));
-      this.camera.up.set(0, 0, 1);
-    } else {
-      this.camera.position.set(centre.x + 0.75 * size, centre.y - 0.95 * size, centre.z + 0.6 * size);
-      this.controls.target.copy(centre);
-    }
+    const forward = data.camera ? new THREE.Vector3().fromArray(data.camera.forward).normalize()
+      : new THREE.Vector3(-0.6, 0.75, -0.45).normalize();
+    if (data.camera) this.camera.fov = data.camera.fovy;
+    const distance = 0.8 * size / Math.tan(0.5 * this.camera.fov * Math.PI / 180);
+    this.camera.position.copy(centre).addScaledVector(forward, -distance);
+    this.controls.target.copy(centre);
     this.controls.addEventListener('change', () => this.draw());
     this.controls.update();
     this.resize(parent.clientWidth);

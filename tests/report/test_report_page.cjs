@@ -136,6 +136,7 @@ const shadedBins = (page) => page.$$eval('section.family', (s) => Object.fromEnt
     check((await page.textContent('#play')).trim() === 'play', 'pause stops it');
     check((await page.textContent('#time-text')) !== atStart, 'the replay advanced the time while playing');
     await slider.fill(String(Math.round(0.45 * max)));
+    await page.setViewportSize({ width: 1200, height: 1400 });  // the header, the replay and the first charts
     await page.screenshot({ path: screenshot });
     check(fs.statSync(screenshot).size > 10000, `screenshot saved: ${screenshot}`);
     check(problems.length === 0, 'no console error, page error or request: ' + (problems.join('; ') || 'none'));
