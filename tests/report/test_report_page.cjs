@@ -131,10 +131,12 @@ const shadedBins = (page) => page.$$eval('section.family', (s) => Object.fromEnt
     const atStart = await page.textContent('#time-text');
     await page.click('#play');
     check((await page.textContent('#play')).trim() === 'pause', 'play starts the replay');
-    await page.waitForTimeout(300);
+    // Animation frames come when the browser gets to them: on a loaded machine, wait up to 10 s for one.
+    const advanced = await page.waitForFunction((text) => document.getElementById('time-text').textContent !== text,
+      atStart, { timeout: 10000 }).then(() => true, () => false);
     await page.click('#play');
     check((await page.textContent('#play')).trim() === 'play', 'pause stops it');
-    check((await page.textContent('#time-text')) !== atStart, 'the replay advanced the time while playing');
+    check(advanced, 'the replay advanced the time while playing');
     await slider.fill(String(Math.round(0.45 * max)));
     await page.setViewportSize({ width: 1200, height: 1400 });  // the header, the replay and the first charts
     await page.screenshot({ path: screenshot });
