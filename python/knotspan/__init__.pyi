@@ -18,7 +18,9 @@ class OutputError(OSError):
     """An output file could not be written (disk full, file size limit, I/O error); nothing half-written stays."""
 
 class Robot:
-    def __init__(self, urdf: str, side: str = "", srdf: str = "") -> None: ...
+    def __init__(self, urdf: str, side: str = "", srdf: str = "", tool: str = "") -> None:
+        """The robot of a URDF, its side file (default <stem>.collision.yaml beside it), the SRDF the side file
+        names (or this one) and a tool file attached to it (its TCP, mass and shapes; empty: none)."""
     @property
     def name(self) -> str: ...
     @property
@@ -31,6 +33,8 @@ class Robot:
     def side(self) -> str: ...
     @property
     def srdf(self) -> str: ...
+    @property
+    def tool(self) -> str: ...
     @property
     def lower(self) -> npt.NDArray[np.float64]: ...
     @property
