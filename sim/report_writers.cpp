@@ -93,8 +93,8 @@ std::string verify_csv_text(const VerifyReport& r) {
   std::string out;
   out.reserve(r.series.size() * (r.joints.size() * 7 + 4) * 14 + 1024);
   out += "t";
-  for (const char* field : {"q_", "qd_", "qdd_", "q_des_", "tau_cmd_", "tau_applied_", "tau_planned_"})
-    for (const JointSummary& j : r.joints) out += std::string(",") + field + j.joint;
+  for (const char* field : {"_q", "_qd", "_qdd", "_q_des", "_tau_cmd", "_tau_applied", "_tau_planned"})
+    for (const JointSummary& j : r.joints) out += "," + j.joint + field;
   out += ",tcp_speed,joint_tracking_error,tcp_tracking_error,min_contact_distance\n";
   char buffer[32];
   auto put = [&](double v) {

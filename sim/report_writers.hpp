@@ -21,9 +21,9 @@ inline constexpr const char* kVerifyPlotFile = "verify.png";
 std::string verify_json_text(const VerifyReport& report);
 void write_verify_json(const VerifyReport& report, const std::string& path);
 
-// Header row then one row per stored step: t, q_<j>..., qd_<j>..., qdd_<j>..., q_des_<j>..., tau_cmd_<j>...,
-// tau_applied_<j>..., tau_planned_<j>..., tcp_speed, joint_tracking_error, tcp_tracking_error,
-// min_contact_distance (capped at the contact margin).
+// Header row then one row per stored step: t, <j>_q..., <j>_qd..., <j>_qdd..., <j>_q_des..., <j>_tau_cmd...,
+// <j>_tau_applied..., <j>_tau_planned... (trajectory.csv's <joint>_<quantity> naming), tcp_speed,
+// joint_tracking_error, tcp_tracking_error, min_contact_distance (capped at the contact margin).
 std::string verify_csv_text(const VerifyReport& report);
 void write_verify_csv(const VerifyReport& report, const std::string& path);
 

@@ -1,6 +1,7 @@
 #include "planner/io/trajectory_csv.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -62,12 +63,24 @@ SampledTrajectory read_trajectory_csv(const std::string& path, const std::vector
     const std::string& name = header[c];
     int kind = 0;
     std::string joint = name;
-    for (const auto& [suffix, k] : {std::pair<const char*, int>{"_qdd", 2}, {"_qd", 1}, {"_q", 0}})
-      if (ends_with(name, suffix) && !joint_index.count(name)) {
-        joint = name.substr(0, name.size() - std::string(suffix).size());
-        kind = k;
-        break;
-      }
+    // <joint>_q, _qd, _qdd, as every knotspan file names them; a bare <joint> is a position; verify.csv's
+    // former q_<joint>, qd_<joint>, qdd_<joint> still read.
+    if (!joint_index.count(name)) {
+      bool found = false;
+      for (const auto& [suffix, k] : {std::pair<const char*, int>{"_qdd", 2}, {"_qd", 1}, {"_q", 0}})
+        if (ends_with(name, suffix) && joint_index.count(name.substr(0, name.size() - std::strlen(suffix)))) {
+          joint = name.substr(0, name.size() - std::strlen(suffix));
+          kind = k;
+          found = true;
+          break;
+        }
+      for (const auto& [prefix, k] : {std::pair<const char*, int>{"qdd_", 2}, {"qd_", 1}, {"q_", 0}})
+        if (!found && name.rfind(prefix, 0) == 0 && joint_index.count(name.substr(std::strlen(prefix)))) {
+          joint = name.substr(std::strlen(prefix));
+          kind = k;
+          found = true;
+        }
+    }
     auto it = joint_index.find(joint);
     if (it == joint_index.end())
       throw_input_error(path, "header",

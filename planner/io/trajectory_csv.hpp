@@ -1,7 +1,8 @@
 #pragma once
 // Reading another planner's trajectory from CSV (knotspan writes trajectory.csv in the same form):
 //   t,<joint>_q...,<joint>_qd...,<joint>_qdd...     (qd and qdd columns optional, for all joints or none)
-// or bare <joint> columns as positions. Columns are matched to the robot's joints by name, in any order;
+// or bare <joint> columns as positions; verify.csv's former q_<joint>, qd_<joint>, qdd_<joint> still
+// read. Columns are matched to the robot's joints by name, in any order;
 // times in seconds, strictly increasing, any spacing; lines starting with '#' and blank lines are skipped.
 #include <string>
 #include <vector>

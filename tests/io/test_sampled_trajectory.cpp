@@ -107,6 +107,35 @@ TEST(TrajectoryCsv, ColumnsAreMatchedByNameInAnyOrderAndBareNamesArePositions) {
   EXPECT_DOUBLE_EQ(q[1], 3.0);
 }
 
+// One naming, <joint>_<quantity>, in trajectory.csv, verify.csv and verify --csv's input; verify.csv's former
+// <quantity>_<joint> columns read the same, and joints whose names look like either form stay joints.
+TEST(TrajectoryCsv, TheFormerQuantityFirstNamesReadAsTheJointFirstOnes) {
+  const std::string rows = "0,1,2,0,0,0,0\n0.5,1.5,2.5,1,1,0.1,0.2\n1.5,2,3,0,0,0,0\n";
+  const SampledTrajectory now = read_trajectory_csv(write_csv("t,b_q,a_q,b_qd,a_qd,b_qdd,a_qdd\n" + rows), {"a", "b"});
+  const SampledTrajectory former = read_trajectory_csv(write_csv("t,q_b,q_a,qd_b,qd_a,qdd_b,qdd_a\n" + rows), {"a", "b"});
+  EXPECT_TRUE(former.velocities_given() && former.accelerations_given());
+  for (double t : {0.0, 0.3, 0.5, 1.1, 1.5}) {
+    double q[2], qd[2], qdd[2], p[2], pd[2], pdd[2];
+    now.evaluate(t, q, qd, qdd);
+    former.evaluate(t, p, pd, pdd);
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_EQ(q[j], p[j]) << t;
+      EXPECT_EQ(qd[j], pd[j]) << t;
+      EXPECT_EQ(qdd[j], pdd[j]) << t;
+    }
+  }
+  // A joint named q_a or a_q is that joint's position column, not a quantity of a.
+  const SampledTrajectory named = read_trajectory_csv(write_csv("t,q_a,a_q\n0,1,2\n1,3,4\n"), {"q_a", "a_q"});
+  double q[2];
+  named.evaluate(1.0, q, nullptr, nullptr);
+  EXPECT_DOUBLE_EQ(q[0], 3.0);
+  EXPECT_DOUBLE_EQ(q[1], 4.0);
+  // Both namings of one column are one column given twice.
+  EXPECT_NE(error_of("t,a_q,q_a,b_q\n0,1,1,2\n").find("column 'q_a' repeats a_q"), std::string::npos)
+      << error_of("t,a_q,q_a,b_q\n0,1,1,2\n");
+  EXPECT_NE(error_of("t,a_q,q_c,b_q\n0,1,1,2\n").find("column 'q_c' names no joint"), std::string::npos);
+}
+
 TEST(TrajectoryCsv, BadInputNamesTheLineColumnAndValue) {
   EXPECT_NE(error_of("time,a,b\n").find("header: first column must be 't', got 'time'"), std::string::npos);
   EXPECT_NE(error_of("t,a,c\n0,1,2\n").find("column 'c' names no joint of the robot (a, b)"),

@@ -67,7 +67,7 @@ TEST(Verifier, SlowCollisionFreePlanTracksWithinAMillimetreAndPasses) {
   std::ifstream csv(out + "/verify.csv");
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_NE(header.find("tau_applied_wrist_3_joint"), std::string::npos);
+  EXPECT_NE(header.find("wrist_3_joint_tau_applied"), std::string::npos);
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, steps);
