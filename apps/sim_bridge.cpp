@@ -127,7 +127,7 @@ SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj,
   // The verdict is staged with the files it describes and appears after them (OutputFolder::commit).
   folder.stage(kModelXmlFile).write(model.xml());
   folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
-  if (!args.no_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  if (!args.no_plot) write_verify_plot(report, vo, folder.stage(kVerifyPlotFile));
   folder.stage(kReportPageFile).write(run_page_text(model, report, vo, facts));
   folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
   out.outputs = {folder.path(kModelXmlFile), folder.path(kVerifyJsonFile), folder.path(kVerifyCsvFile)};

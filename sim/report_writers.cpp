@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <nlohmann/json.hpp>
 
+#include "planner/util/number_text.hpp"
 #include "sim/gnuplot.hpp"
 #include "sim/sim_error.hpp"
 
@@ -119,47 +121,134 @@ void write_verify_csv(const VerifyReport& r, const std::string& path) {
   write_file_atomically(path, verify_csv_text(r));
 }
 
-void write_verify_plot(const VerifyReport& r, StagedFile& file) {
-  // Inline datablocks keep the plot independent of verify.csv; ~2000 points are plenty for a 1200 px plot.
+namespace {
+
+// One panel of verify.png: a family's series over time against its limit lines, the spans of its violations
+// shaded.
+struct PlotPanel {
+  std::string title;
+  std::vector<std::string> checks;  // the verifier's checks this panel shows
+  std::vector<std::string> names;
+  std::function<double(const VerifySample&, std::size_t)> value;
+  std::vector<double> limits;
+};
+
+std::string quoted(const std::string& text) {  // for a gnuplot '...' string
+  std::string out;
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out;
+}
+
+std::string verdict_line(const VerifyReport& r) {
+  if (r.passed) return "PASSED in MuJoCo: no violated check (limit tolerance " + number_text(r.limit_tolerance) + ")";
+  std::string s = "FAILED in MuJoCo: " + std::to_string(r.violations.size()) + " violated check(s)";
+  if (r.violations.empty()) return s;
+  const Violation& v = r.violations.front();
+  s += "; first: " + v.check + " " + v.subject + " at t = " + number_text(v.first_time, 4) + " s";
+  s += std::isfinite(v.ratio) ? " (" + ratio_text(v.ratio) + "x its limit)" : " (worst " + number_text(v.worst_value, 4) + ")";
+  return s;
+}
+
+}  // namespace
+
+std::string verify_plot_script(const VerifyReport& r, const VerifyOptions& o, const std::string& output) {
+  std::vector<std::string> joints;
+  for (const JointSummary& j : r.joints) joints.push_back(j.joint);
+  const auto& J = r.joints;
+  auto per_joint = [&](double JointSummary::*limit, JointVector VerifySample::*member) {
+    return [&J, limit, member](const VerifySample& s, std::size_t i) { return (s.*member)[i] / (J[i].*limit); };
+  };
+  const std::vector<PlotPanel> panels = {
+      {"joint position, (q - mid) / half range", {check::kPosition}, joints,
+       [&J](const VerifySample& s, std::size_t i) {
+         const double half = 0.5 * (J[i].upper - J[i].lower);
+         return std::isfinite(half) && half > 0 ? (s.q[i] - 0.5 * (J[i].upper + J[i].lower)) / half : 0.0;
+       },
+       {-1, 1}},
+      {"joint velocity / limit", {check::kVelocity}, joints,
+       per_joint(&JointSummary::velocity_limit, &VerifySample::qd), {-1, 1}},
+      {"joint acceleration / limit", {check::kAcceleration}, joints,
+       per_joint(&JointSummary::acceleration_limit, &VerifySample::qdd), {-1, 1}},
+      {"commanded torque / effort limit", {check::kTorque}, joints,
+       per_joint(&JointSummary::effort_limit, &VerifySample::tau_cmd), {-1, 1}},
+      {"applied torque / effort limit", {check::kAppliedTorque}, joints,
+       per_joint(&JointSummary::effort_limit, &VerifySample::tau_applied), {-1, 1}},
+      {"TCP speed [m/s]", {check::kTcpSpeed}, {"tcp"},
+       [](const VerifySample& s, std::size_t) { return s.tcp_speed; }, {r.tcp_speed_limit}},
+      {"min contact distance, robot-scene and self [mm]", {check::kCollision, check::kSelfCollision}, {"contacts"},
+       [](const VerifySample& s, std::size_t) { return 1e3 * s.min_contact_distance; },
+       {-1e3 * o.penetration_tolerance}},
+      {"joint tracking error, max over joints [mrad]", {check::kJointTracking}, {"max |q_des - q|"},
+       [](const VerifySample& s, std::size_t) { return 1e3 * s.joint_tracking_error; },
+       {1e3 * o.max_joint_tracking_error}},
+      {"TCP tracking error [mm]", {check::kTcpTracking}, {"tcp"},
+       [](const VerifySample& s, std::size_t) { return 1e3 * s.tcp_tracking_error; },
+       {1e3 * o.max_tcp_tracking_error}},
+      {"|applied - planned torque| [N m]", {check::kTorqueModel}, joints,
+       [](const VerifySample& s, std::size_t i) { return std::abs(s.tau_applied[i] - s.tau_ff[i]); },
+       {r.torque_model_error_bound}},
+  };
+  // Inline datablocks keep the plot independent of verify.csv; ~2000 points are plenty for a 1400 px plot.
   const std::size_t stride = std::max<std::size_t>(1, r.series.size() / 2000);
-  std::string script = "set terminal pngcairo size 1200,900 noenhanced\n" + gnuplot_output(file);
-  for (const char* block : {"torque", "velocity"}) {
-    script += std::string("$") + block + " << EOD\n";
-    char buffer[32];
+  std::string script = "set terminal pngcairo size 1400,1500 noenhanced font 'DejaVu Sans,10'\n" + output;
+  char buffer[32];
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    script += "$p" + std::to_string(p) + " << EOD\n";
     for (std::size_t k = 0; k < r.series.size(); k += stride) {
       const VerifySample& s = r.series[k];
       std::snprintf(buffer, sizeof(buffer), "%.5f", s.t);
       script += buffer;
-      for (std::size_t i = 0; i < r.joints.size(); ++i) {
-        const bool torque = block[0] == 't';
-        const double v =
-            torque ? s.tau_cmd[i] / r.joints[i].effort_limit : s.qd[i] / r.joints[i].velocity_limit;
-        std::snprintf(buffer, sizeof(buffer), " %.6g", v);
+      for (std::size_t i = 0; i < panels[p].names.size(); ++i) {
+        std::snprintf(buffer, sizeof(buffer), " %.6g", panels[p].value(s, i));
         script += buffer;
       }
       script += "\n";
     }
     script += "EOD\n";
   }
-  script +=
-      "set multiplot layout 2,1\nset grid\nset autoscale xfix\nset key outside right\nset xlabel 't [s]'\n";
-  const std::string limits = "1 lc rgb 'red' dt 2 lw 2 notitle, -1 lc rgb 'red' dt 2 lw 2 notitle";
-  for (const char* block : {"torque", "velocity"}) {
-    const bool torque = block[0] == 't';
-    script += std::string("set title '") + (torque ? "commanded torque / effort limit" : "velocity / limit") +
-              "'\nset yrange [*<-1.2:1.2<*]\nplot ";
-    for (std::size_t i = 0; i < r.joints.size(); ++i)
-      script += std::string("$") + block + " using 1:" + std::to_string(i + 2) +
-                " with lines lw 1.5 title '" + r.joints[i].joint + "', ";
-    script += limits + "\n";
+  script += "set multiplot layout 5,2 title '" + quoted(verdict_line(r)) +
+            "' font ',14'\nset grid\nset autoscale xfix\nset key outside right font ',8'\nset xlabel 't [s]'\n";
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const PlotPanel& panel = panels[p];
+    script += "unset object\nset title '" + quoted(panel.title) + "'\n";
+    int shaded = 0;
+    for (const Violation& v : r.violations) {
+      if (std::find(panel.checks.begin(), panel.checks.end(), v.check) == panel.checks.end()) continue;
+      // A violation of a few steps still shows: at least 0.4 % of the plot's width.
+      const double half_step = std::max(5e-4, 0.002 * (r.series.empty() ? 0.0 : r.series.back().t));
+      std::snprintf(buffer, sizeof(buffer), "%.6f", v.first_time - half_step);
+      script += "set object " + std::to_string(++shaded) + " rect from " + buffer + ", graph 0 to ";
+      std::snprintf(buffer, sizeof(buffer), "%.6f", v.last_time + half_step);
+      script += std::string(buffer) + ", graph 1 fc rgb '#e03030' fs transparent solid 0.18 noborder behind\n";
+    }
+    double lo = 0, hi = 0;
+    for (double l : panel.limits) {
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    std::snprintf(buffer, sizeof(buffer), "[*<%.6g:%.6g<*]", lo - 0.2 * (hi - lo + 1e-9), hi + 0.2 * (hi - lo + 1e-9));
+    script += std::string("set yrange ") + buffer + "\nplot ";
+    for (std::size_t i = 0; i < panel.names.size(); ++i)
+      script += "$p" + std::to_string(p) + " using 1:" + std::to_string(i + 2) + " with lines lw 1.2 title '" +
+                quoted(panel.names[i]) + "', ";
+    for (std::size_t l = 0; l < panel.limits.size(); ++l) {
+      std::snprintf(buffer, sizeof(buffer), "%.9g", panel.limits[l]);
+      script += std::string(buffer) + " lc rgb 'red' dt 2 lw 2 " + (l == 0 ? "title 'limit'" : "notitle") +
+                (l + 1 < panel.limits.size() ? ", " : "");
+    }
+    script += "\n";
   }
   script += "unset multiplot\nset output\n";
-  run_gnuplot(script, file);
+  return script;
 }
 
-void write_verify_plot(const VerifyReport& r, const std::string& path) {
+void write_verify_plot(const VerifyReport& r, const VerifyOptions& o, StagedFile& file) {
+  run_gnuplot(verify_plot_script(r, o, gnuplot_output(file)), file);
+}
+
+void write_verify_plot(const VerifyReport& r, const VerifyOptions& options, const std::string& path) {
   StagedFile file(path);
-  write_verify_plot(r, file);
+  write_verify_plot(r, options, file);
   file.commit();
 }
 

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "planner/io/atomic_file.hpp"
+#include "sim/verifier.hpp"
 #include "sim/verify_report.hpp"
 
 namespace knotspan {
@@ -27,10 +28,14 @@ void write_verify_json(const VerifyReport& report, const std::string& path);
 std::string verify_csv_text(const VerifyReport& report);
 void write_verify_csv(const VerifyReport& report, const std::string& path);
 
-// Two panels over time: commanded torque / effort limit and velocity / velocity limit per joint, with the
-// +-1 lines. Runs gnuplot (pngcairo) into the staged file's temporary; throws SimError if gnuplot is missing
-// or cannot start, OutputError naming the file and gnuplot's message if it fails.
-void write_verify_plot(const VerifyReport& report, StagedFile& file);
-void write_verify_plot(const VerifyReport& report, const std::string& path);
+// The static picture of a verification, for terminals and CI logs (report.html is the interactive one): the
+// verdict and the first violation as its title, then one panel per constraint family over time against its
+// limit (`options` gives the tracking and penetration bounds), each violation's span shaded in its family.
+// Runs gnuplot (pngcairo) into the staged file's temporary; throws SimError if gnuplot is missing or cannot
+// start, OutputError naming the file and gnuplot's message if it fails.
+void write_verify_plot(const VerifyReport& report, const VerifyOptions& options, StagedFile& file);
+// The gnuplot script of that picture; `output` is its `set output` line (gnuplot_output()).
+std::string verify_plot_script(const VerifyReport& report, const VerifyOptions& options, const std::string& output);
+void write_verify_plot(const VerifyReport& report, const VerifyOptions& options, const std::string& path);
 
 }  // namespace knotspan

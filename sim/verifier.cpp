@@ -219,7 +219,7 @@ VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& tr
   VerifyReport report = verify(model, trajectory, execution, options);
   folder.stage(kModelXmlFile).write(model.xml());
   folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
-  if (write_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  if (write_plot) write_verify_plot(report, options, folder.stage(kVerifyPlotFile));
   RunFacts facts;  // a library call knows the trajectory, not the plan behind it
   facts.title = "verified run";
   facts.duration_s = trajectory.duration_s();

@@ -209,6 +209,50 @@ TEST(Verifier, SelfCollisionIsReportedForAnSrdfPairOnly) {
   }
 }
 
+// verify.png, the static picture: every family, the verdict and the first violation, each violation shaded in
+// the panel of its family (checked on gnuplot's script: the pixels are gnuplot's business).
+TEST(Verifier, ThePlotShowsEveryFamilyTheVerdictAndEachViolationInItsPanel) {
+  SplineTrajectory plan = slow_plan();
+  plan.duration *= 0.1;
+  const VerifyReport r = verify(kitchen_sim(), plan);
+  ASSERT_FALSE(r.passed);
+  const std::string script = verify_plot_script(r, VerifyOptions{}, "set output 'x.png'\n");
+  const Violation& first = r.violations.front();
+  EXPECT_NE(script.find("title 'FAILED in MuJoCo: " + std::to_string(r.violations.size()) +
+                        " violated check(s); first: " + first.check + " " + first.subject + " at t = "),
+            std::string::npos);
+  // One panel per family, in this order.
+  const std::vector<std::string> titles = {"joint position", "joint velocity", "joint acceleration",
+                                           "commanded torque", "applied torque", "TCP speed", "min contact distance",
+                                           "joint tracking error", "TCP tracking error", "|applied - planned torque|"};
+  std::vector<std::string> panels;  // the text of each panel, from its title to the next
+  for (std::size_t at = script.find("set title '"); at != std::string::npos;) {
+    const std::size_t next = script.find("set title '", at + 1);
+    panels.push_back(script.substr(at, next == std::string::npos ? std::string::npos : next - at));
+    at = next;
+  }
+  ASSERT_EQ(panels.size(), titles.size());
+  for (std::size_t p = 0; p < titles.size(); ++p) EXPECT_EQ(panels[p].find("set title '" + titles[p]), 0u) << p;
+  // Each violated check is shaded once in its family's panel (of the position ... speed panels; the ratio
+  // families here), and the number of shaded spans is the number of violations of the panel's checks.
+  const std::vector<std::string> checks = {check::kPosition, check::kVelocity, check::kAcceleration,
+                                           check::kTorque, check::kAppliedTorque, check::kTcpSpeed};
+  for (std::size_t p = 0; p < checks.size(); ++p) {
+    int expected = 0;
+    for (const Violation& v : r.violations) expected += v.check == checks[p];
+    int shaded = 0;
+    for (std::size_t at = 0; (at = panels[p].find(" rect from ", at)) != std::string::npos; ++at) ++shaded;
+    EXPECT_EQ(shaded, expected) << titles[p];
+  }
+  EXPECT_NE(panels[1].find(" rect from "), std::string::npos) << "the velocity violations";
+  // A passed run: its verdict, nothing shaded.
+  const VerifyReport ok = verify(kitchen_sim(), slow_plan());
+  ASSERT_TRUE(ok.passed);
+  const std::string clean = verify_plot_script(ok, VerifyOptions{}, "");
+  EXPECT_NE(clean.find("title 'PASSED in MuJoCo"), std::string::npos);
+  EXPECT_EQ(clean.find(" rect from "), std::string::npos);
+}
+
 TEST(Verifier, PlotWriterNamesGnuplotWhenItIsMissing) {
   const VerifyReport r =
       verify(kitchen_sim(), test::line_spline(test::state_q("start0"), test::state_q("start0"), 0.1));
@@ -216,7 +260,7 @@ TEST(Verifier, PlotWriterNamesGnuplotWhenItIsMissing) {
   setenv("PATH", "/nonexistent", 1);
   const std::string dir = test::temp_dir("plot");
   try {
-    write_verify_plot(r, dir + "/verify.png");
+    write_verify_plot(r, VerifyOptions{}, dir + "/verify.png");
     ADD_FAILURE() << "no error without gnuplot";
   } catch (const SimError& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot"), std::string::npos) << e.what();
