@@ -1,7 +1,8 @@
 # The report pages' scripts (report/): npm ci of report/package-lock.json into the build tree (never the
 # source tree), then report/build.cjs bundles three.js, uPlot and report/src with esbuild into a C++ source
 # of string constants that knotspan_sim compiles in. Without npm (KNOTSPAN_REPORT_SCRIPTS=OFF, or npm not on
-# PATH) a stand-in is compiled: the pages keep their static header and say the rest was not built.
+# PATH) a stand-in is compiled: the pages keep their static header and say the rest was not built. npm ci
+# prefers its cache (~/.npm): once the packages were fetched, a clean build needs no network.
 # Sets KNOTSPAN_PAGE_ASSETS_SOURCE and KNOTSPAN_REPORT_NODE_MODULES (empty without npm).
 find_program(KNOTSPAN_NPM npm)
 find_program(KNOTSPAN_NODE node)
@@ -23,7 +24,7 @@ if(KNOTSPAN_REPORT_SCRIPTS)
   file(MAKE_DIRECTORY ${_npm_dir})
   add_custom_command(OUTPUT ${_installed}
     COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/report/package.json ${PROJECT_SOURCE_DIR}/report/package-lock.json ${_npm_dir}
-    COMMAND ${KNOTSPAN_NPM} ci --no-audit --no-fund --loglevel=error
+    COMMAND ${KNOTSPAN_NPM} ci --prefer-offline --no-audit --no-fund --loglevel=error
     WORKING_DIRECTORY ${_npm_dir}
     DEPENDS ${PROJECT_SOURCE_DIR}/report/package.json ${PROJECT_SOURCE_DIR}/report/package-lock.json
     COMMENT "npm ci: the report pages' packages (report/package-lock.json)")
@@ -36,7 +37,7 @@ if(KNOTSPAN_REPORT_SCRIPTS)
   # The source is generated here and compiled in sim/: a target orders the two.
   add_custom_target(knotspan_page_assets DEPENDS ${KNOTSPAN_PAGE_ASSETS_SOURCE})
 else()
-  message(STATUS "knotspan: report.html without its replay and plots (KNOTSPAN_REPORT_SCRIPTS=OFF: node/npm not found)")
+  message(STATUS "knotspan: report.html without its replay and plots (KNOTSPAN_REPORT_SCRIPTS=OFF, the default when node or npm is not on PATH)")
   set(KNOTSPAN_PAGE_ASSETS_SOURCE ${PROJECT_BINARY_DIR}/report/page_assets_stub.cpp)
   configure_file(${PROJECT_SOURCE_DIR}/cmake/page_assets_stub.cpp.in ${KNOTSPAN_PAGE_ASSETS_SOURCE} COPYONLY)
   add_custom_target(knotspan_page_assets)
