@@ -3,6 +3,7 @@
 #include <string>
 
 #include "planner/io/atomic_file.hpp"
+#include "sim/verifier.hpp"
 #include "sim/verify_report.hpp"
 
 namespace knotspan {
@@ -21,16 +22,20 @@ inline constexpr const char* kVerifyPlotFile = "verify.png";
 std::string verify_json_text(const VerifyReport& report);
 void write_verify_json(const VerifyReport& report, const std::string& path);
 
-// Header row then one row per stored step: t, q_<j>..., qd_<j>..., qdd_<j>..., q_des_<j>..., tau_cmd_<j>...,
-// tau_applied_<j>..., tau_planned_<j>..., tcp_speed, joint_tracking_error, tcp_tracking_error,
-// min_contact_distance (capped at the contact margin).
+// Header row then one row per stored step: t, <j>_q..., <j>_qd..., <j>_qdd..., <j>_q_des..., <j>_tau_cmd...,
+// <j>_tau_applied..., <j>_tau_planned... (trajectory.csv's <joint>_<quantity> naming), tcp_speed,
+// joint_tracking_error, tcp_tracking_error, min_contact_distance (capped at the contact margin).
 std::string verify_csv_text(const VerifyReport& report);
 void write_verify_csv(const VerifyReport& report, const std::string& path);
 
-// Two panels over time: commanded torque / effort limit and velocity / velocity limit per joint, with the
-// +-1 lines. Runs gnuplot (pngcairo) into the staged file's temporary; throws SimError if gnuplot is missing
-// or cannot start, OutputError naming the file and gnuplot's message if it fails.
-void write_verify_plot(const VerifyReport& report, StagedFile& file);
-void write_verify_plot(const VerifyReport& report, const std::string& path);
+// The static picture of a verification, for terminals and CI logs (report.html is the interactive one): the
+// verdict and the first violation as its title, then one panel per constraint family over time against its
+// limit (`options` gives the tracking and penetration bounds), each violation's span shaded in its family.
+// Runs gnuplot (pngcairo) into the staged file's temporary; throws SimError if gnuplot is missing or cannot
+// start, OutputError naming the file and gnuplot's message if it fails.
+void write_verify_plot(const VerifyReport& report, const VerifyOptions& options, StagedFile& file);
+// The gnuplot script of that picture; `output` is its `set output` line (gnuplot_output()).
+std::string verify_plot_script(const VerifyReport& report, const VerifyOptions& options, const std::string& output);
+void write_verify_plot(const VerifyReport& report, const VerifyOptions& options, const std::string& path);
 
 }  // namespace knotspan

@@ -7,6 +7,7 @@
 #include "planner/io/output_folder.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "sim/report_writers.hpp"
+#include "sim/run_page.hpp"
 #include "sim/sim_error.hpp"
 
 namespace knotspan {
@@ -55,7 +56,7 @@ void Verifier::judge(const char* check, const std::string& subject, double t, do
     Violation v;
     v.check = check;
     v.subject = subject;
-    v.first_time = v.worst_time = t;
+    v.first_time = v.worst_time = v.last_time = t;
     v.worst_value = value;
     v.limit = limit;
     v.ratio = ratio;
@@ -63,6 +64,7 @@ void Verifier::judge(const char* check, const std::string& subject, double t, do
   }
   Violation& v = it->second;
   ++v.steps;
+  v.last_time = t;
   const bool worse = std::isnan(ratio) ? value > v.worst_value : ratio > v.ratio;
   if (worse) {
     v.worst_time = t;
@@ -171,7 +173,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kGoal;
     v.subject = "final_state";
-    v.first_time = v.worst_time = execution.sim_time;
+    v.first_time = v.worst_time = v.last_time = execution.sim_time;
     v.worst_value = execution.goal_position_error;
     v.steps = 1;
     open_.emplace(std::string(check::kGoal), v);
@@ -180,7 +182,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kSimulation;
     v.subject = "diverged";
-    v.first_time = v.worst_time = execution.sim_time;
+    v.first_time = v.worst_time = v.last_time = execution.sim_time;
     v.steps = 1;
     open_.emplace(std::string(check::kSimulation), v);
   }
@@ -189,7 +191,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     Violation v;
     v.check = check::kSimulation;
     v.subject = execution.warnings[i];
-    v.first_time = v.worst_time = 0.0;
+    v.first_time = v.worst_time = v.last_time = 0.0;
     v.steps = 1;
     open_.emplace(std::string(check::kSimulation) + "|warning" + std::to_string(i), v);
   }
@@ -217,7 +219,11 @@ VerifyReport execute_and_verify(const SimModel& model, const JointTrajectory& tr
   VerifyReport report = verify(model, trajectory, execution, options);
   folder.stage(kModelXmlFile).write(model.xml());
   folder.stage(kVerifyCsvFile).write(verify_csv_text(report));
-  if (write_plot) write_verify_plot(report, folder.stage(kVerifyPlotFile));
+  if (write_plot) write_verify_plot(report, options, folder.stage(kVerifyPlotFile));
+  RunFacts facts;  // a library call knows the trajectory, not the plan behind it
+  facts.title = "verified run";
+  facts.duration_s = trajectory.duration_s();
+  folder.stage(kReportPageFile).write(run_page_text(model, report, options, facts));
   folder.stage(kVerifyJsonFile, true).write(verify_json_text(report));
   folder.commit({kVerifyPlotFile});  // an older plot is not this run's
   return report;
