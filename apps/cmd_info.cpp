@@ -37,6 +37,13 @@ void add_info_command(CLI::App& root, int& exit_code) {
       std::printf("  %-20s [%7.3f, %7.3f] rad  %5.2f rad/s  %5.2f rad/s^2  %6.1f N m  mass %.4g kg\n",
                   b.joint_name.c_str(), b.limits.lower, b.limits.upper, b.limits.velocity,
                   b.limits.acceleration, b.limits.effort, b.mass);
+    if (r.has_jerk_limits()) {
+      std::printf("  jerk limits (rad/s^3, planned and verified):");
+      for (const Body& b : r.bodies) std::printf(" %s %.6g", b.joint_name.c_str(), b.limits.jerk);
+      std::printf("\n");
+    } else {
+      std::printf("  jerk limits: none (the side file gives no jerk_limits; jerk is neither planned nor checked)\n");
+    }
     std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), origin_text(w).c_str());
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
     if (r.tool)

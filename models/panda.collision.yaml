@@ -1,6 +1,9 @@
 # knotspan side file for panda.urdf: what URDF cannot hold. Written for knotspan (no third-party file copied).
 # Acceleration limits: Franka's published joint-space limits ("Robot and interface specifications" of the Franka
 # Control Interface documentation): 15, 7.5, 10, 12.5, 15, 20, 20 rad/s^2.
+# Jerk limits: the Panda's joint jerk limits of libfranka's rate limiting (include/franka/rate_limiting.h,
+# kMaxJointJerk, before the FR3 values replaced them): 7500, 3750, 5000, 6250, 7500, 10000, 10000 rad/s^3. The
+# robot aborts a motion whose 1 kHz command stream breaks them (or the acceleration or velocity limits).
 # TCP: the flange (panda_link8 origin, like the UR's tool0). Franka publishes a Cartesian translational limit of
 # 1.7 m/s; we use 1.0 m/s like the UR arms (the paper's value), which is conservative and keeps a 6-joint and a
 # 7-joint plan in the same scene comparable.
@@ -26,6 +29,14 @@ acceleration_limits:          # rad/s^2, Franka's published joint limits
   panda_joint5: 15.0
   panda_joint6: 20.0
   panda_joint7: 20.0
+jerk_limits:                  # rad/s^3, libfranka's rate limiting for the Panda
+  panda_joint1: 7500.0
+  panda_joint2: 3750.0
+  panda_joint3: 5000.0
+  panda_joint4: 6250.0
+  panda_joint5: 7500.0
+  panda_joint6: 10000.0
+  panda_joint7: 10000.0
 capsules:
   # column above the base up to the joint-2 housing (world z 0.143 .. 0.313 at q = 0)
   - {name: link1,    link: panda_link1, p1: [0, 0, -0.19],  p2: [0, 0, -0.02],     radius: 0.07}

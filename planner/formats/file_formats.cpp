@@ -68,6 +68,8 @@ const NodePtr& side_file() {
                            optional("point", vec3("[x, y, z] (m, link frame)"), "default 0"),
                            required("speed_limit", number(), "m/s")})),
       required("acceleration_limits", dict(number(), "joint name or 'default'"), "rad/s^2"),
+      optional("jerk_limits", dict(number(), "joint name or 'default'"),
+               "rad/s^3; absent: no jerk limit (none planned)"),
       optional("capsules", list(capsule)),
       optional("spheres", list(sphere)),
       optional("boxes", list(box)),
@@ -223,7 +225,7 @@ const std::vector<FileFormat>& all() {
   static const std::vector<FileFormat> f = {
       {"scene", "obstacles and where the robot stands (scenes/*.yaml)", scene(), "scenes/kitchen.yaml"},
       {"side file",
-       "what a URDF cannot hold: collision shapes, TCP, acceleration limits (models/*.collision.yaml)",
+       "what a URDF cannot hold: collision shapes, TCP, acceleration and jerk limits (models/*.collision.yaml)",
        side_file(), "models/ur5e.collision.yaml"},
       {"tool", "a tool or payload on the flange (models/tools/*.yaml)", tool(),
        "models/tools/gripper_2f85.yaml"},

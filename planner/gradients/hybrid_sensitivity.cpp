@@ -22,6 +22,8 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
     out.dqd(L.qd(j), j) = family::velocity_derivative(lim, j, s.qd[j]);
     out.dqdd(L.qdd(j), j) = family::acceleration_derivative(lim, j, s.qdd[j]);
   }
+  if (L.has_jerk())
+    for (int j = 0; j < n; ++j) out.djerk[j] = family::jerk_derivative(lim, j, s.qddd[j]);
 }
 
 void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
@@ -94,6 +96,9 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
     out.dqd_dT[j] = -s.qd[j] / T + d1 / T;
     out.dqdd_dT[j] = -2.0 * s.qdd[j] / T + d2 / (T * T);
   }
+  if (!problem.layout().has_jerk()) return;
+  for (int j = 0; j < n; ++j)
+    out.djerk_dT[j] = -3.0 * s.qddd[j] / T + b.combine_third(dC_dT, j, p) / (T * T * T);
 }
 
 namespace {
@@ -106,8 +111,18 @@ void chain_row(const TrajectoryProblem& problem, const SampleBasis& b, double T,
   const int n = L.dof, p = problem.basis().degree();
   const double inv_t = 1.0 / T, inv_t2 = inv_t * inv_t;
   // Decoupled rows depend on one joint only.
-  const int j_begin = r < 3 * n ? r % n : 0;
-  const int j_end = r < 3 * n ? j_begin + 1 : n;
+  const int j_begin = L.is_joint_local(r) ? r % n : 0;
+  const int j_end = L.is_joint_local(r) ? j_begin + 1 : n;
+  if (row_family(L, r) == RowFamily::kJerk) {  // jerk = sum_k c_k B'''_k / T^3: one joint, one term
+    const int j = j_begin;
+    const double d = sens.djerk[j] * inv_t2 * inv_t;
+    for (int k = 0; k <= p; ++k) {
+      const int cp = b.first + k;
+      if (problem.is_mutable(cp)) put(problem.z_index(j, cp), d * b.b3[k]);
+    }
+    put(problem.t_index(), sens.djerk[j] * sens.djerk_dT[j]);
+    return;
+  }
   double dT = 0.0;
   for (int j = j_begin; j < j_end; ++j) {
     const double a = sens.dq(r, j), bd = sens.dqd(r, j) * inv_t, c = sens.dqdd(r, j) * inv_t2;

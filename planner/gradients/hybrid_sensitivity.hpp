@@ -12,12 +12,16 @@ namespace knotspan {
 struct RowSensitivity {
   using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxRowsPerSample, kMaxJoints>;
   Mat dq, dqd, dqdd;  // rows_per_sample x dof
-  // d(q, qd, qdd)/dT at the sample (from qd = q'/T, qdd = q''/T^2 and the T-dependent boundary control
-  // points).
-  std::array<double, kMaxJoints> dq_dT{}, dqd_dT{}, dqdd_dT{};
+  // d(row)/d(jerk): only the jerk rows depend on it, one joint each (their closed form, sign / max), so a
+  // vector over joints rather than another matrix; unused without jerk rows.
+  std::array<double, kMaxJoints> djerk{};
+  // d(q, qd, qdd, jerk)/dT at the sample (from qd = q'/T, qdd = q''/T^2, jerk = q'''/T^3 and the
+  // T-dependent boundary control points).
+  std::array<double, kMaxJoints> dq_dT{}, dqd_dT{}, dqdd_dT{}, djerk_dT{};
 };
 
-// Zeroes `out` and fills the decoupled rows (q, qd, qdd) in closed form (eqs. 14-16).
+// Zeroes `out` and fills the decoupled rows (q, qd, qdd, jerk) in closed form (eqs. 14-16, and their third
+// derivative's analogue d g / d c_k = sign(jerk) / jerk_max B'''_k / T^3).
 void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,
                            RowSensitivity& out);
 

@@ -63,6 +63,7 @@ class Spdup1 final : public PointwiseConstraints {
               d = side > 0.0 ? g1_[r] : (d - g1_[r]) / (2.0 * h);
             };
             for (int r : {L.q(j), L.qd(j), L.qdd(j)}) set(r);
+            if (L.has_jerk()) set(L.jerk(j));
             for (int r = L.tau(0); r < R; ++r) set(r);
           }
         }

@@ -22,7 +22,7 @@ inline double position_derivative(const LimitSet& l, int j, double q) {
   return 2.0 * sign(q - 0.5 * (l.q_lower[j] + l.q_upper[j])) / (l.q_upper[j] - l.q_lower[j]);
 }
 
-// Joint velocity, acceleration and torque: eq. (6) over the symmetric range [-max, max], |y| / max - 1.
+// Joint velocity, acceleration, jerk and torque: eq. (6) over the symmetric range [-max, max], |y| / max - 1.
 inline double velocity_row(const LimitSet& l, int j, double qd) {
   return std::abs(qd) / l.qd_max[j] - 1.0;
 }
@@ -34,6 +34,14 @@ inline double acceleration_row(const LimitSet& l, int j, double qdd) {
 }
 inline double acceleration_derivative(const LimitSet& l, int j, double qdd) {
   return sign(qdd) / l.qdd_max[j];
+}
+// Jerk (the spline's third derivative, linear in the control points times T^-3): only for a robot with jerk
+// limits (LimitSet::jerk_max not empty).
+inline double jerk_row(const LimitSet& l, int j, double qddd) {
+  return std::abs(qddd) / l.jerk_max[j] - 1.0;
+}
+inline double jerk_derivative(const LimitSet& l, int j, double qddd) {
+  return sign(qddd) / l.jerk_max[j];
 }
 inline double torque_row(const LimitSet& l, int j, double tau) {
   return std::abs(tau) / l.tau_max[j] - 1.0;

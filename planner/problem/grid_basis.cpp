@@ -10,7 +10,7 @@ namespace knotspan {
 
 namespace {
 // A sweep over spline sizes would otherwise keep every table it ever built (a few hundred kB each), and the
-// largest problems' tables are 64 MB each (kMaxControlPoints, kMaxSamplesPerSpan: 251,001 points): at most
+// largest problems' tables are 84 MB each (kMaxControlPoints, kMaxSamplesPerSpan: 251,001 points): at most
 // this many tables and bytes are kept (the cache starts over when a new table would pass either).
 constexpr std::size_t kMaxTables = 8;
 constexpr std::size_t kMaxCachedBytes = std::size_t{128} << 20;

@@ -14,6 +14,7 @@ LimitSet true_limits(const RobotModel& robot, double clearance_m) {
   t.qd_max = robot.velocity_limit();
   t.qdd_max = robot.acceleration_limit();
   t.tau_max = robot.effort_limit();
+  if (robot.has_jerk_limits()) t.jerk_max = robot.jerk_limit();
   t.tcp_max = robot.tcp_speed_limit;
   t.self_min_m = clearance_m;
   t.external_min_m.fill(clearance_m);
@@ -32,6 +33,7 @@ LimitSet tightened_limits(const RobotModel& robot, const LimitSet& t, double k, 
     s.qdd_max[j] = std::max({k * t.qdd_max[j], std::abs(start.qdd[j]), std::abs(goal.qdd[j])});
     s.tau_max[j] = std::max({k * t.tau_max[j], 1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
   }
+  for (int j = 0; j < s.jerk_max.size(); ++j) s.jerk_max[j] = k * t.jerk_max[j];
   s.tcp_max = k * t.tcp_max;
   return s;
 }

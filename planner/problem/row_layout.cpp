@@ -6,7 +6,8 @@ RowFamily row_family(const RowLayout& l, int r) {
   if (r < l.dof) return RowFamily::kPosition;
   if (r < 2 * l.dof) return RowFamily::kVelocity;
   if (r < 3 * l.dof) return RowFamily::kAcceleration;
-  if (r < 4 * l.dof) return RowFamily::kTorque;
+  if (r < l.tau(0)) return RowFamily::kJerk;
+  if (r < l.tcp()) return RowFamily::kTorque;
   if (r == l.tcp()) return RowFamily::kTcpSpeed;
   if (r == l.self()) return RowFamily::kSelfCollision;
   return RowFamily::kCollision;
@@ -20,6 +21,8 @@ const char* family_name(RowFamily f) {
       return "velocity";
     case RowFamily::kAcceleration:
       return "acceleration";
+    case RowFamily::kJerk:
+      return "jerk";
     case RowFamily::kTorque:
       return "torque";
     case RowFamily::kTcpSpeed:

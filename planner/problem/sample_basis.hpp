@@ -11,8 +11,8 @@ struct SampleBasis {
   double u = 0.0;
   int first = 0;  // first non-zero control point
   int span = 0;
-  std::array<double, kMaxSplineDegree + 1> b0{}, b1{},
-      b2{};  // basis and u-derivatives for first .. first + p
+  std::array<double, kMaxSplineDegree + 1> b0{}, b1{}, b2{},
+      b3{};  // basis and u-derivatives for first .. first + p
 
   // sum over the non-zero basis functions of M(first + r, col) times b0, b1, b2 (value and u-derivatives of
   // the spline whose control points are column col of M).
@@ -24,6 +24,12 @@ struct SampleBasis {
       v1 += c * b1[r];
       v2 += c * b2[r];
     }
+  }
+  // The third u-derivative of that spline (jerk x T^3).
+  double combine_third(const Eigen::MatrixXd& M, int col, int degree) const {
+    double v3 = 0.0;
+    for (int r = 0; r <= degree; ++r) v3 += M(first + r, col) * b3[r];
+    return v3;
   }
 };
 

@@ -67,6 +67,8 @@ void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const Sample
     g[L.qdd(j)] = family::acceleration_row(lim, j, s.qdd[j]);
     g[L.tau(j)] = family::torque_row(lim, j, v.tau[j]);
   }
+  if (L.has_jerk())
+    for (int j = 0; j < L.dof; ++j) g[L.jerk(j)] = family::jerk_row(lim, j, s.qddd[j]);
   g[L.tcp()] = family::tcp_speed_row(lim, v.tcp_speed);
   g[L.self()] = family::clearance_row(lim.self_min_m, v.self.distance, !ctx.robot->self_pairs.empty());
   for (int e = 0; e < L.n_external; ++e)

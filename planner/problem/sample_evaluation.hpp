@@ -13,6 +13,7 @@ namespace knotspan {
 
 struct SampleState {
   std::array<double, kMaxJoints> q{}, qd{}, qdd{};
+  std::array<double, kMaxJoints> qddd{};  // jerk; set only when the layout has jerk rows
 };
 
 // Raw physical values at one sample.

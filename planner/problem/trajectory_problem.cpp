@@ -44,8 +44,10 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
     throw_input_error("", "goal", "expected " + std::to_string(n) + " joint values");
   check_state(robot, start, "", "start");
   check_state(robot, goal, "", "goal");
-  context_ = SampleContext{&robot, &scene, RowLayout{n, static_cast<int>(robot.external_shapes.size())},
-                           options.backend};
+  context_ = SampleContext{
+      &robot, &scene,
+      RowLayout{n, static_cast<int>(robot.external_shapes.size()), robot.has_jerk_limits() ? n : 0},
+      options.backend};
 
   const int spans = basis_.num_spans(), per = options.samples_per_span;
   for (int s = 0; s < spans; ++s)
@@ -137,6 +139,9 @@ void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const S
     s.qd[j] = v1 * inv_t;
     s.qdd[j] = v2 * inv_t2;
   }
+  if (!layout().has_jerk()) return;
+  const double inv_t3 = inv_t2 * inv_t;
+  for (int j = 0; j < n; ++j) s.qddd[j] = b.combine_third(C, j, p) * inv_t3;
 }
 
 std::string TrajectoryProblem::row_name(int row) const {

@@ -421,6 +421,18 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   }
   for (const std::string& k : acc.keys())
     if (k != "default" && model.joint_index(k) < 0) acc[k].fail("unknown joint '" + k + "'");
+  // Jerk limits: optional (absent: no jerk rows), and then for every joint as the acceleration limits are.
+  if (side.has("jerk_limits")) {
+    YamlField jerk = side["jerk_limits"];
+    for (Body& b : model.bodies) {
+      const std::string key = jerk.has(b.joint_name) ? b.joint_name : "default";
+      if (!jerk.has(key)) jerk.fail("no limit for joint '" + b.joint_name + "' and no 'default'");
+      b.limits.jerk = jerk[key].as_number();
+      if (!(b.limits.jerk > 0.0) || !std::isfinite(b.limits.jerk)) jerk[key].fail("must be positive and finite");
+    }
+    for (const std::string& k : jerk.keys())
+      if (k != "default" && model.joint_index(k) < 0) jerk[k].fail("unknown joint '" + k + "'");
+  }
 
   YamlField tcp = side["tcp"];
   std::string tcp_link = tcp["link"].as_string();
@@ -465,6 +477,7 @@ KNOTSPAN_LIMIT_VECTOR(upper, bodies[i].limits.upper)
 KNOTSPAN_LIMIT_VECTOR(velocity_limit, bodies[i].limits.velocity)
 KNOTSPAN_LIMIT_VECTOR(acceleration_limit, bodies[i].limits.acceleration)
 KNOTSPAN_LIMIT_VECTOR(effort_limit, bodies[i].limits.effort)
+KNOTSPAN_LIMIT_VECTOR(jerk_limit, bodies[i].limits.jerk)
 #undef KNOTSPAN_LIMIT_VECTOR
 
 std::vector<std::string> RobotModel::joint_names() const {

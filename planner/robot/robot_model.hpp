@@ -26,6 +26,7 @@ struct JointLimits {
   double lower = 0.0, upper = 0.0;  // rad
   double velocity = 0.0;            // rad/s
   double acceleration = 0.0;        // rad/s^2 (side file)
+  double jerk = 0.0;                // rad/s^3 (side file's jerk_limits); 0: none given, no jerk rows
   double effort = 0.0;              // N m
 };
 
@@ -82,7 +83,9 @@ class RobotModel {
   int link_index(const std::string& name) const;  // -1 if absent
   int joint_index(const std::string& name) const;
   JointVector lower() const, upper() const, velocity_limit() const, acceleration_limit() const,
-      effort_limit() const;
+      effort_limit() const, jerk_limit() const;
+  // The side file gives jerk limits (then for every joint): the problem plans jerk rows.
+  bool has_jerk_limits() const { return !bodies.empty() && bodies.front().limits.jerk > 0.0; }
   std::vector<std::string> joint_names() const;
 
   std::string name;

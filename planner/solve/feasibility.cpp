@@ -84,11 +84,18 @@ struct Check {
     const SampleContext& ctx = problem.context();
     const double t = u * traj.duration;
     SampleState s;
-    if (tabled && tabled->u == traj.u_at(t))
+    const bool from_table = tabled && tabled->u == traj.u_at(t);
+    if (from_table)
       traj.evaluate_basis(tabled->first, tabled->b0.data(), tabled->b1.data(), tabled->b2.data(), s.q.data(),
                           s.qd.data(), s.qdd.data());
     else
       traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+    if (ctx.layout.has_jerk()) {
+      if (from_table)
+        traj.evaluate_jerk_basis(tabled->first, tabled->b3.data(), s.qddd.data());
+      else
+        traj.evaluate_jerk(t, s.qddd.data());
+    }
     std::array<double, kMaxShapes> far;
     for (int e = 0; e < ctx.layout.n_external; ++e) far[e] = relevant_within(e, planning);
     evaluate_values(ctx, s, values, &broad, far.data());

@@ -42,7 +42,7 @@ int BSplineBasis::span(double u) const {
 }
 
 // Cox-de Boor with derivatives (the triangular-table method of Piegl & Tiller, The NURBS Book, sec. 2.5).
-int BSplineBasis::evaluate(double u, double* d0, double* d1, double* d2) const {
+int BSplineBasis::evaluate(double u, double* d0, double* d1, double* d2, double* d3) const {
   u = std::clamp(u, 0.0, 1.0);
   const int s = span(u);
   const int k = s + p_;  // knot index with knots_[k] <= u < knots_[k+1]
@@ -62,9 +62,11 @@ int BSplineBasis::evaluate(double u, double* d0, double* d1, double* d2) const {
     ndu[j][j] = saved;
   }
   for (int j = 0; j <= p_; ++j) d0[j] = ndu[j][p_];
-  if (!d1 && !d2) return s;
-  const int nd = 2;
-  std::array<std::array<double, kMaxDegree + 1>, 3> ders{};
+  if (!d1 && !d2 && !d3) return s;
+  // Each order's row of the table depends only on the lower ones, so asking for the third changes nothing
+  // in the first two.
+  const int nd = d3 ? 3 : 2;
+  std::array<std::array<double, kMaxDegree + 1>, 4> ders{};
   std::array<std::array<double, kMaxDegree + 1>, 2> a{};
   for (int r = 0; r <= p_; ++r) {
     int s1 = 0, s2 = 1;
@@ -96,9 +98,13 @@ int BSplineBasis::evaluate(double u, double* d0, double* d1, double* d2) const {
   for (int r = 0; r <= p_; ++r) ders[1][r] *= factor;
   factor *= (p_ - 1);
   for (int r = 0; r <= p_; ++r) ders[2][r] *= factor;
+  factor *= (p_ - 2);
+  if (d3)
+    for (int r = 0; r <= p_; ++r) ders[3][r] *= factor;
   for (int j = 0; j <= p_; ++j) {
     if (d1) d1[j] = ders[1][j];
     if (d2) d2[j] = ders[2][j];
+    if (d3) d3[j] = ders[3][j];
   }
   return s;
 }

@@ -1,6 +1,6 @@
 #pragma once
 // Clamped uniform B-spline basis on u in [0, 1]: knots, span lookup, and the p+1 non-zero basis functions
-// with their first and second u-derivatives at any u.
+// with their first, second and third u-derivatives at any u.
 #include <vector>
 
 namespace knotspan {
@@ -26,8 +26,9 @@ class BSplineBasis {
   int span(double u) const;
 
   // Non-zero basis values at u: control points first .. first + degree. Each output holds degree + 1 values;
-  // d1/d2 may be null. Derivatives are with respect to u.
-  int evaluate(double u, double* d0, double* d1, double* d2) const;
+  // d1/d2/d3 may be null. Derivatives are with respect to u. The third derivative (jerk rows) is computed
+  // only when d3 is given, and d1, d2 are the same bit for bit with or without it.
+  int evaluate(double u, double* d0, double* d1, double* d2, double* d3 = nullptr) const;
 
  private:
   int p_, K_;

@@ -32,6 +32,21 @@ void SplineTrajectory::evaluate_basis(int first, const double* b0, const double*
   }
 }
 
+void SplineTrajectory::evaluate_jerk(double t, double* qddd) const {
+  std::array<double, 10> b0{}, b3{};
+  const int first = basis.evaluate(u_at(t), b0.data(), nullptr, nullptr, b3.data());
+  evaluate_jerk_basis(first, b3.data(), qddd);
+}
+
+void SplineTrajectory::evaluate_jerk_basis(int first, const double* b3, double* qddd) const {
+  const double T = duration, inv_t3 = 1.0 / (T * T * T);
+  for (int j = 0; j < dof(); ++j) {
+    double v3 = 0;
+    for (int r = 0; r <= basis.degree(); ++r) v3 += control(first + r, j) * b3[r];
+    qddd[j] = v3 * inv_t3;
+  }
+}
+
 BoundaryControl boundary_control(const BSplineBasis& basis, const BoundaryState& s, const BoundaryState& g,
                                  double T) {
   const int n = static_cast<int>(s.q.size());

@@ -32,6 +32,10 @@ struct SplineTrajectory final : JointTrajectory {
   // fixed u saves its evaluation). Any output may be null.
   void evaluate_basis(int first, const double* b0, const double* b1, const double* b2, double* q, double* qd,
                       double* qdd) const;
+  // Jerk (the third time derivative) at t, and from the basis's third u-derivative b3 at u_at(t) as
+  // BSplineBasis::evaluate returns it (bit for bit the same).
+  void evaluate_jerk(double t, double* qddd) const;
+  void evaluate_jerk_basis(int first, const double* b3, double* qddd) const;
 };
 
 // The first three and last three control points of every joint, as functions of T: rows 0..2 are c_0..c_2,

@@ -53,6 +53,12 @@ void bind_models(py::module_& m) {
       .def_property_readonly("acceleration_limit",
                              [](const RobotModel& r) { return to_array(r.acceleration_limit()); })
       .def_property_readonly("effort_limit", [](const RobotModel& r) { return to_array(r.effort_limit()); })
+      // None for a robot whose side file gives no jerk limits (nothing planned or checked).
+      .def_property_readonly("jerk_limit",
+                             [](const RobotModel& r) -> py::object {
+                               if (!r.has_jerk_limits()) return py::none();
+                               return std::move(to_array(r.jerk_limit()));
+                             })
       .def("__repr__", [](const RobotModel& r) {
         return "<knotspan.Robot " + r.name + ", " + std::to_string(r.dof()) + " joints>";
       });

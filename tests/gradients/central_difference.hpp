@@ -87,8 +87,10 @@ inline double abs_argument(const TrajectoryProblem& p, const LimitSet& lim, cons
       return s.qd[r - L.dof];
     case RowFamily::kAcceleration:
       return s.qdd[r - 2 * L.dof];
+    case RowFamily::kJerk:
+      return s.qddd[r - L.jerk(0)];
     case RowFamily::kTorque:
-      return e.values[i].tau[r - 3 * L.dof];
+      return e.values[i].tau[r - L.tau(0)];
     default:
       return std::numeric_limits<double>::quiet_NaN();
   }

@@ -37,15 +37,26 @@ inline const World& kitchen_with_box_tool() {
   return w;
 }
 
+// The kitchen's UR5e with jerk limits (tests/data/jerk: 300 rad/s^3, 600 on wrist 3): its jerk rows.
+inline const World& kitchen_with_jerk_limits() {
+  static const World w(RobotModel::load(RobotFiles{source_path("models/ur5e.urdf"),
+                                                   source_path("tests/data/jerk/ur5e.collision.yaml"), "", ""}),
+                       kitchen().scene);
+  return w;
+}
+
 inline TrajectoryProblem gradient_problem(int task, bool moving_boundary, bool tool = false,
-                                          bool box_tool = false) {
+                                          bool box_tool = false, bool jerk = false) {
   const Kitchen& k = kitchen();
   BoundaryState start = k.tasks.tasks[task].start, goal = k.tasks.tasks[task].goal;
   if (moving_boundary) {
     start = moving(start, 0.2, 1.0);
     goal = moving(goal, -0.1, 0.5);
   }
-  const World& w = box_tool ? kitchen_with_box_tool() : tool ? kitchen_with_gripper() : k.world;
+  const World& w = jerk       ? kitchen_with_jerk_limits()
+                   : box_tool ? kitchen_with_box_tool()
+                   : tool     ? kitchen_with_gripper()
+                              : k.world;
   return TrajectoryProblem(w.robot(), w.scene(), start, goal, ProblemOptions{});
 }
 
@@ -62,6 +73,7 @@ struct GradientPoint {
   std::uint64_t seed = 0;
   bool tool = false;  // the gripper on the flange (kitchen_with_gripper)
   bool box_tool = false;  // instead, the box-palm test gripper (kitchen_with_box_tool)
+  bool jerk = false;      // instead, the UR5e with jerk limits (kitchen_with_jerk_limits)
 
   std::vector<double> z(const TrajectoryProblem& p) const {
     if (kind == PointKind::kPaper) return paper_guess(p, seed);
@@ -77,7 +89,7 @@ struct GradientPoint {
                     : kind == PointKind::kNearLine ? "NearLine"
                                                    : "NearLineFast";
     return std::string(k) + "Task" + std::to_string(task) + (moving_boundary ? "Moving" : "Rest") + "Seed" +
-           std::to_string(seed) + (tool ? "Gripper" : "") + (box_tool ? "BoxPalm" : "");
+           std::to_string(seed) + (tool ? "Gripper" : "") + (box_tool ? "BoxPalm" : "") + (jerk ? "Jerk" : "");
   }
 };
 
@@ -98,6 +110,10 @@ inline std::vector<GradientPoint> gradient_points() {
   // With box collision shapes on the tool: their clearance rows (box against the kitchen's boxes).
   out.push_back({27, false, PointKind::kNearLineFast, ++seed, false, true});
   out.push_back({0, false, PointKind::kNearLine, ++seed, false, true});
+  // With jerk limits: the jerk rows (closed form) at rest and with moving boundaries (dC/dT in their T
+  // column), fast enough near the line that some are active.
+  out.push_back({27, false, PointKind::kNearLineFast, ++seed, false, false, true});
+  out.push_back({9, true, PointKind::kPaper, ++seed, false, false, true});
   return out;
 }
 

@@ -68,7 +68,8 @@ class CentralReferenceTest : public ::testing::TestWithParam<test::GradientPoint
  protected:
   void SetUp() override {
     const test::GradientPoint& point = GetParam();
-    problem_ = std::make_unique<TrajectoryProblem>(test::gradient_problem(point.task, point.moving_boundary, point.tool, point.box_tool));
+    problem_ = std::make_unique<TrajectoryProblem>(
+        test::gradient_problem(point.task, point.moving_boundary, point.tool, point.box_tool, point.jerk));
     z_ = point.z(*problem_);
     ref_ = test::central_reference(*problem_, problem_->solver_limits(), z_);
   }
@@ -140,8 +141,11 @@ TEST_P(CentralReferenceTest, ReferenceCoversRealEntriesAndFewAreExcluded) {
   RecordProperty("excluded_sign_switch", sign);
   RecordProperty("excluded_choice_switch", choice);
   RecordProperty("excluded_unresolved", unresolved);
-  // Of 110 x 33 x 61 entries ~1/3 are structurally non-zero (local support, joint separability).
-  EXPECT_GT(nonzero, static_cast<int>(ref_.jac.size() / 5));
+  // Of 110 x 33 x 61 entries ~1/3 are structurally non-zero (local support, joint separability); jerk rows
+  // (one joint's p + 1 control points and T each) add almost only zeros.
+  const RowLayout& L = problem_->layout();
+  const double coupled_share = static_cast<double>(L.rows() - L.n_jerk) / L.rows();
+  EXPECT_GT(nonzero, static_cast<int>(coupled_share * ref_.jac.size() / 5));
   EXPECT_LE(sign + choice + unresolved, kMaxExcludedFraction * ref_.jac.size());
   if (GetParam().moving_boundary) {
     // The boundary control points move with T, so dC/dT is part of every T derivative near the ends.

@@ -33,6 +33,26 @@ TEST(FamilyDerivatives, KinematicSensitivityIsTheFamilyDerivatives) {
   EXPECT_GT(nonzero, p.num_samples());
 }
 
+TEST(FamilyDerivatives, JerkSensitivityIsTheFamilyDerivative) {
+  TrajectoryProblem p = test::gradient_problem(9, true, false, false, true);
+  ASSERT_TRUE(p.layout().has_jerk());
+  const std::vector<double> z = test::GradientPoint{9, true, test::PointKind::kNearLineFast, 11}.z(p);
+  const LimitSet& l = p.solver_limits();
+  Evaluation e;
+  evaluate(p, l, z.data(), e);
+  RowSensitivity sens;
+  int nonzero = 0;
+  for (int i = 0; i < p.num_samples(); ++i) {
+    kinematic_sensitivity(p, l, e.states[i], sens);
+    for (int j = 0; j < p.dof(); ++j) {
+      EXPECT_EQ(sens.djerk[j], family::jerk_derivative(l, j, e.states[i].qddd[j]));
+      EXPECT_EQ(e.g(p.layout().jerk(j), i), family::jerk_row(l, j, e.states[i].qddd[j]));
+      nonzero += sens.djerk[j] != 0.0;
+    }
+  }
+  EXPECT_GT(nonzero, p.num_samples());
+}
+
 TEST(FamilyDerivatives, RowCountIsKnownWithoutBuildingTheStrategy) {
   TrajectoryProblem p = test::kitchen_problem(0);
   for (Method m : all_methods())

@@ -60,15 +60,22 @@ void expect_rows(const TrajectoryProblem& p, Method m, const Full& reference, do
   EXPECT_GT(nonzero, 500);
 }
 
+// The parameter is a kitchen task; kJerk + task is that task on the UR5e with jerk limits (its jerk rows).
+constexpr int kJerk = 100;
+TrajectoryProblem rows_problem(int param) {
+  const int task = param % kJerk;
+  return test::gradient_problem(task, task % 2 != 0, false, false, param >= kJerk);
+}
+
 class SampleRowsTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(SampleRowsTest, Spdup3RowsAreSpdup2sRowsExactly) {
-  const TrajectoryProblem p = test::gradient_problem(GetParam(), GetParam() % 2 != 0);
+  const TrajectoryProblem p = rows_problem(GetParam());
   expect_rows(p, Method::kSpdup3, Full{}, 0.0, GetParam());
 }
 
 TEST_P(SampleRowsTest, Spdup2AndBaselineRowsAreTheirFullJacobiansRows) {
-  const TrajectoryProblem p = test::gradient_problem(GetParam(), GetParam() % 2 != 0);
+  const TrajectoryProblem p = rows_problem(GetParam());
   expect_rows(p, Method::kSpdup2, Full{}, 0.0, GetParam());
   const std::vector<double> z = test::GradientPoint{0, false, test::PointKind::kNearLineFast,
                                                     static_cast<std::uint64_t>(7 + GetParam())}
@@ -78,7 +85,7 @@ TEST_P(SampleRowsTest, Spdup2AndBaselineRowsAreTheirFullJacobiansRows) {
 
 // The per-span strategies' rows are single samples' rows: SampleRows must give exactly those.
 void expect_per_span_rows(Method m, int task) {
-  const TrajectoryProblem p = test::gradient_problem(task, task % 2 != 0);
+  const TrajectoryProblem p = rows_problem(task);
   const std::vector<double> z =
       test::GradientPoint{0, false, test::PointKind::kNearLineFast, static_cast<std::uint64_t>(7 + task)}.z(p);
   auto fn = make_constraint_function(m, p, p.solver_limits());
@@ -113,7 +120,7 @@ TEST_P(SampleRowsTest, AnalyticAndSpdup3RowsAreTheirPerSpanRowsExactly) {
   expect_per_span_rows(Method::kSpdup3, GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(KitchenTasks, SampleRowsTest, ::testing::Values(0, 3, 9));
+INSTANTIATE_TEST_SUITE_P(KitchenTasks, SampleRowsTest, ::testing::Values(0, 3, 9, kJerk + 3));
 
 }  // namespace
 }  // namespace knotspan

@@ -136,6 +136,19 @@ TEST_F(BrokenRobot, MissingAccelerationLimits) {
   replace("ur5e.collision.yaml", "default: 13.96", "wrist_1_joint: 10");
   expect_error("acceleration_limits", "no limit for joint 'shoulder_pan_joint'");
 }
+// Jerk limits follow the acceleration limits' rules: every joint (or a default), positive, known joints.
+TEST_F(BrokenRobot, JerkLimitsMissingAJoint) {
+  replace("ur5e.collision.yaml", "capsules:", "jerk_limits: {wrist_1_joint: 100}\ncapsules:");
+  expect_error("jerk_limits", "no limit for joint 'shoulder_pan_joint'");
+}
+TEST_F(BrokenRobot, NonPositiveJerkLimit) {
+  replace("ur5e.collision.yaml", "capsules:", "jerk_limits: {default: 100, elbow_joint: 0}\ncapsules:");
+  expect_error("jerk_limits.elbow_joint", "must be positive");
+}
+TEST_F(BrokenRobot, JerkLimitOfAnUnknownJoint) {
+  replace("ur5e.collision.yaml", "capsules:", "jerk_limits: {default: 100, elbow_9: 50}\ncapsules:");
+  expect_error("jerk_limits.elbow_9", "unknown joint 'elbow_9'");
+}
 TEST_F(BrokenRobot, SrdfNamesUnknownLink) {
   replace("ur5e.srdf", "link2=\"wrist_3_link\" reason=\"Adjacent\"",
           "link2=\"wrist_4_link\" reason=\"Adjacent\"");

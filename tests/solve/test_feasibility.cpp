@@ -4,6 +4,7 @@
 // shortcuts compute the same values.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -34,6 +35,7 @@ void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, doub
   const double t = u * traj.duration;
   SampleState s;
   traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+  if (L.has_jerk()) traj.evaluate_jerk(t, s.qddd.data());
   SampleValues v;
   evaluate_values(ctx, s, v);
   std::vector<double> g(L.rows());
@@ -112,6 +114,49 @@ TEST(Feasibility, VerdictEqualsEveryPointEvaluatedOnItsOwn) {
   EXPECT_GT(failed, 0);  // the twice-too-fast straight lines break a limit: the worst row is a real miss
   EXPECT_GT(passed,
             0);  // and the solved plans hold every limit: the minimum of a passing plan is checked too
+}
+
+// The kitchen's UR5e with every joint's jerk limited to `jerk` rad/s^3.
+World jerk_limited_kitchen(double jerk) {
+  RobotModel robot = test::kitchen().robot;
+  for (Body& b : robot.bodies) b.limits.jerk = jerk;
+  return World(std::move(robot), test::kitchen().scene);
+}
+
+TEST(Feasibility, JerkRowsAreJudgedAgainstTheTrueLimitsAndNamedInTheVerdict) {
+  const Task& task = test::kitchen().tasks.tasks[3];
+  const TrajectoryProblem plain(test::kitchen().world, task.start, task.goal, ProblemOptions{});
+  const SplineTrajectory slow = plain.trajectory(straight_line_guess(plain, 2.0 * duration_estimate(plain)).data());
+  // Without jerk limits there is no jerk family at all.
+  EXPECT_EQ(check_feasibility(plain, slow).family_worst.count("jerk"), 0u);
+  double peak = 0.0;  // the slow line's largest jerk, at the verdict's points
+  for (int k = 0; k <= 2000; ++k) {
+    std::array<double, kMaxJoints> jerk{};
+    slow.evaluate_jerk(slow.duration * k / 2000.0, jerk.data());
+    for (int j = 0; j < plain.dof(); ++j) peak = std::max(peak, std::abs(jerk[j]));
+  }
+  ASSERT_GT(peak, 0.0);
+  for (const double factor : {0.01, 2.0}) {  // limits far below (the worst row by far) and above the peak
+    SCOPED_TRACE("jerk limit " + std::to_string(factor) + " x the peak");
+    const World world = jerk_limited_kitchen(factor * peak);
+    const TrajectoryProblem problem(world, task.start, task.goal, ProblemOptions{});
+    ASSERT_TRUE(problem.layout().has_jerk());
+    const SplineTrajectory traj = problem.trajectory(plain.z_from(slow).data());
+    const FeasibilityReport report = check_feasibility(problem, traj);
+    Reference ref;
+    for (const SampleBasis& b : problem.samples()) sample(problem, traj, b.u, ref);
+    const int fine = problem.num_samples() * 10;
+    for (int k = 0; k <= fine; ++k) sample(problem, traj, static_cast<double>(k) / fine, ref);
+    EXPECT_EQ(report.family_worst, ref.family_worst);
+    EXPECT_EQ(report.success, ref.success);
+    ASSERT_EQ(report.family_worst.count("jerk"), 1u);
+    // The fine grid finds the peak to within its spacing: the jerk row is ~ peak / limit - 1.
+    EXPECT_NEAR(report.family_worst.at("jerk"), 1.0 / factor - 1.0, 0.02 / factor);
+    if (factor < 1.0) {
+      EXPECT_FALSE(report.success);
+      EXPECT_EQ(report.worst.name.rfind("jerk[", 0), 0u) << report.worst.name;
+    }
+  }
 }
 
 }  // namespace
