@@ -35,12 +35,17 @@ json joint_json(const JointSummary& j) {
            {{"effort", j.effort_limit},
             {"velocity", j.velocity_limit},
             {"acceleration", j.acceleration_limit},
+            {"jerk", j.jerk_limit > 0.0 ? json(j.jerk_limit) : json(nullptr)},
             {"lower", number(j.lower)},
             {"upper", number(j.upper)}}},
           {"max_torque_cmd", j.max_torque_cmd},
           {"max_torque_applied", j.max_torque_applied},
           {"max_velocity", j.max_velocity},
           {"max_acceleration", j.max_acceleration},
+          {"max_command_velocity", j.max_command_velocity},
+          {"max_command_acceleration", j.max_command_acceleration},
+          {"max_command_jerk", j.max_command_jerk},
+          {"max_jerk", j.max_jerk},
           {"min_position", number(j.min_position)},
           {"max_position", number(j.max_position)},
           {"max_tracking_error", j.max_tracking_error},
@@ -69,6 +74,7 @@ std::string verify_json_text(const VerifyReport& r) {
   j["max_torque_model_error"] = r.max_torque_model_error;
   j["torque_model_error_bound"] = r.torque_model_error_bound;
   j["limit_tolerance"] = r.limit_tolerance;
+  j["command_rate_hz"] = r.command_rate_hz;
   j["physics_wall_s"] = r.execution.wall_time;
   j["notes"] = r.notes;
   const ExecutionResult& e = r.execution;

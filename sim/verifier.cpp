@@ -6,6 +6,7 @@
 
 #include "planner/io/output_folder.hpp"
 #include "planner/robot/kinematics.hpp"
+#include "sim/command_stream.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/sim_error.hpp"
 
@@ -38,6 +39,7 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
     j.effort_limit = b.limits.effort;
     j.velocity_limit = b.limits.velocity;
     j.acceleration_limit = b.limits.acceleration;
+    j.jerk_limit = b.limits.jerk;
     j.lower = b.limits.lower;
     j.upper = b.limits.upper;
     j.min_position = std::numeric_limits<double>::infinity();
@@ -93,6 +95,15 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
         std::max(j.max_velocity, magnitude(check::kVelocity, j.joint, r.qd[i], j.velocity_limit));
     j.max_acceleration = std::max(j.max_acceleration,
                                   magnitude(check::kAcceleration, j.joint, r.qdd[i], j.acceleration_limit));
+    if (previous_qdd_.size() == robot.dof() && r.t > previous_t_) {
+      const double jerk = (r.qdd[i] - previous_qdd_[i]) / (r.t - previous_t_);
+      j.max_jerk = std::max(j.max_jerk, std::abs(jerk));
+      if (j.jerk_limit > 0.0) {
+        const double bound = options_.simulated_jerk_factor * j.jerk_limit;
+        judge(check::kJerk, j.joint, r.t, jerk, bound, std::abs(jerk) / bound,
+              judged && std::abs(jerk) > bound * tol);
+      }
+    }
     j.min_position = std::min(j.min_position, r.q[i]);
     j.max_position = std::max(j.max_position, r.q[i]);
     if (std::isfinite(j.lower) && std::isfinite(j.upper)) {
@@ -112,6 +123,8 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     report_.max_torque_model_error = std::max(report_.max_torque_model_error, j.max_torque_model_error);
   }
 
+  previous_qdd_ = r.qdd;
+  previous_t_ = r.t;
   mjtNum velocity[6];
   mj_objectVelocity(m, &d, mjOBJ_SITE, sim_.tcp_site(), velocity, 0);
   const double speed = Eigen::Map<const Eigen::Vector3d>(velocity + 3).norm();
@@ -165,6 +178,27 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   }
 }
 
+void Verifier::observe_commands(const JointTrajectory& trajectory) {
+  report_.command_rate_hz = options_.command_rate_hz;
+  const double tol = 1.0 + options_.limit_tolerance;
+  static constexpr const char* kChecks[] = {"", check::kCommandVelocity, check::kCommandAcceleration,
+                                            check::kCommandJerk};
+  for_each_command_difference(trajectory, options_.command_rate_hz, [&](const CommandDifference& c) {
+    for (int i = 0; i < c.value.size(); ++i) {
+      JointSummary& j = report_.joints[i];
+      const double value = c.value[i];
+      double& worst = c.order == 1 ? j.max_command_velocity
+                      : c.order == 2 ? j.max_command_acceleration
+                                     : j.max_command_jerk;
+      worst = std::max(worst, std::abs(value));
+      const double limit = c.order == 1 ? j.velocity_limit : c.order == 2 ? j.acceleration_limit : j.jerk_limit;
+      if (!(limit > 0.0)) continue;  // no jerk limit: reported, not judged
+      const double ratio = std::abs(value) / limit;
+      judge(kChecks[c.order], j.joint, c.t, value, limit, ratio, ratio > tol);
+    }
+  });
+}
+
 VerifyReport Verifier::finish(const ExecutionResult& execution) {
   report_.execution = execution;
   if (!execution.goal_reached) {
@@ -205,6 +239,7 @@ VerifyReport verify(const SimModel& model, const JointTrajectory& trajectory,
                     const ExecutionOptions& execution, const VerifyOptions& options) {
   check_physics_steps(trajectory.duration_s(), execution.settle_time, model.timestep());
   Verifier verifier(model, trajectory.duration_s(), options);
+  verifier.observe_commands(trajectory);
   const ExecutionResult result = execute(model, trajectory, execution, verifier.observer());
   return verifier.finish(result);
 }

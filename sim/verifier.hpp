@@ -8,7 +8,12 @@
 //     two geoms; near contacts within the margin only feed the minimum-distance statistics;
 //   - tracking error, per joint and at the TCP (planner FK of the desired q vs MuJoCo's site position);
 //   - |applied torque - planner rnea(desired state)|, the sim-vs-planner torque discrepancy, against a bound;
-//   - the goal state at the end of the settle time, and MuJoCo's own health (divergence, warnings).
+//   - the goal state at the end of the settle time, and MuJoCo's own health (divergence, warnings);
+//   - the command stream: the plan sampled at the controller's rate (command_rate_hz) and differenced as a
+//     position-streaming robot does (command_stream.hpp): its velocity, acceleration and, for a robot with
+//     jerk limits, jerk against the limits (Franka aborts a motion on these at 1 kHz);
+//   - for a robot with jerk limits, the simulated jerk (qacc differenced per step) against a looser multiple
+//     of them (simulated_jerk_factor).
 // Magnitude limits get a small relative tolerance (limit_tolerance): a plan that rides a limit exactly must
 // not fail on round-off; the maxima in the report always show the untolerated ratios.
 #include <map>
@@ -36,6 +41,14 @@ struct VerifyOptions {
   // not what the robot needs. knotspan's kitchen plans stay under ~1 N m.
   double max_torque_model_error = 12.0;
   bool check_settle_phase = true;  // also judge the goal-holding steps
+  // The rate of the command stream judged by the command_* checks: Franka's 1 kHz (a UR's servoj takes
+  // 500 Hz, where the same differences are gentler).
+  double command_rate_hz = 1000.0;
+  // The simulated motion's jerk (qacc differenced per physics step, check joint_jerk) is judged against this
+  // multiple of the jerk limit: the feedback's step-to-step corrections ride on the plan's jerk (measured on
+  // the Panda's tabletop plans: at most ~1.1 x the command stream's peak), and a motor cannot follow a
+  // command's jerk exactly either; a jump (an impact, a reset) is far beyond it.
+  double simulated_jerk_factor = 2.0;
   int csv_stride = 1;              // keep every n-th step in the series
   // The per-step series only feeds verify.csv and the plot; a caller that writes neither (the benchmark)
   // skips it: about a third of a verification's time goes into storing it.
@@ -48,6 +61,8 @@ class Verifier {
  public:
   Verifier(const SimModel& model, double trajectory_duration, const VerifyOptions& options = {});
   void observe(const mjData& data, const StepRecord& record);
+  // The command_* checks of the trajectory's command stream (independent of the physics).
+  void observe_commands(const JointTrajectory& trajectory);
   StepObserver observer() {
     return [this](const mjData& d, const StepRecord& r) { observe(d, r); };
   }
@@ -61,6 +76,8 @@ class Verifier {
   VerifyOptions options_;
   VerifyReport report_;
   std::map<std::string, Violation> open_;  // keyed by check + subject
+  JointVector previous_qdd_;               // the last step's qacc (empty before the first step)
+  double previous_t_ = 0.0;
 };
 
 // execute() + Verifier, no files and no plot: the path for the benchmark and library callers.

@@ -17,6 +17,12 @@ inline constexpr const char* kPosition = "joint_position";
 inline constexpr const char* kVelocity = "joint_velocity";
 inline constexpr const char* kAcceleration = "joint_acceleration";
 inline constexpr const char* kTcpSpeed = "tcp_speed";
+// The command stream at the controller's rate, differenced as the robot does (command_stream.hpp).
+inline constexpr const char* kCommandVelocity = "command_velocity";
+inline constexpr const char* kCommandAcceleration = "command_acceleration";
+inline constexpr const char* kCommandJerk = "command_jerk";  // only for a robot with jerk limits
+// MuJoCo's qacc differenced per physics step, against VerifyOptions::simulated_jerk_factor x the jerk limit.
+inline constexpr const char* kJerk = "joint_jerk";
 inline constexpr const char* kCollision = "collision";           // robot vs scene
 inline constexpr const char* kSelfCollision = "self_collision";  // robot vs robot (SRDF pairs)
 inline constexpr const char* kJointTracking = "joint_tracking";
@@ -45,8 +51,12 @@ struct Violation {
 struct JointSummary {
   std::string joint;
   double effort_limit = 0.0, velocity_limit = 0.0, acceleration_limit = 0.0, lower = 0.0, upper = 0.0;
+  double jerk_limit = 0.0;  // rad/s^3; 0: the robot has none (command jerk is reported, not judged)
   double max_torque_cmd = 0.0, max_torque_applied = 0.0;  // |.|, N m
   double max_velocity = 0.0, max_acceleration = 0.0;      // |.|
+  // |.| of the command stream's finite differences (VerifyOptions::command_rate_hz).
+  double max_command_velocity = 0.0, max_command_acceleration = 0.0, max_command_jerk = 0.0;
+  double max_jerk = 0.0;  // |.| of the simulated qacc differenced per physics step, rad/s^3
   double min_position = 0.0, max_position = 0.0;
   double max_tracking_error = 0.0;      // |q_des - q|, rad
   double max_torque_model_error = 0.0;  // |applied - planner rnea(desired)|, N m
@@ -79,6 +89,7 @@ struct VerifyReport {
   double torque_model_error_bound = 0.0;  // N m, VerifyOptions::max_torque_model_error
   double limit_tolerance = 0.0;           // VerifyOptions::limit_tolerance the limits were judged with
   double trajectory_duration = 0.0;
+  double command_rate_hz = 0.0;  // the rate the command stream was differenced at
   // How the caller chose the model and trajectory (e.g. "forced model: ..."); written to verify.json.
   std::vector<std::string> notes;
   ExecutionResult execution;

@@ -72,12 +72,17 @@ py::dict joint_dict(const JointSummary& j) {
   d["effort_limit"] = j.effort_limit;
   d["velocity_limit"] = j.velocity_limit;
   d["acceleration_limit"] = j.acceleration_limit;
+  d["jerk_limit"] = j.jerk_limit > 0.0 ? py::object(py::float_(j.jerk_limit)) : py::object(py::none());
   d["lower"] = j.lower;
   d["upper"] = j.upper;
   d["max_torque_cmd"] = j.max_torque_cmd;
   d["max_torque_applied"] = j.max_torque_applied;
   d["max_velocity"] = j.max_velocity;
   d["max_acceleration"] = j.max_acceleration;
+  d["max_command_velocity"] = j.max_command_velocity;
+  d["max_command_acceleration"] = j.max_command_acceleration;
+  d["max_command_jerk"] = j.max_command_jerk;
+  d["max_jerk"] = j.max_jerk;
   d["min_position"] = j.min_position;
   d["max_position"] = j.max_position;
   d["max_tracking_error"] = j.max_tracking_error;

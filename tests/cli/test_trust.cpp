@@ -195,8 +195,10 @@ TEST(Trust, CsvOfAKnotspanPlanAt100HzPassesAndTwoPercentFasterFailsNamingTheLimi
   speed_up_csv(out + "/trajectory.csv", out + "/fast.csv", 1.02);
   CliResult f = run_knotspan("verify --csv " + out + "/fast.csv" + models);
   EXPECT_EQ(f.code, kFailedVerification) << f.out;
+  // The 1 kHz command stream's differences (command_*) see the same overshoot as the physics (joint_*).
   EXPECT_TRUE(contains(f.out, "first: joint_acceleration") || contains(f.out, "first: joint_velocity") ||
-              contains(f.out, "first: joint_torque"))
+              contains(f.out, "first: joint_torque") || contains(f.out, "first: command_acceleration") ||
+              contains(f.out, "first: command_velocity"))
       << f.out;
   const nlohmann::json v = read_json(out + "/verify.json");
   ASSERT_FALSE(v["violations"].empty());
