@@ -44,6 +44,13 @@ void add_info_command(CLI::App& root, int& exit_code) {
     } else {
       std::printf("  jerk limits: none (the side file gives no jerk_limits; jerk is neither planned nor checked)\n");
     }
+    if (r.has_torque_rate_limits()) {
+      std::printf("  torque-rate limits (N m/s, planned and verified):");
+      for (const Body& b : r.bodies) std::printf(" %s %.6g", b.joint_name.c_str(), b.limits.torque_rate);
+      std::printf("\n");
+    } else {
+      std::printf("  torque-rate limits: none (the side file gives no torque_rate_limits; not planned nor checked)\n");
+    }
     std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), origin_text(w).c_str());
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
     if (r.tool)

@@ -4,6 +4,7 @@
 # Jerk limits: the Panda's joint jerk limits of libfranka's rate limiting (include/franka/rate_limiting.h,
 # kMaxJointJerk, before the FR3 values replaced them): 7500, 3750, 5000, 6250, 7500, 10000, 10000 rad/s^3. The
 # robot aborts a motion whose 1 kHz command stream breaks them (or the acceleration or velocity limits).
+# Torque-rate limits: libfranka's kMaxTorqueRate, 1000 N m/s on every joint.
 # TCP: the flange (panda_link8 origin, like the UR's tool0). Franka publishes a Cartesian translational limit of
 # 1.7 m/s; we use 1.0 m/s like the UR arms (the paper's value), which is conservative and keeps a 6-joint and a
 # 7-joint plan in the same scene comparable.
@@ -37,6 +38,8 @@ jerk_limits:                  # rad/s^3, libfranka's rate limiting for the Panda
   panda_joint5: 7500.0
   panda_joint6: 10000.0
   panda_joint7: 10000.0
+torque_rate_limits:           # N m/s, libfranka's rate limiting
+  default: 1000.0
 capsules:
   # column above the base up to the joint-2 housing (world z 0.143 .. 0.313 at q = 0)
   - {name: link1,    link: panda_link1, p1: [0, 0, -0.19],  p2: [0, 0, -0.02],     radius: 0.07}

@@ -40,6 +40,7 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
     j.velocity_limit = b.limits.velocity;
     j.acceleration_limit = b.limits.acceleration;
     j.jerk_limit = b.limits.jerk;
+    j.torque_rate_limit = b.limits.torque_rate;
     j.lower = b.limits.lower;
     j.upper = b.limits.upper;
     j.min_position = std::numeric_limits<double>::infinity();
@@ -104,6 +105,13 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
               judged && std::abs(jerk) > bound * tol);
       }
     }
+    if (previous_tau_ff_.size() == robot.dof() && r.t > previous_t_) {
+      const double rate = (r.tau_ff[i] - previous_tau_ff_[i]) / (r.t - previous_t_);
+      j.max_torque_rate = std::max(j.max_torque_rate, std::abs(rate));
+      if (j.torque_rate_limit > 0.0)
+        judge(check::kTorqueRate, j.joint, r.t, rate, j.torque_rate_limit, std::abs(rate) / j.torque_rate_limit,
+              judged && std::abs(rate) > j.torque_rate_limit * tol);
+    }
     j.min_position = std::min(j.min_position, r.q[i]);
     j.max_position = std::max(j.max_position, r.q[i]);
     if (std::isfinite(j.lower) && std::isfinite(j.upper)) {
@@ -124,6 +132,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   }
 
   previous_qdd_ = r.qdd;
+  previous_tau_ff_ = r.tau_ff;
   previous_t_ = r.t;
   mjtNum velocity[6];
   mj_objectVelocity(m, &d, mjOBJ_SITE, sim_.tcp_site(), velocity, 0);

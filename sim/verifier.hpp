@@ -13,7 +13,9 @@
 //     position-streaming robot does (command_stream.hpp): its velocity, acceleration and, for a robot with
 //     jerk limits, jerk against the limits (Franka aborts a motion on these at 1 kHz);
 //   - for a robot with jerk limits, the simulated jerk (qacc differenced per step) against a looser multiple
-//     of them (simulated_jerk_factor).
+//     of them (simulated_jerk_factor);
+//   - the torque rate of the planned torques (the feed-forward, RNEA of the desired state, differenced per
+//     physics step: the commanded torque stream's smooth part) against the side file's torque-rate limits.
 // Magnitude limits get a small relative tolerance (limit_tolerance): a plan that rides a limit exactly must
 // not fail on round-off; the maxima in the report always show the untolerated ratios.
 #include <map>
@@ -76,7 +78,7 @@ class Verifier {
   VerifyOptions options_;
   VerifyReport report_;
   std::map<std::string, Violation> open_;  // keyed by check + subject
-  JointVector previous_qdd_;               // the last step's qacc (empty before the first step)
+  JointVector previous_qdd_, previous_tau_ff_;  // the last step's (empty before the first step)
   double previous_t_ = 0.0;
 };
 

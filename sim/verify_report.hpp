@@ -23,6 +23,8 @@ inline constexpr const char* kCommandAcceleration = "command_acceleration";
 inline constexpr const char* kCommandJerk = "command_jerk";  // only for a robot with jerk limits
 // MuJoCo's qacc differenced per physics step, against VerifyOptions::simulated_jerk_factor x the jerk limit.
 inline constexpr const char* kJerk = "joint_jerk";
+// The planned (feed-forward) torque differenced per physics step, against the torque-rate limits.
+inline constexpr const char* kTorqueRate = "torque_rate";
 inline constexpr const char* kCollision = "collision";           // robot vs scene
 inline constexpr const char* kSelfCollision = "self_collision";  // robot vs robot (SRDF pairs)
 inline constexpr const char* kJointTracking = "joint_tracking";
@@ -57,6 +59,8 @@ struct JointSummary {
   // |.| of the command stream's finite differences (VerifyOptions::command_rate_hz).
   double max_command_velocity = 0.0, max_command_acceleration = 0.0, max_command_jerk = 0.0;
   double max_jerk = 0.0;  // |.| of the simulated qacc differenced per physics step, rad/s^3
+  double torque_rate_limit = 0.0;  // N m/s; 0: none (reported, not judged)
+  double max_torque_rate = 0.0;    // |.| of the feed-forward torque differenced per physics step, N m/s
   double min_position = 0.0, max_position = 0.0;
   double max_tracking_error = 0.0;      // |q_des - q|, rad
   double max_torque_model_error = 0.0;  // |applied - planner rnea(desired)|, N m

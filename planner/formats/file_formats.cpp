@@ -70,6 +70,8 @@ const NodePtr& side_file() {
       required("acceleration_limits", dict(number(), "joint name or 'default'"), "rad/s^2"),
       optional("jerk_limits", dict(number(), "joint name or 'default'"),
                "rad/s^3; absent: no jerk limit (none planned)"),
+      optional("torque_rate_limits", dict(number(), "joint name or 'default'"),
+               "N m/s; absent: no torque-rate limit (none planned)"),
       optional("capsules", list(capsule)),
       optional("spheres", list(sphere)),
       optional("boxes", list(box)),

@@ -37,6 +37,7 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
       out.dqdd.row(L.tau(i)) = f * dqdd.row(i);
     }
   }
+  if (need.torque_rate && L.has_torque_rate()) torque_rate_sensitivity(problem, lim, s, v, true, out);
   if (need.tcp && v.tcp_speed > 0.0) {
     const FrameState& fs = v.fs;
     const int body = robot.tcp_body;

@@ -1,5 +1,6 @@
 #pragma once
-// The `analytic` strategy's rows: no finite differences at all.
+// The `analytic` strategy's rows: no finite differences, except the torque-rate rows' derivatives in
+// (q, qd, qdd), central differences of the exact torque rate (there are no second derivatives of RNEA).
 //   torque:     exact d tau / d(q, qd, qdd) by forward-mode differentiation of RNEA
 //   (dynamics_derivatives.hpp); TCP speed:  v = J(q) qd, so d|v|/d qd = v^T J / |v| and d|v|/d q_k = v^T
 //   dJ/dq_k qd / |v| with

@@ -24,6 +24,41 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
   }
   if (L.has_jerk())
     for (int j = 0; j < n; ++j) out.djerk[j] = family::jerk_derivative(lim, j, s.qddd[j]);
+  if (L.has_torque_rate()) out.dqddd.setZero(R, n);
+}
+
+void torque_rate_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
+                             const SampleValues& v, bool central, RowSensitivity& out) {
+  const RowLayout& L = problem.layout();
+  const int n = L.dof;
+  const RobotModel& robot = problem.robot();
+  std::array<double, kMaxJoints> dg, plus, minus;
+  for (int i = 0; i < n; ++i) dg[i] = family::torque_rate_derivative(lim, i, v.tau_rate[i]);
+  JointMatrix mass;
+  torque_rate(robot, s, plus.data(), &mass);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) out.dqddd(L.torque_rate(i), j) = dg[i] * mass(i, j);
+  const double base_step = central ? kCentralDifferenceStep : kFiniteDifferenceStep;
+  SampleState p = s;
+  // d/dx of every torque-rate row for one state variable x (q_j, qd_j or qdd_j), into column j of `into`.
+  const auto differentiate = [&](double& x, RowSensitivity::Mat& into, int j) {
+    const double x0 = x, h = base_step * std::max(1.0, std::abs(x0));
+    x = x0 + h;
+    torque_rate(robot, p, plus.data());
+    if (central) {
+      x = x0 - h;
+      torque_rate(robot, p, minus.data());
+    }
+    x = x0;
+    for (int i = 0; i < n; ++i)
+      into(L.torque_rate(i), j) =
+          dg[i] * (central ? (plus[i] - minus[i]) / (2.0 * h) : (plus[i] - v.tau_rate[i]) / h);
+  };
+  for (int j = 0; j < n; ++j) {
+    differentiate(p.q[j], out.dq, j);
+    differentiate(p.qd[j], out.dqd, j);
+    differentiate(p.qdd[j], out.dqdd, j);
+  }
 }
 
 void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, const SampleState& s,
@@ -34,6 +69,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
   const RobotModel& robot = problem.robot();
   kinematic_sensitivity(problem, lim, s, out);
   if (!need.any()) return;
+  if (need.torque_rate && L.has_torque_rate()) torque_rate_sensitivity(problem, lim, s, v, false, out);
 
   // dg/dy of the coupled rows: the differences are taken on the physical values y, which are smooth.
   std::array<double, kMaxJoints> dg_dtau;
@@ -44,7 +80,8 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
   SampleState p = s;
   SampleValues w;
   std::array<double, kMaxJoints> tau;
-  const Families q_fam = need;
+  Families q_fam = need;
+  q_fam.torque_rate = false;  // differentiated above
   for (int j = 0; j < n; ++j) {
     // q_j: every coupled family.
     p.q[j] = s.q[j] + h;
@@ -96,7 +133,7 @@ void state_time_derivative(const TrajectoryProblem& problem, const SampleBasis& 
     out.dqd_dT[j] = -s.qd[j] / T + d1 / T;
     out.dqdd_dT[j] = -2.0 * s.qdd[j] / T + d2 / (T * T);
   }
-  if (!problem.layout().has_jerk()) return;
+  if (!problem.layout().needs_jerk()) return;
   for (int j = 0; j < n; ++j)
     out.djerk_dT[j] = -3.0 * s.qddd[j] / T + b.combine_third(dC_dT, j, p) / (T * T * T);
 }
@@ -121,6 +158,23 @@ void chain_row(const TrajectoryProblem& problem, const SampleBasis& b, double T,
       if (problem.is_mutable(cp)) put(problem.z_index(j, cp), d * b.b3[k]);
     }
     put(problem.t_index(), sens.djerk[j] * sens.djerk_dT[j]);
+    return;
+  }
+  if (row_family(L, r) == RowFamily::kTorqueRate) {  // also through every joint's jerk
+    const double inv_t3 = inv_t2 * inv_t;
+    double dT = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double a = sens.dq(r, j), bd = sens.dqd(r, j) * inv_t, c = sens.dqdd(r, j) * inv_t2,
+                   d = sens.dqddd(r, j) * inv_t3;
+      for (int k = 0; k <= p; ++k) {
+        const int cp = b.first + k;
+        if (problem.is_mutable(cp))
+          put(problem.z_index(j, cp), a * b.b0[k] + bd * b.b1[k] + c * b.b2[k] + d * b.b3[k]);
+      }
+      dT += sens.dq(r, j) * sens.dq_dT[j] + sens.dqd(r, j) * sens.dqd_dT[j] + sens.dqdd(r, j) * sens.dqdd_dT[j] +
+            sens.dqddd(r, j) * sens.djerk_dT[j];
+    }
+    put(problem.t_index(), dT);
     return;
   }
   double dT = 0.0;

@@ -15,6 +15,8 @@ struct RowSensitivity {
   // d(row)/d(jerk): only the jerk rows depend on it, one joint each (their closed form, sign / max), so a
   // vector over joints rather than another matrix; unused without jerk rows.
   std::array<double, kMaxJoints> djerk{};
+  // d(torque-rate row)/d(jerk of each joint): M / tau_rate_max; set only with torque-rate rows.
+  Mat dqddd;
   // d(q, qd, qdd, jerk)/dT at the sample (from qd = q'/T, qdd = q''/T^2, jerk = q'''/T^3 and the
   // T-dependent boundary control points).
   std::array<double, kMaxJoints> dq_dT{}, dqd_dT{}, dqdd_dT{}, djerk_dT{};
@@ -28,6 +30,12 @@ void kinematic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim
 // Fills the rows of one sample; `need` selects the coupled families to differentiate.
 using SensitivityFn = void (*)(const TrajectoryProblem&, const LimitSet&, const SampleState&,
                                const SampleValues&, const Families&, RowSensitivity&);
+
+// The torque-rate rows (need.torque_rate): d/d jerk exactly (the mass matrix), d/d(q, qd, qdd) by
+// differences of the torque rate (the project has no second derivatives of RNEA): forward differences with
+// the hybrid rule's steps, or central ones (`central`, for `analytic`: truncation ~1e-10 of the row scale).
+void torque_rate_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,
+                             const SampleValues& v, bool central, RowSensitivity& out);
 
 // `need` selects the coupled families to differentiate; kinematic rows are always filled.
 void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& limits, const SampleState& s,

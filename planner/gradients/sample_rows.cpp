@@ -61,7 +61,7 @@ void SampleRows::jacobian(const std::vector<int>& rows, sqp::SparseRows& J) {
     wanted[row / R] = 1;
     needed_[row / R].add(row_family(L, row % R));
   }
-  const Families all{true, true, true, true};
+  const Families all{true, true, true, true, true};
   std::size_t k = 0;  // rows are ascending, so a sample's rows are consecutive
   for (int i = 0; i < problem_.num_samples(); ++i) {
     if (!wanted[i]) continue;

@@ -17,7 +17,7 @@ class Spdup2 final : public PointwiseConstraints {
   void write_jacobian(const double*, double* jac) override {
     const int m = num_rows(), nz = problem_.num_z(), R = problem_.rows_per_sample();
     std::fill(jac, jac + static_cast<std::ptrdiff_t>(m) * nz, 0.0);
-    const Families all{true, true, true, true};
+    const Families all{true, true, true, true, true};
     for (int i = 0; i < problem_.num_samples(); ++i) {
       const SampleBasis& b = problem_.samples()[i];
       hybrid_sensitivity(problem_, limits_, eval_.states[i], eval_.values[i], all, sens_);

@@ -43,6 +43,14 @@ inline double jerk_row(const LimitSet& l, int j, double qddd) {
 inline double jerk_derivative(const LimitSet& l, int j, double qddd) {
   return sign(qddd) / l.jerk_max[j];
 }
+// Torque rate dtau/dt = dtau/dq qd + dtau/dqd qdd + M jerk (RNEA's derivatives along the motion): only for
+// a robot with torque-rate limits (LimitSet::tau_rate_max not empty).
+inline double torque_rate_row(const LimitSet& l, int j, double tau_rate) {
+  return std::abs(tau_rate) / l.tau_rate_max[j] - 1.0;
+}
+inline double torque_rate_derivative(const LimitSet& l, int j, double tau_rate) {
+  return sign(tau_rate) / l.tau_rate_max[j];
+}
 inline double torque_row(const LimitSet& l, int j, double tau) {
   return std::abs(tau) / l.tau_max[j] - 1.0;
 }

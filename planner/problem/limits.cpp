@@ -15,6 +15,7 @@ LimitSet true_limits(const RobotModel& robot, double clearance_m) {
   t.qdd_max = robot.acceleration_limit();
   t.tau_max = robot.effort_limit();
   if (robot.has_jerk_limits()) t.jerk_max = robot.jerk_limit();
+  if (robot.has_torque_rate_limits()) t.tau_rate_max = robot.torque_rate_limit();
   t.tcp_max = robot.tcp_speed_limit;
   t.self_min_m = clearance_m;
   t.external_min_m.fill(clearance_m);
@@ -34,6 +35,7 @@ LimitSet tightened_limits(const RobotModel& robot, const LimitSet& t, double k, 
     s.tau_max[j] = std::max({k * t.tau_max[j], 1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
   }
   for (int j = 0; j < s.jerk_max.size(); ++j) s.jerk_max[j] = k * t.jerk_max[j];
+  for (int j = 0; j < s.tau_rate_max.size(); ++j) s.tau_rate_max[j] = k * t.tau_rate_max[j];
   s.tcp_max = k * t.tcp_max;
   return s;
 }

@@ -11,6 +11,7 @@ namespace knotspan {
 struct LimitSet {
   JointVector q_lower, q_upper, qd_max, qdd_max, tau_max;
   JointVector jerk_max;  // rad/s^3; empty for a robot without jerk limits (its layout has no jerk rows)
+  JointVector tau_rate_max;  // N m/s; empty for a robot without torque-rate limits
   double tcp_max = 0.0;
   double self_min_m = 0.0;                          // required self clearance
   std::array<double, kMaxShapes> external_min_m{};  // required clearance per external shape

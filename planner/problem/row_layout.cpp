@@ -7,7 +7,8 @@ RowFamily row_family(const RowLayout& l, int r) {
   if (r < 2 * l.dof) return RowFamily::kVelocity;
   if (r < 3 * l.dof) return RowFamily::kAcceleration;
   if (r < l.tau(0)) return RowFamily::kJerk;
-  if (r < l.tcp()) return RowFamily::kTorque;
+  if (r < l.tau(0) + l.dof) return RowFamily::kTorque;
+  if (r < l.tcp()) return RowFamily::kTorqueRate;
   if (r == l.tcp()) return RowFamily::kTcpSpeed;
   if (r == l.self()) return RowFamily::kSelfCollision;
   return RowFamily::kCollision;
@@ -25,6 +26,8 @@ const char* family_name(RowFamily f) {
       return "jerk";
     case RowFamily::kTorque:
       return "torque";
+    case RowFamily::kTorqueRate:
+      return "torque_rate";
     case RowFamily::kTcpSpeed:
       return "tcp_speed";
     case RowFamily::kSelfCollision:

@@ -7,11 +7,23 @@
 
 namespace knotspan {
 
+void torque_rate(const RobotModel& robot, const SampleState& s, double* tau_rate, JointMatrix* mass) {
+  const int n = robot.dof();
+  JointMatrix dq, dqd, dqdd;
+  std::array<double, kMaxJoints> tau;
+  rnea_derivatives(robot, s.q.data(), s.qd.data(), s.qdd.data(), tau.data(), dq, dqd, dqdd);
+  using Map = Eigen::Map<const JointVector>;
+  Eigen::Map<JointVector>(tau_rate, n) =
+      dq * Map(s.qd.data(), n) + dqd * Map(s.qdd.data(), n) + dqdd * Map(s.qddd.data(), n);
+  if (mass) *mass = dqdd;
+}
+
 void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;
   forward_kinematics(robot, s.q.data(), v.fs);
   rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
+  if (ctx.layout.has_torque_rate()) torque_rate(robot, s, v.tau_rate.data());
 }
 
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
@@ -35,6 +47,7 @@ void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, 
   v.fs = ref.fs;
   forward_kinematics_joint_moved(robot, s.q.data(), moved, v.fs);
   if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
+  if (which.torque_rate && ctx.layout.has_torque_rate()) torque_rate(robot, s, v.tau_rate.data());
   if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   if (!(which.self || which.external)) return;
   // Shapes on the base link (body -1) and on the bodies before `moved` stay where they were.
@@ -69,6 +82,8 @@ void constraint_rows(const SampleContext& ctx, const LimitSet& lim, const Sample
   }
   if (L.has_jerk())
     for (int j = 0; j < L.dof; ++j) g[L.jerk(j)] = family::jerk_row(lim, j, s.qddd[j]);
+  if (L.has_torque_rate())
+    for (int j = 0; j < L.dof; ++j) g[L.torque_rate(j)] = family::torque_rate_row(lim, j, v.tau_rate[j]);
   g[L.tcp()] = family::tcp_speed_row(lim, v.tcp_speed);
   g[L.self()] = family::clearance_row(lim.self_min_m, v.self.distance, !ctx.robot->self_pairs.empty());
   for (int e = 0; e < L.n_external; ++e)

@@ -6,6 +6,7 @@
 
 #include "planner/problem/limits.hpp"
 #include "planner/problem/row_layout.hpp"
+#include "planner/robot/dynamics_derivatives.hpp"
 #include "planner/world/coherent_broad_phase.hpp"
 #include "planner/world/clearance.hpp"
 
@@ -13,7 +14,7 @@ namespace knotspan {
 
 struct SampleState {
   std::array<double, kMaxJoints> q{}, qd{}, qdd{};
-  std::array<double, kMaxJoints> qddd{};  // jerk; set only when the layout has jerk rows
+  std::array<double, kMaxJoints> qddd{};  // jerk; set only when the layout needs_jerk()
 };
 
 // Raw physical values at one sample.
@@ -21,6 +22,7 @@ struct SampleValues {
   FrameState fs;
   ShapeArray shapes;
   std::array<double, kMaxJoints> tau{};
+  std::array<double, kMaxJoints> tau_rate{};  // dtau/dt, N m/s; only with torque-rate rows
   double tcp_speed = 0.0;
   SelfDistance self;
   std::array<NearestObstacle, kMaxShapes> external{};
@@ -33,6 +35,10 @@ struct SampleContext {
   RowLayout layout;
   DistanceBackend backend = DistanceBackend::kFast;
 };
+
+// The torque rate at s: dtau/dq qd + dtau/dqd qdd + dtau/dqdd jerk, from RNEA's exact derivatives
+// (dynamics_derivatives.hpp); M = dtau/dqdd is returned for the rows' jerk derivative when asked for.
+void torque_rate(const RobotModel& robot, const SampleState& s, double* tau_rate, JointMatrix* mass = nullptr);
 
 // Only the motion quantities of v: frames, joint torques and TCP speed (no shapes, no distances), for
 // callers that time a path (initial_guess.cpp): the same values evaluate_values gives them.
@@ -48,14 +54,15 @@ void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValue
 // Re-evaluates only the families selected, reusing the nearest obstacle / worst self pair of `reference`
 // (the paper's hybrid rule: a perturbation re-queries only the nearest obstacle).
 struct Families {
-  bool torque = false, tcp = false, self = false, external = false;
-  bool any() const { return torque || tcp || self || external; }
+  bool torque = false, tcp = false, self = false, external = false, torque_rate = false;
+  bool any() const { return torque || tcp || self || external || torque_rate; }
   // Selects the coupled family a row of `f` needs (the kinematic families need no re-evaluation).
   void add(RowFamily f) {
     torque |= f == RowFamily::kTorque;
     tcp |= f == RowFamily::kTcpSpeed;
     self |= f == RowFamily::kSelfCollision;
     external |= f == RowFamily::kCollision;
+    torque_rate |= f == RowFamily::kTorqueRate;
   }
 };
 // s may differ from the reference's state only in q[moved] (and in any q̇, q̈): the frames of the bodies

@@ -46,7 +46,8 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
   check_state(robot, goal, "", "goal");
   context_ = SampleContext{
       &robot, &scene,
-      RowLayout{n, static_cast<int>(robot.external_shapes.size()), robot.has_jerk_limits() ? n : 0},
+      RowLayout{n, static_cast<int>(robot.external_shapes.size()), robot.has_jerk_limits() ? n : 0,
+                robot.has_torque_rate_limits() ? n : 0},
       options.backend};
 
   const int spans = basis_.num_spans(), per = options.samples_per_span;
@@ -139,7 +140,7 @@ void TrajectoryProblem::sample_state(const Eigen::MatrixXd& C, double T, const S
     s.qd[j] = v1 * inv_t;
     s.qdd[j] = v2 * inv_t2;
   }
-  if (!layout().has_jerk()) return;
+  if (!layout().needs_jerk()) return;
   const double inv_t3 = inv_t2 * inv_t;
   for (int j = 0; j < n; ++j) s.qddd[j] = b.combine_third(C, j, p) * inv_t3;
 }

@@ -421,18 +421,22 @@ RobotModel RobotModel::load(const RobotFiles& given) {
   }
   for (const std::string& k : acc.keys())
     if (k != "default" && model.joint_index(k) < 0) acc[k].fail("unknown joint '" + k + "'");
-  // Jerk limits: optional (absent: no jerk rows), and then for every joint as the acceleration limits are.
-  if (side.has("jerk_limits")) {
-    YamlField jerk = side["jerk_limits"];
+  // Jerk and torque-rate limits: optional (absent: no such rows), and then for every joint as the
+  // acceleration limits are.
+  const auto optional_limits = [&](const char* key, double JointLimits::*limit) {
+    if (!side.has(key)) return;
+    YamlField field = side[key];
     for (Body& b : model.bodies) {
-      const std::string key = jerk.has(b.joint_name) ? b.joint_name : "default";
-      if (!jerk.has(key)) jerk.fail("no limit for joint '" + b.joint_name + "' and no 'default'");
-      b.limits.jerk = jerk[key].as_number();
-      if (!(b.limits.jerk > 0.0) || !std::isfinite(b.limits.jerk)) jerk[key].fail("must be positive and finite");
+      const std::string k = field.has(b.joint_name) ? b.joint_name : "default";
+      if (!field.has(k)) field.fail("no limit for joint '" + b.joint_name + "' and no 'default'");
+      b.limits.*limit = field[k].as_number();
+      if (!(b.limits.*limit > 0.0) || !std::isfinite(b.limits.*limit)) field[k].fail("must be positive and finite");
     }
-    for (const std::string& k : jerk.keys())
-      if (k != "default" && model.joint_index(k) < 0) jerk[k].fail("unknown joint '" + k + "'");
-  }
+    for (const std::string& k : field.keys())
+      if (k != "default" && model.joint_index(k) < 0) field[k].fail("unknown joint '" + k + "'");
+  };
+  optional_limits("jerk_limits", &JointLimits::jerk);
+  optional_limits("torque_rate_limits", &JointLimits::torque_rate);
 
   YamlField tcp = side["tcp"];
   std::string tcp_link = tcp["link"].as_string();
@@ -478,6 +482,7 @@ KNOTSPAN_LIMIT_VECTOR(velocity_limit, bodies[i].limits.velocity)
 KNOTSPAN_LIMIT_VECTOR(acceleration_limit, bodies[i].limits.acceleration)
 KNOTSPAN_LIMIT_VECTOR(effort_limit, bodies[i].limits.effort)
 KNOTSPAN_LIMIT_VECTOR(jerk_limit, bodies[i].limits.jerk)
+KNOTSPAN_LIMIT_VECTOR(torque_rate_limit, bodies[i].limits.torque_rate)
 #undef KNOTSPAN_LIMIT_VECTOR
 
 std::vector<std::string> RobotModel::joint_names() const {

@@ -27,6 +27,7 @@ struct JointLimits {
   double velocity = 0.0;            // rad/s
   double acceleration = 0.0;        // rad/s^2 (side file)
   double jerk = 0.0;                // rad/s^3 (side file's jerk_limits); 0: none given, no jerk rows
+  double torque_rate = 0.0;         // N m/s (side file's torque_rate_limits); 0: none given, no rows
   double effort = 0.0;              // N m
 };
 
@@ -83,9 +84,11 @@ class RobotModel {
   int link_index(const std::string& name) const;  // -1 if absent
   int joint_index(const std::string& name) const;
   JointVector lower() const, upper() const, velocity_limit() const, acceleration_limit() const,
-      effort_limit() const, jerk_limit() const;
+      effort_limit() const, jerk_limit() const, torque_rate_limit() const;
   // The side file gives jerk limits (then for every joint): the problem plans jerk rows.
   bool has_jerk_limits() const { return !bodies.empty() && bodies.front().limits.jerk > 0.0; }
+  // The side file gives torque-rate limits (then for every joint): the problem plans torque-rate rows.
+  bool has_torque_rate_limits() const { return !bodies.empty() && bodies.front().limits.torque_rate > 0.0; }
   std::vector<std::string> joint_names() const;
 
   std::string name;

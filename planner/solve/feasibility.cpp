@@ -90,7 +90,7 @@ struct Check {
                           s.qd.data(), s.qdd.data());
     else
       traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
-    if (ctx.layout.has_jerk()) {
+    if (ctx.layout.needs_jerk()) {
       if (from_table)
         traj.evaluate_jerk_basis(tabled->first, tabled->b3.data(), s.qddd.data());
       else

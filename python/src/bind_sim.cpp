@@ -83,6 +83,7 @@ py::dict joint_dict(const JointSummary& j) {
   d["max_command_acceleration"] = j.max_command_acceleration;
   d["max_command_jerk"] = j.max_command_jerk;
   d["max_jerk"] = j.max_jerk;
+  d["max_torque_rate"] = j.max_torque_rate;
   d["min_position"] = j.min_position;
   d["max_position"] = j.max_position;
   d["max_tracking_error"] = j.max_tracking_error;

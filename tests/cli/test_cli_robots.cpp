@@ -59,7 +59,8 @@ TEST(CliRobots, SevenJointPandaPlans) {
   EXPECT_NE(r.text.find("\"success\": true"), std::string::npos) << r.text;
 }
 
-// info says whether the robot's jerk is limited: the shipped Panda's libfranka limits, and none for a UR.
+// info says whether the robot's jerk and torque rate are limited: the shipped Panda's libfranka limits, and
+// none for a UR.
 TEST(CliRobots, InfoSaysWhetherJerkIsLimited) {
   Output panda = knotspan_cli(
       "info --robot panda --scene scenes/tabletop.yaml --tasks scenes/tabletop_tasks_panda.yaml --task 0");
@@ -67,10 +68,14 @@ TEST(CliRobots, InfoSaysWhetherJerkIsLimited) {
   EXPECT_NE(panda.text.find("jerk limits (rad/s^3, planned and verified): panda_joint1 7500 panda_joint2 3750"),
             std::string::npos)
       << panda.text;
+  EXPECT_NE(panda.text.find("torque-rate limits (N m/s, planned and verified): panda_joint1 1000"),
+            std::string::npos)
+      << panda.text;
   Output ur = knotspan_cli(
       "info --robot ur10e --scene scenes/bookshelf.yaml --tasks scenes/bookshelf_tasks_ur10e.yaml --task 0");
   EXPECT_EQ(ur.code, 0) << ur.text;
   EXPECT_NE(ur.text.find("jerk limits: none"), std::string::npos) << ur.text;
+  EXPECT_NE(ur.text.find("torque-rate limits: none"), std::string::npos) << ur.text;
 }
 
 }  // namespace

@@ -91,6 +91,8 @@ inline double abs_argument(const TrajectoryProblem& p, const LimitSet& lim, cons
       return s.qddd[r - L.jerk(0)];
     case RowFamily::kTorque:
       return e.values[i].tau[r - L.tau(0)];
+    case RowFamily::kTorqueRate:
+      return e.values[i].tau_rate[r - L.torque_rate(0)];
     default:
       return std::numeric_limits<double>::quiet_NaN();
   }

@@ -37,7 +37,8 @@ inline const World& kitchen_with_box_tool() {
   return w;
 }
 
-// The kitchen's UR5e with jerk limits (tests/data/jerk: 300 rad/s^3, 600 on wrist 3): its jerk rows.
+// The kitchen's UR5e with jerk limits (tests/data/jerk: 300 rad/s^3, 600 on wrist 3) and torque-rate limits
+// (400 N m/s): its jerk and torque-rate rows.
 inline const World& kitchen_with_jerk_limits() {
   static const World w(RobotModel::load(RobotFiles{source_path("models/ur5e.urdf"),
                                                    source_path("tests/data/jerk/ur5e.collision.yaml"), "", ""}),
@@ -110,8 +111,8 @@ inline std::vector<GradientPoint> gradient_points() {
   // With box collision shapes on the tool: their clearance rows (box against the kitchen's boxes).
   out.push_back({27, false, PointKind::kNearLineFast, ++seed, false, true});
   out.push_back({0, false, PointKind::kNearLine, ++seed, false, true});
-  // With jerk limits: the jerk rows (closed form) at rest and with moving boundaries (dC/dT in their T
-  // column), fast enough near the line that some are active.
+  // With jerk and torque-rate limits: the jerk rows (closed form) and the torque-rate rows at rest and with
+  // moving boundaries (dC/dT in their T column), fast enough near the line that some are active.
   out.push_back({27, false, PointKind::kNearLineFast, ++seed, false, false, true});
   out.push_back({9, true, PointKind::kPaper, ++seed, false, false, true});
   return out;

@@ -7,6 +7,7 @@
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/gradients/hybrid_sensitivity.hpp"
 #include "planner/problem/constraint_families.hpp"
+#include "planner/robot/dynamics.hpp"
 
 namespace knotspan {
 namespace {
@@ -51,6 +52,32 @@ TEST(FamilyDerivatives, JerkSensitivityIsTheFamilyDerivative) {
     }
   }
   EXPECT_GT(nonzero, p.num_samples());
+}
+
+// The torque rate (RNEA's derivatives along the motion) is the time derivative of the spline's torque.
+TEST(FamilyDerivatives, TorqueRateIsTheTimeDerivativeOfTheTorque) {
+  TrajectoryProblem p = test::gradient_problem(9, true, false, false, true);
+  ASSERT_TRUE(p.layout().has_torque_rate());
+  const std::vector<double> z = test::GradientPoint{9, true, test::PointKind::kNearLine, 12}.z(p);
+  Evaluation e;
+  evaluate(p, p.solver_limits(), z.data(), e);
+  const SplineTrajectory traj = p.trajectory(z.data());
+  const double h = 1e-5 * traj.duration;
+  double worst = 0.0, scale = 0.0;
+  for (int i = 1; i + 1 < p.num_samples(); i += 7) {
+    const double t = p.samples()[i].u * traj.duration;
+    std::array<double, kMaxJoints> q, qd, qdd, tau_plus, tau_minus;
+    traj.evaluate(t + h, q.data(), qd.data(), qdd.data());
+    rnea(p.robot(), q.data(), qd.data(), qdd.data(), tau_plus.data());
+    traj.evaluate(t - h, q.data(), qd.data(), qdd.data());
+    rnea(p.robot(), q.data(), qd.data(), qdd.data(), tau_minus.data());
+    for (int j = 0; j < p.dof(); ++j) {
+      worst = std::max(worst, std::abs(e.values[i].tau_rate[j] - (tau_plus[j] - tau_minus[j]) / (2.0 * h)));
+      scale = std::max(scale, std::abs(e.values[i].tau_rate[j]));
+    }
+  }
+  EXPECT_GT(scale, 1.0);
+  EXPECT_LT(worst, 1e-5 * scale);
 }
 
 TEST(FamilyDerivatives, RowCountIsKnownWithoutBuildingTheStrategy) {

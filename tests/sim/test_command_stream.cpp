@@ -120,6 +120,26 @@ TEST(CommandStream, VerifierJudgesTheStreamsJerkOnlyAgainstJerkLimits) {
   EXPECT_EQ(sim->limit, 2.0 * 0.25 * peak);
 }
 
+TEST(CommandStream, VerifierJudgesThePlannedTorqueRateOnlyAgainstTorqueRateLimits) {
+  const SplineTrajectory s = plan(10.0);
+  VerifyOptions o;
+  o.keep_series = false;
+  const VerifyReport none = verify(SimModel::build(test::kitchen().world), s, {}, o);
+  double peak = 0.0;
+  for (const JointSummary& j : none.joints) peak = std::max(peak, j.max_torque_rate);
+  ASSERT_GT(peak, 0.0);  // reported even without a limit
+  EXPECT_EQ(none.find(check::kTorqueRate), nullptr);
+  RobotModel robot = test::kitchen().robot;
+  for (Body& b : robot.bodies) b.limits.torque_rate = 0.5 * peak;
+  const VerifyReport below = verify(SimModel::build(World(std::move(robot), test::kitchen().scene)), s, {}, o);
+  double worst = 0.0;
+  for (const Violation& v : below.violations) {
+    EXPECT_EQ(v.check, check::kTorqueRate) << v.subject;
+    worst = std::max(worst, v.ratio);
+  }
+  EXPECT_NEAR(worst, 2.0, 1e-9);
+}
+
 TEST(CommandStream, VerifierJudgesTheStreamsAccelerationAtTheControllerRate) {
   // Twice too fast for the acceleration limits: the stream breaks them as the physics does.
   const SplineTrajectory s = plan(0.25);

@@ -35,7 +35,7 @@ void sample(const TrajectoryProblem& problem, const SplineTrajectory& traj, doub
   const double t = u * traj.duration;
   SampleState s;
   traj.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
-  if (L.has_jerk()) traj.evaluate_jerk(t, s.qddd.data());
+  if (L.needs_jerk()) traj.evaluate_jerk(t, s.qddd.data());
   SampleValues v;
   evaluate_values(ctx, s, v);
   std::vector<double> g(L.rows());
@@ -116,31 +116,36 @@ TEST(Feasibility, VerdictEqualsEveryPointEvaluatedOnItsOwn) {
             0);  // and the solved plans hold every limit: the minimum of a passing plan is checked too
 }
 
-// The kitchen's UR5e with every joint's jerk limited to `jerk` rad/s^3.
-World jerk_limited_kitchen(double jerk) {
+// The kitchen's UR5e with every joint's jerk (or torque rate) limited to `limit`.
+World rate_limited_kitchen(double JointLimits::*which, double limit) {
   RobotModel robot = test::kitchen().robot;
-  for (Body& b : robot.bodies) b.limits.jerk = jerk;
+  for (Body& b : robot.bodies) b.limits.*which = limit;
   return World(std::move(robot), test::kitchen().scene);
 }
 
-TEST(Feasibility, JerkRowsAreJudgedAgainstTheTrueLimitsAndNamedInTheVerdict) {
+// A rate family (jerk, torque rate) is judged against the true limits, equals the independent reference, and
+// names itself in the verdict: on a slow straight line, with limits far below and above its peak.
+void expect_rate_family_judged(double JointLimits::*which, const std::string& family) {
   const Task& task = test::kitchen().tasks.tasks[3];
   const TrajectoryProblem plain(test::kitchen().world, task.start, task.goal, ProblemOptions{});
   const SplineTrajectory slow = plain.trajectory(straight_line_guess(plain, 2.0 * duration_estimate(plain)).data());
-  // Without jerk limits there is no jerk family at all.
-  EXPECT_EQ(check_feasibility(plain, slow).family_worst.count("jerk"), 0u);
-  double peak = 0.0;  // the slow line's largest jerk, at the verdict's points
+  // Without the limits there is no such family at all.
+  EXPECT_EQ(check_feasibility(plain, slow).family_worst.count(family), 0u);
+  double peak = 0.0;  // the slow line's largest value, densely sampled
   for (int k = 0; k <= 2000; ++k) {
-    std::array<double, kMaxJoints> jerk{};
-    slow.evaluate_jerk(slow.duration * k / 2000.0, jerk.data());
-    for (int j = 0; j < plain.dof(); ++j) peak = std::max(peak, std::abs(jerk[j]));
+    SampleState s;
+    const double t = slow.duration * k / 2000.0;
+    slow.evaluate(t, s.q.data(), s.qd.data(), s.qdd.data());
+    slow.evaluate_jerk(t, s.qddd.data());
+    std::array<double, kMaxJoints> rate{};
+    if (family == "torque_rate") torque_rate(plain.robot(), s, rate.data());
+    for (int j = 0; j < plain.dof(); ++j) peak = std::max(peak, std::abs(family == "jerk" ? s.qddd[j] : rate[j]));
   }
   ASSERT_GT(peak, 0.0);
   for (const double factor : {0.01, 2.0}) {  // limits far below (the worst row by far) and above the peak
-    SCOPED_TRACE("jerk limit " + std::to_string(factor) + " x the peak");
-    const World world = jerk_limited_kitchen(factor * peak);
+    SCOPED_TRACE(family + " limit " + std::to_string(factor) + " x the peak");
+    const World world = rate_limited_kitchen(which, factor * peak);
     const TrajectoryProblem problem(world, task.start, task.goal, ProblemOptions{});
-    ASSERT_TRUE(problem.layout().has_jerk());
     const SplineTrajectory traj = problem.trajectory(plain.z_from(slow).data());
     const FeasibilityReport report = check_feasibility(problem, traj);
     Reference ref;
@@ -149,14 +154,22 @@ TEST(Feasibility, JerkRowsAreJudgedAgainstTheTrueLimitsAndNamedInTheVerdict) {
     for (int k = 0; k <= fine; ++k) sample(problem, traj, static_cast<double>(k) / fine, ref);
     EXPECT_EQ(report.family_worst, ref.family_worst);
     EXPECT_EQ(report.success, ref.success);
-    ASSERT_EQ(report.family_worst.count("jerk"), 1u);
-    // The fine grid finds the peak to within its spacing: the jerk row is ~ peak / limit - 1.
-    EXPECT_NEAR(report.family_worst.at("jerk"), 1.0 / factor - 1.0, 0.02 / factor);
+    ASSERT_EQ(report.family_worst.count(family), 1u);
+    // The verdict's grid finds the peak to within its spacing: the row is ~ peak / limit - 1.
+    EXPECT_NEAR(report.family_worst.at(family), 1.0 / factor - 1.0, 0.02 / factor);
     if (factor < 1.0) {
       EXPECT_FALSE(report.success);
-      EXPECT_EQ(report.worst.name.rfind("jerk[", 0), 0u) << report.worst.name;
+      EXPECT_EQ(report.worst.name.rfind(family + "[", 0), 0u) << report.worst.name;
     }
   }
+}
+
+TEST(Feasibility, JerkRowsAreJudgedAgainstTheTrueLimitsAndNamedInTheVerdict) {
+  expect_rate_family_judged(&JointLimits::jerk, "jerk");
+}
+
+TEST(Feasibility, TorqueRateRowsAreJudgedAgainstTheTrueLimitsAndNamedInTheVerdict) {
+  expect_rate_family_judged(&JointLimits::torque_rate, "torque_rate");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-# Test data: the shipped UR5e side file with jerk limits added (a test value; UR publishes no jerk limits), so that
-# the gradient tests see jerk rows on the kitchen tasks.
+# Test data: the shipped UR5e side file with jerk and torque-rate limits added (test values; UR publishes neither),
+# so that the gradient tests see jerk and torque-rate rows on the kitchen tasks.
 srdf: ../../../models/ur5e.srdf
 base_link: base_link
 tip_link: tool0
@@ -12,6 +12,8 @@ acceleration_limits:          # rad/s^2
 jerk_limits:                  # rad/s^3 (test value)
   default: 300.0
   wrist_3_joint: 600.0
+torque_rate_limits:           # N m/s (test value)
+  default: 400.0
 capsules:
   - {name: shoulder,      link: shoulder_link,  p1: [0, 0, 0],                  p2: [0, -0.15, 0],                          radius: 0.09}
   - {name: upper_arm,     link: upper_arm_link, p1: [-0.42, 0, 0.1375],         p2: [0, 0, 0.1375],                         radius: 0.06}
