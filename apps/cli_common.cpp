@@ -64,8 +64,8 @@ bool same_file(const std::string& a, const std::string& b) {
 LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
   LoadedWorld w;
   // The flag is read before any file: a bad value is the flag's error, whatever the files hold.
-  const std::optional<Payload> flag_payload =
-      a.payload.empty() ? std::nullopt : std::optional<Payload>(parse_payload(a.payload, "--payload"));
+  const bool payload_flag = !a.payload.empty();
+  const Payload flag_payload = payload_flag ? parse_payload(a.payload, "--payload") : Payload{};
   const std::string scene_file = a.scene.empty() ? default_path("scenes/kitchen.yaml") : a.scene;
   Scene scene = Scene::load(scene_file);
   w.scene_origin = a.scene.empty() ? "default scene" : given_by.empty() ? "--scene" : given_by;
@@ -104,8 +104,8 @@ LoadedWorld load_world(const ModelArgs& a, const std::string& given_by) {
   // says which, and that --payload replaced the scene's.
   Payload payload;
   const Payload scene_payload = a.scene_tool ? s.robot_payload : Payload{};
-  if (flag_payload) {
-    payload = *flag_payload;
+  if (payload_flag) {
+    payload = flag_payload;
     w.payload_origin = !scene_payload.declared() || scene_payload == payload
                            ? "--payload"
                            : "--payload, replacing robot.payload of the scene file " + scene_file;
