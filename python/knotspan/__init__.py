@@ -28,7 +28,8 @@ def robot_for(scene: Scene) -> Robot:
     return robot_in_scene(scene)
 
 
-def robot_in_scene(scene: Scene, urdf: str = "", side: str = "", srdf: str = "", tool: str = "") -> Robot:
+def robot_in_scene(scene: Scene, urdf: str = "", side: str = "", srdf: str = "", tool: str = "",
+                   payload=()) -> Robot:
     """The robot as the CLI picks it for `scene`: `urdf` (side, srdf) or the robot the scene names, else the
     UR5e; the tool is `tool` (like --tool), else the scene's robot.tool, else the side file's `tool:`. An error
     in a tool the scene names names the scene file and robot.tool."""
@@ -38,7 +39,7 @@ def robot_in_scene(scene: Scene, urdf: str = "", side: str = "", srdf: str = "",
         side, srdf = side or scene_side, srdf or scene_srdf
     from_scene = not tool and scene.robot_tool
     try:
-        return Robot(urdf, side, srdf, tool or scene.robot_tool)
+        return Robot(urdf, side, srdf, tool or scene.robot_tool, list(payload) or scene.robot_payload)
     except InputError as e:
         if from_scene and str(e).startswith(scene.robot_tool):
             raise InputError(f"{scene.file}: robot.tool: {e}") from e

@@ -34,11 +34,14 @@ void bind_models(py::module_& m) {
 
   py::class_<RobotModel, std::shared_ptr<RobotModel>>(m, "Robot")
       .def(py::init([](const std::string& urdf, const std::string& side, const std::string& srdf,
-                       const std::string& tool) {
+                       const std::string& tool, const std::vector<double>& payload) {
+             // Checked before any file is read, as the CLI checks --payload.
+             const Payload p = payload.empty() ? Payload{} : payload_from_values(payload, "", "payload");
              py::gil_scoped_release release;
-             return std::make_shared<RobotModel>(RobotModel::load(RobotFiles{urdf, side, srdf, tool}));
+             return std::make_shared<RobotModel>(RobotModel::load(RobotFiles{urdf, side, srdf, tool}, p));
            }),
-           py::arg("urdf"), py::arg("side") = "", py::arg("srdf") = "", py::arg("tool") = "")
+           py::arg("urdf"), py::arg("side") = "", py::arg("srdf") = "", py::arg("tool") = "",
+           py::arg("payload") = std::vector<double>{})
       .def_readonly("name", &RobotModel::name)
       .def_property_readonly("dof", &RobotModel::dof)
       .def_property_readonly("joint_names", &RobotModel::joint_names)
@@ -46,6 +49,9 @@ void bind_models(py::module_& m) {
       .def_property_readonly("side", [](const RobotModel& r) { return r.files.side; })
       .def_property_readonly("srdf", [](const RobotModel& r) { return r.files.srdf; })
       .def_property_readonly("tool", [](const RobotModel& r) { return r.files.tool; })
+      .def_property_readonly(
+          "payload",
+          [](const RobotModel& r) { return r.payload.declared() ? payload_values(r.payload) : std::vector<double>{}; })
       .def_property_readonly("lower", [](const RobotModel& r) { return to_array(r.lower()); })
       .def_property_readonly("upper", [](const RobotModel& r) { return to_array(r.upper()); })
       .def_property_readonly("velocity_limit",
@@ -76,6 +82,13 @@ void bind_models(py::module_& m) {
           [](const Scene& s) { return py::make_tuple(s.robot_urdf, s.robot_side, s.robot_srdf); })
       .def_readonly("robot_tool", &Scene::robot_tool,
                     "the tool the scene's robot block names (robot.tool), resolved; empty: none")
+      .def_property_readonly(
+          "robot_payload",
+          [](const Scene& s) {
+            return s.robot_payload.declared() ? payload_values(s.robot_payload) : std::vector<double>{};
+          },
+          "the payload the scene's robot block declares (robot.payload) as [mass, cx, cy, cz, ixx, iyy, izz, "
+          "ixy, ixz, iyz]; empty: none")
       .def_property_readonly("obstacles",
                              [](const Scene& s) {
                                std::vector<std::string> names;

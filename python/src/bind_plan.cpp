@@ -95,6 +95,7 @@ PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PyPlanAr
   r.record.goal = boundary(robot, req.goal, req.goal_qd, req.goal_qdd, "goal");
   r.record.models = provenance_of(robot.files, scene.file);
   r.record.joint_names = robot.joint_names();
+  r.record.payload = robot.payload;
   r.record.method = method;
   r.record.task_name = "python";
   // After the numpy reads, the long part: on a thread of its own, stopped by Ctrl-C (interruptible.hpp).

@@ -155,3 +155,19 @@ def test_gil_is_released_while_planning(robot, scene, task0):
         ticks += 1
     worker.join()
     assert ticks > 1000
+
+
+def test_payload_loads_the_robot_like_the_cli(robot, scene, task0, tmp_path):
+    loaded = knotspan.Robot(robot.urdf, payload=[2.0, 0.0, 0.0, 0.05])
+    assert loaded.payload[:4] == [2.0, 0.0, 0.0, 0.05]
+    assert robot.payload == []
+    plan = knotspan.plan(loaded, scene, task0["start"]["q"], task0["goal"]["q"], seed=1)
+    assert json.loads(plan.to_json())["payload"]["mass_kg"] == 2.0
+    with pytest.raises(knotspan.InputError, match="payload: -1 kg is not a mass"):
+        knotspan.Robot(robot.urdf, payload=[-1.0])
+    with pytest.raises(knotspan.InputError, match="payload: expected MASS"):
+        knotspan.Robot(robot.urdf, payload=[1.0, 0.0])
+    with_scene = tmp_path / "kitchen.yaml"
+    text = open(scene.file).read().replace("robot:\n", "robot:\n  payload: {mass: 1.5}\n", 1)
+    with_scene.write_text(text)
+    assert knotspan.robot_in_scene(knotspan.Scene(str(with_scene))).payload[0] == 1.5
