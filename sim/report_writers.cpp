@@ -166,7 +166,7 @@ std::string verify_plot_script(const VerifyReport& r, const VerifyOptions& o, co
   auto per_joint = [&](double JointSummary::*limit, JointVector VerifySample::*member) {
     return [&J, limit, member](const VerifySample& s, std::size_t i) { return (s.*member)[i] / (J[i].*limit); };
   };
-  const std::vector<PlotPanel> panels = {
+  std::vector<PlotPanel> panels = {
       {"joint position, (q - mid) / half range", {check::kPosition}, joints,
        [&J](const VerifySample& s, std::size_t i) {
          const double half = 0.5 * (J[i].upper - J[i].lower);
@@ -196,9 +196,30 @@ std::string verify_plot_script(const VerifyReport& r, const VerifyOptions& o, co
        [](const VerifySample& s, std::size_t i) { return std::abs(s.tau_applied[i] - s.tau_ff[i]); },
        {r.torque_model_error_bound}},
   };
+  // Jerk and torque rate where the robot has such limits, as the verifier judges them (verifier.hpp).
+  bool jerk = false, rate = false;
+  for (const JointSummary& j : J) {
+    jerk = jerk || j.jerk_limit > 0.0;
+    rate = rate || j.torque_rate_limit > 0.0;
+  }
+  const double factor = o.simulated_jerk_factor;
+  if (jerk)
+    panels.push_back({"simulated jerk / (jerk limit x " + number_text(factor) + ")", {check::kJerk}, joints,
+                      [&J, factor](const VerifySample& s, std::size_t i) {
+                        return J[i].jerk_limit > 0.0 ? s.jerk[i] / (factor * J[i].jerk_limit) : 0.0;
+                      },
+                      {-1, 1}});
+  if (rate)
+    panels.push_back({"feed-forward torque rate / limit", {check::kTorqueRate}, joints,
+                      [&J](const VerifySample& s, std::size_t i) {
+                        return J[i].torque_rate_limit > 0.0 ? s.torque_rate[i] / J[i].torque_rate_limit : 0.0;
+                      },
+                      {-1, 1}});
+  const int rows = static_cast<int>((panels.size() + 1) / 2);
   // Inline datablocks keep the plot independent of verify.csv; ~2000 points are plenty for a 1400 px plot.
   const std::size_t stride = std::max<std::size_t>(1, r.series.size() / 2000);
-  std::string script = "set terminal pngcairo size 1400,1500 noenhanced font 'DejaVu Sans,10'\n" + output;
+  std::string script = "set terminal pngcairo size 1400," + std::to_string(300 * rows) +
+                       " noenhanced font 'DejaVu Sans,10'\n" + output;
   char buffer[32];
   for (std::size_t p = 0; p < panels.size(); ++p) {
     script += "$p" + std::to_string(p) + " << EOD\n";
@@ -214,7 +235,7 @@ std::string verify_plot_script(const VerifyReport& r, const VerifyOptions& o, co
     }
     script += "EOD\n";
   }
-  script += "set multiplot layout 5,2 title '" + quoted(verdict_line(r)) +
+  script += "set multiplot layout " + std::to_string(rows) + ",2 title '" + quoted(verdict_line(r)) +
             "' font ',14'\nset grid\nset autoscale xfix\nset key outside right font ',8'\nset xlabel 't [s]'\n";
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const PlotPanel& panel = panels[p];

@@ -373,6 +373,40 @@ std::string run_page_text(const SimModel& sim, const VerifyReport& r, const Veri
                                    [&, ratio](const VerifySample& s, int i) { return std::abs(ratio(s, i)) > tol; },
                                    true));
   }
+  // Jerk and torque rate where the robot has such limits (side file), judged as the verifier does: the
+  // simulated jerk against simulated_jerk_factor x the limit, the feed-forward torque rate against its limit.
+  std::vector<std::string> jerk_joints, rate_joints;
+  std::vector<int> jerk_index, rate_index;
+  for (int i = 0; i < dof; ++i) {
+    if (r.joints[i].jerk_limit > 0.0) {
+      jerk_joints.push_back(r.joints[i].joint);
+      jerk_index.push_back(i);
+    }
+    if (r.joints[i].torque_rate_limit > 0.0) {
+      rate_joints.push_back(r.joints[i].joint);
+      rate_index.push_back(i);
+    }
+  }
+  if (!jerk_index.empty()) {
+    auto ratio = [&](const VerifySample& s, int i) {
+      const int j = jerk_index[i];
+      return s.jerk[j] / (o.simulated_jerk_factor * r.joints[j].jerk_limit);
+    };
+    families.push_back(fb.per_step(
+        check::kJerk, "simulated joint jerk / (jerk limit x simulated_jerk_factor)", "", jerk_joints,
+        {-1.0, 1.0}, ratio, [&, ratio](const VerifySample& s, int i) { return std::abs(ratio(s, i)) > tol; },
+        jerk_index.size() == static_cast<std::size_t>(dof)));
+  }
+  if (!rate_index.empty()) {
+    auto ratio = [&](const VerifySample& s, int i) {
+      const int j = rate_index[i];
+      return s.torque_rate[j] / r.joints[j].torque_rate_limit;
+    };
+    families.push_back(fb.per_step(
+        check::kTorqueRate, "feed-forward torque rate / limit", "", rate_joints, {-1.0, 1.0}, ratio,
+        [&, ratio](const VerifySample& s, int i) { return std::abs(ratio(s, i)) > tol; },
+        rate_index.size() == static_cast<std::size_t>(dof)));
+  }
   families.push_back(fb.per_step(
       check::kTcpSpeed, "TCP speed (MuJoCo's tcp site)", "m/s", {"tcp"}, {r.tcp_speed_limit},
       [](const VerifySample& s, int) { return s.tcp_speed; },

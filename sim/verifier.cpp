@@ -87,6 +87,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     judge(check, subject, r.t, value, limit, ratio, judged && ratio > tol);
     return std::abs(value);
   };
+  JointVector step_jerk = JointVector::Zero(robot.dof()), step_torque_rate = JointVector::Zero(robot.dof());
   for (int i = 0; i < robot.dof(); ++i) {
     JointSummary& j = report_.joints[i];
     j.max_torque_cmd =
@@ -100,6 +101,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
                                   magnitude(check::kAcceleration, j.joint, r.qdd[i], j.acceleration_limit));
     if (previous_qdd_.size() == robot.dof() && r.t > previous_t_) {
       const double jerk = (r.qdd[i] - previous_qdd_[i]) / (r.t - previous_t_);
+      step_jerk[i] = jerk;
       j.max_jerk = std::max(j.max_jerk, std::abs(jerk));
       if (j.jerk_limit > 0.0) {
         const double bound = options_.simulated_jerk_factor * j.jerk_limit;
@@ -109,6 +111,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     }
     if (previous_tau_ff_.size() == robot.dof() && r.t > previous_t_) {
       const double rate = (r.tau_ff[i] - previous_tau_ff_[i]) / (r.t - previous_t_);
+      step_torque_rate[i] = rate;
       j.max_torque_rate = std::max(j.max_torque_rate, std::abs(rate));
       if (j.torque_rate_limit > 0.0)
         judge(check::kTorqueRate, j.joint, r.t, rate, j.torque_rate_limit, std::abs(rate) / j.torque_rate_limit,
@@ -181,6 +184,8 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     s.tau_cmd = r.tau_cmd;
     s.tau_applied = r.tau_applied;
     s.tau_ff = r.tau_ff;
+    s.jerk = step_jerk;
+    s.torque_rate = step_torque_rate;
     s.tcp_speed = speed;
     s.joint_tracking_error = joint_err;
     s.tcp_tracking_error = tcp_err;

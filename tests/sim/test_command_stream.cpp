@@ -12,6 +12,8 @@
 #include <memory>
 
 #include "sim/command_stream.hpp"
+#include "sim/report_writers.hpp"
+#include "sim/run_page.hpp"
 #include "sim/verifier.hpp"
 #include "sim_fixture.hpp"
 
@@ -151,6 +153,50 @@ TEST(CommandStream, VerifierJudgesTheStreamsAccelerationAtTheControllerRate) {
   EXPECT_GT(a->ratio, 1.0);
   const Violation* sim = r.find(check::kAcceleration, a->subject);
   EXPECT_NE(sim, nullptr) << "the simulated acceleration of " << a->subject << " breaks its limit too";
+}
+
+}  // namespace
+}  // namespace knotspan
+
+namespace knotspan {
+namespace {
+
+// The report page and verify.png show jerk and torque rate as families of their own exactly when the robot
+// has such limits, judged as the verifier judges them.
+TEST(CommandStream, ThePageAndThePlotShowJerkAndTorqueRateWhereTheRobotLimitsThem) {
+  const SplineTrajectory s = plan(10.0);
+  const char* jerk_title = "simulated joint jerk / (jerk limit x simulated_jerk_factor)";
+  const char* rate_title = "feed-forward torque rate / limit";
+  const SimModel plain = SimModel::build(test::kitchen().world);
+  const VerifyReport none = verify(plain, s, {}, VerifyOptions{});
+  const std::string plain_page = run_page_text(plain, none, VerifyOptions{}, RunFacts{});
+  EXPECT_EQ(plain_page.find(jerk_title), std::string::npos);
+  EXPECT_EQ(plain_page.find(rate_title), std::string::npos);
+  EXPECT_EQ(verify_plot_script(none, VerifyOptions{}, "").find("simulated jerk"), std::string::npos);
+
+  double peak = 0.0;
+  for (const JointSummary& j : none.joints) peak = std::max(peak, j.max_jerk);
+  RobotModel robot = test::kitchen().robot;
+  for (Body& b : robot.bodies) {
+    b.limits.jerk = 0.25 * peak;  // the simulated jerk breaks 2 x this
+    b.limits.torque_rate = 1e6;
+  }
+  const SimModel limited = SimModel::build(World(std::move(robot), test::kitchen().scene));
+  const VerifyReport r = verify(limited, s, {}, VerifyOptions{});
+  ASSERT_NE(r.find(check::kJerk), nullptr);
+  ASSERT_FALSE(r.series.empty());
+  double series_peak = 0.0;
+  for (const VerifySample& v : r.series) series_peak = std::max(series_peak, v.jerk.cwiseAbs().maxCoeff());
+  double summary_peak = 0.0;
+  for (const JointSummary& j : r.joints) summary_peak = std::max(summary_peak, j.max_jerk);
+  EXPECT_EQ(series_peak, summary_peak);  // the series holds what the check judged
+  const std::string page = run_page_text(limited, r, VerifyOptions{}, RunFacts{});
+  EXPECT_NE(page.find(jerk_title), std::string::npos);
+  EXPECT_NE(page.find(rate_title), std::string::npos);
+  const std::string script = verify_plot_script(r, VerifyOptions{}, "");
+  EXPECT_NE(script.find("simulated jerk / (jerk limit x 2)"), std::string::npos);
+  EXPECT_NE(script.find("feed-forward torque rate / limit"), std::string::npos);
+  EXPECT_NE(script.find("layout 6,2"), std::string::npos);  // 12 panels
 }
 
 }  // namespace
