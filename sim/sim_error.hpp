@@ -17,10 +17,10 @@ class SimError : public std::runtime_error {
   explicit SimError(const std::string& message) : std::runtime_error(message) {}
 };
 
-// Idempotent and thread-safe; replaces whatever handlers were installed before.
+/// Idempotent and thread-safe; replaces whatever handlers were installed before.
 void install_mujoco_handlers();
 
-// Warnings MuJoCo reported through mju_warning since the last call, oldest first (this thread only).
+/// Warnings MuJoCo reported through mju_warning since the last call, oldest first (this thread only).
 std::vector<std::string> take_mujoco_warnings();
 
 }  // namespace knotspan

@@ -17,8 +17,8 @@ namespace knotspan {
 
 class SimModel {
  public:
-  // Builds the MJCF (see mjcf_builder.hpp) and compiles it; keeps a copy of the world, so planner kinematics
-  // and the sim share its one base pose. Throws SimError.
+  /// Builds the MJCF (see mjcf_builder.hpp) and compiles it; keeps a copy of the world, so planner kinematics
+  /// and the sim share its one base pose. Throws SimError.
   static SimModel build(const World& world, const SimOptions& options = {});
 
   const mjModel* model() const { return model_.get(); }
@@ -29,21 +29,21 @@ class SimModel {
   double timestep() const { return model_->opt.timestep; }
   int dof() const { return world_.robot().dof(); }
 
-  // The MJCF that was compiled; write_xml saves it atomically (e.g. <out>/model.xml; OutputError), loadable by
-  // any MuJoCo >= 2.2.
+  /// The MJCF that was compiled; write_xml saves it atomically (e.g. <out>/model.xml; OutputError), loadable by
+  /// any MuJoCo >= 2.2.
   const std::string& xml() const { return xml_; }
   void write_xml(const std::string& path) const;
 
-  // MuJoCo addresses of planner joint i (planner order = RobotModel::bodies order).
+  /// MuJoCo addresses of planner joint i (planner order = RobotModel::bodies order).
   int qpos_address(int joint) const { return qpos_adr_[joint]; }
   int dof_address(int joint) const { return dof_adr_[joint]; }
   int actuator(int joint) const { return actuator_[joint]; }
   int tcp_site() const { return tcp_site_; }
 
-  // Geom classification, by geom id.
+  /// Geom classification, by geom id.
   bool is_robot_geom(int geom) const { return geom_robot_[geom]; }
   bool is_scene_geom(int geom) const { return geom_scene_[geom]; }
-  std::string geom_name(int geom) const;  // "geom<id>" for unnamed geoms
+  std::string geom_name(int geom) const;  ///< "geom<id>" for unnamed geoms
 
  private:
   struct ModelDeleter {
@@ -58,7 +58,7 @@ class SimModel {
   int tcp_site_ = -1;
 };
 
-// RAII mjData for one run on a SimModel.
+/// RAII mjData for one run on a SimModel.
 class SimData {
  public:
   explicit SimData(const SimModel& model);

@@ -12,44 +12,44 @@
 
 namespace knotspan {
 
-// An output could not be written: disk full (ENOSPC), file size limit (EFBIG), I/O error, quota, or a writer
-// program that failed. The message names the file and the system's reason. Not bad input (the path was
-// checked before the run; see output_folder.hpp) and not an internal error: the CLI exits 5 (exit_codes.hpp).
+/// An output could not be written: disk full (ENOSPC), file size limit (EFBIG), I/O error, quota, or a writer
+/// program that failed. The message names the file and the system's reason. Not bad input (the path was
+/// checked before the run; see output_folder.hpp) and not an internal error: the CLI exits 5 (exit_codes.hpp).
 class OutputError : public std::runtime_error {
  public:
   explicit OutputError(const std::string& message, bool folder_unchanged = true)
       : std::runtime_error(message), folder_unchanged_(folder_unchanged) {}
-  // False only when a commit failed after it had changed the folder (the message says how).
+  /// False only when a commit failed after it had changed the folder (the message says how).
   bool folder_unchanged() const { return folder_unchanged_; }
 
  private:
   bool folder_unchanged_;
 };
 
-// "cannot write <path>: <strerror(error)>"
+/// "cannot write <path>: <strerror(error)>"
 [[noreturn]] void throw_output_error(const std::string& path, int error);
 
-// Whether a file name is one of the temporaries above, and if so the pid of the process that made it.
+/// Whether a file name is one of the temporaries above, and if so the pid of the process that made it.
 bool is_temporary_name(const std::string& name, long* pid = nullptr);
 
 class StagedFile {
  public:
-  // Creates the temporary beside `path` (mode 0666 less the umask, as a plain open would). OutputError.
+  /// Creates the temporary beside `path` (mode 0666 less the umask, as a plain open would). OutputError.
   explicit StagedFile(const std::string& path);
-  ~StagedFile();  // unless committed: removes the temporary
+  ~StagedFile();  ///< unless committed: removes the temporary
   StagedFile(const StagedFile&) = delete;
   StagedFile& operator=(const StagedFile&) = delete;
 
   const std::string& path() const { return path_; }       // the final name
   const std::string& temp_path() const { return temp_; }  // where the bytes go, also for another program
 
-  void write(const std::string& bytes);  // appends; OutputError
-  // fsync (unless !sync) and close; for bytes another program wrote into temp_path() too (same file).
-  // OutputError. Without the fsync the rename is as atomic, only not proof against a power cut: for bulk
-  // files like video frames, where it costs ~15 ms a file on a virtual disk.
+  void write(const std::string& bytes);  ///< appends; OutputError
+  /// fsync (unless !sync) and close; for bytes another program wrote into temp_path() too (same file).
+  /// OutputError. Without the fsync the rename is as atomic, only not proof against a power cut: for bulk
+  /// files like video frames, where it costs ~15 ms a file on a virtual disk.
   void close(bool sync = true);
-  long long size() const;  // bytes in the temporary now
-  // close() if still open, then rename over path(). OutputError; the temporary is removed on failure.
+  long long size() const;  ///< bytes in the temporary now
+  /// close() if still open, then rename over path(). OutputError; the temporary is removed on failure.
   void commit();
 
  private:
@@ -59,7 +59,7 @@ class StagedFile {
   InterruptCleanup cleanup_;
 };
 
-// One complete file: StagedFile, write, commit.
+/// One complete file: StagedFile, write, commit.
 void write_file_atomically(const std::string& path, const std::string& text);
 
 }  // namespace knotspan

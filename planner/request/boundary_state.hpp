@@ -12,7 +12,7 @@ struct BoundaryState {
   static BoundaryState at_rest(const JointVector& q);
 };
 
-// Checks a state against the robot's limits; throws InputError naming `what` (e.g. "--start") and the joint.
+/// Checks a state against the robot's limits; throws InputError naming `what` (e.g. "--start") and the joint.
 void check_state(const RobotModel& robot, const BoundaryState& s, const std::string& file,
                  const std::string& what);
 

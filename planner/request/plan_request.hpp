@@ -15,8 +15,8 @@ namespace knotspan {
 struct PlanRequest {
   const World* world = nullptr;
   BoundaryState start, goal;
-  ProblemOptions problem;  // spline, samples, margins, distance backend
-  PlanOptions plan;        // method, solver, guess, seed, restarts, budgets
+  ProblemOptions problem;  ///< spline, samples, margins, distance backend
+  PlanOptions plan;        ///< method, solver, guess, seed, restarts, budgets
 
   PlanRequest() = default;
   PlanRequest(const World& w, BoundaryState from, BoundaryState to, ProblemOptions p = {}, PlanOptions o = {})

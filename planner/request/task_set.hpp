@@ -18,7 +18,7 @@ struct TaskSet {
   std::vector<std::string> joints;
   std::vector<Task> tasks;
 
-  // `joints` must name each of the robot's joints exactly once (in any order; values are reordered).
+  /// `joints` must name each of the robot's joints exactly once (in any order; values are reordered).
   static TaskSet load(const std::string& file, const RobotModel& robot);
 };
 

@@ -4,15 +4,15 @@
 
 namespace knotspan {
 
-// tau = M(q) qdd + C(q, qd) qd + g(q). All arrays have model.dof() entries. Allocation-free.
+/// tau = M(q) qdd + C(q, qd) qd + g(q). All arrays have model.dof() entries. Allocation-free.
 void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau);
 
-// The same from the rotations forward_kinematics already computed at q (no trigonometry).
 struct FrameState;
+/// The same from the rotations forward_kinematics already computed at q (no trigonometry).
 void rnea(const RobotModel& model, const FrameState& fk_at_q, const double* qd, const double* qdd,
           double* tau);
 
-// Gravity torques g(q) (qd = qdd = 0).
+/// Gravity torques g(q) (qd = qdd = 0).
 void gravity_torques(const RobotModel& model, const double* q, double* tau);
 
 }  // namespace knotspan

@@ -19,17 +19,17 @@ struct SqpWarmStart;
 
 struct PlanStats {
   long n_eval = 0;
-  double compute_s = 0.0;     // wall time of the whole plan() call
-  double constraint_s = 0.0;  // computing constraint values
-  double gradient_s = 0.0;    // computing Jacobians
-  double solver_s = 0.0;      // everything else (SQP, guesses, verdicts)
-  double qp_s = 0.0;          // of solver_s: inside the QP subproblems (sqp only; 0 for slsqp, not separable)
-  int sqp_iterations = 0;     // sqp only
-  int qp_iterations = 0;      // sqp only: active-set changes over all QPs
+  double compute_s = 0.0;     ///< wall time of the whole plan() call
+  double constraint_s = 0.0;  ///< computing constraint values
+  double gradient_s = 0.0;    ///< computing Jacobians
+  double solver_s = 0.0;      ///< everything else (SQP, guesses, verdicts)
+  double qp_s = 0.0;          ///< of solver_s: inside the QP subproblems (sqp only; 0 for slsqp, not separable)
+  int sqp_iterations = 0;     ///< sqp only
+  int qp_iterations = 0;      ///< sqp only: active-set changes over all QPs
   int attempts = 0;
-  int solver_rows = 0;        // rows SLSQP was given in the last round (of the function's num_rows()); sqp: mean rows of its QPs
-  std::string solver;         // the solver of the last solve: "slsqp" or "sqp" (what kAuto stood for)
-  std::string solver_status;  // its last result (NLopt's, or the sqp's named outcome)
+  int solver_rows = 0;        ///< rows SLSQP was given in the last round (of the function's num_rows()); sqp: mean rows of its QPs
+  std::string solver;         ///< the solver of the last solve: "slsqp" or "sqp" (what kAuto stood for)
+  std::string solver_status;  ///< its last result (NLopt's, or the sqp's named outcome)
 };
 
 struct Plan {
@@ -39,16 +39,16 @@ struct Plan {
   std::vector<double> z;
   PlanStats stats;
   FeasibilityReport check;
-  std::string failure_reason;      // empty on success
-  std::vector<std::string> notes;  // e.g. margins reduced because a boundary state is close to an obstacle
-  // The duration-dependent row closest to the limits the plan was solved against (a re-solve after a miss
-  // between samples aims at tightened ones): a time-optimal plan has one within the acceptance tolerance.
+  std::string failure_reason;      ///< empty on success
+  std::vector<std::string> notes;  ///< e.g. margins reduced because a boundary state is close to an obstacle
+  /// The duration-dependent row closest to the limits the plan was solved against (a re-solve after a miss
+  /// between samples aims at tightened ones): a time-optimal plan has one within the acceptance tolerance.
   TimingMargin timing;
-  // sqp only: its quasi-Newton model and last active set, for replan() to warm-start from.
+  /// sqp only: its quasi-Newton model and last active set, for replan() to warm-start from.
   std::shared_ptr<const sqp::SqpWarmStart> sqp_warm;
 };
 
-// failure_reason of a plan that missed the verdict: the worst constraint, where, and how the solver ended.
+/// failure_reason of a plan that missed the verdict: the worst constraint, where, and how the solver ended.
 inline void describe_failure(Plan& plan) {
   if (plan.check.timed_out) {
     plan.failure_reason = "time limit: the plan could not be judged at every sample in time; solver " +

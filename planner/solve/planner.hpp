@@ -8,22 +8,22 @@
 
 namespace knotspan {
 
-// One solve from z0 with knotspan's driver around it (restart rounds for SLSQP, the clearance guard for the
-// sqp); kAuto stands for the default mode's solver, the sqp.
+/// One solve from z0 with knotspan's driver around it (restart rounds for SLSQP, the clearance guard for the
+/// sqp); kAuto stands for the default mode's solver, the sqp.
 Plan solve(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0);
 
-// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from
-// perturbed guesses until one succeeds (the first success is returned; see README).
+/// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from
+/// perturbed guesses until one succeeds (the first success is returned; see README).
 Plan plan(const TrajectoryProblem& problem, const PlanOptions& options);
-// The same for a request: builds its problem (request.problem on request.world) and plans it with
-// request.plan. The Plan holds no reference to the problem.
+/// The same for a request: builds its problem (request.problem on request.world) and plans it with
+/// request.plan. The Plan holds no reference to the problem.
 Plan plan(const PlanRequest& request);
 
-// Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.
+/// Warm start: re-plan from a previous solution (e.g. to a nearby goal); falls back to plan() if that fails.
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous);
-// Same, from a previous plan: with the sqp solver its quasi-Newton model and active set are reused too.
+/// Same, from a previous plan: with the sqp solver its quasi-Newton model and active set are reused too.
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const Plan& previous);
-// Same, with an explicit SQP warm start (null: from z only).
+/// Same, with an explicit SQP warm start (null: from z only).
 Plan replan(const TrajectoryProblem& problem, const PlanOptions& options, const SplineTrajectory& previous,
             const sqp::SqpWarmStart* warm);
 

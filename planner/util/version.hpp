@@ -3,6 +3,7 @@
 // the installed CMake package, Python's knotspan.__version__ and every trajectory.json take it from here.
 namespace knotspan {
 
+/// "x.y.z", the version of CMake's project().
 const char* version();
 
 }  // namespace knotspan

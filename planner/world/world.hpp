@@ -12,9 +12,9 @@ namespace knotspan {
 class World {
  public:
   World() = default;
-  // Stands `robot` on `scene.base_pose` (whatever base pose it carried is replaced).
+  /// Stands `robot` on `scene.base_pose` (whatever base pose it carried is replaced).
   World(RobotModel robot, Scene scene);
-  // Loads the scene, then the robot on its base pose. Throws InputError naming the file and field.
+  /// Loads the scene, then the robot on its base pose. Throws InputError naming the file and field.
   static World load(const RobotFiles& robot, const std::string& scene_file);
 
   const RobotModel& robot() const { return robot_; }
@@ -25,7 +25,7 @@ class World {
   Scene scene_;
 };
 
-// True when the robot stands on the scene's base pose (as a World puts it).
+/// True when the robot stands on the scene's base pose (as a World puts it).
 bool stands_on(const RobotModel& robot, const Scene& scene);
 
 }  // namespace knotspan
