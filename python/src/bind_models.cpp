@@ -32,7 +32,8 @@ void bind_models(py::module_& m) {
       [](const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; },
       py::arg("relative") = "", "Path of a shipped file (models/..., scenes/...) in the source tree.");
 
-  py::class_<RobotModel, std::shared_ptr<RobotModel>>(m, "Robot")
+  py::class_<RobotModel, std::shared_ptr<RobotModel>>(
+      m, "Robot", "A robot: its URDF, side file, SRDF, tool and payload, with its joint limits.")
       .def(py::init([](const std::string& urdf, const std::string& side, const std::string& srdf,
                        const std::string& tool, const std::vector<double>& payload) {
              // Checked before any file is read, as the CLI checks --payload.
@@ -69,7 +70,8 @@ void bind_models(py::module_& m) {
         return "<knotspan.Robot " + r.name + ", " + std::to_string(r.dof()) + " joints>";
       });
 
-  py::class_<Scene, std::shared_ptr<Scene>>(m, "Scene")
+  py::class_<Scene, std::shared_ptr<Scene>>(
+      m, "Scene", "A scene: its obstacles, the robot's base pose and the robot files, tool and payload it names.")
       .def(py::init([](const std::string& path) {
              py::gil_scoped_release release;
              return std::make_shared<Scene>(Scene::load(path));

@@ -163,7 +163,8 @@ py::dict stats_dict(const PlanStats& s) {
 }  // namespace
 
 void bind_plan(py::module_& m) {
-  py::class_<PlanResult, std::shared_ptr<PlanResult>>(m, "Plan")
+  py::class_<PlanResult, std::shared_ptr<PlanResult>>(
+      m, "Plan", "A plan: the spline, its verdict against the true limits, statistics and the trajectory.json record.")
       .def_property_readonly("success", [](const PlanResult& r) { return r.plan.success; })
       .def_property_readonly("success_loose", [](const PlanResult& r) { return r.plan.success_loose; })
       .def_property_readonly("duration", [](const PlanResult& r) { return r.plan.trajectory.duration; })

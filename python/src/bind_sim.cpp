@@ -109,7 +109,8 @@ py::dict violation_dict(const Violation& v) {
 }  // namespace
 
 void bind_sim(py::module_& m) {
-  py::class_<VerifyReport, std::shared_ptr<VerifyReport>>(m, "Verdict")
+  py::class_<VerifyReport, std::shared_ptr<VerifyReport>>(
+      m, "Verdict", "MuJoCo's verdict on a trajectory: passed, every violation with its time, the maxima.")
       .def_readonly("passed", &VerifyReport::passed)
       .def_property_readonly("violations",
                              [](const VerifyReport& r) {

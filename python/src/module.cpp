@@ -16,6 +16,11 @@ void bind_errors(py::module_& m) {
   py::register_exception<SimError>(m, "SimError", PyExc_RuntimeError);
   // OSError: what a failed write is in Python.
   py::register_exception<OutputError>(m, "OutputError", PyExc_OSError);
+  m.attr("InputError").attr("__doc__") =
+      "Bad input: the message names the file, field or value (the CLI's exit 2).";
+  m.attr("SimError").attr("__doc__") = "MuJoCo, OSMesa or ffmpeg failed.";
+  m.attr("OutputError").attr("__doc__") =
+      "An output could not be written (a full disk, an I/O error); the folder keeps what it held (exit 5).";
 }
 
 }  // namespace knotspan::python

@@ -104,3 +104,9 @@ def test_mypy_accepts_the_examples_and_the_documented_calls():
     out, err, status = mypy.run(["--config-file", os.path.join(root, "python", "mypy.ini"),
                                  os.path.join(os.path.dirname(__file__), "stub_calls.py")] + examples)
     assert status == 0, out + err
+
+
+def test_every_public_name_has_a_docstring():
+    undocumented = [name for name in knotspan.__all__ if name != "__version__"
+                    and callable(getattr(knotspan, name)) and not (getattr(knotspan, name).__doc__ or "").strip()]
+    assert undocumented == []
