@@ -10,6 +10,7 @@
 #include "planner/robot/kinematics.hpp"
 #include "planner/robot/payload.hpp"
 #include "sim/sim_model.hpp"
+#include "inverse_dynamics_gap.hpp"
 #include "sim_fixture.hpp"
 #include "support/random_configuration.hpp"
 
@@ -35,36 +36,8 @@ World world_with(const std::string& tool, const Payload& payload) {
   return World(RobotModel::load(files, payload), test::kitchen().scene);
 }
 
-// Worst |RNEA - MuJoCo| and worst |RNEA - RNEA without the payload| over random states.
 std::pair<double, double> compare(const World& with, const World& without) {
-  const SimModel sim = SimModel::build(with);
-  const RobotModel& robot = sim.robot();
-  mjModel* m = mj_copyModel(nullptr, sim.model());
-  m->opt.disableflags |= mjDSBL_CONSTRAINT;  // random states may penetrate the kitchen
-  mjData* d = mj_makeData(m);
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  double worst = 0.0, effect = 0.0;
-  for (int trial = 0; trial < 200; ++trial) {
-    JointVector q = random_q(robot, rng), qd(6), qdd(6), tau(6), tau_bare(6);
-    for (int i = 0; i < 6; ++i) {
-      qd[i] = unit(rng) * robot.bodies[i].limits.velocity;
-      qdd[i] = unit(rng) * robot.bodies[i].limits.acceleration;
-      d->qpos[sim.qpos_address(i)] = q[i];
-      d->qvel[sim.dof_address(i)] = qd[i];
-      d->qacc[sim.dof_address(i)] = qdd[i];
-    }
-    mj_inverse(m, d);
-    rnea(robot, q.data(), qd.data(), qdd.data(), tau.data());
-    rnea(without.robot(), q.data(), qd.data(), qdd.data(), tau_bare.data());
-    for (int i = 0; i < 6; ++i) {
-      worst = std::max(worst, std::abs(tau[i] - d->qfrc_inverse[sim.dof_address(i)]));
-      effect = std::max(effect, std::abs(tau[i] - tau_bare[i]));
-    }
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  return {worst, effect};
+  return test::inverse_dynamics_gap(SimModel::build(with), without.robot(), 8);
 }
 
 TEST(PayloadSim, InverseDynamicsEqualsRneaWithThePayloadAtTheTcp) {

@@ -10,6 +10,7 @@
 #include "planner/robot/dynamics.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "sim/sim_model.hpp"
+#include "inverse_dynamics_gap.hpp"
 #include "sim_fixture.hpp"
 
 namespace knotspan {
@@ -32,33 +33,7 @@ const SimModel& sim() {
 // The same comparison as SimModel.InverseDynamicsEqualsRneaWithAddedGeomsAndBasePose, with the tool: the
 // payload must change the torques (by more than MuJoCo's round-off) and both sides must change alike.
 TEST(ToolSim, InverseDynamicsEqualsRneaWithThePayload) {
-  const RobotModel& robot = sim().robot();
-  const RobotModel& bare = test::kitchen().robot;
-  mjModel* m = mj_copyModel(nullptr, sim().model());
-  m->opt.disableflags |= mjDSBL_CONSTRAINT;  // random states may penetrate the kitchen
-  mjData* d = mj_makeData(m);
-  std::mt19937 rng(6);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  double worst = 0.0, payload = 0.0;
-  for (int trial = 0; trial < 200; ++trial) {
-    JointVector q = random_q(robot, rng), qd(6), qdd(6), tau(6), tau_bare(6);
-    for (int i = 0; i < 6; ++i) {
-      qd[i] = unit(rng) * robot.bodies[i].limits.velocity;
-      qdd[i] = unit(rng) * robot.bodies[i].limits.acceleration;
-      d->qpos[sim().qpos_address(i)] = q[i];
-      d->qvel[sim().dof_address(i)] = qd[i];
-      d->qacc[sim().dof_address(i)] = qdd[i];
-    }
-    mj_inverse(m, d);
-    rnea(robot, q.data(), qd.data(), qdd.data(), tau.data());
-    rnea(bare, q.data(), qd.data(), qdd.data(), tau_bare.data());
-    for (int i = 0; i < 6; ++i) {
-      worst = std::max(worst, std::abs(tau[i] - d->qfrc_inverse[sim().dof_address(i)]));
-      payload = std::max(payload, std::abs(tau[i] - tau_bare[i]));
-    }
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
+  const auto [worst, payload] = test::inverse_dynamics_gap(sim(), test::kitchen().robot, 6);
   EXPECT_LT(worst, 1e-6);
   EXPECT_GT(payload, 1.0);  // N m: the 0.925 kg gripper is felt
 }
