@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <limits>
 
 #include "planner/solve/initial_guess.hpp"
 #include "planner/solve/planner.hpp"
@@ -21,6 +22,9 @@ TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
   // methods next to SLSQP's spdup3. The sqp with baseline/spdup1 (Jacobians by finite differences on z; their
   // rows: tests/gradients/test_sample_rows.cpp) is the slowest pair and left out here: in the ASan build its
   // task-2 plan ran into the 20 s solve time limit and stopped at 2.466 s against 2.340 s.
+  // No clock: under CI load SLSQP with baseline once used the 20 s per-solve limit after 31 evaluations and
+  // stopped feasible at T = 7.16 s against 2.41 s, so the comparison would be about the machine, not the method.
+  // Every run here ends by its evaluation cap and stopping tests alone.
   std::vector<double> slsqp_durations, sqp_durations;
   for (Solver s : {Solver::kSlsqp, Solver::kSqp})
     for (Method m : all_methods()) {
@@ -29,6 +33,8 @@ TEST_P(EveryMethod, SucceedsCollisionFreeAndAgreesOnDurationWithin5Percent) {
       o.solver.method = m;
       o.solver.solver = s;
       o.seed = 42;
+      o.solver.time_limit_s = std::numeric_limits<double>::infinity();
+      o.time_limit_s = kMaxTimeLimit_s;
       Plan p = plan(problem, o);
       const std::string what = std::string(solver_name(s)) + " " + method_name(m);
       ASSERT_TRUE(p.success) << what << ": " << p.failure_reason;
