@@ -1,5 +1,6 @@
 // `knotspan verify` and `knotspan render`: a saved trajectory.json (or another planner's CSV) in MuJoCo.
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "planner/util/errors.hpp"
 #include "planner/util/number_text.hpp"
 #include "recorded_model.hpp"
+#include "sim/plant_study.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_model.hpp"
 #include "sim_bridge.hpp"
@@ -26,6 +28,54 @@ struct Args {
   SimArgs sim;
   std::string trajectory, csv, out;
   bool json = false, force_model = false;
+};
+
+// verify --plant: the plant study's flags (sim/plant_study.hpp).
+struct PlantArgs {
+  static constexpr int kNotGiven = std::numeric_limits<int>::min();
+  std::string plant, controller;
+  int samples = kNotGiven;
+  std::string seed;  // empty: not given (parse_seed)
+  double integral_hz = -1.0;
+  bool no_margins = false;
+  void add(CLI::App& cmd) {
+    cmd.add_option("--plant", plant,
+                   "run on plants that differ from the model: SPEC key=VALUE[,...] (payload=LO..HI kg, com=M, "
+                   "inertia=FRACTION, viscous=N m s/rad, coulomb=N m, armature=kg m^2, delay=ms, noise=rad; a "
+                   "number or LO..HI) or a plant-set YAML file; writes plant.json and plant.csv");
+    cmd.add_option("--controller", controller,
+                   "with --plant: torque (default; feed-forward + PD at 1 kHz), position (UR-style 500 Hz "
+                   "servo) or franka (1 kHz stream, aborts on a rate-limit reflex)");
+    cmd.add_option("--samples", samples, "with --plant: random plants besides the nominal one and the corners (default 100)");
+    cmd.add_option("--seed", seed, "with --plant: the samples' seed (default 1)");
+    cmd.add_option("--integral-hz", integral_hz,
+                   "with --plant, torque or franka controller: integral action's corner frequency (default 0: none)");
+    cmd.add_flag("--no-margins", no_margins, "with --plant: skip the margin bisections");
+  }
+  bool given() const { return !plant.empty(); }
+  // Plant flags without --plant are refused rather than ignored.
+  void check() const {
+    if (given()) return;
+    for (const auto& [flag, used] : std::vector<std::pair<const char*, bool>>{
+             {"--controller", !controller.empty()}, {"--samples", samples != kNotGiven}, {"--seed", !seed.empty()},
+             {"--integral-hz", integral_hz != -1.0}, {"--no-margins", no_margins}})
+      if (used) throw_input_error("", flag, "only applies with --plant");
+  }
+  PlantStudyOptions options() const {
+    PlantStudyOptions o;
+    o.set = plant_set_argument(plant, "--plant");
+    o.execution.controller = controller.empty() ? ControllerKind::kTorque : parse_controller(controller, "--controller");
+    if (samples != kNotGiven) o.samples = samples;
+    if (!seed.empty()) o.seed = parse_seed(seed, "--seed");
+    if (integral_hz != -1.0) {
+      if (o.execution.controller == ControllerKind::kPosition)
+        throw_input_error("", "--integral-hz", "applies to the torque and franka controllers");
+      o.execution.integral_hz = integral_hz;
+    }
+    o.margins = !no_margins;
+    check_plant_study_options(o);
+    return o;
+  }
 };
 
 // A trajectory with the world to run it in, all checked before anything is written.
@@ -106,6 +156,51 @@ void add_common(CLI::App& cmd, Args& a, const char* what) {
                "run on a --robot/--scene that differs from the one recorded in trajectory.json (and say so)");
 }
 
+std::string violation_text(const Violation& v) {
+  return v.check + " " + v.subject + " at " + number_text(v.first_time, 4) + " s";
+}
+
+std::string run_text(const PlantRun& r) {
+  return r.plant.label + " (" + plant_sample_text(r.plant) + "): " +
+         (r.passed ? "passed" : "FAILED on " + violation_text(r.first)) + ", max TCP tracking error " +
+         number_text(1e3 * r.max_tcp_tracking_error_m, 4) + " mm, torque " +
+         number_text(100.0 * r.max_torque_ratio, 4) + " % of its limit";
+}
+
+int run_plant_study_command(const Args& a, const PlantArgs& pa) {
+  PlantStudyOptions o = pa.options();  // the set and flags fail before any file is read
+  o.verify = a.sim.resolve(!a.csv.empty());
+  Loaded l = load(a);
+  const SimModel model = build_sim_model(l.world.world, a.sim);
+  OutputFolder folder(l.out_dir, out_field(a));
+  std::fprintf(stderr, "knotspan: plant study, %s controller, %s\n", controller_name(o.execution.controller),
+               plant_set_text(o.set).c_str());
+  const PlantStudy s = run_plant_study(model, *l.trajectory, o, [](int done, int planned) {
+    if (done == planned || done % 10 == 0) std::fprintf(stderr, "knotspan: plant runs %d/%d\n", done, planned);
+  });
+  folder.stage(kPlantJsonFile, true).write(plant_study_json_text(s, o));
+  folder.stage(kPlantCsvFile).write(plant_study_csv_text(s));
+  const std::vector<std::string> outputs = folder.commit();
+  std::printf("knotspan verify --plant: %s\n", l.source.c_str());
+  std::printf("  robot            %s (%s)\n", robot_files_text(l.world.robot()).c_str(), origin_text(l.world).c_str());
+  std::printf("  scene            %s (%s)\n", l.world.scene().file.c_str(), l.world.scene_origin.c_str());
+  std::printf("  payload          %s\n", payload_text(l.world.robot().payload).c_str());
+  for (const auto& n : l.notes) std::printf("  note             %s\n", n.c_str());
+  std::printf("  plant set        %s (%s)\n", s.set_text.c_str(), o.set.source.c_str());
+  std::printf("  controller       %s%s\n", s.controller.c_str(),
+              o.execution.integral_hz > 0.0 ? (", integral action at " + number_text(o.execution.integral_hz) + " Hz").c_str() : "");
+  std::printf("  runs             %d passed of %d (nominal, %zu corners, %zu samples, seed %llu) in %.2f s\n", s.passed,
+              s.runs, s.corners.size(), s.samples.size(), static_cast<unsigned long long>(o.seed), s.wall_s);
+  std::printf("  nominal          %s\n", run_text(s.nominal).c_str());
+  if (s.worst >= 0) std::printf("  worst            %s\n", run_text(s.worst_run()).c_str());
+  if (s.margins)
+    std::printf("  margins          set scale %s%s, payload %s%s kg (%d runs)\n", s.margin_scale_capped ? ">= " : "",
+                number_text(s.margin_scale, 3).c_str(), s.margin_payload_capped ? ">= " : "",
+                number_text(s.margin_payload_kg, 3).c_str(), s.margin_runs);
+  for (const auto& f : outputs) std::printf("  output           %s\n", f.c_str());
+  return s.passed == s.runs ? kOk : kFailedVerification;
+}
+
 }  // namespace
 
 void add_sim_commands(CLI::App& root, int& exit_code) {
@@ -114,8 +209,15 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   auto va = std::make_shared<Args>();
   add_common(*verify, *va, "verify");
   verify->add_flag("--json", va->json, "print the summary as JSON");
-  verify->callback([va, &exit_code] {
+  auto pa = std::make_shared<PlantArgs>();
+  pa->add(*verify);
+  verify->callback([va, pa, &exit_code] {
     va->sim.check(!va->csv.empty(), false, true);  // bad flags fail before any file is read
+    pa->check();
+    if (pa->given()) {
+      exit_code = run_plant_study_command(*va, *pa);
+      return;
+    }
     Loaded l = load(*va);
     SimArgs sim = va->sim;
     sim.no_video = true;

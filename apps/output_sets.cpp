@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "sim/plant_study.hpp"
 #include "sim/renderer.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/run_page.hpp"
@@ -38,6 +39,7 @@ std::vector<std::string> video_files(const std::string& dir) {
 std::vector<std::string> files_of_the_older_trajectory(const std::string& dir) {
   std::vector<std::string> names = verification_files();
   for (const std::string& n : video_files(dir)) names.push_back(n);
+  for (const char* n : {kPlantJsonFile, kPlantCsvFile}) names.push_back(n);
   return names;
 }
 

@@ -12,7 +12,8 @@ namespace knotspan::cli {
 std::vector<std::string> verification_files();
 // video.mp4 and the frame_NNNNN.png files in `dir`
 std::vector<std::string> video_files(const std::string& dir);
-// Everything above: what a new trajectory.json leaves without a meaning.
+// Everything above and a plant study's plant.json and plant.csv: what a new trajectory.json leaves without a
+// meaning.
 std::vector<std::string> files_of_the_older_trajectory(const std::string& dir);
 
 }  // namespace knotspan::cli

@@ -21,11 +21,13 @@
 //     so a feasible plan does not saturate because of the controller.
 #include <mujoco/mujoco.h>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "planner/spline/joint_trajectory.hpp"
+#include "sim/controller.hpp"
 #include "sim/sim_model.hpp"
 
 namespace knotspan {
@@ -37,6 +39,27 @@ struct ExecutionOptions {
   double bandwidth = 2.0 * M_PI * 10.0;   // w, rad/s
   double damping_ratio = 1.0;             // zeta
   bool feedback = true;                   // false: feed-forward only (for tests and diagnosis)
+  ControllerKind controller = ControllerKind::kTorque;  // sim/controller.hpp
+  double integral_hz = 0.0;         // torque and franka: integral action's corner frequency; 0: none
+  double position_rate_hz = 500.0;  // position: the target stream's rate
+  /// Franka's rate limiting: a command beyond (1 + this) x a limit is a reflex (round-off is not).
+  double reflex_tolerance = 1e-3;
+  /// The plant simulated instead of the sim model's own mjModel (same structure: sim/plant.hpp). With a
+  /// plant, or delay or noise, the feedback's inertia is the planner's M(q) at the measured state (what a
+  /// controller knows), not MuJoCo's.
+  const mjModel* plant = nullptr;
+  int delay_steps = 0;          // the controller acts on the state measured this many physics steps ago
+  double noise_rad = 0.0;       // standard deviation of the encoder noise on measured positions
+  std::uint64_t noise_seed = 0;
+};
+
+/// The first command a Franka-style controller refused (ExecutionOptions::controller kFranka).
+struct Reflex {
+  bool fired = false;
+  double t = 0.0;       ///< s
+  std::string joint;
+  std::string what;     ///< "command velocity", "command acceleration", "command jerk", "torque rate"
+  double value = 0.0, limit = 0.0;
 };
 
 // The most physics steps one execution takes (docs/cli.md, "Bounds"): (duration + settle_time) / timestep.
@@ -74,11 +97,13 @@ struct ExecutionResult {
   double sim_time = 0.0;   // simulated seconds (trajectory + settle)
   double wall_time = 0.0;  // seconds spent simulating, verifier checks (observer) included
   bool diverged = false;   // MuJoCo found a non-finite state and reset it; the run was stopped there
+  Reflex reflex;           // a Franka-style controller aborted the motion (the run stopped there)
   std::vector<std::string> warnings;  // MuJoCo warnings raised during the run
 };
 
 // Starts from the trajectory's initial state (q(0), qd(0)). Throws SimError if the trajectory does not match
-// the model's joint count or MuJoCo fails.
+// the model's joint count or MuJoCo fails; InputError for options a run cannot take (a Franka-style stream
+// off 1 kHz physics, integral action at or above the bandwidth, a negative delay or noise).
 ExecutionResult execute(const SimModel& model, const JointTrajectory& trajectory,
                         const ExecutionOptions& options = {}, const StepObserver& observer = {});
 

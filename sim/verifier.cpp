@@ -53,6 +53,8 @@ Verifier::Verifier(const SimModel& model, double trajectory_duration, const Veri
 void Verifier::judge(const char* check, const std::string& subject, double t, double value, double limit,
                      double ratio, bool violated) {
   if (!violated) return;
+  for (const std::string& c : options_.unjudged_checks)
+    if (c == check) return;
   const std::string key = std::string(check) + "|" + subject;
   auto it = open_.find(key);
   if (it == open_.end()) {
@@ -217,7 +219,9 @@ void Verifier::observe_commands(const JointTrajectory& trajectory) {
 
 VerifyReport Verifier::finish(const ExecutionResult& execution) {
   report_.execution = execution;
-  if (!execution.goal_reached) {
+  const bool goal_judged = std::find(options_.unjudged_checks.begin(), options_.unjudged_checks.end(),
+                                     check::kGoal) == options_.unjudged_checks.end();
+  if (!execution.goal_reached && !execution.reflex.fired && goal_judged) {
     Violation v;
     v.check = check::kGoal;
     v.subject = "final_state";
@@ -225,6 +229,17 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     v.worst_value = execution.goal_position_error;
     v.steps = 1;
     open_.emplace(std::string(check::kGoal), v);
+  }
+  if (execution.reflex.fired) {
+    Violation v;
+    v.check = check::kReflex;
+    v.subject = execution.reflex.joint + " " + execution.reflex.what;
+    v.first_time = v.worst_time = v.last_time = execution.reflex.t;
+    v.worst_value = execution.reflex.value;
+    v.limit = execution.reflex.limit;
+    v.ratio = std::abs(execution.reflex.value) / execution.reflex.limit;
+    v.steps = 1;
+    open_.emplace(std::string(check::kReflex), v);
   }
   if (execution.diverged) {
     Violation v;

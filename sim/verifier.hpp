@@ -20,6 +20,7 @@
 // not fail on round-off; the maxima in the report always show the untolerated ratios.
 #include <map>
 #include <string>
+#include <vector>
 
 #include "sim/executor.hpp"
 #include "sim/verify_report.hpp"
@@ -55,6 +56,10 @@ struct VerifyOptions {
   /// The per-step series only feeds verify.csv and the plot; a caller that writes neither (the benchmark)
   /// skips it: about a third of a verification's time goes into storing it.
   bool keep_series = true;
+  /// Checks measured and reported but not judged (check:: names). A plant study (sim/plant_study.hpp) leaves
+  /// out those that compare the plant with the planner's model (torque_model, joint_tracking, the simulated
+  /// joint_acceleration and joint_jerk): on a plant that differs from the model they measure the difference.
+  std::vector<std::string> unjudged_checks;
 };
 
 /// Accumulates the checks step by step; pass observer() to execute(). Keeps a reference to `model`.

@@ -32,6 +32,8 @@ inline constexpr const char* kTcpTracking = "tcp_tracking";
 inline constexpr const char* kTorqueModel = "torque_model";  // |tau_applied - tau_plan| over its bound
 inline constexpr const char* kGoal = "goal";                 // goal state not reached
 inline constexpr const char* kSimulation = "simulation";     // MuJoCo diverged or warned
+/// A Franka-style controller aborted the motion on a command that broke its rate limits (controller.hpp).
+inline constexpr const char* kReflex = "reflex";
 }  // namespace check
 
 /// One violated check on one subject (a joint name, "tcp", "final_state", or "robot/<shape> vs

@@ -216,6 +216,21 @@ const NodePtr& ros_joint_trajectory() {
   return root;
 }
 
+const NodePtr& plant_set() {
+  static const NodePtr value = one_of({number(), list(number(), "[lo, hi]")}, "a number or [lo, hi]");
+  static const NodePtr root = map({
+      optional("payload", value, "kg actually carried at the TCP (replaces the declared payload)"),
+      optional("com", number(), "m: each coordinate of the payload's centre of mass within +-com (TCP frame)"),
+      optional("inertia", number(), "fraction: every link's mass and inertia scaled by 1 + u, |u| <= inertia"),
+      optional("viscous", value, "N m s/rad on every joint"),
+      optional("coulomb", value, "N m dry friction on every joint"),
+      optional("armature", value, "kg m^2 rotor inertia added on every joint"),
+      optional("delay", value, "ms the controller's state is late"),
+      optional("noise", number(), "rad, standard deviation of the encoders' noise"),
+  });
+  return root;
+}
+
 const NodePtr& bench_configuration() {
   static const NodePtr strings = list(text());
   static const NodePtr root = map({
@@ -279,6 +294,8 @@ const std::vector<FileFormat>& all() {
        bench_configuration(), ""},
       {"ROS 2 JointTrajectory", "trajectory_msgs/JointTrajectory as ros2 topic echo prints it (verify --csv)",
        ros_joint_trajectory(), ""},
+      {"plant set", "how the simulated robot differs from the model (verify --plant)", plant_set(),
+       "models/plants/ur5e_kitchen.yaml"},
   };
   return f;
 }

@@ -18,6 +18,8 @@ const schema::NodePtr& trajectory();  // trajectory.json (planner/io/trajectory_
 const schema::NodePtr& bench_configuration();  // a bench folder's configuration.json (apps/bench_shard.cpp)
 // trajectory_msgs/JointTrajectory as YAML (planner/io/ros_joint_trajectory.cpp)
 const schema::NodePtr& ros_joint_trajectory();
+// a plant set for verify --plant (sim/plant_set.cpp)
+const schema::NodePtr& plant_set();
 
 // The one value trajectory.json's `format` may have (older files without it are read as this).
 inline constexpr const char* kTrajectoryFormat = "knotspan-trajectory-1";

@@ -136,7 +136,7 @@ void check_format(const formats::FileFormat& f, bool as_yaml) {
   ASSERT_NO_THROW(check(doc)) << f.name << ": the sample itself must conform: " << doc.dump();
   std::vector<MappingSite> sites;
   collect(*f.schema, doc, json::json_pointer(), "", sites);
-  ASSERT_GE(sites.size(), 2u) << f.name;
+  ASSERT_GE(sites.size(), 1u) << f.name;  // the root at least (the plant set has no other)
   int misspellings = 0;
   for (const MappingSite& site : sites) {
     json d = doc;
@@ -165,7 +165,7 @@ bool is_yaml(const formats::FileFormat& f) {
 }
 
 TEST(BadInputUnknownKeys, EveryMappingOfEveryFormatRefusesAnUnknownKeyAndNamesTheNearestValidOne) {
-  ASSERT_EQ(formats::all().size(), 7u);
+  ASSERT_EQ(formats::all().size(), 8u);
   for (const formats::FileFormat& f : formats::all()) check_format(f, is_yaml(f));
 }
 

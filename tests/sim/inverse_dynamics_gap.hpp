@@ -15,12 +15,15 @@
 namespace knotspan::test {
 
 // {worst |RNEA - MuJoCo|, worst |RNEA - RNEA of `without`|} in N m over `trials` random states within the
-// robot's velocity and acceleration limits.
+// robot's velocity and acceleration limits. MuJoCo runs `plant` (default: the sim model's own mjModel) and
+// RNEA `robot` (default: the sim model's robot).
 inline std::pair<double, double> inverse_dynamics_gap(const SimModel& sim, const RobotModel& without,
-                                                      unsigned seed, int trials = 200) {
-  const RobotModel& robot = sim.robot();
+                                                      unsigned seed, int trials = 200,
+                                                      const mjModel* plant = nullptr,
+                                                      const RobotModel* reference = nullptr) {
+  const RobotModel& robot = reference ? *reference : sim.robot();
   const int n = robot.dof();
-  mjModel* m = mj_copyModel(nullptr, sim.model());
+  mjModel* m = mj_copyModel(nullptr, plant ? plant : sim.model());
   m->opt.disableflags |= mjDSBL_CONSTRAINT;  // random states may penetrate the scene
   mjData* d = mj_makeData(m);
   std::mt19937 rng(seed);

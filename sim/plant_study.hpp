@@ -1,0 +1,94 @@
+#pragma once
+// A plan run on many plants (sim/plant_set.hpp) under one controller (sim/controller.hpp) that keeps the
+// nominal model: the nominal plant, every corner of the set's box and N random samples, each judged by the
+// verifier on what a robot stops on (below); then the margins, by bisection: the largest scale of the set
+// at which every corner still passes, and the largest payload (at the declared centre of mass, nothing else
+// perturbed) that still passes.
+//
+// Judged in every run: commanded torque beyond the limits (saturation), joint position and velocity, TCP
+// speed, collisions, TCP tracking (VerifyOptions::max_tcp_tracking_error, also while holding the goal), a
+// Franka-style reflex, MuJoCo's health. Measured, not judged (unjudged_checks): what compares the plant with
+// the model, torque_model, joint_tracking, the simulated joint_acceleration and joint_jerk, the planned
+// torque_rate and the goal tolerance, and the command stream (the same on every plant; `verify` judges it).
+//
+// Deterministic for a seed: a run's plant and its encoder noise depend on (seed, its index) alone, and the
+// runs are independent, so the thread count changes only the wall time.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/executor.hpp"
+#include "sim/plant.hpp"
+#include "sim/verifier.hpp"
+
+namespace knotspan {
+
+struct PlantStudyOptions {
+  PlantSet set;
+  int samples = 100;
+  std::uint64_t seed = 1;
+  int threads = 0;            ///< 0: the machine's cores
+  bool margins = true;
+  double max_margin_scale = 4.0;   ///< the set's scale is bisected in [0, this]
+  int margin_steps = 6;            ///< bisection steps after the first probe at scale 1
+  double max_payload_kg = 25.0;    ///< the payload margin is bisected in [0, this]
+  ExecutionOptions execution;      ///< controller, gains, settle time (the plant fields are the study's)
+  VerifyOptions verify;            ///< bounds (unjudged_checks are the study's)
+};
+
+inline constexpr const char* kPlantJsonFile = "plant.json";
+inline constexpr const char* kPlantCsvFile = "plant.csv";
+
+/// The most runs one study takes besides its margins (docs/cli.md, "Bounds").
+inline constexpr int kMaxPlantSamples = 100000;
+
+/// InputError naming the flag (--samples, ...) unless samples is in [0, kMaxPlantSamples], threads >= 0,
+/// margin bounds are positive and margin_steps in [0, 30]; and the set (check_plant_set).
+void check_plant_study_options(const PlantStudyOptions& o);
+
+struct PlantRun {
+  PlantSample plant;
+  bool passed = false;
+  Violation first;              ///< the earliest violation (check empty when passed)
+  int violations = 0;
+  double max_tcp_tracking_error_m = 0.0;
+  double max_torque_ratio = 0.0;  ///< max |commanded torque| / limit over the joints
+  double min_contact_distance_m = 0.0;
+  double wall_s = 0.0;
+};
+
+struct PlantStudy {
+  std::string controller;
+  std::string set_text;
+  PlantRun nominal;
+  std::vector<PlantRun> corners, samples;
+  int runs = 0, passed = 0;  ///< nominal, corners and samples
+  int worst = -1;            ///< index into corners then samples (corners first): the earliest failure, or
+                             ///< when all pass the largest TCP tracking error
+  bool margins = false;
+  double margin_scale = 0.0;       ///< every corner passes at this scale of the set
+  bool margin_scale_capped = false;  ///< it passed at max_margin_scale: the margin is at least that
+  double margin_payload_kg = 0.0;  ///< the largest payload that passes
+  bool margin_payload_capped = false;
+  int margin_runs = 0;
+  double wall_s = 0.0;
+  const PlantRun& worst_run() const;
+};
+
+/// Progress on stderr-style callbacks: (runs done, runs planned) for the Monte Carlo part.
+using PlantProgress = std::function<void(int, int)>;
+
+PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& trajectory,
+                           const PlantStudyOptions& options, const PlantProgress& progress = {});
+
+/// One run on one plant, judged as above.
+PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
+                      const PlantStudyOptions& options);
+
+/// plant.json: the options, the set, every run, the margins.
+std::string plant_study_json_text(const PlantStudy& study, const PlantStudyOptions& options);
+/// plant.csv: one row per run (label, passed, first violation, the perturbation, tracking, torque ratio).
+std::string plant_study_csv_text(const PlantStudy& study);
+
+}  // namespace knotspan
