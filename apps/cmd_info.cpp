@@ -51,6 +51,15 @@ void add_info_command(CLI::App& root, int& exit_code) {
     } else {
       std::printf("  torque-rate limits: none (the side file gives no torque_rate_limits; not planned nor checked)\n");
     }
+    if (!r.drive_source.empty()) {
+      std::printf("  joint dynamics (planned and simulated; %s):\n", r.drive_source.c_str());
+      for (const Body& b : r.bodies)
+        std::printf("  %-20s armature %.4g kg m^2, viscous %.4g N m s/rad, coulomb %.4g N m\n", b.joint_name.c_str(),
+                    b.drive.armature_kgm2, b.drive.viscous_nms, b.drive.coulomb_nm);
+    } else {
+      std::printf("  joint dynamics: none (no joint_dynamics in the side file, no <dynamics> in the URDF: rotor "
+                  "inertia and friction are neither planned nor simulated)\n");
+    }
     std::printf("  files: %s (%s)\n", robot_files_text(r).c_str(), origin_text(w).c_str());
     std::printf("  tcp %s, speed limit %.2f m/s\n", r.links[r.tcp_link].name.c_str(), r.tcp_speed_limit);
     if (r.tool)

@@ -37,6 +37,7 @@ struct PlantArgs {
   int samples = kNotGiven;
   std::string seed;  // empty: not given (parse_seed)
   double integral_hz = -1.0;
+  double bandwidth_hz = -1.0;
   bool no_margins = false;
   void add(CLI::App& cmd) {
     cmd.add_option("--plant", plant,
@@ -50,6 +51,8 @@ struct PlantArgs {
     cmd.add_option("--seed", seed, "with --plant: the samples' seed (default 1)");
     cmd.add_option("--integral-hz", integral_hz,
                    "with --plant, torque or franka controller: integral action's corner frequency (default 0: none)");
+    cmd.add_option("--bandwidth-hz", bandwidth_hz,
+                   "with --plant: the feedback loop's bandwidth (default 10 Hz, critically damped), in (0, 100]");
     cmd.add_flag("--no-margins", no_margins, "with --plant: skip the margin bisections");
   }
   bool given() const { return !plant.empty(); }
@@ -58,7 +61,8 @@ struct PlantArgs {
     if (given()) return;
     for (const auto& [flag, used] : std::vector<std::pair<const char*, bool>>{
              {"--controller", !controller.empty()}, {"--samples", samples != kNotGiven}, {"--seed", !seed.empty()},
-             {"--integral-hz", integral_hz != -1.0}, {"--no-margins", no_margins}})
+             {"--integral-hz", integral_hz != -1.0}, {"--bandwidth-hz", bandwidth_hz != -1.0},
+             {"--no-margins", no_margins}})
       if (used) throw_input_error("", flag, "only applies with --plant");
   }
   PlantStudyOptions options() const {
@@ -71,6 +75,11 @@ struct PlantArgs {
       if (o.execution.controller == ControllerKind::kPosition)
         throw_input_error("", "--integral-hz", "applies to the torque and franka controllers");
       o.execution.integral_hz = integral_hz;
+    }
+    if (bandwidth_hz != -1.0) {
+      if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0))
+        throw_input_error("", "--bandwidth-hz", number_text(bandwidth_hz) + " must be in (0, 100]");
+      o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
     }
     o.margins = !no_margins;
     check_plant_study_options(o);

@@ -289,12 +289,16 @@ ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const 
     }
     if (observer) observer(*d, r);
     ++result.steps;
+    if (options.keep_going && !options.keep_going()) {
+      result.stopped = true;
+      break;
+    }
   }
   result.q_final = r.q;
   result.qd_final = r.qd;
   result.goal_position_error = (r.q - q_goal).cwiseAbs().maxCoeff();
   result.goal_velocity_error = r.qd.cwiseAbs().maxCoeff();
-  result.goal_reached = !result.diverged && !result.reflex.fired &&
+  result.goal_reached = !result.diverged && !result.reflex.fired && !result.stopped &&
                         result.goal_position_error <= options.goal_position_tolerance &&
                         result.goal_velocity_error <= options.goal_velocity_tolerance;
   result.sim_time = result.steps * dt;

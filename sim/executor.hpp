@@ -51,6 +51,9 @@ struct ExecutionOptions {
   int delay_steps = 0;          // the controller acts on the state measured this many physics steps ago
   double noise_rad = 0.0;       // standard deviation of the encoder noise on measured positions
   std::uint64_t noise_seed = 0;
+  /// Asked after every observed step; false ends the run there (a plant study stops at the first violation,
+  /// as the robot would). Empty: the run goes to the end.
+  std::function<bool()> keep_going;
 };
 
 /// The first command a Franka-style controller refused (ExecutionOptions::controller kFranka).
@@ -98,6 +101,7 @@ struct ExecutionResult {
   double wall_time = 0.0;  // seconds spent simulating, verifier checks (observer) included
   bool diverged = false;   // MuJoCo found a non-finite state and reset it; the run was stopped there
   Reflex reflex;           // a Franka-style controller aborted the motion (the run stopped there)
+  bool stopped = false;    // ExecutionOptions::keep_going ended the run early
   std::vector<std::string> warnings;  // MuJoCo warnings raised during the run
 };
 

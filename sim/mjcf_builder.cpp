@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -373,6 +374,24 @@ void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& rob
   site->SetAttribute("size", 0.01);
 }
 
+// The joints' drive (robot_model.hpp JointDrive) as MuJoCo's armature, damping and frictionloss, set on every
+// joint so that MuJoCo runs exactly the planner's numbers (the URDF import's own values are replaced).
+void set_joint_drives(XMLElement* world, const RobotModel& robot) {
+  std::function<void(XMLElement*)> visit = [&](XMLElement* body) {
+    for (XMLElement* j = body->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+      const char* name = j->Attribute("name");
+      const int i = name ? robot.joint_index(name) : -1;
+      if (i < 0) continue;
+      const JointDrive& d = robot.bodies[i].drive;
+      j->SetAttribute("armature", format_number(d.armature_kgm2).c_str());
+      j->SetAttribute("damping", format_number(d.viscous_nms).c_str());
+      j->SetAttribute("frictionloss", format_number(d.coulomb_nm).c_str());
+    }
+    for (XMLElement* b = body->FirstChildElement("body"); b; b = b->NextSiblingElement("body")) visit(b);
+  };
+  visit(world);
+}
+
 void add_actuators(XMLElement* root, const RobotModel& robot) {
   XMLElement* actuator = child(root, "actuator");
   for (const Body& b : robot.bodies) {
@@ -430,6 +449,8 @@ std::string build_mjcf(const World& w, const SimOptions& options) {
   add_obstacles(root, world, scene, options);
   add_camera_and_lights(world, robot, scene);
   add_actuators(root, robot);
+  if (std::any_of(robot.bodies.begin(), robot.bodies.end(), [](const Body& b) { return b.drive.any(); }))
+    set_joint_drives(world, robot);
 
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);

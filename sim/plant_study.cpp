@@ -129,6 +129,7 @@ PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, 
   v.unjudged_checks = {check::kTorqueModel, check::kJointTracking, check::kAcceleration, check::kJerk,
                        check::kTorqueRate, check::kGoal};
   Verifier verifier(model, trajectory.duration_s(), v);
+  e.keep_going = [&verifier] { return !verifier.violated(); };  // the robot stops at its first violation
   const ExecutionResult result = execute(model, trajectory, e, verifier.observer());
   const VerifyReport report = verifier.finish(result);
   PlantRun r;

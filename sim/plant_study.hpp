@@ -11,6 +11,9 @@
 // the model, torque_model, joint_tracking, the simulated joint_acceleration and joint_jerk, the planned
 // torque_rate and the goal tolerance, and the command stream (the same on every plant; `verify` judges it).
 //
+// A run stops at its first violation (as the robot would: a protective stop, a reflex), so a failed run's
+// maxima are those up to it.
+//
 // Deterministic for a seed: a run's plant and its encoder noise depend on (seed, its index) alone, and the
 // runs are independent, so the thread count changes only the wall time.
 #include <cstdint>

@@ -221,7 +221,7 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
   report_.execution = execution;
   const bool goal_judged = std::find(options_.unjudged_checks.begin(), options_.unjudged_checks.end(),
                                      check::kGoal) == options_.unjudged_checks.end();
-  if (!execution.goal_reached && !execution.reflex.fired && goal_judged) {
+  if (!execution.goal_reached && !execution.reflex.fired && !execution.stopped && goal_judged) {
     Violation v;
     v.check = check::kGoal;
     v.subject = "final_state";

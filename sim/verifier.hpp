@@ -73,6 +73,8 @@ class Verifier {
   StepObserver observer() {
     return [this](const mjData& d, const StepRecord& r) { observe(d, r); };
   }
+  /// Whether any check has been violated so far.
+  bool violated() const { return !open_.empty(); }
   /// Adds the goal and simulation-health checks and sorts the violations.
   VerifyReport finish(const ExecutionResult& execution);
 

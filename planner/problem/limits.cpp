@@ -14,6 +14,8 @@ LimitSet true_limits(const RobotModel& robot, double clearance_m) {
   t.qd_max = robot.velocity_limit();
   t.qdd_max = robot.acceleration_limit();
   t.tau_max = robot.effort_limit();
+  // Dry friction adds up to coulomb in either direction: the rest of the effort is what RNEA may use.
+  for (int j = 0; j < robot.dof(); ++j) t.tau_max[j] -= robot.bodies[j].drive.coulomb_nm;
   if (robot.has_jerk_limits()) t.jerk_max = robot.jerk_limit();
   if (robot.has_torque_rate_limits()) t.tau_rate_max = robot.torque_rate_limit();
   t.tcp_max = robot.tcp_speed_limit;

@@ -41,6 +41,7 @@ void rnea_core(const RobotModel& model, const Eigen::Matrix3d* R, const double* 
       ni += R[i + 1] * n_child + model.bodies[i + 1].origin_translation.cross(fc);
     }
     tau[i] = b.axis.dot(ni);
+    if (b.drive.any()) tau[i] += b.drive.armature_kgm2 * qdd[i] + b.drive.viscous_nms * qd[i];
     f_child = fi;
     n_child = ni;
   }

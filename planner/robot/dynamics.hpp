@@ -4,7 +4,8 @@
 
 namespace knotspan {
 
-/// tau = M(q) qdd + C(q, qd) qd + g(q). All arrays have model.dof() entries. Allocation-free.
+/// tau = M(q) qdd + C(q, qd) qd + g(q), plus each joint's drive (armature qdd + viscous qd; JointDrive in
+/// robot_model.hpp). All arrays have model.dof() entries. Allocation-free.
 void rnea(const RobotModel& model, const double* q, const double* qd, const double* qdd, double* tau);
 
 struct FrameState;

@@ -73,6 +73,11 @@ void rnea_derivatives(const RobotModel& model, const double* q, const double* qd
       dqd(i, j) = t.derivatives()[kMaxJoints + j];
       dqdd(i, j) = t.derivatives()[2 * kMaxJoints + j];
     }
+    if (b.drive.any()) {
+      tau[i] += b.drive.armature_kgm2 * qdd[i] + b.drive.viscous_nms * qd[i];
+      dqd(i, i) += b.drive.viscous_nms;
+      dqdd(i, i) += b.drive.armature_kgm2;
+    }
     f_child = fi;
     n_child = ni;
   }

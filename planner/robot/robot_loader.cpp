@@ -120,6 +120,34 @@ void check_tree(const urdf::ModelInterface& urdf, const std::string& file) {
                             "': its joints form a loop detached from the tree");
 }
 
+// The side file's joint_dynamics: a source, and per joint (or 'default') armature, viscous and Coulomb
+// friction; a quantity it leaves out keeps the URDF's value (0 without one).
+void read_joint_dynamics(const YamlField& side, RobotModel& model) {
+  if (!side.has("joint_dynamics")) return;
+  const YamlField jd = side["joint_dynamics"];
+  model.drive_source = jd["source"].as_string();
+  if (model.drive_source.empty()) jd["source"].fail("must say where the numbers come from (or that they are estimates)");
+  const auto quantity = [&](const char* key, double JointDrive::*value) {
+    if (!jd.has(key)) return;
+    const YamlField field = jd[key];
+    for (Body& b : model.bodies) {
+      const std::string k = field.has(b.joint_name) ? b.joint_name : "default";
+      if (!field.has(k)) continue;
+      b.drive.*value = field[k].as_number();
+      if (!(b.drive.*value >= 0.0)) field[k].fail("must be >= 0");
+    }
+    for (const std::string& k : field.keys())
+      if (k != "default" && model.joint_index(k) < 0) field[k].fail("unknown joint '" + k + "'");
+  };
+  quantity("armature", &JointDrive::armature_kgm2);
+  quantity("viscous_friction", &JointDrive::viscous_nms);
+  quantity("coulomb_friction", &JointDrive::coulomb_nm);
+  for (const Body& b : model.bodies)
+    if (!(b.drive.coulomb_nm < b.limits.effort))
+      jd.fail("coulomb_friction of joint '" + b.joint_name + "' leaves none of its " +
+              std::to_string(b.limits.effort) + " N m effort limit");
+}
+
 void read_shapes(const YamlField& side, RobotModel& model) {
   std::set<std::string> names;
   // What every shape kind has: a unique name and the link (hence body) it is fixed to.
@@ -358,6 +386,14 @@ RobotModel RobotModel::load(const RobotFiles& given, const Payload& payload) {
                         "velocity and effort limits must be positive");
     b.limits.velocity = j->limits->velocity;
     b.limits.effort = j->limits->effort;
+    if (j->dynamics) {  // MuJoCo's URDF import reads the same two numbers as damping and frictionloss
+      b.drive.viscous_nms = j->dynamics->damping;
+      b.drive.coulomb_nm = j->dynamics->friction;
+      if (!(b.drive.viscous_nms >= 0.0 && b.drive.coulomb_nm >= 0.0 && std::isfinite(b.drive.viscous_nms) &&
+            std::isfinite(b.drive.coulomb_nm)))
+        throw_input_error(urdf_file, "joint '" + j->name + "'.dynamics", "damping and friction must be finite and >= 0");
+      if (b.drive.any()) model.drive_source = "the URDF's <dynamics>";
+    }
     joint_body[j->name] = model.dof();
     model.bodies.push_back(b);
   }
@@ -426,6 +462,7 @@ RobotModel RobotModel::load(const RobotFiles& given, const Payload& payload) {
   };
   optional_limits("jerk_limits", &JointLimits::jerk);
   optional_limits("torque_rate_limits", &JointLimits::torque_rate);
+  read_joint_dynamics(side, model);
 
   YamlField tcp = side["tcp"];
   std::string tcp_link = tcp["link"].as_string();

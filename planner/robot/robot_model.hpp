@@ -32,6 +32,17 @@ struct JointLimits {
   double effort = 0.0;              ///< N m
 };
 
+/// What a real joint adds to the links' rigid-body torque (side file `joint_dynamics`, else the URDF's
+/// <dynamics damping friction>): tau_joint = RNEA + armature qdd + viscous qd (+ coulomb sign(qd), which the
+/// planner keeps as headroom: its torque rows hold RNEA + armature + viscous to effort - coulomb). MuJoCo runs
+/// the same numbers as the joint's armature, damping and frictionloss.
+struct JointDrive {
+  double armature_kgm2 = 0.0;  ///< reflected rotor inertia
+  double viscous_nms = 0.0;    ///< N m s/rad
+  double coulomb_nm = 0.0;     ///< N m
+  bool any() const { return armature_kgm2 != 0.0 || viscous_nms != 0.0 || coulomb_nm != 0.0; }
+};
+
 /// One moving body: the child link of a joint, with every link welded to it lumped in.
 struct Body {
   std::string joint_name;
@@ -43,6 +54,7 @@ struct Body {
   Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< in the body frame
   Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();  ///< about the com, body frame axes
   JointLimits limits;
+  JointDrive drive;
 };
 
 /// Any URDF link: attached rigidly to a body (-1 = the chain's base link frame).
@@ -115,6 +127,8 @@ class RobotModel {
   int tool_link = -1;        ///< the tool's own link in `links`, welded to its mount link
   int tool_mount_link = -1;  ///< the link it is mounted on (the tool file's `link`, or the side file's TCP link)
   Payload payload;           ///< lumped into the TCP's body (payload.hpp)
+  /// Where the joints' drive numbers (Body::drive) come from; empty: none given (all zero).
+  std::string drive_source;
 };
 
 }  // namespace knotspan

@@ -4,12 +4,12 @@ The compiled part lives in knotspan._knotspan; this file adds the helpers that n
 """
 from ._knotspan import (ExecutionOptions, InputError, OutputError, Plan, ProblemOptions, Robot, Scene, SimError,
                         SimOptions, Verdict, VerifyOptions, data_path, load_tasks, plan, render, replan,
-                        resolved_solver, verify)
+                        resolved_solver, verify, verify_plant)
 from ._knotspan import __version__  # CMake's project(knotspan VERSION ...), as `knotspan --version` prints it
 
 __all__ = ["__version__", "InputError", "SimError", "OutputError", "Robot", "Scene", "Plan", "Verdict",
            "ProblemOptions", "VerifyOptions", "SimOptions", "ExecutionOptions", "plan", "replan", "resolved_solver",
-           "verify", "render", "load_tasks", "data_path", "shipped_robot", "shipped_scene", "robot_for",
+           "verify", "verify_plant", "render", "load_tasks", "data_path", "shipped_robot", "shipped_scene", "robot_for",
            "robot_in_scene"]
 
 

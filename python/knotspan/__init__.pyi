@@ -292,6 +292,21 @@ def verify(
     execution: ExecutionOptions = ...,
     limit_tolerance: Optional[float] = None,
 ) -> Verdict: ...
+def verify_plant(
+    robot: Robot,
+    scene: Scene,
+    plan: Plan,
+    plant: str,
+    *,
+    controller: str = "torque",
+    samples: int = 100,
+    seed: int = 1,
+    bandwidth_hz: float = 10.0,
+    integral_hz: float = 0.0,
+    margins: bool = True,
+    max_tcp_tracking_error: float = 1e-3,
+    threads: int = 0,
+) -> dict[str, Any]: ...
 def render(
     robot: Robot, scene: Scene, plan: Plan, path: str = "video.mp4", *, width: int = 640, height: int = 480,
     fps: float = 30.0

@@ -11,6 +11,7 @@
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/plan_result.hpp"
+#include "sim/plant_study.hpp"
 #include "sim/renderer.hpp"
 #include "sim/sim_model.hpp"
 #include "sim/verifier.hpp"
@@ -165,6 +166,47 @@ void bind_sim(py::module_& m) {
       py::arg("limit_tolerance") = py::none(),
       "Executes the plan in MuJoCo and returns the verdict with every violation. `limit_tolerance`, when "
       "given, overrides options.limit_tolerance. Releases the GIL.");
+
+  m.def(
+      "verify_plant",
+      [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& plant,
+         const std::string& controller, int samples, std::uint64_t seed, double bandwidth_hz, double integral_hz,
+         bool margins, double max_tcp_tracking_error, int threads) {
+        // As `verify --plant`: the set and every option before any work.
+        PlantStudyOptions o;
+        o.set = plant_set_argument(plant, "plant");
+        o.execution.controller = parse_controller(controller, "controller");
+        o.samples = samples;
+        o.seed = seed;
+        o.threads = threads;
+        o.margins = margins;
+        if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0))
+          throw_input_error("", "bandwidth_hz", "must be in (0, 100] Hz");
+        o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
+        if (integral_hz != 0.0 && o.execution.controller == ControllerKind::kPosition)
+          throw_input_error("", "integral_hz", "applies to the torque and franka controllers");
+        o.execution.integral_hz = integral_hz;
+        o.verify = python_verify_defaults();
+        if (!(max_tcp_tracking_error > 0.0) || !std::isfinite(max_tcp_tracking_error))
+          throw_input_error("", "max_tcp_tracking_error", "must be a positive number of metres");
+        o.verify.max_tcp_tracking_error = max_tcp_tracking_error;
+        check_plant_study_options(o);
+        std::string text;
+        {
+          py::gil_scoped_release release;
+          const SimModel model = build_model(robot, scene);
+          text = plant_study_json_text(run_plant_study(model, plan.plan.trajectory, o), o);
+        }
+        return py::module_::import("json").attr("loads")(text);
+      },
+      py::arg("robot"), py::arg("scene"), py::arg("plan"), py::arg("plant"), py::kw_only(),
+      py::arg("controller") = "torque", py::arg("samples") = 100, py::arg("seed") = 1,
+      py::arg("bandwidth_hz") = 10.0, py::arg("integral_hz") = 0.0, py::arg("margins") = true,
+      py::arg("max_tcp_tracking_error") = 1e-3, py::arg("threads") = 0,
+      "Runs the plan on plants that differ from the model, as `knotspan verify --plant`: `plant` is a set "
+      "('payload=0..5,com=0.1,inertia=0.1,delay=2') or a plant-set YAML file, `controller` 'torque', "
+      "'position' or 'franka'. Returns plant.json's content as a dict: pass rate, every run, the worst, the "
+      "margins. Deterministic for a seed; `threads` 0 uses every core. Releases the GIL.");
 
   m.def(
       "render",
