@@ -2,6 +2,7 @@
 
 #include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics_derivatives.hpp"
+#include "planner/robot/robust_torque.hpp"
 
 namespace knotspan {
 
@@ -29,7 +30,10 @@ void analytic_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim,
   if (need.torque) {
     JointMatrix dq, dqd, dqdd;
     std::array<double, kMaxJoints> tau;
-    rnea_derivatives(robot, s.q.data(), s.qd.data(), s.qdd.data(), tau.data(), dq, dqd, dqdd);
+    if (const RobustSet* set = problem.context().robust.get())
+      robust_torque_derivatives(robot, *set, s.q.data(), s.qd.data(), s.qdd.data(), tau.data(), dq, dqd, dqdd);
+    else
+      rnea_derivatives(robot, s.q.data(), s.qd.data(), s.qdd.data(), tau.data(), dq, dqd, dqdd);
     for (int i = 0; i < n; ++i) {
       const double f = family::torque_derivative(lim, i, v.tau[i]);
       out.dq.row(L.tau(i)) = f * dq.row(i);

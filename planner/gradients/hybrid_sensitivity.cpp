@@ -31,11 +31,11 @@ void torque_rate_sensitivity(const TrajectoryProblem& problem, const LimitSet& l
                              const SampleValues& v, bool central, RowSensitivity& out) {
   const RowLayout& L = problem.layout();
   const int n = L.dof;
-  const RobotModel& robot = problem.robot();
+  const SampleContext& ctx = problem.context();
   std::array<double, kMaxJoints> dg, plus, minus;
   for (int i = 0; i < n; ++i) dg[i] = family::torque_rate_derivative(lim, i, v.tau_rate[i]);
   JointMatrix mass;
-  torque_rate(robot, s, plus.data(), &mass);
+  sample_torque_rate(ctx, s, plus.data(), &mass);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) out.dqddd(L.torque_rate(i), j) = dg[i] * mass(i, j);
   const double base_step = central ? kCentralDifferenceStep : kFiniteDifferenceStep;
@@ -44,10 +44,10 @@ void torque_rate_sensitivity(const TrajectoryProblem& problem, const LimitSet& l
   const auto differentiate = [&](double& x, RowSensitivity::Mat& into, int j) {
     const double x0 = x, h = base_step * std::max(1.0, std::abs(x0));
     x = x0 + h;
-    torque_rate(robot, p, plus.data());
+    sample_torque_rate(ctx, p, plus.data());
     if (central) {
       x = x0 - h;
-      torque_rate(robot, p, minus.data());
+      sample_torque_rate(ctx, p, minus.data());
     }
     x = x0;
     for (int i = 0; i < n; ++i)
@@ -103,7 +103,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
       const double hd = h * std::max(1.0, std::abs(s.qd[j])), inv_hd = 1.0 / hd;
       p.qd[j] = s.qd[j] + hd;
       if (need.torque) {
-        rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
+        sample_torques(ctx, v.fs, p.qd.data(), p.qdd.data(), tau.data());
         for (int i = 0; i < n; ++i) out.dqd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) * inv_hd;
       }
       if (need.tcp) {
@@ -116,7 +116,7 @@ void hybrid_sensitivity(const TrajectoryProblem& problem, const LimitSet& lim, c
     if (need.torque) {
       const double hdd = h * std::max(1.0, std::abs(s.qdd[j]));
       p.qdd[j] = s.qdd[j] + hdd;
-      rnea(robot, v.fs, p.qd.data(), p.qdd.data(), tau.data());
+      sample_torques(ctx, v.fs, p.qd.data(), p.qdd.data(), tau.data());
       for (int i = 0; i < n; ++i) out.dqdd(L.tau(i), j) = dg_dtau[i] * (tau[i] - v.tau[i]) / hdd;
       p.qdd[j] = s.qdd[j];
     }

@@ -4,6 +4,7 @@
 
 #include "planner/problem/constraint_families.hpp"
 #include "planner/robot/dynamics.hpp"
+#include "planner/robot/robust_torque.hpp"
 
 namespace knotspan {
 
@@ -18,12 +19,28 @@ void torque_rate(const RobotModel& robot, const SampleState& s, double* tau_rate
   if (mass) *mass = dqdd;
 }
 
+void sample_torques(const SampleContext& ctx, const FrameState& fs, const double* qd, const double* qdd,
+                    double* tau) {
+  if (ctx.robust)
+    robust_torques(*ctx.robot, *ctx.robust, fs.R_parent.data(), qd, qdd, tau);
+  else
+    rnea(*ctx.robot, fs, qd, qdd, tau);
+}
+
+void sample_torque_rate(const SampleContext& ctx, const SampleState& s, double* tau_rate, JointMatrix* mass) {
+  if (ctx.robust)
+    robust_torque_rates(*ctx.robot, *ctx.robust, s.q.data(), s.qd.data(), s.qdd.data(), s.qddd.data(), tau_rate,
+                        mass);
+  else
+    torque_rate(*ctx.robot, s, tau_rate, mass);
+}
+
 void evaluate_motion(const SampleContext& ctx, const SampleState& s, SampleValues& v) {
   const RobotModel& robot = *ctx.robot;
   forward_kinematics(robot, s.q.data(), v.fs);
-  rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
+  sample_torques(ctx, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
   v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
-  if (ctx.layout.has_torque_rate()) torque_rate(robot, s, v.tau_rate.data());
+  if (ctx.layout.has_torque_rate()) sample_torque_rate(ctx, s, v.tau_rate.data());
 }
 
 void evaluate_values(const SampleContext& ctx, const SampleState& s, SampleValues& v,
@@ -46,8 +63,8 @@ void evaluate_values_near_joint(const SampleContext& ctx, const SampleState& s, 
   if (!which.any()) return;
   v.fs = ref.fs;
   forward_kinematics_joint_moved(robot, s.q.data(), moved, v.fs);
-  if (which.torque) rnea(robot, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
-  if (which.torque_rate && ctx.layout.has_torque_rate()) torque_rate(robot, s, v.tau_rate.data());
+  if (which.torque) sample_torques(ctx, v.fs, s.qd.data(), s.qdd.data(), v.tau.data());
+  if (which.torque_rate && ctx.layout.has_torque_rate()) sample_torque_rate(ctx, s, v.tau_rate.data());
   if (which.tcp) v.tcp_speed = tcp_velocity(robot, v.fs, s.qd.data()).norm();
   if (!(which.self || which.external)) return;
   // Shapes on the base link (body -1) and on the bodies before `moved` stay where they were.

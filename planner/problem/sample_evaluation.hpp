@@ -3,10 +3,12 @@
 // and the normalised constraint rows g(y) <= 0. One FK per sample is shared by RNEA's caller, the Jacobian
 // and every distance query.
 #include <array>
+#include <memory>
 
 #include "planner/problem/limits.hpp"
 #include "planner/problem/row_layout.hpp"
 #include "planner/robot/dynamics_derivatives.hpp"
+#include "planner/robot/robust_set.hpp"
 #include "planner/world/coherent_broad_phase.hpp"
 #include "planner/world/clearance.hpp"
 
@@ -34,7 +36,17 @@ struct SampleContext {
   const Scene* scene;
   RowLayout layout;
   DistanceBackend backend = DistanceBackend::kFast;
+  /// Set (--robust): tau and the torque rate are the worst over this set's plants (robust_torque.hpp).
+  std::shared_ptr<const RobustSet> robust;
 };
+
+// The joint torques the rows take at (the frames' q, qd, qdd): RNEA's, or with ctx.robust the signed worst
+// over its plants.
+void sample_torques(const SampleContext& ctx, const FrameState& fk_at_q, const double* qd, const double* qdd,
+                    double* tau);
+// torque_rate() below, or with ctx.robust the signed worst over its plants (and that plant's M).
+void sample_torque_rate(const SampleContext& ctx, const SampleState& s, double* tau_rate,
+                        JointMatrix* mass = nullptr);
 
 // The torque rate at s: dtau/dq qd + dtau/dqd qdd + dtau/dqdd jerk, from RNEA's exact derivatives
 // (dynamics_derivatives.hpp); M = dtau/dqdd is returned for the rows' jerk derivative when asked for.

@@ -4,7 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/robot/robust_torque.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 
 namespace knotspan {
 
@@ -59,6 +61,7 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
   t = knotspan::true_limits(robot, options.safety_margin_m);
   LimitSet& s = solver_limits_;
   s = tightened_limits(robot, t, options.solver_limit_scale, start, goal);
+  if (options.robust.enabled()) make_robust(options.robust, start, goal);
   const ClearanceReport c0 = clearance(robot, scene, start.q.data(), options.backend);
   const ClearanceReport c1 = clearance(robot, scene, goal.q.data(), options.backend);
   auto fit = [&](double boundary, double& solver_min, double& true_min, const std::string& what) {
@@ -86,6 +89,26 @@ TrajectoryProblem::TrajectoryProblem(const RobotModel& robot, const Scene& scene
   for (int e = 0; e < context_.layout.n_external; ++e)
     fit(std::min(c0.external[e].distance, c1.external[e].distance), s.external_min_m[e], t.external_min_m[e],
         robot.shapes[robot.external_shapes[e]].name);
+}
+
+void TrajectoryProblem::make_robust(const RobustSpec& spec, const BoundaryState& start, const BoundaryState& goal) {
+  const RobotModel& robot = *robot_;
+  context_.robust = std::make_shared<const RobustSet>(robust_set(robot, spec, "robust"));
+  // The worst plant's torque against what is left of each limit once friction and the feedback's headroom are
+  // reserved; the solver's copy is tightened as tightened_limits does, by the same rule at the boundary
+  // states (their worst torque, which no plan can change).
+  const int n = robot.dof();
+  JointVector tau0(n), tau1(n);
+  robust_torques(robot, *context_.robust, start.q.data(), start.qd.data(), start.qdd.data(), tau0.data());
+  robust_torques(robot, *context_.robust, goal.q.data(), goal.qd.data(), goal.qdd.data(), tau1.data());
+  for (int j = 0; j < n; ++j) {
+    true_limits_.tau_max[j] = robust_torque_limit(true_limits_.tau_max[j], spec);
+    solver_limits_.tau_max[j] = std::max({options_.solver_limit_scale * true_limits_.tau_max[j],
+                                          1.0001 * std::abs(tau0[j]), 1.0001 * std::abs(tau1[j])});
+  }
+  notes_.push_back("robust: torque" + std::string(layout().has_torque_rate() ? " and torque-rate" : "") +
+                   " rows hold for every plant of " + robust_spec_text(spec) + " (torque limits x" +
+                   number_text(1.0 - spec.headroom) + " - " + number_text(spec.friction_Nm) + " N m)");
 }
 
 SampleBasis TrajectoryProblem::basis_at(double u) const { return sample_basis(basis_, u); }

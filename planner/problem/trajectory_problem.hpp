@@ -70,6 +70,9 @@ class TrajectoryProblem {
   std::string row_name(int row) const;  // e.g. "torque[elbow_joint]", "clearance[wrist_3]"
 
  private:
+  // --robust: the worst-plant torque rows (context_.robust) and their reserved limits.
+  void make_robust(const RobustSpec& spec, const BoundaryState& start, const BoundaryState& goal);
+
   const RobotModel* robot_;
   const Scene* scene_;
   ProblemOptions options_;

@@ -42,6 +42,7 @@ void check_problem_options(const ProblemOptions& o) {
     throw_input_error("", "solver clearance margin", "must not be negative");
   if (!std::isfinite(o.solver_clearance_margin_m))
     throw_input_error("", "solver clearance margin", "must be finite");
+  check_robust_spec(o.robust, "robust");
 }
 
 DistanceBackend parse_distance_backend(const std::string& name, const std::string& field) {

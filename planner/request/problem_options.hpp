@@ -2,6 +2,7 @@
 // Options that define one trajectory problem (what is optimised and against which limits).
 #include <string>
 
+#include "planner/robot/robust_set.hpp"
 #include "planner/world/clearance.hpp"
 
 namespace knotspan {
@@ -19,6 +20,10 @@ struct ProblemOptions {
   double solver_clearance_margin_m = 0.0015;
 
   DistanceBackend backend = DistanceBackend::kFast;
+
+  /// --robust: the torque (and torque-rate) rows hold for every plant of this set (robust_set.hpp); the
+  /// default (nothing enabled) plans the nominal plant, bit for bit as without it.
+  RobustSpec robust;
 };
 
 /// Upper bounds on a problem's size (docs/cli.md, "Bounds"), far above what the shipped tasks, benchmarks and tests

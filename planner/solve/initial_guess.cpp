@@ -63,7 +63,6 @@ namespace {
 // would cost more to allocate than to fill at many samples.
 double duration_factor(const TrajectoryProblem& problem, const double* z, double fraction,
                        const Deadline* stop) {
-  const RobotModel& robot = problem.robot();
   const LimitSet& lim = problem.solver_limits();
   const SampleContext& ctx = problem.context();
   const int n = problem.dof();
@@ -78,7 +77,7 @@ double duration_factor(const TrajectoryProblem& problem, const double* z, double
     if (stop && i % 64 == 63 && stop->passed()) return std::numeric_limits<double>::quiet_NaN();
     problem.sample_state(C, T, problem.samples()[i], s);
     evaluate_motion(ctx, s, v);
-    rnea(robot, v.fs, zero.data(), zero.data(), gravity.data());
+    sample_torques(ctx, v.fs, zero.data(), zero.data(), gravity.data());  // the worst plant's, with --robust
     for (int j = 0; j < n; ++j) {
       f = std::max({f, std::abs(s.qd[j]) / (fraction * lim.qd_max[j]),
                     std::sqrt(std::abs(s.qdd[j]) / (fraction * lim.qdd_max[j]))});
