@@ -48,7 +48,9 @@ nlohmann::json bench_configuration(const BenchConfig& c, const LoadedWorld& worl
                              {"safety_margin_m", p.safety_margin_m},
                              {"solver_limit_scale", p.solver_limit_scale},
                              {"solver_clearance_margin_m", p.solver_clearance_margin_m},
-                             {"distance", distance_backend_name(p.backend)}}},
+                             {"distance", distance_backend_name(p.backend)},
+                             {"robust", p.robust.enabled() ? nlohmann::json(robust_spec_text(p.robust))
+                                                           : nlohmann::json(nullptr)}}},
                            {"plan",
                             {{"restarts", c.plan.restarts},
                              {"attempt_threads", c.plan.threads},

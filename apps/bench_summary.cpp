@@ -102,6 +102,9 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
      << ", tasks: " << c.tasks.size() << ", runs per task: " << c.runs << ", seed: " << c.seed << "\n";
   os << "- spline: degree " << c.problem.degree << ", K = " << c.problem.num_control << ", "
      << c.problem.samples_per_span << " samples per span\n";
+  if (c.problem.robust.enabled())
+    os << "- robust: torque rows hold for every plant of " << robust_spec_text(c.problem.robust)
+       << " (docs/method.md, Robust plans)\n";
   if (c.guess == GuessMode::kPaper && c.plan.solver.plain)
     os << "- guess: paper protocol, plain (every control point uniform in [-1, 1] rad, absolute as in the "
           "paper, T uniform in [0.1, 2.1] s, shared by all methods), then ONE plain SLSQP call as the paper "

@@ -266,11 +266,17 @@ void ProblemArgs::add(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--distance", distance, "distance queries: fast (exact closed forms) or fcl (FCL reference)")
       ->capture_default_str();
+  app.add_option("--robust", robust,
+                 "payload=LO..HI[,com=R][,inertia=P][,friction=F][,headroom=H]: the torque (and torque-rate) rows "
+                 "hold for every plant with a payload of LO..HI kg whose CoM is within R m (default 0.1) of the "
+                 "declared one, link masses and inertias within +-P, F N m of friction and a fraction H of each "
+                 "torque limit reserved (docs/method.md, Robust plans); default: the nominal plant");
 }
 
 ProblemOptions ProblemArgs::resolve() const {
   ProblemOptions o = options;
   o.backend = parse_distance_backend(distance, "--distance");
+  if (!robust.empty()) o.robust = parse_robust_spec(robust, "--robust");
   check_problem_options(o);  // here, before any file is read: TrajectoryProblem would find it only later
   return o;
 }

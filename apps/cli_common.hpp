@@ -69,6 +69,7 @@ void check_collision_free(const RobotModel& robot, const Scene& scene, const Tas
 struct ProblemArgs {
   ProblemOptions options;
   std::string distance = "fast";
+  std::string robust;  // --robust SPEC (robust_set.hpp); empty: the nominal plant
   void add(CLI::App& app);
   ProblemOptions resolve() const;  // parses the distance backend name; check_problem_options
 };

@@ -61,6 +61,7 @@ RecordedFile stage_trajectory(const PlanRun& run, const PlanArgs& a) {
   rec.models = run.provenance;
   rec.task_name = run.label;
   rec.payload = run.world.robot().payload;
+  rec.robust = run.request.problem.robust;
   const std::string json = trajectory_json_text(rec, &run.plan);
   run.folder->stage(kTrajectoryJsonFile).write(json);
   run.folder->stage(kTrajectoryCsvFile)

@@ -183,6 +183,8 @@ const NodePtr& trajectory() {
                             required("inertia_kgm2", list(number()), "ixx, iyy, izz, ixy, ixz, iyz")}),
                        null_value()}),
                "the payload planned for; null or absent (older files): none"),
+      optional("robust", one_of({text(), null_value()}),
+               "the --robust spec the torque rows held for (docs/method.md); null or absent: the nominal plant"),
       optional("task", text()),
       optional("solver", map({optional("name", text()), optional("status", text()),
                               optional("n_eval", number()), optional("attempts", number()),

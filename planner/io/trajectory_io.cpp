@@ -78,6 +78,7 @@ std::string trajectory_json_text(const TrajectoryRecord& r, const Plan* plan) {
   } else {
     j["payload"] = nullptr;
   }
+  j["robust"] = r.robust.enabled() ? json(robust_spec_text(r.robust)) : json(nullptr);
   j["task"] = r.task_name;
   if (plan) {
     j["solver"] = {{"name", plan->stats.solver},           {"status", plan->stats.solver_status},

@@ -7,6 +7,7 @@
 
 #include "planner/io/atomic_file.hpp"
 #include "planner/io/model_provenance.hpp"
+#include "planner/robot/robust_set.hpp"
 #include "planner/solve/plan.hpp"
 
 namespace knotspan {
@@ -23,6 +24,8 @@ struct TrajectoryRecord {
   ModelProvenance models;  ///< written as `robot` {urdf, side, srdf} and `scene`, each {path, hash}
   std::string task_name;
   Payload payload;  ///< planned for; written as `payload` (null: none)
+  /// The --robust spec planned for (robust_spec_text); written as `robust` (null: the nominal plant only).
+  RobustSpec robust;
   /// Read back from the `solver` block of a planned file (written from the Plan, not from these); empty and
   /// NaN when the file has none.
   std::string solver, solver_status;

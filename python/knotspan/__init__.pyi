@@ -82,6 +82,7 @@ class ProblemOptions:
         solver_limit_scale: float = 0.99,
         solver_clearance_margin_m: float = 0.0015,
         backend: str = "fast",
+        robust: str = "",
     ) -> None: ...
     degree: int
     num_control: int
@@ -90,6 +91,7 @@ class ProblemOptions:
     solver_limit_scale: float
     solver_clearance_margin_m: float
     backend: str  # "fast" or "fcl"
+    robust: str  # the CLI's --robust spec, canonical ("" : the nominal plant)
 
 class VerifyOptions:
     """The verifier's bounds (sim/verifier.hpp), C++ defaults except keep_series (False: Verdict.series is
@@ -254,8 +256,10 @@ def plan(
     coarse_control: int = 16,
     restoration: str = "auto",
     problem: ProblemOptions = ...,
+    robust: str = "",
 ) -> Plan:
-    """Time-optimal trajectory from start to goal. time_limit (s, up to 86400) bounds the whole call; restarts up
+    """Time-optimal trajectory from start to goal. robust: the CLI's --robust spec (it replaces problem.robust
+    when given; InputError naming robust for a bad one). time_limit (s, up to 86400) bounds the whole call; restarts up
     to 1000, attempt_threads up to 64, coarse_control 0 or 7..256 (InputError beyond, before any work). Ctrl-C
     stops the plan and raises KeyboardInterrupt within 0.2 s."""
 def replan(
@@ -279,6 +283,7 @@ def replan(
     coarse_control: int = 16,
     restoration: str = "auto",
     problem: ProblemOptions = ...,
+    robust: str = "",
 ) -> Plan:
     """Warm start from `previous` (C++ replan()); plan() with the same options when that fails, both within the
     one time_limit. Ctrl-C stops it and raises KeyboardInterrupt within 0.2 s."""

@@ -188,6 +188,13 @@ void bind_options(py::module_& m) {
           "backend", [](const ProblemOptions& o) { return std::string(distance_backend_name(o.backend)); },
           [](ProblemOptions& o, std::string name) { o.backend = parse_distance_backend(name, "backend"); },
           "distance queries: 'fast' (exact closed forms) or 'fcl' (FCL reference)")
+      .field<std::string>(
+          "robust", [](const ProblemOptions& o) { return robust_spec_text(o.robust); },
+          [](ProblemOptions& o, std::string spec) {
+            o.robust = spec.empty() ? RobustSpec{} : parse_robust_spec(spec, "robust");
+          },
+          "the CLI's --robust: 'payload=LO..HI[,com=R][,inertia=P][,friction=F][,headroom=H]' makes the torque "
+          "rows hold for every plant of that set (docs/method.md, Robust plans); '': the nominal plant")
       .finish();
 
   OptionsClass<VerifyOptions>(m, "VerifyOptions", "The verifier's bounds (sim/verifier.hpp)", &check_verify,

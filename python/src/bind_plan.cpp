@@ -82,6 +82,12 @@ PlanOptions plan_options(const std::string& method, const std::string& solver, c
   return o;
 }
 
+// `problem` with the robust= argument's spec, when one is given (InputError naming robust otherwise).
+ProblemOptions with_robust(ProblemOptions problem, const std::string& robust) {
+  if (!robust.empty()) problem.robust = parse_robust_spec(robust, "robust");
+  return problem;
+}
+
 // previous: null for plan(), the plan to warm-start from for replan().
 PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PyPlanArrays& req,
                     const ProblemOptions& problem_options, const PlanOptions& options,
@@ -96,6 +102,7 @@ PlanResult run_plan(const RobotModel& loaded, const Scene& scene, const PyPlanAr
   r.record.models = provenance_of(robot.files, scene.file);
   r.record.joint_names = robot.joint_names();
   r.record.payload = robot.payload;
+  r.record.robust = problem_options.robust;
   r.record.method = method;
   r.record.task_name = "python";
   // After the numpy reads, the long part: on a thread of its own, stopped by Ctrl-C (interruptible.hpp).
@@ -243,9 +250,11 @@ void bind_plan(py::module_& m) {
          std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
          std::optional<InArray> goal_qdd, const std::string& method, const std::string& solver,
          const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads,
-         int coarse_control, const std::string& restoration, const ProblemOptions& problem) {
+         int coarse_control, const std::string& restoration, const ProblemOptions& given,
+         const std::string& robust) {
         const PlanOptions options = plan_options(method, solver, guess, seed, time_limit, restarts,
                                                  attempt_threads, coarse_control, restoration);
+        const ProblemOptions problem = with_robust(given, robust);
         return std::make_shared<PlanResult>(
             run_plan(robot, scene, PyPlanArrays{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, problem,
                      options, method, nullptr));
@@ -256,8 +265,9 @@ void bind_plan(py::module_& m) {
       py::arg("guess") = "default", py::arg("seed") = 1, py::arg("time_limit") = PlanOptions{}.time_limit_s,
       py::arg("restarts") = PlanOptions{}.restarts, py::arg("attempt_threads") = 1,
       py::arg("coarse_control") = PlanOptions{}.coarse_control, py::arg("restoration") = "auto",
-      py::arg("problem") = ProblemOptions{},
-      "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). coarse_control: with "
+      py::arg("problem") = ProblemOptions{}, py::arg("robust") = "",
+      "Time-optimal trajectory from start to goal (rest unless *_qd/*_qdd are given). robust: the CLI's "
+      "--robust spec (ProblemOptions.robust; given, it replaces problem's). coarse_control: with "
       "the "
       "sqp and the default guess, a problem with at least 1.25 x this many control points is first solved "
       "with "
@@ -275,9 +285,11 @@ void bind_plan(py::module_& m) {
          std::optional<InArray> start_qd, std::optional<InArray> start_qdd, std::optional<InArray> goal_qd,
          std::optional<InArray> goal_qdd, const std::string& method, const std::string& solver,
          const std::string& guess, std::uint64_t seed, double time_limit, int restarts, int attempt_threads,
-         int coarse_control, const std::string& restoration, const ProblemOptions& problem) {
+         int coarse_control, const std::string& restoration, const ProblemOptions& given,
+         const std::string& robust) {
         const PlanOptions options = plan_options(method, solver, guess, seed, time_limit, restarts,
                                                  attempt_threads, coarse_control, restoration);
+        const ProblemOptions problem = with_robust(given, robust);
         return std::make_shared<PlanResult>(
             run_plan(robot, scene, PyPlanArrays{start, goal, start_qd, start_qdd, goal_qd, goal_qdd}, problem,
                      options, method, &previous));
@@ -288,7 +300,7 @@ void bind_plan(py::module_& m) {
       py::arg("solver") = "auto", py::arg("guess") = "default", py::arg("seed") = 1,
       py::arg("time_limit") = PlanOptions{}.time_limit_s, py::arg("restarts") = PlanOptions{}.restarts,
       py::arg("attempt_threads") = 1, py::arg("coarse_control") = PlanOptions{}.coarse_control,
-      py::arg("restoration") = "auto", py::arg("problem") = ProblemOptions{},
+      py::arg("restoration") = "auto", py::arg("problem") = ProblemOptions{}, py::arg("robust") = "",
       "Warm start (C++ replan()): solves from `previous` carried over to the new start and goal; plan() with "
       "these options when that fails. With solver='sqp' a plan made in this process also passes its "
       "quasi-Newton model and active set. The GIL is released while planning, and Ctrl-C stops it and raises "

@@ -282,3 +282,25 @@ def test_restoration_keyword_gives_the_cli_plan_and_is_rejected_where_it_cannot_
         knotspan.plan(robot, scene, start, goal, restoration="ipopt")  # the default guess: never restored
     with pytest.raises(knotspan.InputError, match="restoration"):
         knotspan.plan(robot, scene, start, goal, restoration="IPOPT")
+
+
+# --- robust= (the CLI's --robust) ------------------------------------------------------------------------------
+
+def test_robust_spec_round_trips_and_bad_specs_name_the_field():
+    o = knotspan.ProblemOptions(robust="inertia=0.1,payload=0..5")
+    assert o.robust == "payload=0..5,com=0.1,inertia=0.1"
+    assert pickle.loads(pickle.dumps(o)) == o
+    assert knotspan.ProblemOptions().robust == ""
+    for bad, names in [("mass=3", "unknown key 'mass'"), ("payload=5..1", "payload=5..1 is not a range"),
+                       ("inertia=1", "inertia=1 is outside")]:
+        with pytest.raises(knotspan.InputError, match="robust: .*" + names):
+            knotspan.ProblemOptions(robust=bad)
+
+
+def test_a_robust_plan_is_no_shorter_and_records_its_spec(robot, scene, task0, plan0):
+    p = knotspan.plan(robot, scene, task0["start"]["q"], task0["goal"]["q"], seed=1, robust="payload=0..5,inertia=0.1")
+    assert p.success
+    assert p.duration >= plan0.duration * (1 - 1e-3)
+    assert json.loads(p.to_json())["robust"] == "payload=0..5,com=0.1,inertia=0.1"
+    with pytest.raises(knotspan.InputError, match="robust: "):
+        knotspan.plan(robot, scene, task0["start"]["q"], task0["goal"]["q"], robust="payload=0..x")
