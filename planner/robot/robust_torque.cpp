@@ -70,7 +70,10 @@ void visit_regressor(const RobotModel& model, const M3<S>* R, const S* qd, const
         v = Rt * (v + omega.cross(model.bodies[b].origin_translation.cast<S>()));
         omega = Rt * omega;
       }
-      for (int k = 0; k < kP; ++k) visit(i, b, k, S(omega.dot(N[b][k]) + v.dot(F[b][k])));
+      // The mass moves f only, the second moments n only (F[b][4..9] and N[b][0] are zero).
+      visit(i, b, 0, S(v.dot(F[b][0])));
+      for (int k = 1; k < 4; ++k) visit(i, b, k, S(omega.dot(N[b][k]) + v.dot(F[b][k])));
+      for (int k = 4; k < kP; ++k) visit(i, b, k, S(omega.dot(N[b][k])));
     }
   }
 }
@@ -88,8 +91,9 @@ void regressor_rows(const RobotModel& model, const Eigen::Matrix3d* R, const dou
 
 double sign_or_plus(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
-// Per joint i the vertex pi_c + sign(tau_c,i) sign(Y_i.) delta (rows of `vertex`), and the signed worst value.
-void worst_vertices(const RobotModel& model, const RobustSet& set, const Rows& Y, Rows& vertex, double* value) {
+// Per joint i the signed worst value and, when asked for, the vertex pi_c + sign(tau_c,i) sign(Y_i.) delta that
+// attains it (rows of `vertex`).
+void worst_vertices(const RobotModel& model, const RobustSet& set, const Rows& Y, Rows* vertex, double* value) {
   const int n = model.dof();
   for (int i = 0; i < n; ++i) {
     double centre = 0.0, radius = 0.0;
@@ -100,10 +104,12 @@ void worst_vertices(const RobotModel& model, const RobustSet& set, const Rows& Y
       }
     const double s = sign_or_plus(centre);
     value[i] = centre + s * radius;
-    vertex[i].fill(0.0);
+    if (!vertex) continue;
+    Row& v = (*vertex)[i];
+    v.fill(0.0);
     for (int b = i; b < n; ++b)
       for (int k = 0; k < kP; ++k)
-        vertex[i][kP * b + k] = set.centre[b][k] + s * sign_or_plus(Y[i][kP * b + k]) * set.half_width[b][k];
+        v[kP * b + k] = set.centre[b][k] + s * sign_or_plus(Y[i][kP * b + k]) * set.half_width[b][k];
   }
 }
 
@@ -120,9 +126,9 @@ void torque_regressor(const RobotModel& model, const double* q, const double* qd
 
 void robust_torques(const RobotModel& model, const RobustSet& set, const Eigen::Matrix3d* R, const double* qd,
                     const double* qdd, double* tau) {
-  Rows Y, vertex;
+  Rows Y;
   regressor_rows(model, R, qd, qdd, Y);
-  worst_vertices(model, set, Y, vertex, tau);
+  worst_vertices(model, set, Y, nullptr, tau);
 }
 
 void robust_torques(const RobotModel& model, const RobustSet& set, const double* q, const double* qd,
@@ -140,7 +146,7 @@ void robust_torque_derivatives(const RobotModel& model, const RobustSet& set, co
   std::array<Eigen::Matrix3d, kMaxJoints> R;
   rotations(model, q, R.data());
   regressor_rows(model, R.data(), qd, qdd, Y);
-  worst_vertices(model, set, Y, vertex, tau);
+  worst_vertices(model, set, Y, &vertex, tau);
   // RNEA at each joint's vertex, differentiated forward in (q, qd, qdd) as dynamics_derivatives.cpp does.
   constexpr int kDirections = 3 * kMaxJoints;
   using Scalar = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDirections, 1>>;
@@ -191,7 +197,7 @@ void robust_torque_rates(const RobotModel& model, const RobustSet& set, const do
   for (int i = 0; i < n; ++i) dY[i].fill(0.0);
   visit_regressor<Scalar>(model, Rs.data(), qds.data(), qdds.data(),
                           [&](int i, int b, int k, const Scalar& y) { dY[i][kP * b + k] = y.derivatives()[0]; });
-  worst_vertices(model, set, dY, vertex, rate);
+  worst_vertices(model, set, dY, mass ? &vertex : nullptr, rate);
   if (!mass) return;
   // d(rate)/d(qddd) = d tau/d qdd at the vertex: Y is affine in qdd, so a unit qdd_j less none gives column j.
   std::array<Eigen::Matrix3d, kMaxJoints> R;
