@@ -101,6 +101,21 @@ std::string headline(const VerifyReport& r) {
   return os.str();
 }
 
+// MuJoCo's contacts that the exact distance refuted, apart from the verdict (they are not violations).
+std::string approximation_line(const VerifyReport& r) {
+  if (r.approximate_contacts.empty()) return "";
+  const ApproximateContact* worst = &r.approximate_contacts.front();
+  for (const ApproximateContact& a : r.approximate_contacts)
+    if (a.worst_mujoco_depth > worst->worst_mujoco_depth) worst = &a;
+  std::ostringstream os;
+  os.precision(3);
+  os << "; simulator approximations (not collisions): " << r.approximate_contacts.size()
+     << " pair(s) MuJoCo reported penetrating on " << r.approximate_contact_steps
+     << " step(s), deepest " << worst->subject << " " << worst->worst_mujoco_depth * 1e3
+     << " mm where the exact distance is " << worst->exact_distance * 1e3 << " mm";
+  return os.str();
+}
+
 }  // namespace
 
 SimModel build_sim_model(const World& world, const SimArgs& args) {
@@ -134,7 +149,7 @@ SimOutcome verify_and_render(const SimModel& model, const JointTrajectory& traj,
   if (!args.no_plot) out.outputs.push_back(folder.path(kVerifyPlotFile));
   out.outputs.push_back(folder.path(kReportPageFile));
   out.passed = report.passed;
-  out.headline = headline(report);
+  out.headline = headline(report) + approximation_line(report);
   out.summary = {{"passed", report.passed},
                  {"violations", report.violations.size()},
                  {"max_tcp_speed", report.max_tcp_speed},

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/util/number_text.hpp"
+#include "sim/contact_check.hpp"
 #include "sim/gnuplot.hpp"
 #include "sim/sim_error.hpp"
 
@@ -76,6 +77,21 @@ std::string verify_json_text(const VerifyReport& r) {
   j["contacts"] = {{"min_distance", r.min_contact_distance},
                    {"max_penetration", r.max_penetration},
                    {"penetrating_steps", r.contact_steps}};
+  // MuJoCo's penetrating contacts that the exact distance refutes: reported, not judged.
+  json approximations = json::array();
+  for (const ApproximateContact& a : r.approximate_contacts)
+    approximations.push_back({{"subject", a.subject},
+                              {"steps", a.steps},
+                              {"first_time", a.first_time},
+                              {"last_time", a.last_time},
+                              {"worst_time", a.worst_time},
+                              {"worst_mujoco_depth", a.worst_mujoco_depth},
+                              {"exact_distance", a.exact_distance},
+                              {"min_exact_distance", a.min_exact_distance}});
+  j["contacts"]["simulator_approximations"] = {{"steps", r.approximate_contact_steps},
+                                               {"count", r.approximate_contacts.size()},
+                                               {"exact_tolerance", kExactContactTolerance_m},
+                                               {"contacts", std::move(approximations)}};
   j["max_torque_model_error"] = r.max_torque_model_error;
   j["torque_model_error_bound"] = r.torque_model_error_bound;
   j["limit_tolerance"] = r.limit_tolerance;

@@ -1,6 +1,7 @@
 #include "sim/sim_model.hpp"
 
 #include <cstring>
+#include <map>
 
 #include "planner/io/atomic_file.hpp"
 #include "sim/mjcf_import.hpp"
@@ -58,10 +59,31 @@ SimModel SimModel::build(const World& world, const SimOptions& options) {
   }
   s.tcp_site_ = mj_name2id(m, mjOBJ_SITE, kTcpSite);
   const std::string robot_prefix = kRobotGeomPrefix, scene_prefix = kSceneGeomPrefix;
+  std::map<std::string, int> shape_index, obstacle_index;
+  for (std::size_t i = 0; i < robot.shapes.size(); ++i) shape_index[robot_prefix + robot.shapes[i].name] = int(i);
+  const Scene& scene = world.scene();
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    const Obstacle& o = scene.obstacles[i];
+    if (o.kind != ObstacleKind::kOccupancy) {
+      obstacle_index[scene_prefix + o.name] = int(i);
+      continue;
+    }
+    for (std::size_t k = 0; k < o.voxels.boxes.size(); ++k)
+      obstacle_index[scene_prefix + o.name + "/" + std::to_string(k)] = int(i);
+  }
+  auto index_of = [](const std::map<std::string, int>& index, const std::string& name) {
+    const auto it = index.find(name);
+    return it == index.end() ? -1 : it->second;
+  };
   for (int g = 0; g < m->ngeom; ++g) {
     const std::string name = s.geom_name(g);
     s.geom_robot_.push_back(name.rfind(robot_prefix, 0) == 0);
     s.geom_scene_.push_back(name.rfind(scene_prefix, 0) == 0);
+    s.geom_shape_.push_back(s.geom_robot_.back() ? index_of(shape_index, name) : -1);
+    s.geom_obstacle_.push_back(s.geom_scene_.back() ? index_of(obstacle_index, name) : -1);
+    // The verifier re-measures every contact of these geoms on the planner's shapes: none may be unknown.
+    if ((s.geom_robot_.back() && s.geom_shape_.back() < 0) || (s.geom_scene_.back() && s.geom_obstacle_.back() < 0))
+      throw SimError("sim geom '" + name + "' stands for no planner shape");
   }
   return s;
 }

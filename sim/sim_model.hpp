@@ -44,6 +44,10 @@ class SimModel {
   bool is_robot_geom(int geom) const { return geom_robot_[geom]; }
   bool is_scene_geom(int geom) const { return geom_scene_[geom]; }
   std::string geom_name(int geom) const;  ///< "geom<id>" for unnamed geoms
+  /// The planner shape a geom stands for: its index in robot().shapes (a robot collision geom) or in
+  /// scene().obstacles (a scene geom; every box of an occupancy map names its map), else -1.
+  int robot_shape(int geom) const { return geom_shape_[geom]; }
+  int scene_obstacle(int geom) const { return geom_obstacle_[geom]; }
 
  private:
   struct ModelDeleter {
@@ -55,6 +59,7 @@ class SimModel {
   std::string xml_;
   std::vector<int> qpos_adr_, dof_adr_, actuator_;
   std::vector<bool> geom_robot_, geom_scene_;
+  std::vector<int> geom_shape_, geom_obstacle_;
   int tcp_site_ = -1;
 };
 

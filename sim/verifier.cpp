@@ -7,6 +7,7 @@
 #include "planner/io/output_folder.hpp"
 #include "planner/robot/kinematics.hpp"
 #include "sim/command_stream.hpp"
+#include "sim/contact_check.hpp"
 #include "sim/report_writers.hpp"
 #include "sim/run_page.hpp"
 #include "sim/sim_error.hpp"
@@ -156,22 +157,7 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   report_.max_joint_tracking_error = std::max(report_.max_joint_tracking_error, joint_err);
 
   double min_dist = sim_.options().contact_margin_m;
-  bool penetrating = false;
-  for (int c = 0; c < d.ncon; ++c) {
-    const mjContact& con = d.contact[c];
-    min_dist = std::min(min_dist, static_cast<double>(con.dist));
-    if (!(con.dist < -options_.penetration_tolerance) || !judged) continue;
-    penetrating = true;
-    const bool self = sim_.is_robot_geom(con.geom1) && sim_.is_robot_geom(con.geom2);
-    // Robot geom first, so a subject reads "robot/<shape> vs scene/<obstacle>".
-    const bool swap = !sim_.is_robot_geom(con.geom1);
-    const std::string subject =
-        sim_.geom_name(swap ? con.geom2 : con.geom1) + " vs " + sim_.geom_name(swap ? con.geom1 : con.geom2);
-    judge(self ? check::kSelfCollision : check::kCollision, subject, r.t, -con.dist, 0.0,
-          std::numeric_limits<double>::quiet_NaN(), true);
-    report_.max_penetration = std::max(report_.max_penetration, -static_cast<double>(con.dist));
-  }
-  if (penetrating) ++report_.contact_steps;
+  observe_contacts(d, r, judged, min_dist);
   report_.min_contact_distance = std::min(report_.min_contact_distance, min_dist);
 
   if (options_.keep_series && r.step % std::max(1, options_.csv_stride) == 0) {
@@ -192,6 +178,58 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
     s.min_contact_distance = min_dist;
     report_.series.push_back(std::move(s));
   }
+}
+
+// A contact MuJoCo reports as penetrating is judged on the exact distance of the two planner shapes at the
+// step's joint angles (contact_check.hpp): a collision only if that too is within the penetration tolerance,
+// else the simulator's approximation, reported apart.
+void Verifier::observe_contacts(const mjData& d, const StepRecord& r, bool judged, double& min_dist) {
+  bool penetrating = false, approximate = false;
+  FrameState fs;
+  bool placed = false;
+  for (int c = 0; c < d.ncon; ++c) {
+    const mjContact& con = d.contact[c];
+    double dist = con.dist;
+    if (dist < 0.0) {
+      if (!placed) forward_kinematics(sim_.robot(), r.q.data(), fs);
+      placed = true;
+      dist = exact_contact_distance(sim_, fs, con);
+    }
+    min_dist = std::min(min_dist, dist);
+    if (!(con.dist < -options_.penetration_tolerance) || !judged) continue;
+    const bool self = sim_.is_robot_geom(con.geom1) && sim_.is_robot_geom(con.geom2);
+    // Robot geom first, so a subject reads "robot/<shape> vs scene/<obstacle>".
+    const bool swap = !sim_.is_robot_geom(con.geom1);
+    const std::string subject =
+        sim_.geom_name(swap ? con.geom2 : con.geom1) + " vs " + sim_.geom_name(swap ? con.geom1 : con.geom2);
+    if (dist > kExactContactTolerance_m - options_.penetration_tolerance) {
+      approximate = true;
+      auto it = approximate_.find(subject);
+      if (it == approximate_.end()) {
+        ApproximateContact a;
+        a.subject = subject;
+        a.first_time = r.t;
+        a.min_exact_distance = dist;
+        it = approximate_.emplace(subject, a).first;
+      }
+      ApproximateContact& a = it->second;
+      ++a.steps;
+      a.last_time = r.t;
+      a.min_exact_distance = std::min(a.min_exact_distance, dist);
+      if (-con.dist > a.worst_mujoco_depth) {
+        a.worst_mujoco_depth = -con.dist;
+        a.exact_distance = dist;
+        a.worst_time = r.t;
+      }
+      continue;
+    }
+    penetrating = true;
+    judge(self ? check::kSelfCollision : check::kCollision, subject, r.t, -con.dist, 0.0,
+          std::numeric_limits<double>::quiet_NaN(), true);
+    report_.max_penetration = std::max(report_.max_penetration, -static_cast<double>(con.dist));
+  }
+  if (penetrating) ++report_.contact_steps;
+  if (approximate) ++report_.approximate_contact_steps;
 }
 
 void Verifier::observe_commands(const JointTrajectory& trajectory) {
@@ -243,6 +281,8 @@ VerifyReport Verifier::finish(const ExecutionResult& execution) {
     v.steps = 1;
     open_.emplace(std::string(check::kSimulation) + "|warning" + std::to_string(i), v);
   }
+  report_.approximate_contacts.clear();
+  for (const auto& [subject, a] : approximate_) report_.approximate_contacts.push_back(a);
   report_.violations.clear();
   for (const auto& [key, v] : open_) report_.violations.push_back(v);
   std::stable_sort(report_.violations.begin(), report_.violations.end(),

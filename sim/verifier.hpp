@@ -77,7 +77,9 @@ class Verifier {
   const SimModel& sim_;
   VerifyOptions options_;
   VerifyReport report_;
+  void observe_contacts(const mjData& d, const StepRecord& r, bool judged, double& min_dist);
   std::map<std::string, Violation> open_;  ///< keyed by check + subject
+  std::map<std::string, ApproximateContact> approximate_;  ///< keyed by subject
   JointVector previous_qdd_, previous_tau_ff_;  ///< the last step's (empty before the first step)
   double previous_t_ = 0.0;
 };

@@ -50,6 +50,19 @@ struct Violation {
   int steps = 0;  ///< steps in violation
 };
 
+/// Contacts MuJoCo reported as penetrating between two shapes whose exact distance (sim/contact_check.hpp) was
+/// positive at those steps: the simulator's approximation, not a collision, so not a violation. One per
+/// subject ("robot/<shape> vs scene/<obstacle>" or two robot shapes).
+struct ApproximateContact {
+  std::string subject;
+  double first_time = 0.0, last_time = 0.0;  ///< s
+  double worst_time = 0.0;                   ///< s, step of the deepest MuJoCo depth
+  double worst_mujoco_depth = 0.0;           ///< m, > 0: the deepest penetration MuJoCo reported
+  double exact_distance = 0.0;               ///< m, > 0: the exact distance at worst_time
+  double min_exact_distance = 0.0;           ///< m, > 0: the least exact distance over its steps
+  int steps = 0;
+};
+
 /// Per joint maxima over the whole run (trajectory and settle), with the limits they are judged against.
 struct JointSummary {
   std::string joint;
@@ -78,7 +91,9 @@ struct VerifySample {
   double tcp_speed = 0.0;
   double joint_tracking_error = 0.0;  ///< max over joints, rad
   double tcp_tracking_error = 0.0;    ///< m
-  double min_contact_distance = 0.0;  ///< m, min over reported contacts; the contact margin when there is none
+  /// m, min over reported contacts (the exact distance for one MuJoCo reports as penetrating); the contact
+  /// margin when there is none
+  double min_contact_distance = 0.0;
 };
 
 struct VerifyReport {
@@ -90,9 +105,14 @@ struct VerifyReport {
   std::vector<JointSummary> joints;
   double tcp_speed_limit = 0.0, max_tcp_speed = 0.0;
   double max_joint_tracking_error = 0.0, max_tcp_tracking_error = 0.0;
-  double min_contact_distance = 0.0;  ///< over the run; the contact margin when nothing came that close
-  double max_penetration = 0.0;       ///< m, >= 0
-  int contact_steps = 0;              ///< steps with at least one penetrating contact
+  /// Over the run, as VerifySample::min_contact_distance; the contact margin when nothing came that close.
+  double min_contact_distance = 0.0;
+  double max_penetration = 0.0;  ///< m, >= 0: MuJoCo's deepest depth of a real (exactly re-measured) contact
+  int contact_steps = 0;         ///< steps with at least one real penetrating contact
+  /// MuJoCo's penetrating contacts that the exact distance refutes (not violations), by subject, and the
+  /// steps with at least one of them.
+  std::vector<ApproximateContact> approximate_contacts;
+  int approximate_contact_steps = 0;
   double max_torque_model_error = 0.0;
   double torque_model_error_bound = 0.0;  ///< N m, VerifyOptions::max_torque_model_error
   double limit_tolerance = 0.0;           ///< VerifyOptions::limit_tolerance the limits were judged with
