@@ -1,5 +1,6 @@
 #include "sim/mjcf_builder.hpp"
 
+#include <mujoco/mujoco.h>
 #include <tinyxml2.h>
 
 #include <Eigen/Eigenvalues>
@@ -52,9 +53,24 @@ void set_capsule(XMLElement* g, const Eigen::Vector3d& a, const Eigen::Vector3d&
   g->SetAttribute("size", format_number(radius).c_str());
 }
 
-void set_margin(XMLElement* e, const SimOptions& o) {
-  e->SetAttribute("margin", format_number(o.contact_margin_m).c_str());
-  e->SetAttribute("gap", format_number(o.contact_margin_m).c_str());
+void set_margin(XMLElement* e, double margin_m) {
+  e->SetAttribute("margin", format_number(margin_m).c_str());
+  e->SetAttribute("gap", format_number(margin_m).c_str());
+}
+
+int mj_type(const char* xml_type) {
+  const std::string t = xml_type ? xml_type : "sphere";  // MuJoCo's default geom type
+  return t == "sphere"    ? mjGEOM_SPHERE
+         : t == "capsule" ? mjGEOM_CAPSULE
+         : t == "box"     ? mjGEOM_BOX
+         : t == "cylinder" ? mjGEOM_CYLINDER
+         : t == "mesh"    ? mjGEOM_MESH
+                          : mjGEOM_NONE;
+}
+
+// A scene geom meets the robot's capsules, spheres and boxes: the margin if its pairs with capsules are exact.
+double scene_margin_m(XMLElement* g, const SimOptions& o) {
+  return mujoco_distance_is_exact(mjGEOM_CAPSULE, mj_type(g->Attribute("type"))) ? o.contact_margin_m : 0.0;
 }
 
 void make_visual_only(XMLElement* body) {
@@ -206,7 +222,7 @@ void set_scene_contact(XMLElement* g, const SimOptions& options) {
   g->SetAttribute("contype", kSceneBit);
   g->SetAttribute("conaffinity", kRobotBit);
   g->SetAttribute("group", kSceneGeomGroup);
-  set_margin(g, options);
+  set_margin(g, scene_margin_m(g, options));
 }
 
 // One box geom per merged box of the map ("scene/<name>/<k>", so the verifier still names the obstacle), the
@@ -354,7 +370,7 @@ void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& rob
     g->SetAttribute("group", kRobotCollisionGroup);
     g->SetAttribute("density", 0);
     g->SetAttribute("rgba", "0.9 0.3 0.2 0.35");
-    set_margin(g, options);
+    set_margin(g, 0.0);  // the pair's margin comes from the scene geom (mjcf_builder.hpp)
   }
   XMLElement* contact = child(root, "contact");
   for (const auto& [a, b] : robot.self_pairs) {
@@ -362,7 +378,8 @@ void add_robot_shapes(XMLElement* root, XMLElement* world, const RobotModel& rob
     pair->SetAttribute("name", (robot.shapes[a].name + "|" + robot.shapes[b].name).c_str());
     pair->SetAttribute("geom1", (std::string(kRobotGeomPrefix) + robot.shapes[a].name).c_str());
     pair->SetAttribute("geom2", (std::string(kRobotGeomPrefix) + robot.shapes[b].name).c_str());
-    set_margin(pair, options);
+    const bool exact = robot.shapes[a].kind != RobotShapeKind::kBox || robot.shapes[b].kind != RobotShapeKind::kBox;
+    set_margin(pair, exact ? options.contact_margin_m : 0.0);
   }
   const LinkFrame& tcp_link = robot.links[robot.tcp_link];
   XMLElement* tcp_body = find_body(world, tcp_link.name);
@@ -387,6 +404,12 @@ void add_actuators(XMLElement* root, const RobotModel& robot) {
 }
 
 }  // namespace
+
+bool mujoco_distance_is_exact(int mj_type1, int mj_type2) {
+  auto round = [](int t) { return t == mjGEOM_SPHERE || t == mjGEOM_CAPSULE; };
+  auto exact_partner = [](int t) { return t == mjGEOM_SPHERE || t == mjGEOM_CAPSULE || t == mjGEOM_BOX; };
+  return (round(mj_type1) && exact_partner(mj_type2)) || (round(mj_type2) && exact_partner(mj_type1));
+}
 
 std::string build_mjcf(const World& w, const SimOptions& options) {
   const RobotModel& robot = w.robot();
