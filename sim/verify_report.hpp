@@ -60,7 +60,7 @@ struct ApproximateContact {
   double worst_mujoco_depth = 0.0;           ///< m, > 0: the deepest penetration MuJoCo reported
   double exact_distance = 0.0;               ///< m, > 0: the exact distance at worst_time
   double min_exact_distance = 0.0;           ///< m, > 0: the least exact distance over its steps
-  int steps = 0;
+  int steps = 0;                             ///< steps MuJoCo reported it penetrating
 };
 
 /// Per joint maxima over the whole run (trajectory and settle), with the limits they are judged against.

@@ -98,9 +98,19 @@ TEST(BetweenSamples, ThinPlateCrossedBetweenTwoFeasibleSamplesIsCaughtOnlyByTheS
   EXPECT_GT(hit->first_time, sample_time(plan, gap));
   EXPECT_LT(hit->first_time, sample_time(plan, gap + 1));
   EXPECT_GT(hit->worst_value, 0.005);
-  // Nothing else about the plan is wrong.
+  // Nothing else about the plan is wrong before MuJoCo meets the plate. MuJoCo's capsule-box contact comes a
+  // few steps early here (3.8 mm deep where the exact distance, the planner's and FCL's alike, is +0.17 mm):
+  // the verifier reports those steps as the simulator's approximation, and their contact force is what the
+  // arm feels first.
+  double first_contact = hit->first_time;
+  for (const ApproximateContact& a : r.approximate_contacts) {
+    EXPECT_EQ(a.subject, hit->subject);
+    EXPECT_GT(a.min_exact_distance, 0.0);
+    first_contact = std::min(first_contact, a.first_time);
+  }
+  EXPECT_GT(first_contact, sample_time(plan, gap));
   for (const Violation& v : r.violations)
-    if (v.first_time < hit->first_time) ADD_FAILURE() << v.check << " " << v.subject << " before the contact";
+    if (v.first_time < first_contact) ADD_FAILURE() << v.check << " " << v.subject << " before the contact";
 }
 
 }  // namespace
