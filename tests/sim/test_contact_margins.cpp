@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <cstring>
+#include <memory>
 #include <random>
 
 #include "planner/geometry/distance.hpp"
@@ -160,13 +161,13 @@ double mujoco_distance(const Pose& p, double margin) {
   const std::string xml = "<mujoco><asset>" + p.asset + "</asset><worldbody><body><freejoint/>" + p.geom_a +
                           "</body>" + p.geom_b + "</worldbody><contact><pair geom1='a' geom2='b' margin='" +
                           format_number(margin) + "' gap='" + format_number(margin) + "'/></contact></mujoco>";
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  EXPECT_EQ(mj_makeEmptyFileVFS(&vfs, "pair.xml", static_cast<int>(xml.size())), 0);
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "pair.xml")], xml.data(), xml.size());
+  const auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
+  mj_defaultVFS(vfs.get());
+  EXPECT_EQ(mj_makeEmptyFileVFS(vfs.get(), "pair.xml", static_cast<int>(xml.size())), 0);
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "pair.xml")], xml.data(), xml.size());
   char error[1000] = "";
-  mjModel* m = mj_loadXML("pair.xml", &vfs, error, sizeof(error));
-  mj_deleteVFS(&vfs);
+  mjModel* m = mj_loadXML("pair.xml", vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
   if (!m) {
     ADD_FAILURE() << error;
     return 0.0;
