@@ -125,6 +125,25 @@ void bind_sim(py::module_& m) {
       .def_readonly("max_torque_model_error", &VerifyReport::max_torque_model_error)
       .def_readonly("min_contact_distance", &VerifyReport::min_contact_distance)
       .def_readonly("max_penetration", &VerifyReport::max_penetration)
+      .def_property_readonly(
+          "simulator_approximations",
+          [](const VerifyReport& r) {
+            py::list out;
+            for (const ApproximateContact& a : r.approximate_contacts) {
+              py::dict d;
+              d["subject"] = a.subject;
+              d["steps"] = a.steps;
+              d["first_time"] = a.first_time;
+              d["last_time"] = a.last_time;
+              d["worst_time"] = a.worst_time;
+              d["worst_mujoco_depth"] = a.worst_mujoco_depth;
+              d["exact_distance"] = a.exact_distance;
+              d["min_exact_distance"] = a.min_exact_distance;
+              out.append(d);
+            }
+            return out;
+          },
+          "contacts MuJoCo reported as penetrating that the exact distance refutes (not violations), per pair")
       .def_readonly("limit_tolerance", &VerifyReport::limit_tolerance)
       .def_readonly("torque_model_error_bound", &VerifyReport::torque_model_error_bound)
       .def_property_readonly("goal_reached", [](const VerifyReport& r) { return r.execution.goal_reached; })

@@ -19,6 +19,7 @@ def test_plan_task0_succeeds_and_passes_mujoco(robot, scene, plan0):
     verdict = knotspan.verify(robot, scene, plan0)
     assert verdict.passed, verdict.violations
     assert verdict.violations == [] and verdict.goal_reached
+    assert verdict.simulator_approximations == []  # the kitchen's boxes: MuJoCo measures capsule-box exactly
 
 
 def test_sample_shapes_and_boundaries(robot, task0, plan0):
