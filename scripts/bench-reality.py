@@ -26,7 +26,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def run(cmd):
     r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode not in (0, 3):  # 3: a plan or a plant failed verification, which is data here
+    if r.returncode not in (0, 3, 4):  # 3: no feasible plan, 4: a plant failed verification: data here
         sys.exit(f"{' '.join(cmd)} failed ({r.returncode}): {r.stdout}{r.stderr}")
     return r
 
@@ -42,24 +42,27 @@ def main():
     ap.add_argument("--samples", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--limit", type=int, default=0, help="only the first N tasks")
+    ap.add_argument("--side", default="", help="the robot's side file (e.g. models/ur5e_drives.collision.yaml)")
+    ap.add_argument("--robust", default="", help="also plan every task with --robust SPEC and study those plans")
     ap.add_argument("--franka", action="store_true", help="also the Franka-style reflex check, nominal plant")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs/bench/reality"))
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    model = ["--scene", a.scene] + (["--robot", a.robot] if a.robot else [])
+    model = ["--scene", a.scene] + (["--robot", a.robot] if a.robot else []) + (["--side", a.side] if a.side else [])
     count = len(yaml.safe_load(open(a.tasks))["tasks"])
     if a.limit:
         count = min(count, a.limit)
     controllers = [c for c in a.controllers.split(",") if c]
     rows = []
     work = tempfile.mkdtemp(prefix="knotspan_reality_")
-    for task in range(count):
-        folder = os.path.join(work, f"task{task}")
-        p = run([a.knotspan, "plan"] + model + ["--tasks", a.tasks, "--task", str(task), "--out", folder])
+    variants = [("nominal", [])] + ([("robust", ["--robust", a.robust])] if a.robust else [])
+    for task, (variant, plan_flags) in [(t, v) for t in range(count) for v in variants]:
+        folder = os.path.join(work, f"task{task}_{variant}")
+        p = run([a.knotspan, "plan"] + model + plan_flags + ["--tasks", a.tasks, "--task", str(task), "--out", folder])
         traj = os.path.join(folder, "trajectory.json")
         rec = json.load(open(traj))
         if not rec.get("success"):
-            rows.append({"task": task, "controller": "-", "planned": 0})
+            rows.append({"task": task, "variant": variant, "controller": "-", "planned": 0})
             print(f"task {task}: no plan", file=sys.stderr)
             continue
         for c in controllers + (["franka-nominal"] if a.franka else []):
@@ -73,50 +76,58 @@ def main():
             s = json.load(open(os.path.join(out, "plant.json")))
             walls = [r["wall_s"] for r in s["sample_runs"]]
             m = s["margins"] or {}
-            row = {"task": task, "controller": c, "planned": 1, "duration_s": rec["duration_s"],
+            row = {"task": task, "variant": variant, "controller": c, "planned": 1, "duration_s": rec["duration_s"],
                    "compute_s": rec["solver"]["compute_s"], "runs": s["runs"], "passed": s["passed"],
                    "nominal_passed": int(s["nominal"]["passed"]),
                    "nominal_first": (s["nominal"].get("first_violation") or {}).get("check", ""),
                    "worst_first": ((s["worst"] or {}).get("first_violation") or {}).get("check", ""),
                    "margin_scale": m.get("scale", ""), "margin_payload_kg": m.get("payload_kg", ""),
-                   "median_run_s": statistics.median(walls) if walls else "", "study_s": s["wall_s"]}
+                   "median_run_s": statistics.median(walls) if walls else "", "study_s": s["wall_s"],
+                   "nominal_run_s": s["nominal"]["wall_s"]}
             rows.append(row)
-            print(f"task {task} {c}: {row['passed']}/{row['runs']} pass, margin scale {row['margin_scale']}, "
+            print(f"task {task} {variant} {c}: {row['passed']}/{row['runs']} pass, margin scale {row['margin_scale']}, "
                   f"payload {row['margin_payload_kg']} kg", file=sys.stderr)
-    keys = ["task", "controller", "planned", "duration_s", "compute_s", "runs", "passed", "nominal_passed",
-            "nominal_first", "worst_first", "margin_scale", "margin_payload_kg", "median_run_s", "study_s"]
+    keys = ["task", "variant", "controller", "planned", "duration_s", "compute_s", "runs", "passed", "nominal_passed",
+            "nominal_first", "worst_first", "margin_scale", "margin_payload_kg", "median_run_s", "nominal_run_s", "study_s"]
     with open(os.path.join(a.out, "plans.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, keys)
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
-    lines = ["| controller | plans | plans passing every run | runs passed | nominal passes | median margin scale "
-             "| median payload margin (kg) | median run (s) | median study (s) |", "|---|---|---|---|---|---|---|---|---|"]
-    for c in controllers + (["franka-nominal"] if a.franka else []):
-        rs = [r for r in rows if r.get("controller") == c]
+    lines = ["| plans | controller | plans | plans passing every run | runs passed | nominal passes | median margin scale "
+             "| median payload margin (kg) | median run (s) | median nominal run (s) | median study (s) | median T (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for (variant, _), c in [(v, c) for v in variants for c in controllers + (["franka-nominal"] if a.franka else [])]:
+        rs = [r for r in rows if r.get("controller") == c and r.get("variant") == variant]
         if not rs:
             continue
         runs = sum(r["runs"] for r in rs)
         passed = sum(r["passed"] for r in rs)
         every = sum(1 for r in rs if r["passed"] == r["runs"])
         med = lambda k: statistics.median([r[k] for r in rs if r[k] != ""]) if any(r[k] != "" for r in rs) else "-"
-        lines.append(f"| {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
+        lines.append(f"| {variant} | {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
                      f"{sum(r['nominal_passed'] for r in rs)}/{len(rs)} | {med('margin_scale')} | "
-                     f"{med('margin_payload_kg')} | {med('median_run_s')} | {med('study_s')} |")
+                     f"{med('margin_payload_kg')} | {med('median_run_s')} | {med('nominal_run_s')} | {med('study_s')} | {med('duration_s')} |")
     table = "\n".join(lines)
-    head = (f"plant set: {a.plant}; samples {a.samples} + corners + nominal per plan, seed {a.seed}; "
-            f"tasks: {a.tasks} ({count}); scene {a.scene}; robot {a.robot or 'the scene default'}")
+    rel = lambda p: os.path.relpath(p, ROOT) if p else p
+    head = (f"plant set: {rel(a.plant) if os.path.exists(a.plant) else a.plant}; samples {a.samples} + corners + "
+            f"nominal per plan, seed {a.seed}; tasks: {rel(a.tasks)} ({count}); scene {rel(a.scene)}; robot "
+            f"{rel(a.robot) or 'the scene default'}, side {rel(a.side) or 'default'}; robust plans: "
+            f"{a.robust or 'none'}")
     open(os.path.join(a.out, "summary.md"), "w").write(head + "\n\n" + table + "\n")
     print(head)
     print(table)
     # The margin curve: the share of plans whose every corner passes at scale s, per controller.
     curve = os.path.join(a.out, "margins.dat")
     with open(curve, "w") as f:
-        for c in controllers:
-            ms = sorted(float(r["margin_scale"]) for r in rows if r.get("controller") == c and r["margin_scale"] != "")
+        series = []
+        for (variant, _), c in [(v, c) for v in variants for c in controllers]:
+            ms = sorted(float(r["margin_scale"]) for r in rows
+                        if r.get("controller") == c and r.get("variant") == variant and r["margin_scale"] != "")
             if not ms:
                 continue
-            f.write(f"# {c}\n")
+            series.append(f"{variant} plans, {c} controller")
+            f.write(f"# {variant} {c}\n")
             for k in range(0, 41):
                 s = 0.1 * k
                 f.write(f"{s:.2f} {100.0 * sum(1 for m in ms if m >= s) / len(ms):.2f}\n")
@@ -125,7 +136,7 @@ def main():
         "set terminal pngcairo size 800,450", f"set output '{os.path.join(a.out, 'margins.png')}'",
         "set xlabel 'scale of the plant set (1 = the set itself)'", "set ylabel 'plans passing every corner (%)'",
         "set yrange [0:105]", "set grid",
-        "plot " + ", ".join(f"'{curve}' index {i} with lines lw 2 title '{c}'" for i, c in enumerate(controllers))])
+        "plot " + ", ".join(f"'{curve}' index {i} with lines lw 2 title '{t}'" for i, t in enumerate(series))])
     subprocess.run(["gnuplot", "-e", plot], check=False)
 
 

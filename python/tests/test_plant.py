@@ -19,7 +19,7 @@ def test_the_study_is_the_clis_for_the_same_set_and_seed(robot, scene, plan0, kn
     traj.write_text(plan0.to_json())
     r = subprocess.run([knotspan_cli, "verify", str(traj), "--plant", spec, "--samples", "3", "--seed", "4",
                         "--no-margins", "--out", str(tmp_path / "cli")], capture_output=True, text=True)
-    assert r.returncode in (0, 3), r.stdout + r.stderr
+    assert r.returncode in (0, 4), r.stdout + r.stderr  # 4: some plant failed
     cli = json.load(open(tmp_path / "cli" / "plant.json"))
     assert cli["passed"] == study["passed"]
     assert [s["plant"]["payload_kg"] for s in cli["sample_runs"]] == \
