@@ -111,7 +111,7 @@ def main():
     table = "\n".join(lines)
     rel = lambda p: os.path.relpath(p, ROOT) if p else p
     head = (f"plant set: {rel(a.plant) if os.path.exists(a.plant) else a.plant}; samples {a.samples} + corners + "
-            f"nominal per plan, seed {a.seed}; tasks: {rel(a.tasks)} ({count}); scene {rel(a.scene)}; robot "
+            f"nominal per plan, seed {a.seed} (franka-nominal: the nominal plant alone); tasks: {rel(a.tasks)} ({count}); scene {rel(a.scene)}; robot "
             f"{rel(a.robot) or 'the scene default'}, side {rel(a.side) or 'default'}; robust plans: "
             f"{a.robust or 'none'}")
     open(os.path.join(a.out, "summary.md"), "w").write(head + "\n\n" + table + "\n")
@@ -132,6 +132,8 @@ def main():
                 s = 0.1 * k
                 f.write(f"{s:.2f} {100.0 * sum(1 for m in ms if m >= s) / len(ms):.2f}\n")
             f.write("\n\n")
+    if not series:
+        return
     plot = "; ".join([
         "set terminal pngcairo size 800,450", f"set output '{os.path.join(a.out, 'margins.png')}'",
         "set xlabel 'scale of the plant set (1 = the set itself)'", "set ylabel 'plans passing every corner (%)'",

@@ -298,6 +298,7 @@ def verify(
     sim: SimOptions = ...,
     execution: ExecutionOptions = ...,
     limit_tolerance: Optional[float] = None,
+    force_model: bool = False,
 ) -> Verdict: ...
 def verify_plant(
     robot: Robot,
@@ -313,6 +314,7 @@ def verify_plant(
     margins: bool = True,
     max_tcp_tracking_error: float = 1e-3,
     threads: int = 0,
+    force_model: bool = False,
 ) -> dict[str, Any]: ...
 def render(
     robot: Robot, scene: Scene, plan: Plan, path: str = "video.mp4", *, width: int = 640, height: int = 480,

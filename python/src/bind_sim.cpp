@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "planner/io/output_folder.hpp"
+#include "planner/robot/payload.hpp"
 #include "planner/util/errors.hpp"
 #include "python/src/bindings.hpp"
 #include "python/src/plan_result.hpp"
@@ -107,6 +108,15 @@ py::dict violation_dict(const Violation& v) {
   return d;
 }
 
+// As the CLI's verify (apps/recorded_model.cpp): a verdict is for the payload the plan was planned for; another
+// robot payload is refused unless forced.
+void check_recorded_payload(const RobotModel& robot, const PlanResult& plan, bool force_model) {
+  if (force_model || plan.record.payload == robot.payload) return;
+  throw_input_error("", "robot",
+                    "carries payload " + payload_text(robot.payload) + ", the plan was planned for " +
+                        payload_text(plan.record.payload) + " (force_model=True runs it anyway)");
+}
+
 }  // namespace
 
 void bind_sim(py::module_& m) {
@@ -169,7 +179,8 @@ void bind_sim(py::module_& m) {
       "verify",
       [](const RobotModel& robot, const Scene& scene, const PlanResult& plan,
          const std::optional<VerifyOptions>& options, const SimOptions& sim,
-         const ExecutionOptions& execution, std::optional<double> limit_tolerance) {
+         const ExecutionOptions& execution, std::optional<double> limit_tolerance, bool force_model) {
+        check_recorded_payload(robot, plan, force_model);
         VerifyOptions vo = options ? *options : python_verify_defaults();
         if (limit_tolerance) {
           if (!(*limit_tolerance >= 0.0) || !std::isfinite(*limit_tolerance))
@@ -182,16 +193,18 @@ void bind_sim(py::module_& m) {
       },
       py::arg("robot"), py::arg("scene"), py::arg("plan"), py::arg("options") = py::none(), py::kw_only(),
       py::arg("sim") = SimOptions{}, py::arg("execution") = ExecutionOptions{},
-      py::arg("limit_tolerance") = py::none(),
+      py::arg("limit_tolerance") = py::none(), py::arg("force_model") = false,
       "Executes the plan in MuJoCo and returns the verdict with every violation. `limit_tolerance`, when "
-      "given, overrides options.limit_tolerance. Releases the GIL.");
+      "given, overrides options.limit_tolerance. A robot whose payload is not the one the plan was planned "
+      "for raises InputError unless force_model. Releases the GIL.");
 
   m.def(
       "verify_plant",
       [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& plant,
          const std::string& controller, int samples, std::uint64_t seed, double bandwidth_hz, double integral_hz,
-         bool margins, double max_tcp_tracking_error, int threads) {
+         bool margins, double max_tcp_tracking_error, int threads, bool force_model) {
         // As `verify --plant`: the set and every option before any work.
+        check_recorded_payload(robot, plan, force_model);
         PlantStudyOptions o;
         o.set = plant_set_argument(plant, "plant");
         o.execution.controller = parse_controller(controller, "controller");
@@ -221,7 +234,7 @@ void bind_sim(py::module_& m) {
       py::arg("robot"), py::arg("scene"), py::arg("plan"), py::arg("plant"), py::kw_only(),
       py::arg("controller") = "torque", py::arg("samples") = 100, py::arg("seed") = 1,
       py::arg("bandwidth_hz") = 10.0, py::arg("integral_hz") = 0.0, py::arg("margins") = true,
-      py::arg("max_tcp_tracking_error") = 1e-3, py::arg("threads") = 0,
+      py::arg("max_tcp_tracking_error") = 1e-3, py::arg("threads") = 0, py::arg("force_model") = false,
       "Runs the plan on plants that differ from the model, as `knotspan verify --plant`: `plant` is a set "
       "('payload=0..5,com=0.1,inertia=0.1,delay=2') or a plant-set YAML file, `controller` 'torque', "
       "'position' or 'franka'. Returns plant.json's content as a dict: pass rate, every run, the worst, the "

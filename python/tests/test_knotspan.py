@@ -164,6 +164,13 @@ def test_payload_loads_the_robot_like_the_cli(robot, scene, task0, tmp_path):
     assert robot.payload == []
     plan = knotspan.plan(loaded, scene, task0["start"]["q"], task0["goal"]["q"], seed=1)
     assert json.loads(plan.to_json())["payload"]["mass_kg"] == 2.0
+    # A verdict is for the payload planned for: another robot payload is refused unless forced, as the CLI does.
+    with pytest.raises(knotspan.InputError, match="the plan was planned for 2 kg"):
+        knotspan.verify(robot, scene, plan)
+    with pytest.raises(knotspan.InputError, match="force_model=True"):
+        knotspan.verify_plant(robot, scene, plan, "payload=1", samples=0, margins=False)
+    assert knotspan.verify(loaded, scene, plan).passed
+    assert isinstance(knotspan.verify(robot, scene, plan, force_model=True), knotspan.Verdict)
     with pytest.raises(knotspan.InputError, match="payload: -1 kg is not a mass"):
         knotspan.Robot(robot.urdf, payload=[-1.0])
     with pytest.raises(knotspan.InputError, match="payload: expected MASS"):
