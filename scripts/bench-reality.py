@@ -46,6 +46,7 @@ def main():
     ap.add_argument("--robust", default="", help="also plan every task with --robust SPEC and study those plans")
     ap.add_argument("--franka", action="store_true", help="also the Franka-style reflex check, nominal plant")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs/bench/reality"))
+    ap.add_argument("--from-csv", default="", help="re-summarise and re-plot an earlier plans.csv instead of running")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     model = ["--scene", a.scene] + (["--robot", a.robot] if a.robot else []) + (["--side", a.side] if a.side else [])
@@ -56,7 +57,15 @@ def main():
     rows = []
     work = tempfile.mkdtemp(prefix="knotspan_reality_")
     variants = [("nominal", [])] + ([("robust", ["--robust", a.robust])] if a.robust else [])
-    for task, (variant, plan_flags) in [(t, v) for t in range(count) for v in variants]:
+    if a.from_csv:
+        for r in csv.DictReader(open(a.from_csv)):
+            for k in ("task", "planned", "runs", "passed", "nominal_passed"):
+                r[k] = int(r[k]) if r[k] != "" else ""
+            for k in ("duration_s", "compute_s", "margin_scale", "margin_payload_kg", "median_run_s",
+                      "nominal_run_s", "study_s"):
+                r[k] = float(r[k]) if r[k] != "" else ""
+            rows.append(r)
+    for task, (variant, plan_flags) in [(t, v) for t in range(count) for v in variants if not a.from_csv]:
         folder = os.path.join(work, f"task{task}_{variant}")
         p = run([a.knotspan, "plan"] + model + plan_flags + ["--tasks", a.tasks, "--task", str(task), "--out", folder])
         traj = os.path.join(folder, "trajectory.json")
@@ -89,7 +98,7 @@ def main():
                   f"payload {row['margin_payload_kg']} kg", file=sys.stderr)
     keys = ["task", "variant", "controller", "planned", "duration_s", "compute_s", "runs", "passed", "nominal_passed",
             "nominal_first", "worst_first", "margin_scale", "margin_payload_kg", "median_run_s", "nominal_run_s", "study_s"]
-    with open(os.path.join(a.out, "plans.csv"), "w", newline="") as f:
+    with open(os.path.join(a.out, "plans.csv") if not a.from_csv else os.devnull, "w", newline="") as f:
         w = csv.DictWriter(f, keys)
         w.writeheader()
         for r in rows:
@@ -104,7 +113,8 @@ def main():
         runs = sum(r["runs"] for r in rs)
         passed = sum(r["passed"] for r in rs)
         every = sum(1 for r in rs if r["passed"] == r["runs"])
-        med = lambda k: statistics.median([r[k] for r in rs if r[k] != ""]) if any(r[k] != "" for r in rs) else "-"
+        med = lambda k: (f"{statistics.median([r[k] for r in rs if r[k] != '']):.4g}"
+                         if any(r[k] != "" for r in rs) else "-")
         lines.append(f"| {variant} | {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
                      f"{sum(r['nominal_passed'] for r in rs)}/{len(rs)} | {med('margin_scale')} | "
                      f"{med('margin_payload_kg')} | {med('median_run_s')} | {med('nominal_run_s')} | {med('study_s')} | {med('duration_s')} |")
@@ -128,8 +138,9 @@ def main():
                 continue
             series.append(f"{variant} plans, {c} controller")
             f.write(f"# {variant} {c}\n")
-            for k in range(0, 41):
-                s = 0.1 * k
+            top = max(1.0, 1.25 * max(ms))
+            for k in range(0, 201):
+                s = top * k / 200
                 f.write(f"{s:.2f} {100.0 * sum(1 for m in ms if m >= s) / len(ms):.2f}\n")
             f.write("\n\n")
     if not series:
@@ -137,7 +148,7 @@ def main():
     plot = "; ".join([
         "set terminal pngcairo size 800,450", f"set output '{os.path.join(a.out, 'margins.png')}'",
         "set xlabel 'scale of the plant set (1 = the set itself)'", "set ylabel 'plans passing every corner (%)'",
-        "set yrange [0:105]", "set grid",
+        "set yrange [0:105]", "set grid", "set key top right",
         "plot " + ", ".join(f"'{curve}' index {i} with lines lw 2 title '{t}'" for i, t in enumerate(series))])
     subprocess.run(["gnuplot", "-e", plot], check=False)
 
