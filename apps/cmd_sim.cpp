@@ -187,7 +187,13 @@ int run_plant_study_command(const Args& a, const PlantArgs& pa) {
   const PlantStudy s = run_plant_study(model, *l.trajectory, o, [](int done, int planned) {
     if (done == planned || done % 10 == 0) std::fprintf(stderr, "knotspan: plant runs %d/%d\n", done, planned);
   });
-  folder.stage(kPlantJsonFile, true).write(plant_study_json_text(s, o));
+  // plant.json names what it judged: the trajectory file (with its hash), the model files, payload and notes.
+  nlohmann::json record = nlohmann::json::parse(plant_study_json_text(s, o));
+  record["trajectory"] = {{"path", l.judged.path}, {"hash", l.judged.hash}};
+  record["models"] = world_json(l.world);
+  record["payload"] = payload_text(l.world.robot().payload);
+  record["notes"] = l.notes;
+  folder.stage(kPlantJsonFile, true).write(record.dump(2) + "\n");
   folder.stage(kPlantCsvFile).write(plant_study_csv_text(s));
   const std::vector<std::string> outputs = folder.commit();
   std::printf("knotspan verify --plant: %s\n", l.source.c_str());
