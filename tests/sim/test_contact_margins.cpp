@@ -257,6 +257,9 @@ constexpr int kPoses = 36;  // each pose compiles a MuJoCo model: 3-10x slower u
 #else
 constexpr int kPoses = 180;
 #endif
+// The former setting's errors are a property of the worst poses: 36 random poses (the sanitizer build's count
+// above) found at most 0.12-0.78 mm early where 180 find 2.3-5.6 mm, so that test always takes all 180.
+constexpr int kPosesOfTheFormerSetting = 180;
 
 TEST(ContactMargins, EveryRobotScenePairGetsTheMarginOnlyWhereMujocoIsExact) {
   const double margin = SimOptions{}.contact_margin_m;
@@ -316,14 +319,14 @@ TEST(ContactMargins, AMarginOnEveryPairMadeMujocoReportContactsBeforeTheShapesTo
   const double margin = 0.005;
   for (const bool robot_box : {false, true})
     for (const SceneKind kind : {SceneKind::kCylinder, SceneKind::kMesh}) {
-      const Measured r = measure(robot_box, kind, margin, kPoses);
+      const Measured r = measure(robot_box, kind, margin, kPosesOfTheFormerSetting);
       EXPECT_GT(r.worst_early, 1e-3) << (robot_box ? "box-" : "capsule-") << name(kind);
     }
   int phantoms = 0;
   for (const SceneKind kind : {SceneKind::kCylinder, SceneKind::kMesh})
-    phantoms += measure(false, kind, margin, kPoses).phantoms;
+    phantoms += measure(false, kind, margin, kPosesOfTheFormerSetting).phantoms;
   EXPECT_GT(phantoms, 0) << "capsules against cylinders and meshes 0.1-2 mm apart";
-  EXPECT_LT(measure(false, SceneKind::kBox, margin, kPoses).worst_early, 1e-6);
+  EXPECT_LT(measure(false, SceneKind::kBox, margin, kPosesOfTheFormerSetting).worst_early, 1e-6);
 }
 
 }  // namespace
