@@ -71,16 +71,8 @@ struct PlantArgs {
     o.execution.controller = controller.empty() ? ControllerKind::kTorque : parse_controller(controller, "--controller");
     if (samples != kNotGiven) o.samples = samples;
     if (!seed.empty()) o.seed = parse_seed(seed, "--seed");
-    if (integral_hz != -1.0) {
-      if (o.execution.controller == ControllerKind::kPosition)
-        throw_input_error("", "--integral-hz", "applies to the torque and franka controllers");
-      o.execution.integral_hz = integral_hz;
-    }
-    if (bandwidth_hz != -1.0) {
-      if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0))
-        throw_input_error("", "--bandwidth-hz", number_text(bandwidth_hz) + " must be in (0, 100]");
-      o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
-    }
+    if (integral_hz != -1.0) o.execution.integral_hz = integral_hz;
+    if (bandwidth_hz != -1.0) o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
     o.margins = !no_margins;
     check_plant_study_options(o);
     return o;

@@ -9,6 +9,7 @@
 
 #include "planner/robot/dynamics.hpp"
 #include "planner/util/errors.hpp"
+#include "planner/util/number_text.hpp"
 #include "sim/command_stream.hpp"
 #include "sim/sim_error.hpp"
 
@@ -155,8 +156,8 @@ void check_execution_options(const ExecutionOptions& o, double timestep_s) {
     throw_input_error("", "--timestep", "the franka controller streams at 1 kHz: it needs a 0.001 s step");
   if (!(o.integral_hz >= 0.0) || !(2.0 * M_PI * o.integral_hz < o.bandwidth))
     throw_input_error("", "integral action",
-                      std::to_string(o.integral_hz) + " Hz must be >= 0 and below the loop's bandwidth (" +
-                          std::to_string(o.bandwidth / (2.0 * M_PI)) + " Hz)");
+                      number_text(o.integral_hz) + " Hz must be >= 0 and below the loop's bandwidth (" +
+                          number_text(o.bandwidth / (2.0 * M_PI)) + " Hz)");
   if (!(o.position_rate_hz > 0.0 && o.position_rate_hz <= 1.0 / timestep_s + 1e-9))
     throw_input_error("", "position servo rate", "must be positive and at most the physics rate");
   if (o.delay_steps < 0 || !(o.noise_rad >= 0.0))

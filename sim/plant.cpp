@@ -87,6 +87,14 @@ PlantSample nominal_plant(int joints) {
   return p;
 }
 
+PlantSample payload_plant(int joints, double payload_kg) {
+  PlantSample p = nominal_plant(joints);
+  p.payload_given = true;
+  p.payload_kg = payload_kg;
+  p.label = "payload " + number_text(payload_kg, 4) + " kg";
+  return p;
+}
+
 std::vector<PlantSample> plant_corners(const PlantSet& set, int joints, std::uint64_t seed) {
   const std::vector<std::string> axes = varying_axes(set);
   std::vector<PlantSample> corners;

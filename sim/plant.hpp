@@ -30,6 +30,9 @@ struct PlantSample {
 /// The unperturbed plant (scale 0 of any set) for a robot with `joints` joints.
 PlantSample nominal_plant(int joints);
 
+/// The nominal plant carrying `payload_kg` at the declared centre of mass (the payload margin's probe).
+PlantSample payload_plant(int joints, double payload_kg);
+
 /// Every corner of the set's box (2^varying_axes, link scales all at -inertia or all at +inertia; fixed
 /// values at their value), in a fixed order.
 std::vector<PlantSample> plant_corners(const PlantSet& set, int joints, std::uint64_t seed);

@@ -153,7 +153,7 @@ void check_plant_set(const PlantSet& s, const std::string& file, const std::stri
   check_interval({s.inertia, s.inertia}, 0.9, file, field, "inertia", "(a fraction)");
   check_interval({s.noise_rad, s.noise_rad}, 0.1, file, field, "noise", "rad");
   const std::size_t axes = varying_axes(s).size();
-  if (axes > 8)  // 2^8 = kMaxPlantCorners
+  if (std::ldexp(1.0, static_cast<int>(axes)) > kMaxPlantCorners)
     throw_input_error(file, field,
                       std::to_string(axes) + " varying axes give " + number_text(std::ldexp(1.0, int(axes))) +
                           " corners, above the largest supported " + std::to_string(kMaxPlantCorners) +

@@ -94,9 +94,19 @@ nlohmann::json run_json(const PlantRun& r) {
 
 }  // namespace
 
-void check_plant_study_options(const PlantStudyOptions& o) {
+void check_plant_study_options(const PlantStudyOptions& o, bool as_flags) {
+  const auto name = [as_flags](const char* flag, const char* argument) { return as_flags ? flag : argument; };
+  const double bandwidth_hz = o.execution.bandwidth / (2.0 * M_PI);
+  if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0 + 1e-9))
+    throw_input_error("", name("--bandwidth-hz", "bandwidth_hz"), number_text(bandwidth_hz) + " must be in (0, 100] Hz");
+  if (o.execution.integral_hz != 0.0 && o.execution.controller == ControllerKind::kPosition)
+    throw_input_error("", name("--integral-hz", "integral_hz"), "applies to the torque and franka controllers");
+  if (!(o.execution.integral_hz >= 0.0 && o.execution.integral_hz < bandwidth_hz))
+    throw_input_error("", name("--integral-hz", "integral_hz"),
+                      number_text(o.execution.integral_hz) + " Hz must be >= 0 and below the bandwidth (" +
+                          number_text(bandwidth_hz) + " Hz): the loop is unstable above");
   if (o.samples < 0 || o.samples > kMaxPlantSamples)
-    throw_input_error("", "--samples",
+    throw_input_error("", name("--samples", "samples"),
                       std::to_string(o.samples) + " must be in [0, " + std::to_string(kMaxPlantSamples) +
                           "] (kMaxPlantSamples)");
   if (o.threads < 0) throw_input_error("", "threads", "must not be negative");
@@ -105,7 +115,7 @@ void check_plant_study_options(const PlantStudyOptions& o) {
   if (!(o.max_payload_kg > 0.0 && o.max_payload_kg <= kMaxPlantPayload_kg))
     throw_input_error("", "max payload", "must be in (0, " + number_text(kMaxPlantPayload_kg) + "] kg");
   if (o.margin_steps < 0 || o.margin_steps > 30) throw_input_error("", "margin steps", "must be in [0, 30]");
-  check_plant_set(o.set, "", "--plant");
+  check_plant_set(o.set, "", name("--plant", "plant"));
 }
 
 const PlantRun& PlantStudy::worst_run() const {
@@ -204,12 +214,8 @@ PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& traject
       s.margin_scale = lo;
 
       auto payload_passes = [&](double kg) {
-        PlantSample p = nominal_plant(n);
-        p.payload_given = true;
-        p.payload_kg = kg;
-        p.label = "payload " + number_text(kg, 4) + " kg";
         ++s.margin_runs;
-        return run_on_plant(model, trajectory, p, o).passed;
+        return run_on_plant(model, trajectory, payload_plant(n, kg), o).passed;
       };
       double plo = model.robot().payload.mass_kg, phi = o.max_payload_kg;
       if (payload_passes(phi)) {

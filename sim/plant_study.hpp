@@ -46,9 +46,11 @@ inline constexpr const char* kPlantCsvFile = "plant.csv";
 /// The most runs one study takes besides its margins (docs/cli.md, "Bounds").
 inline constexpr int kMaxPlantSamples = 100000;
 
-/// InputError naming the flag (--samples, ...) unless samples is in [0, kMaxPlantSamples], threads >= 0,
-/// margin bounds are positive and margin_steps in [0, 30]; and the set (check_plant_set).
-void check_plant_study_options(const PlantStudyOptions& o);
+/// InputError naming the flag (`as_flags`: --samples, --bandwidth-hz, ...; else Python's samples,
+/// bandwidth_hz, ...) unless samples is in [0, kMaxPlantSamples], threads >= 0, the bandwidth in (0, 100] Hz,
+/// integral action only for the torque and franka controllers, margin bounds positive and margin_steps in
+/// [0, 30]; and the set (check_plant_set).
+void check_plant_study_options(const PlantStudyOptions& o, bool as_flags = true);
 
 struct PlantRun {
   PlantSample plant;

@@ -212,17 +212,13 @@ void bind_sim(py::module_& m) {
         o.seed = seed;
         o.threads = threads;
         o.margins = margins;
-        if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0))
-          throw_input_error("", "bandwidth_hz", "must be in (0, 100] Hz");
         o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
-        if (integral_hz != 0.0 && o.execution.controller == ControllerKind::kPosition)
-          throw_input_error("", "integral_hz", "applies to the torque and franka controllers");
         o.execution.integral_hz = integral_hz;
         o.verify = python_verify_defaults();
         if (!(max_tcp_tracking_error > 0.0) || !std::isfinite(max_tcp_tracking_error))
           throw_input_error("", "max_tcp_tracking_error", "must be a positive number of metres");
         o.verify.max_tcp_tracking_error = max_tcp_tracking_error;
-        check_plant_study_options(o);
+        check_plant_study_options(o, false);
         std::string text;
         {
           py::gil_scoped_release release;

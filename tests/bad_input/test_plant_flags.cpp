@@ -33,6 +33,8 @@ TEST(BadInputPlantFlags, EveryBadSetOrFlagIsRefusedBeforeAnyFileIsRead) {
       {" --plant payload=1 --samples -1", "--samples: -1 must be in [0, 100000]"},
       {" --plant payload=1 --seed -2", "--seed: '-2'"},
       {" --plant payload=1 --controller position --integral-hz 1", "--integral-hz: applies to the torque"},
+      {" --plant payload=1 --bandwidth-hz 0", "--bandwidth-hz: 0 must be in (0, 100] Hz"},
+      {" --plant payload=1 --bandwidth-hz 30 --integral-hz 40", "--integral-hz: 40 Hz must be >= 0 and below the bandwidth (30 Hz)"},
       {" --plant /nonexistent/plant.yaml", "is neither a file nor key=VALUE"},
       {" --samples 10", "--samples: only applies with --plant"},
       {" --controller franka", "--controller: only applies with --plant"},

@@ -138,9 +138,7 @@ TEST(Plant, IntegralActionRemovesThePayloadsSteadyStateError) {
   // out. The settle phase is long enough for the integrator (corner 1 Hz) to act.
   const SimModel& sim = kitchen_sim();
   const SplineTrajectory traj = kitchen_motion(3.0);
-  PlantSample p = nominal_plant(sim.dof());
-  p.payload_given = true;
-  p.payload_kg = 1.5;
+  const PlantSample p = payload_plant(sim.dof(), 1.5);
   PlantStudyOptions pd, pid;
   pd.execution.settle_time = pid.execution.settle_time = 3.0;
   pid.execution.integral_hz = 1.0;
@@ -219,10 +217,7 @@ TEST(PlantStudy, ThePayloadMarginPassesAndOneBisectionStepAboveItFails) {
   ASSERT_TRUE(s.nominal.passed);
   ASSERT_FALSE(s.margin_payload_capped) << "the motion carries " << o.max_payload_kg << " kg";
   auto passes = [&](double kg) {
-    PlantSample p = nominal_plant(sim.dof());
-    p.payload_given = true;
-    p.payload_kg = kg;
-    return run_on_plant(sim, traj, p, o).passed;
+    return run_on_plant(sim, traj, payload_plant(sim.dof(), kg), o).passed;
   };
   const double step = o.max_payload_kg / std::ldexp(1.0, o.margin_steps + 2);
   EXPECT_TRUE(passes(s.margin_payload_kg));
