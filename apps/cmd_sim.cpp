@@ -39,6 +39,8 @@ struct PlantArgs {
   double integral_hz = -1.0;
   double bandwidth_hz = -1.0;
   bool no_margins = false;
+  std::string tracking;                // empty: not given (the clearance rule)
+  std::vector<std::string> model_bounds;  // verifier bounds given that the tracking rule does not use
   void add(CLI::App& cmd) {
     cmd.add_option("--plant", plant,
                    "run on plants that differ from the model: SPEC key=VALUE[,...] (payload=LO..HI kg, com=M, "
@@ -50,10 +52,18 @@ struct PlantArgs {
     cmd.add_option("--samples", samples, "with --plant: random plants besides the nominal one and the corners (default 100)");
     cmd.add_option("--seed", seed, "with --plant: the samples' seed (default 1)");
     cmd.add_option("--integral-hz", integral_hz,
-                   "with --plant, torque or franka controller: integral action's corner frequency (default 0: none)");
+                   "with --plant: integral action's corner frequency (default 0: none), below the bandwidth");
     cmd.add_option("--bandwidth-hz", bandwidth_hz,
                    "with --plant: the feedback loop's bandwidth (default 10 Hz, critically damped), in (0, 100]");
     cmd.add_flag("--no-margins", no_margins, "with --plant: skip the margin bisections");
+    cmd.add_option("--tracking", tracking,
+                   "with --plant: clearance (default; every shape's deviation from the plan below the clearance "
+                   "the plan keeps there) or tcp (the TCP's deviation below --max-tcp-tracking-error)");
+  }
+  // The verifier's bounds given on the command line (CLI11's count), for the rule check in options().
+  void note_bounds(const CLI::App& cmd) {
+    for (const char* flag : {"--max-tcp-tracking-error", "--max-joint-tracking-error", "--max-torque-model-error"})
+      if (cmd.count(flag) > 0) model_bounds.emplace_back(flag);
   }
   bool given() const { return !plant.empty(); }
   // Plant flags without --plant are refused rather than ignored.
@@ -62,7 +72,7 @@ struct PlantArgs {
     for (const auto& [flag, used] : std::vector<std::pair<const char*, bool>>{
              {"--controller", !controller.empty()}, {"--samples", samples != kNotGiven}, {"--seed", !seed.empty()},
              {"--integral-hz", integral_hz != -1.0}, {"--bandwidth-hz", bandwidth_hz != -1.0},
-             {"--no-margins", no_margins}})
+             {"--no-margins", no_margins}, {"--tracking", !tracking.empty()}})
       if (used) throw_input_error("", flag, "only applies with --plant");
   }
   PlantStudyOptions options() const {
@@ -74,6 +84,16 @@ struct PlantArgs {
     if (integral_hz != -1.0) o.execution.integral_hz = integral_hz;
     if (bandwidth_hz != -1.0) o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
     o.margins = !no_margins;
+    if (!tracking.empty()) o.tracking = parse_tracking_rule(tracking, "--tracking");
+    // A bound the study would not judge is refused, not ignored: on a plant that is not the model the joint
+    // and torque-model errors measure the difference, and the TCP bound is judged only by --tracking tcp.
+    for (const std::string& flag : model_bounds)
+      if (flag != "--max-tcp-tracking-error" || o.tracking != TrackingRule::kTcpBound)
+        throw_input_error("", flag,
+                          flag == "--max-tcp-tracking-error"
+                              ? "is judged with --plant only under --tracking tcp (the default rule is clearance)"
+                              : "is not judged with --plant: on a plant that differs from the model it measures "
+                                "the difference");
     check_plant_study_options(o);
     return o;
   }
@@ -161,9 +181,13 @@ std::string violation_text(const Violation& v) {
   return v.check + " " + v.subject + " at " + number_text(v.first_time, 4) + " s";
 }
 
-std::string run_text(const PlantRun& r) {
+std::string run_text(const PlantRun& r, TrackingRule rule) {
+  const std::string clearance =
+      rule == TrackingRule::kClearance ? ", deviation " + number_text(100.0 * r.max_tracking_clearance_ratio, 4) +
+                                             " % of the plan's clearance (" + r.tracking_clearance_subject + ")"
+                                       : "";
   return r.plant.label + " (" + plant_sample_text(r.plant) + "): " +
-         (r.passed ? "passed" : "FAILED on " + violation_text(r.first)) + ", max TCP tracking error " +
+         (r.passed ? "passed" : "FAILED on " + violation_text(r.first)) + clearance + ", max TCP tracking error " +
          number_text(1e3 * r.max_tcp_tracking_error_m, 4) + " mm, torque " +
          number_text(100.0 * r.max_torque_ratio, 4) + " % of its limit";
 }
@@ -196,10 +220,16 @@ int run_plant_study_command(const Args& a, const PlantArgs& pa) {
   std::printf("  plant set        %s (%s)\n", s.set_text.c_str(), o.set.source.c_str());
   std::printf("  controller       %s%s\n", s.controller.c_str(),
               o.execution.integral_hz > 0.0 ? (", integral action at " + number_text(o.execution.integral_hz) + " Hz").c_str() : "");
+  std::printf("  tracking         %s\n",
+              o.tracking == TrackingRule::kClearance
+                  ? "every shape's deviation below the clearance the plan keeps there (tracking_clearance)"
+                  : ("the TCP's deviation below " + number_text(1e3 * o.verify.max_tcp_tracking_error, 4) +
+                     " mm (tcp_tracking)").c_str());
+  std::printf("  bandwidth        %s Hz\n", number_text(o.execution.bandwidth / (2.0 * M_PI), 4).c_str());
   std::printf("  runs             %d passed of %d (nominal, %zu corners, %zu samples, seed %llu) in %.2f s\n", s.passed,
               s.runs, s.corners.size(), s.samples.size(), static_cast<unsigned long long>(o.seed), s.wall_s);
-  std::printf("  nominal          %s\n", run_text(s.nominal).c_str());
-  if (s.worst >= 0) std::printf("  worst            %s\n", run_text(s.worst_run()).c_str());
+  std::printf("  nominal          %s\n", run_text(s.nominal, o.tracking).c_str());
+  if (s.worst >= 0) std::printf("  worst            %s\n", run_text(s.worst_run(), o.tracking).c_str());
   if (s.margins)
     std::printf("  margins          set scale %s%s, payload %s%s kg (%d runs)\n", s.margin_scale_capped ? ">= " : "",
                 number_text(s.margin_scale, 3).c_str(), s.margin_payload_capped ? ">= " : "",
@@ -218,9 +248,10 @@ void add_sim_commands(CLI::App& root, int& exit_code) {
   verify->add_flag("--json", va->json, "print the summary as JSON");
   auto pa = std::make_shared<PlantArgs>();
   pa->add(*verify);
-  verify->callback([va, pa, &exit_code] {
+  verify->callback([verify, va, pa, &exit_code] {
     va->sim.check(!va->csv.empty(), false, true);  // bad flags fail before any file is read
     pa->check();
+    pa->note_bounds(*verify);
     if (pa->given()) {
       exit_code = run_plant_study_command(*va, *pa);
       return;

@@ -44,6 +44,13 @@ def main():
     ap.add_argument("--limit", type=int, default=0, help="only the first N tasks")
     ap.add_argument("--side", default="", help="the robot's side file (e.g. models/ur5e_drives.collision.yaml)")
     ap.add_argument("--robust", default="", help="also plan every task with --robust SPEC and study those plans")
+    ap.add_argument("--robust-flags", default="",
+                    help="more plan flags for the robust plans (e.g. '--limit-scale 0.95 --safety-margin 0.002')")
+    ap.add_argument("--bandwidth-hz", type=float, default=0.0, help="the controllers' bandwidth (default: verify's)")
+    ap.add_argument("--integral-hz", type=float, default=0.0, help="the controllers' integral action (default: none)")
+    ap.add_argument("--no-margins", action="store_true", help="skip the margin bisections")
+    ap.add_argument("--study", default="nominal,robust",
+                    help="which plans get plant studies (the others are only planned, for the T and time ratios)")
     ap.add_argument("--franka", action="store_true", help="also the Franka-style reflex check, nominal plant")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs/bench/reality"))
     ap.add_argument("--from-csv", default="", help="re-summarise and re-plot an earlier plans.csv instead of running")
@@ -56,7 +63,7 @@ def main():
     controllers = [c for c in a.controllers.split(",") if c]
     rows = []
     work = tempfile.mkdtemp(prefix="knotspan_reality_")
-    variants = [("nominal", [])] + ([("robust", ["--robust", a.robust])] if a.robust else [])
+    variants = [("nominal", [])] + ([("robust", ["--robust", a.robust] + a.robust_flags.split())] if a.robust else [])
     if a.from_csv:
         for r in csv.DictReader(open(a.from_csv)):
             for k in ("task", "planned", "runs", "passed", "nominal_passed"):
@@ -74,8 +81,18 @@ def main():
             rows.append({"task": task, "variant": variant, "controller": "-", "planned": 0})
             print(f"task {task}: no plan", file=sys.stderr)
             continue
+        if variant not in a.study.split(","):
+            rows.append({"task": task, "variant": variant, "controller": "-", "planned": 1,
+                         "duration_s": rec["duration_s"], "compute_s": rec["solver"]["compute_s"]})
+            continue
         for c in controllers + (["franka-nominal"] if a.franka else []):
             flags = ["--controller", c, "--samples", str(a.samples), "--seed", str(a.seed)]
+            if a.bandwidth_hz:
+                flags += ["--bandwidth-hz", str(a.bandwidth_hz)]
+            if a.integral_hz and c != "franka-nominal":
+                flags += ["--integral-hz", str(a.integral_hz)]
+            if a.no_margins and c != "franka-nominal":
+                flags += ["--no-margins"]
             plant = a.plant
             if c == "franka-nominal":
                 flags = ["--controller", "franka", "--samples", "0", "--no-margins"]
@@ -118,12 +135,26 @@ def main():
         lines.append(f"| {variant} | {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
                      f"{sum(r['nominal_passed'] for r in rs)}/{len(rs)} | {med('margin_scale')} | "
                      f"{med('margin_payload_kg')} | {med('median_run_s')} | {med('nominal_run_s')} | {med('study_s')} | {med('duration_s')} |")
+    # What robustness costs, per task planned both ways: T and planning time, robust over nominal.
+    pairs = {}
+    for r in rows:
+        if r.get("planned") and r.get("controller") in (controllers[0], "-"):
+            pairs.setdefault(r["task"], {})[r["variant"]] = r
+    both = [p for p in pairs.values() if "nominal" in p and "robust" in p]
+    if both:
+        t_cost = statistics.median(p["robust"]["duration_s"] / p["nominal"]["duration_s"] for p in both)
+        c_nom = statistics.median(p["nominal"]["compute_s"] for p in both)
+        c_rob = statistics.median(p["robust"]["compute_s"] for p in both)
+        lines += ["", f"robust vs nominal over {len(both)} tasks planned both ways: median T ratio {t_cost:.4f} "
+                      f"({100.0 * (t_cost - 1.0):+.1f} %), median planning time {c_nom:.4f} s -> {c_rob:.4f} s "
+                      f"({c_rob / c_nom:.2f} x)"]
     table = "\n".join(lines)
     rel = lambda p: os.path.relpath(p, ROOT) if p else p
     head = (f"plant set: {rel(a.plant) if os.path.exists(a.plant) else a.plant}; samples {a.samples} + corners + "
             f"nominal per plan, seed {a.seed} (franka-nominal: the nominal plant alone); tasks: {rel(a.tasks)} ({count}); scene {rel(a.scene)}; robot "
             f"{rel(a.robot) or 'the scene default'}, side {rel(a.side) or 'default'}; robust plans: "
-            f"{a.robust or 'none'}")
+            f"{a.robust or 'none'}{' ' + a.robust_flags if a.robust_flags else ''}; controller bandwidth "
+            f"{a.bandwidth_hz or 10:g} Hz, integral action {a.integral_hz or 0:g} Hz; tracking: every shape's deviation below the plan's clearance there")
     open(os.path.join(a.out, "summary.md"), "w").write(head + "\n\n" + table + "\n")
     print(head)
     print(table)

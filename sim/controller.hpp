@@ -6,10 +6,12 @@
 //             unmodelled gravity).
 //   position  a UR-style position servo: joint position targets at position_rate_hz (500 Hz, servoj), which
 //             the joint loop interpolates between the last two received (so it follows the plan one target
-//             period late: a delay does not move the path, and the tracking is judged against that late
-//             plan); the loop's feed-forward is the model's RNEA of the targets' own finite differences and
-//             its feedback a decentralised PD, each joint's gains scaled by its own diagonal inertia M_ii(q)
-//             of the model (w = bandwidth, critically damped), clipped at the torque limits.
+//             period late, and tracking is judged against that late plan); the loop's feed-forward is the
+//             model's RNEA of the targets' own finite differences and its feedback a decentralised PD, each
+//             joint's gains scaled by its own diagonal inertia M_ii(q) of the model (w = bandwidth,
+//             critically damped), with integral action when integral_hz > 0 (a drive holds its position
+//             under a load), clipped at the torque limits. Its delay is the command path's: the targets
+//             arrive late (which does not move the path) and the drive reads its own encoder at once.
 //   franka    a Franka-style 1 kHz joint command stream (the plan at 1 kHz) into the torque loop above, with
 //             the robot's rate limiting: the first command whose finite-difference velocity, acceleration or
 //             jerk (command_stream.hpp), or whose commanded torque's rate, breaks the robot's limits aborts

@@ -210,7 +210,11 @@ ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const 
   const double kd = 2.0 * options.damping_ratio * options.bandwidth;
   const double ki = kp * 2.0 * M_PI * options.integral_hz;
   std::vector<mjtNum> acc(m->nv, 0.0), force(m->nv, 0.0);
-  Measurement measured(n, options.delay_steps, options.noise_rad, options.noise_seed);
+  // A UR-style drive closes its joint loop on its own encoder; its delay is the command path's (the targets
+  // arrive late). The torque and Franka loops are external: they act on a late measurement.
+  const bool position = options.controller == ControllerKind::kPosition;
+  const double command_delay_s = position ? options.delay_steps * m->opt.timestep : 0.0;
+  Measurement measured(n, position ? 0 : options.delay_steps, options.noise_rad, options.noise_seed);
   TargetStream targets(traj, options.position_rate_hz);
   const bool franka = options.controller == ControllerKind::kFranka;
   const Reflex command_reflex =
@@ -222,14 +226,18 @@ ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const 
     r.t = k * dt;
     r.settling = k > move_steps;
     mj_step1(m, d);  // kinematics, contacts, velocities and M(q) at time t
-    if (options.controller == ControllerKind::kPosition) {
-      targets.at(r.t, r.q_des, r.qd_des, r.qdd_des);  // the stream holds the goal after the end
+    if (position) {
+      // the stream holds the goal after the end; the loop runs one target period behind what it received
+      targets.at(std::max(0.0, r.t - command_delay_s), r.q_des, r.qd_des, r.qdd_des);
+      r.plan_time_s = std::clamp(r.t - command_delay_s - 1.0 / options.position_rate_hz, 0.0, traj.duration_s());
     } else if (r.settling) {
       r.q_des = q_goal;
       r.qd_des.setZero();
       r.qdd_des.setZero();
+      r.plan_time_s = traj.duration_s();
     } else {
       traj.evaluate(r.t, r.q_des.data(), r.qd_des.data(), r.qdd_des.data());
+      r.plan_time_s = r.t;
     }
     for (int i = 0; i < n; ++i) {
       r.q[i] = d->qpos[sim.qpos_address(i)];

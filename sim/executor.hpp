@@ -48,7 +48,9 @@ struct ExecutionOptions {
   /// plant, or delay or noise, the feedback's inertia is the planner's M(q) at the measured state (what a
   /// controller knows), not MuJoCo's.
   const mjModel* plant = nullptr;
-  int delay_steps = 0;          // the controller acts on the state measured this many physics steps ago
+  /// Torque and franka: the controller acts on the state measured this many physics steps ago. Position: the
+  /// targets arrive this late (the drive's own loop measures its encoder at once).
+  int delay_steps = 0;
   double noise_rad = 0.0;       // standard deviation of the encoder noise on measured positions
   std::uint64_t noise_seed = 0;
   /// Asked after every observed step; false ends the run there (a plant study stops at the first violation,
@@ -80,6 +82,9 @@ struct StepRecord {
   int step = 0;
   double t = 0.0;
   bool settling = false;  // t > trajectory duration: holding the goal
+  /// The plan's time that q_des stands for: t, the duration while settling, and for the position servo the
+  /// time of its late reference (command delay and one target period behind; in between two targets).
+  double plan_time_s = 0.0;
   JointVector q_des, qd_des, qdd_des;
   JointVector q, qd, qdd;   // MuJoCo's qpos, qvel at t and the qacc it integrated
   JointVector tau_ff;       // planner-predicted torque (feed-forward)

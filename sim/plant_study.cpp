@@ -80,6 +80,8 @@ nlohmann::json run_json(const PlantRun& r) {
                       {"plant", perturbation},
                       {"violations", r.violations},
                       {"max_tcp_tracking_error_m", r.max_tcp_tracking_error_m},
+                      {"max_tracking_clearance_ratio", r.max_tracking_clearance_ratio},
+                      {"tracking_clearance_subject", r.tracking_clearance_subject},
                       {"max_torque_ratio", r.max_torque_ratio},
                       {"min_contact_distance_m", r.min_contact_distance_m},
                       {"wall_s", r.wall_s}};
@@ -92,15 +94,31 @@ nlohmann::json run_json(const PlantRun& r) {
   return j;
 }
 
+// The study's options with the tube of this plan when its rule needs one and the caller gave none.
+PlantStudyOptions with_tube(const SimModel& model, const JointTrajectory& traj, const PlantStudyOptions& o) {
+  PlantStudyOptions out = o;
+  if (o.tracking == TrackingRule::kClearance && !o.verify.clearance_tube)
+    out.verify.clearance_tube = std::make_shared<const ClearanceTube>(
+        clearance_tube(model.robot(), model.scene(), traj, model.timestep()));
+  if (o.tracking != TrackingRule::kClearance) out.verify.clearance_tube = nullptr;
+  return out;
+}
+
 }  // namespace
+
+const char* tracking_rule_name(TrackingRule r) { return r == TrackingRule::kClearance ? "clearance" : "tcp"; }
+
+TrackingRule parse_tracking_rule(const std::string& name, const std::string& field) {
+  if (name == "clearance") return TrackingRule::kClearance;
+  if (name == "tcp") return TrackingRule::kTcpBound;
+  throw_input_error("", field, "'" + name + "' is not a tracking rule (clearance, tcp)");
+}
 
 void check_plant_study_options(const PlantStudyOptions& o, bool as_flags) {
   const auto name = [as_flags](const char* flag, const char* argument) { return as_flags ? flag : argument; };
   const double bandwidth_hz = o.execution.bandwidth / (2.0 * M_PI);
   if (!(bandwidth_hz > 0.0 && bandwidth_hz <= 100.0 + 1e-9))
     throw_input_error("", name("--bandwidth-hz", "bandwidth_hz"), number_text(bandwidth_hz) + " must be in (0, 100] Hz");
-  if (o.execution.integral_hz != 0.0 && o.execution.controller == ControllerKind::kPosition)
-    throw_input_error("", name("--integral-hz", "integral_hz"), "applies to the torque and franka controllers");
   if (!(o.execution.integral_hz >= 0.0 && o.execution.integral_hz < bandwidth_hz))
     throw_input_error("", name("--integral-hz", "integral_hz"),
                       number_text(o.execution.integral_hz) + " Hz must be >= 0 and below the bandwidth (" +
@@ -125,8 +143,9 @@ const PlantRun& PlantStudy::worst_run() const {
 }
 
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
-                      const PlantStudyOptions& o) {
+                      const PlantStudyOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  const PlantStudyOptions o = with_tube(model, trajectory, given);
   const PlantModel pm = make_plant_model(model, plant);
   ExecutionOptions e = o.execution;
   e.plant = pm.get();
@@ -138,6 +157,7 @@ PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, 
   v.check_settle_phase = true;
   v.unjudged_checks = {check::kTorqueModel, check::kJointTracking, check::kAcceleration, check::kJerk,
                        check::kTorqueRate, check::kGoal};
+  if (o.tracking == TrackingRule::kClearance) v.unjudged_checks.push_back(check::kTcpTracking);
   Verifier verifier(model, trajectory.duration_s(), v);
   e.keep_going = [&verifier] { return !verifier.violated(); };  // the robot stops at its first violation
   const ExecutionResult result = execute(model, trajectory, e, verifier.observer());
@@ -148,6 +168,8 @@ PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, 
   r.violations = static_cast<int>(report.violations.size());
   if (!report.violations.empty()) r.first = report.violations.front();
   r.max_tcp_tracking_error_m = report.max_tcp_tracking_error;
+  r.max_tracking_clearance_ratio = report.max_tracking_clearance_ratio;
+  r.tracking_clearance_subject = report.max_tracking_clearance_subject;
   for (const JointSummary& j : report.joints)
     r.max_torque_ratio = std::max(r.max_torque_ratio, j.max_torque_cmd / j.effort_limit);
   r.min_contact_distance_m = report.min_contact_distance;
@@ -156,8 +178,9 @@ PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, 
 }
 
 PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& trajectory,
-                           const PlantStudyOptions& o, const PlantProgress& progress) {
-  check_plant_study_options(o);
+                           const PlantStudyOptions& given, const PlantProgress& progress) {
+  check_plant_study_options(given);
+  const PlantStudyOptions o = with_tube(model, trajectory, given);  // once for every run of the study
   const auto t0 = std::chrono::steady_clock::now();
   const int n = model.dof();
   PlantStudy s;
@@ -188,7 +211,9 @@ PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& traject
     const PlantRun& w = runs[s.worst + 1];
     const bool worse = r.passed != w.passed ? !r.passed
                        : !r.passed        ? r.first.first_time < w.first.first_time
-                                          : r.max_tcp_tracking_error_m > w.max_tcp_tracking_error_m;
+                       : o.tracking == TrackingRule::kClearance
+                           ? r.max_tracking_clearance_ratio > w.max_tracking_clearance_ratio
+                           : r.max_tcp_tracking_error_m > w.max_tcp_tracking_error_m;
     if (worse) s.worst = i;
   }
 
@@ -245,7 +270,9 @@ std::string plant_study_json_text(const PlantStudy& s, const PlantStudyOptions& 
       {"plant_set", {{"source", o.set.source}, {"text", s.set_text}}},
       {"seed", o.seed},
       {"samples", o.samples},
-      {"max_tcp_tracking_error_m", o.verify.max_tcp_tracking_error},
+      {"tracking", tracking_rule_name(o.tracking)},
+      {"max_tcp_tracking_error_m", o.tracking == TrackingRule::kTcpBound ? nlohmann::json(o.verify.max_tcp_tracking_error)
+                                                                         : nlohmann::json(nullptr)},
       {"runs", s.runs},
       {"passed", s.passed},
       {"pass_rate", s.runs > 0 ? static_cast<double>(s.passed) / s.runs : 0.0},
@@ -270,7 +297,7 @@ std::string plant_study_csv_text(const PlantStudy& s) {
   std::ostringstream os;
   os << "label,passed,first_violation,first_time_s,payload_kg,com_dx_m,com_dy_m,com_dz_m,link_scale_min,"
         "link_scale_max,viscous_nms,coulomb_nm,armature_kgm2,delay_ms,noise_rad,max_tcp_tracking_error_m,"
-        "max_torque_ratio,min_contact_distance_m\n";
+        "max_tracking_clearance_ratio,tracking_clearance_subject,max_torque_ratio,min_contact_distance_m\n";
   auto row = [&](const PlantRun& r) {
     const auto [lo, hi] = std::minmax_element(r.plant.link_scale.begin(), r.plant.link_scale.end());
     os << r.plant.label << ',' << (r.passed ? 1 : 0) << ','
@@ -282,7 +309,8 @@ std::string plant_study_csv_text(const PlantStudy& s) {
        << exact_number_text(*hi) << ',' << exact_number_text(r.plant.viscous_nms) << ','
        << exact_number_text(r.plant.coulomb_nm) << ',' << exact_number_text(r.plant.armature_kgm2) << ','
        << exact_number_text(r.plant.delay_ms) << ',' << exact_number_text(r.plant.noise_rad) << ','
-       << exact_number_text(r.max_tcp_tracking_error_m) << ',' << exact_number_text(r.max_torque_ratio) << ','
+       << exact_number_text(r.max_tcp_tracking_error_m) << ',' << exact_number_text(r.max_tracking_clearance_ratio)
+       << ',' << r.tracking_clearance_subject << ',' << exact_number_text(r.max_torque_ratio) << ','
        << exact_number_text(r.min_contact_distance_m) << '\n';
   };
   row(s.nominal);

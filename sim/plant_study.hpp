@@ -6,8 +6,10 @@
 // perturbed) that still passes.
 //
 // Judged in every run: commanded torque beyond the limits (saturation), joint position and velocity, TCP
-// speed, collisions, TCP tracking (VerifyOptions::max_tcp_tracking_error, also while holding the goal), a
-// Franka-style reflex, MuJoCo's health. Measured, not judged (unjudged_checks): what compares the plant with
+// speed, collisions, tracking (below, also while holding the goal), a Franka-style reflex, MuJoCo's health.
+// Tracking is judged by one of two rules (TrackingRule): by default every shape's deviation from the plan
+// against the clearance the plan keeps there (clearance_tube.hpp: what makes a deviation matter is how close
+// the plan passes, not its size), else the TCP's against VerifyOptions::max_tcp_tracking_error. Measured, not judged (unjudged_checks): what compares the plant with
 // the model, torque_model, joint_tracking, the simulated joint_acceleration and joint_jerk, the planned
 // torque_rate and the goal tolerance, and the command stream (the same on every plant; `verify` judges it).
 //
@@ -27,6 +29,14 @@
 
 namespace knotspan {
 
+enum class TrackingRule {
+  kClearance,  ///< tracking_clearance: every shape's deviation below the plan's clearance there
+  kTcpBound,   ///< tcp_tracking: the TCP's deviation below VerifyOptions::max_tcp_tracking_error
+};
+const char* tracking_rule_name(TrackingRule r);  ///< "clearance", "tcp"
+/// InputError naming `field` for another name.
+TrackingRule parse_tracking_rule(const std::string& name, const std::string& field);
+
 struct PlantStudyOptions {
   PlantSet set;
   int samples = 100;
@@ -37,7 +47,8 @@ struct PlantStudyOptions {
   int margin_steps = 6;            ///< bisection steps after the first probe at scale 1
   double max_payload_kg = 25.0;    ///< the payload margin is bisected in [0, this]
   ExecutionOptions execution;      ///< controller, gains, settle time (the plant fields are the study's)
-  VerifyOptions verify;            ///< bounds (unjudged_checks are the study's)
+  VerifyOptions verify;            ///< bounds (unjudged_checks and clearance_tube are the study's)
+  TrackingRule tracking = TrackingRule::kClearance;
 };
 
 inline constexpr const char* kPlantJsonFile = "plant.json";
@@ -48,7 +59,7 @@ inline constexpr int kMaxPlantSamples = 100000;
 
 /// InputError naming the flag (`as_flags`: --samples, --bandwidth-hz, ...; else Python's samples,
 /// bandwidth_hz, ...) unless samples is in [0, kMaxPlantSamples], threads >= 0, the bandwidth in (0, 100] Hz,
-/// integral action only for the torque and franka controllers, margin bounds positive and margin_steps in
+/// integral action below the bandwidth, margin bounds positive and margin_steps in
 /// [0, 30]; and the set (check_plant_set).
 void check_plant_study_options(const PlantStudyOptions& o, bool as_flags = true);
 
@@ -58,6 +69,9 @@ struct PlantRun {
   Violation first;              ///< the earliest violation (check empty when passed)
   int violations = 0;
   double max_tcp_tracking_error_m = 0.0;
+  /// With the clearance rule: the largest deviation / planned clearance (1 breaks it) and its shape.
+  double max_tracking_clearance_ratio = 0.0;
+  std::string tracking_clearance_subject;
   double max_torque_ratio = 0.0;  ///< max |commanded torque| / limit over the joints
   double min_contact_distance_m = 0.0;
   double wall_s = 0.0;
@@ -70,7 +84,7 @@ struct PlantStudy {
   std::vector<PlantRun> corners, samples;
   int runs = 0, passed = 0;  ///< nominal, corners and samples
   int worst = -1;            ///< index into corners then samples (corners first): the earliest failure, or
-                             ///< when all pass the largest TCP tracking error
+                             ///< when all pass the tightest tracking (the rule's ratio or TCP error)
   bool margins = false;
   double margin_scale = 0.0;       ///< every corner passes at this scale of the set
   bool margin_scale_capped = false;  ///< it passed at max_margin_scale: the margin is at least that
@@ -87,7 +101,8 @@ using PlantProgress = std::function<void(int, int)>;
 PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& trajectory,
                            const PlantStudyOptions& options, const PlantProgress& progress = {});
 
-/// One run on one plant, judged as above.
+/// One run on one plant, judged as above (with the clearance rule and no options.verify.clearance_tube, the
+/// tube is computed for this call).
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
                       const PlantStudyOptions& options);
 

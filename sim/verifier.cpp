@@ -155,6 +155,19 @@ void Verifier::observe(const mjData& d, const StepRecord& r) {
   report_.max_tcp_tracking_error = std::max(report_.max_tcp_tracking_error, tcp_err);
   judge(check::kTcpTracking, "tcp", r.t, tcp_err, options_.max_tcp_tracking_error,
         tcp_err / options_.max_tcp_tracking_error, judged && tcp_err > options_.max_tcp_tracking_error);
+  if (options_.clearance_tube) {
+    const ClearanceTube& tube = *options_.clearance_tube;
+    FrameState actual_fs;
+    forward_kinematics(robot, r.q.data(), actual_fs);
+    const TubeWorst w =
+        tube_worst(robot, tube, static_cast<int>(std::lround(r.plan_time_s / tube.dt_s)), actual_fs);
+    if (w.ratio > report_.max_tracking_clearance_ratio || report_.max_tracking_clearance_subject.empty()) {
+      report_.max_tracking_clearance_ratio = w.ratio;
+      report_.max_tracking_clearance_deviation_m = w.deviation_m;
+      report_.max_tracking_clearance_subject = w.subject;
+    }
+    judge(check::kTrackingClearance, w.subject, r.t, w.deviation_m, w.clearance_m, w.ratio, judged && w.ratio >= 1.0);
+  }
   const double joint_err = (r.q_des - r.q).cwiseAbs().maxCoeff();
   report_.max_joint_tracking_error = std::max(report_.max_joint_tracking_error, joint_err);
 

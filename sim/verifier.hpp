@@ -19,9 +19,11 @@
 // Magnitude limits get a small relative tolerance (limit_tolerance): a plan that rides a limit exactly must
 // not fail on round-off; the maxima in the report always show the untolerated ratios.
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "sim/clearance_tube.hpp"
 #include "sim/executor.hpp"
 #include "sim/verify_report.hpp"
 
@@ -60,6 +62,9 @@ struct VerifyOptions {
   /// out those that compare the plant with the planner's model (torque_model, joint_tracking, the simulated
   /// joint_acceleration and joint_jerk): on a plant that differs from the model they measure the difference.
   std::vector<std::string> unjudged_checks;
+  /// The clearances of the very plan being run, on the physics grid (clearance_tube.hpp): judges
+  /// tracking_clearance. Null: not judged (plain verify judges tcp_tracking against its fixed bound).
+  std::shared_ptr<const ClearanceTube> clearance_tube;
 };
 
 /// Accumulates the checks step by step; pass observer() to execute(). Keeps a reference to `model`.

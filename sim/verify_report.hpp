@@ -29,6 +29,9 @@ inline constexpr const char* kCollision = "collision";           // robot vs sce
 inline constexpr const char* kSelfCollision = "self_collision";  // robot vs robot (SRDF pairs)
 inline constexpr const char* kJointTracking = "joint_tracking";
 inline constexpr const char* kTcpTracking = "tcp_tracking";
+/// A shape's deviation from the plan against the clearance the plan keeps there (clearance_tube.hpp): judged
+/// only when VerifyOptions::clearance_tube is given (a plant study).
+inline constexpr const char* kTrackingClearance = "tracking_clearance";
 inline constexpr const char* kTorqueModel = "torque_model";  // |tau_applied - tau_plan| over its bound
 inline constexpr const char* kGoal = "goal";                 // goal state not reached
 inline constexpr const char* kSimulation = "simulation";     // MuJoCo diverged or warned
@@ -107,6 +110,10 @@ struct VerifyReport {
   std::vector<JointSummary> joints;
   double tcp_speed_limit = 0.0, max_tcp_speed = 0.0;
   double max_joint_tracking_error = 0.0, max_tcp_tracking_error = 0.0;
+  /// With a clearance tube: the largest deviation / planned clearance over the run, and where it was.
+  double max_tracking_clearance_ratio = 0.0;
+  double max_tracking_clearance_deviation_m = 0.0;
+  std::string max_tracking_clearance_subject;
   /// Over the run, as VerifySample::min_contact_distance; the contact margin when nothing came that close.
   double min_contact_distance = 0.0;
   double max_penetration = 0.0;  ///< m, >= 0: MuJoCo's deepest depth of a real (exactly re-measured) contact

@@ -312,7 +312,8 @@ def verify_plant(
     bandwidth_hz: float = 10.0,
     integral_hz: float = 0.0,
     margins: bool = True,
-    max_tcp_tracking_error: float = 1e-3,
+    tracking: str = "clearance",
+    max_tcp_tracking_error: Optional[float] = None,
     threads: int = 0,
     force_model: bool = False,
 ) -> dict[str, Any]: ...

@@ -202,7 +202,8 @@ void bind_sim(py::module_& m) {
       "verify_plant",
       [](const RobotModel& robot, const Scene& scene, const PlanResult& plan, const std::string& plant,
          const std::string& controller, int samples, std::uint64_t seed, double bandwidth_hz, double integral_hz,
-         bool margins, double max_tcp_tracking_error, int threads, bool force_model) {
+         bool margins, const std::string& tracking, const py::object& max_tcp_tracking_error, int threads,
+         bool force_model) {
         // As `verify --plant`: the set and every option before any work.
         check_recorded_payload(robot, plan, force_model);
         PlantStudyOptions o;
@@ -215,9 +216,16 @@ void bind_sim(py::module_& m) {
         o.execution.bandwidth = 2.0 * M_PI * bandwidth_hz;
         o.execution.integral_hz = integral_hz;
         o.verify = python_verify_defaults();
-        if (!(max_tcp_tracking_error > 0.0) || !std::isfinite(max_tcp_tracking_error))
-          throw_input_error("", "max_tcp_tracking_error", "must be a positive number of metres");
-        o.verify.max_tcp_tracking_error = max_tcp_tracking_error;
+        o.tracking = parse_tracking_rule(tracking, "tracking");
+        if (!max_tcp_tracking_error.is_none()) {
+          // Refused, not ignored: only the tcp rule judges a fixed TCP bound.
+          if (o.tracking != TrackingRule::kTcpBound)
+            throw_input_error("", "max_tcp_tracking_error", "is judged only with tracking='tcp' (the default rule is 'clearance')");
+          const double bound = max_tcp_tracking_error.cast<double>();
+          if (!(bound > 0.0) || !std::isfinite(bound))
+            throw_input_error("", "max_tcp_tracking_error", "must be a positive number of metres");
+          o.verify.max_tcp_tracking_error = bound;
+        }
         check_plant_study_options(o, false);
         std::string text;
         {
@@ -230,10 +238,12 @@ void bind_sim(py::module_& m) {
       py::arg("robot"), py::arg("scene"), py::arg("plan"), py::arg("plant"), py::kw_only(),
       py::arg("controller") = "torque", py::arg("samples") = 100, py::arg("seed") = 1,
       py::arg("bandwidth_hz") = 10.0, py::arg("integral_hz") = 0.0, py::arg("margins") = true,
-      py::arg("max_tcp_tracking_error") = 1e-3, py::arg("threads") = 0, py::arg("force_model") = false,
+      py::arg("tracking") = "clearance", py::arg("max_tcp_tracking_error") = py::none(), py::arg("threads") = 0,
+      py::arg("force_model") = false,
       "Runs the plan on plants that differ from the model, as `knotspan verify --plant`: `plant` is a set "
       "('payload=0..5,com=0.1,inertia=0.1,delay=2') or a plant-set YAML file, `controller` 'torque', "
-      "'position' or 'franka'. Returns plant.json's content as a dict: pass rate, every run, the worst, the "
+      "'position' or 'franka', `tracking` 'clearance' (every shape's deviation below the clearance the plan "
+      "keeps there) or 'tcp' (the TCP's below `max_tcp_tracking_error`, default 1 mm). Returns plant.json's content as a dict: pass rate, every run, the worst, the "
       "margins. Deterministic for a seed; `threads` 0 uses every core. Releases the GIL.");
 
   m.def(

@@ -33,8 +33,26 @@ def test_the_study_is_the_clis_for_the_same_set_and_seed(robot, scene, plan0, kn
     ({"plant": "payload=1", "controller": "velocity"}, "unknown controller 'velocity'"),
     ({"plant": "payload=1", "samples": -1}, "samples"),
     ({"plant": "payload=1", "bandwidth_hz": 0.0}, "bandwidth_hz"),
-    ({"plant": "payload=1", "controller": "position", "integral_hz": 1.0}, "integral_hz"),
+    ({"plant": "payload=1", "tracking": "joint"}, "tracking"),
+    ({"plant": "payload=1", "max_tcp_tracking_error": 2e-3}, "max_tcp_tracking_error: is judged only with tracking='tcp'"),
+    ({"plant": "payload=1", "tracking": "tcp", "max_tcp_tracking_error": 0.0}, "max_tcp_tracking_error"),
 ])
 def test_bad_arguments_raise_input_error_before_any_run(robot, scene, plan0, kwargs, names):
     with pytest.raises(knotspan.InputError, match=names):
         knotspan.verify_plant(robot, scene, plan0, **kwargs)
+
+
+def test_the_tracking_rules_judge_what_they_name(robot, scene, plan0):
+    # An unmodelled 1 kg sags the TCP past a 0.1 mm bound: the tcp rule fails there, the clearance rule
+    # measures the same error and judges the deviation against the plan's clearance instead.
+    tcp = knotspan.verify_plant(robot, scene, plan0, "payload=1", samples=0, margins=False, tracking="tcp",
+                                max_tcp_tracking_error=1e-4)
+    tube = knotspan.verify_plant(robot, scene, plan0, "payload=1", samples=0, margins=False)
+    assert tcp["tracking"] == "tcp" and tcp["max_tcp_tracking_error_m"] == 1e-4
+    assert tube["tracking"] == "clearance" and tube["max_tcp_tracking_error_m"] is None
+    corner = tcp["corners"][0]
+    assert corner["first_violation"]["check"] == "tcp_tracking"
+    other = tube["corners"][0]
+    assert (other.get("first_violation") or {}).get("check") != "tcp_tracking"
+    assert other["max_tcp_tracking_error_m"] > 1e-4
+    assert 0.0 < other["max_tracking_clearance_ratio"]

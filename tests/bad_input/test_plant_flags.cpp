@@ -1,6 +1,7 @@
 // Class of defect: a plant study (verify --plant) run on a set or flags other than the ones written: an
 // unknown or repeated key, a range the wrong way round, a negative friction, a set with more corners than
-// can be run, a file with keys the format does not have, or plant flags given without --plant.
+// can be run, a file with keys the format does not have, plant flags given without --plant, or a verifier
+// bound the study's tracking rule does not judge.
 // Rule: the set is read by one parser per form (parse_plant_set, read_plant_set against formats::plant_set)
 // and held to check_plant_set, the study's flags to check_plant_study_options, before any file is read:
 // bad input, exit 2, one line naming the flag or file and the key, nothing created.
@@ -32,12 +33,16 @@ TEST(BadInputPlantFlags, EveryBadSetOrFlagIsRefusedBeforeAnyFileIsRead) {
       {" --plant payload=1 --controller velocity", "--controller: unknown controller 'velocity'"},
       {" --plant payload=1 --samples -1", "--samples: -1 must be in [0, 100000]"},
       {" --plant payload=1 --seed -2", "--seed: '-2'"},
-      {" --plant payload=1 --controller position --integral-hz 1", "--integral-hz: applies to the torque"},
       {" --plant payload=1 --bandwidth-hz 0", "--bandwidth-hz: 0 must be in (0, 100] Hz"},
       {" --plant payload=1 --bandwidth-hz 30 --integral-hz 40", "--integral-hz: 40 Hz must be >= 0 and below the bandwidth (30 Hz)"},
       {" --plant /nonexistent/plant.yaml", "is neither a file nor key=VALUE"},
       {" --samples 10", "--samples: only applies with --plant"},
       {" --controller franka", "--controller: only applies with --plant"},
+      {" --tracking tcp", "--tracking: only applies with --plant"},
+      {" --plant payload=1 --tracking joint", "--tracking: 'joint' is not a tracking rule (clearance, tcp)"},
+      {" --plant payload=1 --max-tcp-tracking-error 0.002", "--max-tcp-tracking-error: is judged with --plant only under --tracking tcp"},
+      {" --plant payload=1 --max-joint-tracking-error 0.01", "--max-joint-tracking-error: is not judged with --plant"},
+      {" --plant payload=1 --max-torque-model-error 20", "--max-torque-model-error: is not judged with --plant"},
   };
   for (const auto& [args, names] : cases) {
     const CliResult r = run_knotspan(base + args);

@@ -25,10 +25,16 @@ TEST(PlantCli, PlantJsonNamesWhatItJudgedAndTheExitCodeSaysWhetherEveryRunPassed
   EXPECT_NE(j["models"]["robot"].dump().find("ur5e.urdf"), std::string::npos) << j["models"];
   EXPECT_EQ(j["payload"], "none declared");
   EXPECT_EQ(j["controller"], "torque");
-  // An undeclared 5 kg breaks the 1 mm TCP bound: exit 4, the study kept as evidence.
-  const CliResult heavy = run_knotspan("verify " + traj + " --plant payload=5 --samples 0 --no-margins");
+  EXPECT_EQ(j["tracking"], "clearance");
+  EXPECT_TRUE(j["max_tcp_tracking_error_m"].is_null());
+  EXPECT_NE(quiet.out.find("tracking         every shape's deviation below the clearance"), std::string::npos) << quiet.out;
+  // An undeclared 5 kg breaks the 1 mm TCP bound of --tracking tcp: exit 4, the study kept as evidence.
+  const CliResult heavy =
+      run_knotspan("verify " + traj + " --plant payload=5 --samples 0 --no-margins --tracking tcp");
   EXPECT_EQ(heavy.code, 4) << heavy.out;
   j = read_json(dir + "/plant.json");
+  EXPECT_EQ(j["tracking"], "tcp");
+  EXPECT_EQ(j["max_tcp_tracking_error_m"], 1e-3);
   EXPECT_FALSE(j["all_passed"].get<bool>());
   EXPECT_EQ(j["corners"][0]["first_violation"]["check"], "tcp_tracking") << j["corners"][0];
   // A new plan makes the study stale.
