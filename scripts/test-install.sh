@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Installs the build into a fresh prefix, builds examples/cpp against it with find_package(knotspan), runs it
 # (plans and verifies a kitchen task), and runs the installed `knotspan info` (it must find share/knotspan).
+# The Python package: a copy of the prefix alone (the source and build trees out of its reach) imports knotspan
+# from its site directory, finds its data in share/knotspan, plans a kitchen task and loads a shipped robot.
 # The installed package, program and library report the version of CMakeLists.txt's project(knotspan VERSION).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ -d build ] || bash scripts/build.sh
 prefix="$(mktemp -d /tmp/knotspan-prefix.XXXXXX)"
 example="$(mktemp -d /tmp/knotspan-example.XXXXXX)"
-trap 'rm -rf "$prefix" "$example"' EXIT
+moved="$(mktemp -d /tmp/knotspan-moved.XXXXXX)"
+trap 'rm -rf "$prefix" "$example" "$moved"' EXIT
 cmake --install build --prefix "$prefix" >/dev/null
 cmake -S examples/cpp -B "$example" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$example" -j"$(nproc)" >/dev/null
@@ -32,4 +35,40 @@ for internal in planner/sqp/qp.hpp planner/solve/slsqp_rounds.hpp sim/osmesa_con
   [ ! -e "$prefix/include/knotspan/$internal" ] || { echo "internal header $internal was installed" >&2; exit 1; }
 done
 "$prefix/bin/knotspan" info --task 0 | grep -q "$prefix/share/knotspan/models/ur5e.urdf"
-echo "test-install: 1 passed, 0 failed"
+
+# Python: only when the build has the module (KNOTSPAN_PYTHON).
+passed=1
+if [ -n "$(find build/python/knotspan -name '_knotspan*.so' 2>/dev/null)" ]; then
+  site="$(find "$prefix" -path '*/dist-packages/knotspan/__init__.py' -printf '%h\n' | head -1)"
+  [ -n "$site" ] || { echo "cmake --install put no knotspan package in a dist-packages folder of $prefix" >&2; exit 1; }
+  for so in "$site"/_knotspan*.so "$site"/*.py; do
+    ! grep -q -F "$PWD" "$so" || { echo "$so names the source tree $PWD" >&2; exit 1; }
+  done
+  src_tree="$PWD"
+  cp -a "$prefix/." "$moved/"
+  site="$moved/${site#"$prefix"/}"
+  (cd "$moved" && env -i PATH=/usr/bin:/bin HOME="$moved" PYTHONPATH="$(dirname "$site")" /usr/bin/python3 - \
+    "$moved" "$src_tree" "$version" <<'PY'
+import os, sys
+moved, source, version = sys.argv[1:]
+import knotspan
+assert knotspan.__file__.startswith(moved + "/"), knotspan.__file__
+assert knotspan.__version__ == version, knotspan.__version__
+data = knotspan.data_path()
+assert data == os.path.join(moved, "share", "knotspan"), data
+scene = knotspan.shipped_scene("kitchen")
+robot = knotspan.robot_for(scene)
+task = knotspan.load_tasks(knotspan.data_path("scenes/kitchen_tasks.yaml"), robot)[0]
+plan = knotspan.plan(robot, scene, task["start"]["q"], task["goal"]["q"], seed=1)
+assert plan.success, plan.failure_reason
+panda = knotspan.Robot(knotspan.data_path("models/panda.urdf"))
+assert panda.dof == 7 and panda.urdf.startswith(data + "/"), panda.urdf
+loaded = [m.__file__ for m in list(sys.modules.values()) if getattr(m, "__file__", None)]
+assert not any(f.startswith(source + "/") for f in loaded), [f for f in loaded if f.startswith(source)]
+print(f"python: knotspan {knotspan.__version__} from {os.path.dirname(knotspan.__file__)}, kitchen task 0 "
+      f"planned in {plan.duration:.3f} s, {panda.name} read from {data}")
+PY
+  ) || { echo "the installed Python package failed (above)" >&2; exit 1; }
+  passed=2
+fi
+echo "test-install: $passed passed, 0 failed"

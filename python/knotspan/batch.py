@@ -17,7 +17,7 @@ import threading
 from typing import Any, Iterable, Optional, Sequence, Union
 
 from . import _knotspan as _k
-from . import robot_in_scene
+from . import data_path, robot_in_scene
 
 # apps/bench_csv.cpp writes runs.csv with these columns in this order.
 BENCH_COLUMNS = ("method", "task", "run", "seed", "success", "success_loose", "compute_s", "gradient_s",
@@ -86,7 +86,7 @@ def problems_from_tasks(tasks_file: str = "", *, scene: str = "", robot: tuple =
     `problem` the ProblemOptions of every problem (None: the defaults)."""
     probe = Problem(start=(), goal=(), scene=scene, robot=robot)
     r, s = _load_models(probe)
-    loaded = _k.load_tasks(tasks_file or _k.data_path("scenes/kitchen_tasks.yaml"), r)
+    loaded = _k.load_tasks(tasks_file or data_path("scenes/kitchen_tasks.yaml"), r)
     indices = range(len(loaded)) if tasks is None else tasks
     out = []
     for solver in solvers:
@@ -115,7 +115,7 @@ def _load_models(p: Problem):
     key = (p.robot, p.scene)
     with _MODELS_LOCK:
         if key not in _MODELS:
-            scene = _k.Scene(p.scene or _k.data_path("scenes/kitchen.yaml"))
+            scene = _k.Scene(p.scene or data_path("scenes/kitchen.yaml"))
             robot = robot_in_scene(scene, *p.robot)  # the CLI's choice of robot and tool
             _MODELS[key] = (robot, scene)
         return _MODELS[key]

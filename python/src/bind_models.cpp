@@ -27,11 +27,6 @@ py::dict state_dict(const BoundaryState& s) {
 }  // namespace
 
 void bind_models(py::module_& m) {
-  m.def(
-      "data_path",
-      [](const std::string& relative) { return std::string(KNOTSPAN_SOURCE_DIR) + "/" + relative; },
-      py::arg("relative") = "", "Path of a shipped file (models/..., scenes/...) in the source tree.");
-
   py::class_<RobotModel, std::shared_ptr<RobotModel>>(
       m, "Robot", "A robot: its URDF, side file, SRDF, tool and payload, with its joint limits.")
       .def(py::init([](const std::string& urdf, const std::string& side, const std::string& srdf,
