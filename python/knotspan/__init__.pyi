@@ -18,6 +18,7 @@ class OutputError(OSError):
     """An output file could not be written (disk full, file size limit, I/O error); nothing half-written stays."""
 
 class Robot:
+    """Picklable by content: the URDF, side file, SRDF and tool file travel in the pickle, with the payload."""
     def __init__(
         self, urdf: str, side: str = "", srdf: str = "", tool: str = "", payload: Sequence[float] = ()
     ) -> None:
@@ -53,7 +54,12 @@ class Robot:
     def effort_limit(self) -> npt.NDArray[np.float64]: ...
 
 class Scene:
+    """Picklable by content: the YAML and every file it names (meshes, clouds, robot files) travel in the pickle."""
     def __init__(self, path: str) -> None: ...
+    @staticmethod
+    def from_yaml(text: str, base_dir: str = "") -> Scene:
+        """A scene from a scene file's text; relative file names in it resolve against base_dir (default: the
+        working directory)."""
     @property
     def name(self) -> str: ...
     @property
@@ -66,6 +72,9 @@ class Scene:
     def robot_payload(self) -> list[float]: ...
     @property
     def obstacles(self) -> list[str]: ...
+    @property
+    def obstacle_shapes(self) -> list[dict[str, Any]]:
+        """Each obstacle: name, kind and the kind's numbers (world frame, metres), bound_center, bound_radius."""
 
 class ProblemOptions:
     """What is optimised and against which limits (planner/request/problem_options.hpp). Every assignment is
@@ -153,6 +162,7 @@ class ExecutionOptions:
     feedback: bool
 
 class Plan:
+    """Picklable field by field (trajectory, verdict, statistics, record); the sqp warm start does not travel."""
     @property
     def success(self) -> bool: ...
     @property

@@ -8,6 +8,7 @@
 #include "planner/scene/scene.hpp"
 #include "planner/request/task_set.hpp"
 #include "python/src/bindings.hpp"
+#include "python/src/model_pickle.hpp"
 #include "python/src/numpy_convert.hpp"
 
 namespace py = pybind11;
@@ -21,6 +22,52 @@ py::dict state_dict(const BoundaryState& s) {
   d["q"] = to_array(s.q);
   d["qd"] = to_array(s.qd);
   d["qdd"] = to_array(s.qdd);
+  return d;
+}
+
+std::vector<double> xyz(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// One obstacle as plain data, world frame, metres: the kind's own numbers, the file it was read from, and the
+// bounding sphere the broad phase uses.
+py::dict obstacle_dict(const Obstacle& o) {
+  py::dict d;
+  d["name"] = o.name;
+  d["kind"] = kind_name(o.kind);
+  switch (o.kind) {
+    case ObstacleKind::kBox: {
+      std::vector<std::vector<double>> rows;
+      for (int i = 0; i < 3; ++i) rows.push_back(xyz(o.box.rotation.row(i).transpose()));
+      d["center"] = xyz(o.box.center);
+      d["half_extents"] = xyz(o.box.half_extents);
+      d["rotation"] = rows;
+      break;
+    }
+    case ObstacleKind::kSphere:
+      d["center"] = xyz(o.sphere.center);
+      d["radius"] = o.sphere.radius;
+      break;
+    case ObstacleKind::kCapsule:
+      d["p1"] = xyz(o.capsule.a);
+      d["p2"] = xyz(o.capsule.b);
+      d["radius"] = o.capsule.radius;
+      break;
+    case ObstacleKind::kCylinder:
+      d["center"] = xyz(o.cylinder.center);
+      d["axis"] = xyz(o.cylinder.axis);
+      d["radius"] = o.cylinder.radius;
+      d["half_length"] = o.cylinder.half_length;
+      break;
+    case ObstacleKind::kMesh:
+      d["file"] = o.mesh_file;
+      d["vertices"] = o.mesh.vertices.size();
+      d["triangles"] = o.mesh.triangles.size();
+      break;
+    case ObstacleKind::kOccupancy:
+      d["file"] = o.occupancy_file;
+      break;
+  }
+  d["bound_center"] = xyz(o.bound_center);
+  d["bound_radius"] = o.bound_radius;
   return d;
 }
 
@@ -61,6 +108,9 @@ void bind_models(py::module_& m) {
                                if (!r.has_jerk_limits()) return py::none();
                                return std::move(to_array(r.jerk_limit()));
                              })
+      // By content (model_pickle.hpp): the same model in a process or on a machine without its files.
+      .def(py::pickle([](const RobotModel& r) { return robot_state(r); },
+                      [](const py::dict& state) { return robot_from_state(state); }))
       .def("__repr__", [](const RobotModel& r) {
         return "<knotspan.Robot " + r.name + ", " + std::to_string(r.dof()) + " joints>";
       });
@@ -72,6 +122,9 @@ void bind_models(py::module_& m) {
              return std::make_shared<Scene>(Scene::load(path));
            }),
            py::arg("path"))
+      .def_static("from_yaml", &scene_from_yaml, py::arg("text"), py::arg("base_dir") = "",
+                  "A scene from the text of a scene file (not a path). Relative file names in it (meshes, clouds, "
+                  "robot files) resolve against base_dir (default: the working directory).")
       .def_readonly("name", &Scene::name)
       .def_readonly("file", &Scene::file)
       .def_property_readonly(
@@ -92,6 +145,19 @@ void bind_models(py::module_& m) {
                                for (const Obstacle& o : s.obstacles) names.push_back(o.name);
                                return names;
                              })
+      .def_property_readonly(
+          "obstacle_shapes",
+          [](const Scene& s) {
+            py::list out;
+            for (const Obstacle& o : s.obstacles) out.append(obstacle_dict(o));
+            return out;
+          },
+          "each obstacle as a dict (world frame, metres): name, kind ('box', 'sphere', 'capsule', 'cylinder', "
+          "'mesh', 'occupancy'), the kind's numbers (box: center, half_extents, rotation rows; sphere: center, "
+          "radius; capsule: p1, p2, radius; cylinder: center, axis, radius, half_length; mesh: file, vertices, "
+          "triangles; occupancy: file), and bound_center, bound_radius")
+      .def(py::pickle([](const Scene& s) { return scene_state(s); },
+                      [](const py::dict& state) { return scene_from_state(state); }))
       .def("__repr__", [](const Scene& s) {
         return "<knotspan.Scene " + s.name + ", " + std::to_string(s.obstacles.size()) + " obstacles>";
       });

@@ -20,6 +20,7 @@
 #include "python/src/bindings.hpp"
 #include "python/src/interruptible.hpp"
 #include "python/src/numpy_convert.hpp"
+#include "python/src/plan_pickle.hpp"
 #include "python/src/plan_result.hpp"
 
 namespace py = pybind11;
@@ -228,6 +229,9 @@ void bind_plan(py::module_& m) {
           py::arg("rate") = 500.0, py::arg("lookahead_time") = 0.1, py::arg("gain") = 300.0,
           "A URScript program of servoj targets (6 joints).")
       .def_static("from_json", &from_json, py::arg("text"))
+      // Field by field (plan_pickle.hpp), so that plans return from dask workers whole.
+      .def(py::pickle([](const PlanResult& r) { return plan_state(r); },
+                      [](const py::dict& state) { return std::make_shared<PlanResult>(plan_from_state(state)); }))
       .def("__repr__", [](const PlanResult& r) {
         std::ostringstream os;
         os << "<knotspan.Plan " << (r.plan.success ? "success" : "failed") << ", duration "
