@@ -128,17 +128,22 @@ def _label(index: int, p: Problem) -> dict:
     return row
 
 
-def failure_row(index: int, p: Problem, error: BaseException) -> dict:
+def failure_row(index: int, p: Problem, error: BaseException, return_plans: bool = False) -> dict:
     """The row of a problem that raised instead of planning: labels and the error, no results."""
     row = _label(index, p)
     row["error"] = f"{type(error).__name__}: {error}"
+    if return_plans:
+        row["plan"] = None
     return row
 
 
-def plan_one(index: int, p: Problem) -> dict:
+def plan_one(index: int, p: Problem, return_plans: bool = False) -> dict:
     """Plans problem `p` (number `index` of its batch) in this process and returns its row; an exception
-    becomes the row's error."""
+    becomes the row's error. return_plans: the row also holds the knotspan.Plan under "plan" (None when the
+    problem raised)."""
     row = _label(index, p)
+    if return_plans:
+        row["plan"] = None
     try:
         robot, scene = _load_models(p)
         plan = _k.plan(robot, scene, p.start, p.goal, start_qd=p.start_qd, start_qdd=p.start_qdd,
@@ -147,12 +152,14 @@ def plan_one(index: int, p: Problem) -> dict:
                        coarse_control=p.coarse_control, restoration=p.restoration,
                        problem=p.problem if p.problem is not None else _k.ProblemOptions())
     except Exception as e:  # noqa: BLE001 - every failure is recorded, none is lost
-        return failure_row(index, p, e)
+        return failure_row(index, p, e, return_plans)
     st = plan.stats
     row.update(success=plan.success, success_loose=plan.success_loose, compute_s=st["compute_s"],
                gradient_s=st["gradient_s"], constraint_s=st["constraint_s"], solver_s=st["solver_s"],
                n_eval=st["n_eval"], duration_s=plan.duration, max_violation=plan.max_violation,
                min_clearance_m=plan.min_clearance, qp_s=st["qp_s"], timing_margin=plan.timing_margin)
+    if return_plans:
+        row["plan"] = plan  # pickles by value (Plan.__getstate__), so it returns from a worker whole
     return row
 
 
@@ -201,10 +208,10 @@ class _Progress:
             sys.stderr.write("\n")
 
 
-def plan_chunk(first: int, chunk: Sequence[Problem]) -> list[dict]:
+def plan_chunk(first: int, chunk: Sequence[Problem], return_plans: bool = False) -> list[dict]:
     """The rows of problems first, first + 1, ... of a batch, planned one after the other in this process
     (one dask task)."""
-    return [plan_one(first + k, p) for k, p in enumerate(chunk)]
+    return [plan_one(first + k, p, return_plans) for k, p in enumerate(chunk)]
 
 
 def chunk_size_for(n_problems: int, n_threads: int) -> int:
@@ -227,7 +234,8 @@ def local_cluster(n_threads: Optional[int] = None) -> Any:
 
 def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None, *,
               csv_path: Optional[str] = None, progress: bool = True,
-              n_workers: Optional[int] = None, chunk_size: Optional[int] = None) -> list[dict]:
+              n_workers: Optional[int] = None, chunk_size: Optional[int] = None,
+              return_plans: bool = False) -> list[dict]:
     """Plans every problem on a dask.distributed cluster and returns the rows in input order.
 
     client: None starts an embedded cluster (local_cluster: n_workers plans at a time on threads of one worker
@@ -235,7 +243,11 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
     existing distributed.Client. Problems travel chunk_size at a time (None: chunk_size_for the cluster's
     threads); rows are appended to csv_path (header COLUMNS) as chunks complete, so a long batch keeps what
     it has done; `index` restores the input order. Progress on stderr. A chunk whose worker died becomes
-    failure rows for each of its problems."""
+    failure rows for each of its problems.
+
+    return_plans: each row also holds its knotspan.Plan under the key "plan" (the trajectory, verdict and
+    statistics, as plan() returns them; None for a problem that raised), carried back from the workers by
+    pickle; the CSV keeps COLUMNS only. Without it the rows hold the statistics alone (less traffic)."""
     from distributed import Client, as_completed
 
     problems = list(problems)
@@ -265,7 +277,7 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
             raise ValueError(f"plan_many: chunk_size must be a positive integer, got {chunk_size!r}")
         firsts = list(range(0, len(problems), chunk_size))
         chunks = [problems[f:f + chunk_size] for f in firsts]
-        futures = client.map(plan_chunk, firsts, chunks, pure=False)
+        futures = client.map(plan_chunk, firsts, chunks, [return_plans] * len(chunks), pure=False)
         first_of = {f.key: first for f, first in zip(futures, firsts)}
         for future in as_completed(futures):
             first = first_of[future.key]
@@ -273,7 +285,7 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
             try:
                 done = future.result()
             except Exception as e:  # noqa: BLE001 - a worker that died, a problem that did not unpickle
-                done = [failure_row(first + k, p, e) for k, p in enumerate(chunk)]
+                done = [failure_row(first + k, p, e, return_plans) for k, p in enumerate(chunk)]
             future.release()
             for row in done:
                 rows[row["index"]] = row
@@ -291,9 +303,9 @@ def plan_many(problems: Iterable[Problem], client: Union[None, str, Any] = None,
     return rows
 
 
-def plan_sequential(problems: Iterable[Problem]) -> list[dict]:
+def plan_sequential(problems: Iterable[Problem], return_plans: bool = False) -> list[dict]:
     """The rows of plan_many, planned one after the other in this process (no cluster)."""
-    return [plan_one(i, p) for i, p in enumerate(problems)]
+    return [plan_one(i, p, return_plans) for i, p in enumerate(problems)]
 
 
 def read_rows(csv_path: str) -> list[dict]:
