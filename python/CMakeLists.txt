@@ -6,7 +6,8 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(KNOTSPAN_PY_DIR ${CMAKE_BINARY_DIR}/python/knotspan)
 pybind11_add_module(_knotspan src/module.cpp src/bind_options.cpp src/bind_models.cpp src/bind_plan.cpp src/bind_sim.cpp
-  src/plan_result.cpp src/plan_pickle.cpp src/model_pickle.cpp src/file_bundle.cpp)
+  src/plan_result.cpp src/plan_pickle.cpp src/model_pickle.cpp src/file_bundle.cpp
+  src/bind_queries.cpp)
 target_include_directories(_knotspan PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_knotspan PRIVATE knotspan_planner knotspan_sim yaml-cpp)
 set_target_properties(_knotspan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${KNOTSPAN_PY_DIR})

@@ -5,15 +5,15 @@ The compiled part lives in knotspan._knotspan; this file adds the helpers that n
 import os as _os
 
 from ._knotspan import (ExecutionOptions, InputError, OutputError, Plan, ProblemOptions, Robot, Scene, SimError,
-                        SimOptions, Verdict, VerifyOptions, load_tasks, plan, render, replan, resolved_solver, verify,
-                        verify_plant)
+                        SimOptions, Verdict, VerifyOptions, clearance, load_tasks, plan, render, replan,
+                        resolved_solver, verify, verify_plant)
 from ._knotspan import __version__  # CMake's project(knotspan VERSION ...), as `knotspan --version` prints it
 from ._data_dir import DATA_DIR as _DATA_DIR
 
 __all__ = ["__version__", "InputError", "SimError", "OutputError", "Robot", "Scene", "Plan", "Verdict",
            "ProblemOptions", "VerifyOptions", "SimOptions", "ExecutionOptions", "plan", "replan", "resolved_solver",
-           "verify", "verify_plant", "render", "load_tasks", "data_path", "shipped_robot", "shipped_scene", "robot_for",
-           "robot_in_scene"]
+           "verify", "verify_plant", "render", "load_tasks", "clearance", "data_path", "shipped_robot",
+           "shipped_scene", "robot_for", "robot_in_scene"]
 
 
 # The build tree's _data_dir.py names the source tree; the installed one share/knotspan relative to this folder.

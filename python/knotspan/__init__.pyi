@@ -42,6 +42,10 @@ class Robot:
     @property
     def payload(self) -> list[float]:
         """[mass, cx, cy, cz, ixx, iyy, izz, ixy, ixz, iyz] of the payload at the TCP; empty: none declared."""
+    def fk(self, q: ArrayLike, link: str = "", scene: Optional[Scene] = None) -> npt.NDArray[np.float64]:
+        """4x4 pose of the TCP (or `link`) at q: base link frame, or the world with a scene."""
+    def jacobian(self, q: ArrayLike, scene: Optional[Scene] = None) -> npt.NDArray[np.float64]:
+        """6 x dof TCP Jacobian at q: linear rows, then angular rows, in fk()'s frame."""
     @property
     def lower(self) -> npt.NDArray[np.float64]: ...
     @property
@@ -246,6 +250,8 @@ class Verdict:
 
 def data_path(relative: str = "") -> str: ...
 def load_tasks(path: str, robot: Robot) -> list[dict[str, Any]]: ...
+def clearance(robot: Robot, scene: Scene, q: ArrayLike) -> dict[str, Any]:
+    """min_external_m, nearest_shape, nearest_obstacle, shapes {shape: (m, obstacle)}, self_m, self_pair at q."""
 def resolved_solver(solver: str, guess: str) -> str:
     """'auto' is 'sqp' with guess 'default' and 'slsqp' with guess 'paper'."""
 def plan(

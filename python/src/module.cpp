@@ -32,6 +32,7 @@ PYBIND11_MODULE(_knotspan, m) {
   knotspan::python::bind_errors(m);
   knotspan::python::bind_options(m);  // first: plan() and verify() default to these types
   knotspan::python::bind_models(m);
+  knotspan::python::bind_queries(m);
   knotspan::python::bind_plan(m);
   knotspan::python::bind_sim(m);
 }
