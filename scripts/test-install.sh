@@ -36,26 +36,20 @@ for internal in planner/sqp/qp.hpp planner/solve/slsqp_rounds.hpp sim/osmesa_con
 done
 "$prefix/bin/knotspan" info --task 0 | grep -q "$prefix/share/knotspan/models/ur5e.urdf"
 
-# Python: only when the build has the module (KNOTSPAN_PYTHON).
-passed=1
-if [ -n "$(find build/python/knotspan -name '_knotspan*.so' 2>/dev/null)" ]; then
-  site="$(find "$prefix" -path '*/dist-packages/knotspan/__init__.py' -printf '%h\n' | head -1)"
-  [ -n "$site" ] || { echo "cmake --install put no knotspan package in a dist-packages folder of $prefix" >&2; exit 1; }
-  for so in "$site"/_knotspan*.so "$site"/*.py; do
-    ! grep -q -F "$PWD" "$so" || { echo "$so names the source tree $PWD" >&2; exit 1; }
-  done
-  src_tree="$PWD"
-  cp -a "$prefix/." "$moved/"
-  site="$moved/${site#"$prefix"/}"
-  (cd "$moved" && env -i PATH=/usr/bin:/bin HOME="$moved" PYTHONPATH="$(dirname "$site")" /usr/bin/python3 - \
-    "$moved" "$src_tree" "$version" <<'PY'
+# Python: only when the build has the module (KNOTSPAN_PYTHON). check_python SITE DATA: from a folder of its own and
+# a bare environment, the package in SITE imports, finds its data in DATA, plans and loads a shipped robot, and no
+# file of this source tree is loaded.
+src_tree="$PWD"
+check_python() {
+  (cd "$(dirname "$1")" && env -i PATH=/usr/bin:/bin HOME="$(dirname "$1")" PYTHONPATH="$1" /usr/bin/python3 - \
+    "$1" "$2" "$src_tree" "$version" <<'PY'
 import os, sys
-moved, source, version = sys.argv[1:]
+site, data_dir, source, version = sys.argv[1:]
 import knotspan
-assert knotspan.__file__.startswith(moved + "/"), knotspan.__file__
+assert knotspan.__file__ == os.path.join(site, "knotspan", "__init__.py"), knotspan.__file__
 assert knotspan.__version__ == version, knotspan.__version__
 data = knotspan.data_path()
-assert data == os.path.join(moved, "share", "knotspan"), data
+assert data == data_dir, data
 scene = knotspan.shipped_scene("kitchen")
 robot = knotspan.robot_for(scene)
 task = knotspan.load_tasks(knotspan.data_path("scenes/kitchen_tasks.yaml"), robot)[0]
@@ -68,7 +62,26 @@ assert not any(f.startswith(source + "/") for f in loaded), [f for f in loaded i
 print(f"python: knotspan {knotspan.__version__} from {os.path.dirname(knotspan.__file__)}, kitchen task 0 "
       f"planned in {plan.duration:.3f} s, {panda.name} read from {data}")
 PY
-  ) || { echo "the installed Python package failed (above)" >&2; exit 1; }
+  ) || { echo "the Python package in $1 failed (above)" >&2; exit 1; }
+}
+passed=1
+if [ -n "$(find build/python/knotspan -name '_knotspan*.so' 2>/dev/null)" ]; then
+  site="$(find "$prefix" -path '*/dist-packages/knotspan/__init__.py' -printf '%h\n' | head -1)"
+  [ -n "$site" ] || { echo "cmake --install put no knotspan package in a dist-packages folder of $prefix" >&2; exit 1; }
+  for f in "$site"/_knotspan*.so "$site"/*.py; do
+    ! grep -q -F "$src_tree" "$f" || { echo "$f names the source tree $src_tree" >&2; exit 1; }
+  done
+  # A copy of the prefix alone: nothing may point back at the prefix it was installed to either.
+  cp -a "$prefix/." "$moved/"
+  site="$moved/${site#"$prefix"/}"
+  check_python "$(dirname "$site")" "$moved/share/knotspan"
   passed=2
+  # The wheel (Debian's python3-setuptools and python3-wheel), installed offline with pip into a folder.
+  if /usr/bin/python3 -c "import setuptools, wheel, pip" 2>/dev/null; then
+    wheel="$(bash scripts/build-wheel.sh "$moved/wheel")"
+    /usr/bin/python3 -m pip install -q --no-index --no-deps --target "$moved/wheel-site" "$wheel" 2>/dev/null
+    check_python "$moved/wheel-site" "$moved/wheel-site/knotspan/data"
+    passed=3
+  fi
 fi
 echo "test-install: $passed passed, 0 failed"
