@@ -45,12 +45,30 @@ def moved_models(tmp_path):
     return tmp_path, str(scene)
 
 
+# Properties that name files: an unpickled model's name its private copies (compared by content instead).
+PATHS = {"urdf", "side", "srdf", "tool", "file", "robot_files", "robot_tool"}
+
+
+def properties(cls):
+    return [n for n in dir(cls) if isinstance(getattr(cls, n), property) and n not in PATHS]
+
+
+def assert_same_properties(a, b):
+    """Every property of the class (a property added later is covered without naming it here)."""
+    names = properties(type(a))
+    assert names
+    for name in names:
+        x, y = getattr(a, name), getattr(b, name)
+        if isinstance(x, np.ndarray) or isinstance(y, np.ndarray):
+            np.testing.assert_array_equal(x, y, err_msg=name)
+        else:
+            assert x == y, name
+
+
 def test_a_robot_and_a_scene_unpickle_to_the_same_models(robot, scene, task0, plan0):
     r, s = pickle.loads(pickle.dumps(robot)), pickle.loads(pickle.dumps(scene))
-    assert (r.name, r.dof, r.joint_names) == (robot.name, robot.dof, robot.joint_names)
-    for limit in ("lower", "upper", "velocity_limit", "acceleration_limit", "effort_limit"):
-        np.testing.assert_array_equal(getattr(r, limit), getattr(robot, limit))
-    assert (s.name, s.obstacles, s.obstacle_shapes) == (scene.name, scene.obstacles, scene.obstacle_shapes)
+    assert_same_properties(r, robot)
+    assert_same_properties(s, scene)
     # Not where the originals are: the files the copies were read from are the pickled bytes.
     assert os.path.dirname(r.urdf) != os.path.dirname(robot.urdf)
     for a, b in ((r.urdf, robot.urdf), (r.side, robot.side), (r.srdf, robot.srdf), (s.file, scene.file)):
@@ -97,10 +115,8 @@ def test_a_plan_unpickles_with_every_field(robot, scene, task0, plan0):
     back = pickle.loads(pickle.dumps(plan0))
     same_trajectory(back, plan0)
     assert back.to_json() == plan0.to_json()  # the record: boundary states, method, models, solver block
-    for name in ("success", "success_loose", "duration", "dof", "failure_reason", "notes", "max_violation",
-                 "min_clearance", "timing_margin", "worst_margins", "worst_constraint", "stats", "method",
-                 "joint_names"):
-        assert getattr(back, name) == getattr(plan0, name), name
+    assert_same_properties(back, plan0)
+    assert {"success", "duration", "worst_constraint", "stats", "notes"} <= set(properties(knotspan.Plan))
     # It is a plan replan() starts from (its trajectory, as a plan from from_json).
     again = knotspan.replan(robot, scene, back, task0["start"]["q"], task0["goal"]["q"], seed=1)
     assert again.success
