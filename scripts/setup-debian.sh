@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libnlopt-cxx-dev liburdfdom-dev libfcl-dev liboctomap-dev libassimp-dev libyaml-cpp-dev
   nlohmann-json3-dev libtinyxml2-dev libpng-dev libcli11-dev libmujoco-dev coinor-libipopt-dev libosmesa6-dev libgtest-dev ffmpeg gnuplot-nox python3 python3-yaml
   python3-dev python3-numpy python3-pytest python3-distributed python3-matplotlib python3-tqdm pybind11-dev
-  python3-mypy fonts-dejavu-core nodejs chromium "$@")
+  python3-mypy python3-setuptools python3-wheel fonts-dejavu-core nodejs chromium "$@")
 # npm bundles report.html's scripts at build time (report/package-lock.json); chromium runs the page's browser
 # test. Debian's npm is its own package; a nodejs that brings npm along (NodeSource's) conflicts with it.
 command -v npm >/dev/null 2>&1 || packages+=(npm)

@@ -76,12 +76,14 @@ if [ -n "$(find build/python/knotspan -name '_knotspan*.so' 2>/dev/null)" ]; the
   site="$moved/${site#"$prefix"/}"
   check_python "$(dirname "$site")" "$moved/share/knotspan"
   passed=2
-  # The wheel (Debian's python3-setuptools and python3-wheel), installed offline with pip into a folder.
-  if /usr/bin/python3 -c "import setuptools, wheel, pip" 2>/dev/null; then
+  # The wheel (Debian's python3-setuptools and python3-wheel), unpacked into a folder as an installer does.
+  if /usr/bin/python3 -c "import setuptools, wheel" 2>/dev/null; then
     wheel="$(bash scripts/build-wheel.sh "$moved/wheel")"
-    /usr/bin/python3 -m pip install -q --no-index --no-deps --target "$moved/wheel-site" "$wheel" 2>/dev/null
+    /usr/bin/python3 -m zipfile -e "$wheel" "$moved/wheel-site"
     check_python "$moved/wheel-site" "$moved/wheel-site/knotspan/data"
     passed=3
+  else
+    echo "test-install: the wheel is not tested (no python3-setuptools or python3-wheel)"
   fi
 fi
 echo "test-install: $passed passed, 0 failed"
