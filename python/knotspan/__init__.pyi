@@ -18,6 +18,7 @@ class OutputError(OSError):
     """An output file could not be written (disk full, file size limit, I/O error); nothing half-written stays."""
 
 class Robot:
+    """Picklable by content: the URDF, side file, SRDF and tool file travel in the pickle, with the payload."""
     def __init__(
         self, urdf: str, side: str = "", srdf: str = "", tool: str = "", payload: Sequence[float] = ()
     ) -> None:
@@ -41,6 +42,10 @@ class Robot:
     @property
     def payload(self) -> list[float]:
         """[mass, cx, cy, cz, ixx, iyy, izz, ixy, ixz, iyz] of the payload at the TCP; empty: none declared."""
+    def fk(self, q: ArrayLike, link: str = "", scene: Optional[Scene] = None) -> npt.NDArray[np.float64]:
+        """4x4 pose of the TCP (or `link`) at q: base link frame, or the world with a scene."""
+    def jacobian(self, q: ArrayLike, scene: Optional[Scene] = None) -> npt.NDArray[np.float64]:
+        """6 x dof TCP Jacobian at q: linear rows, then angular rows, in fk()'s frame."""
     @property
     def lower(self) -> npt.NDArray[np.float64]: ...
     @property
@@ -53,7 +58,12 @@ class Robot:
     def effort_limit(self) -> npt.NDArray[np.float64]: ...
 
 class Scene:
+    """Picklable by content: the YAML and every file it names (meshes, clouds, robot files) travel in the pickle."""
     def __init__(self, path: str) -> None: ...
+    @staticmethod
+    def from_yaml(text: str, base_dir: str = "") -> Scene:
+        """A scene from a scene file's text; relative file names in it resolve against base_dir (default: the
+        working directory)."""
     @property
     def name(self) -> str: ...
     @property
@@ -66,6 +76,9 @@ class Scene:
     def robot_payload(self) -> list[float]: ...
     @property
     def obstacles(self) -> list[str]: ...
+    @property
+    def obstacle_shapes(self) -> list[dict[str, Any]]:
+        """Each obstacle: name, kind and the kind's numbers (world frame, metres), bound_center, bound_radius."""
 
 class ProblemOptions:
     """What is optimised and against which limits (planner/request/problem_options.hpp). Every assignment is
@@ -153,6 +166,7 @@ class ExecutionOptions:
     feedback: bool
 
 class Plan:
+    """Picklable field by field (trajectory, verdict, statistics, record); the sqp warm start does not travel."""
     @property
     def success(self) -> bool: ...
     @property
@@ -236,6 +250,8 @@ class Verdict:
 
 def data_path(relative: str = "") -> str: ...
 def load_tasks(path: str, robot: Robot) -> list[dict[str, Any]]: ...
+def clearance(robot: Robot, scene: Scene, q: ArrayLike) -> dict[str, Any]:
+    """min_external_m, nearest_shape, nearest_obstacle, shapes {shape: (m, obstacle)}, self_m, self_pair at q."""
 def resolved_solver(solver: str, guess: str) -> str:
     """'auto' is 'sqp' with guess 'default' and 'slsqp' with guess 'paper'."""
 def plan(
