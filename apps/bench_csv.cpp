@@ -14,7 +14,8 @@ namespace knotspan::cli {
 namespace {
 
 // runs.csv's columns, in the order knotspan writes them. Files of older versions lack the last ones (solver,
-// qp_s: before the solver choice, those runs are SLSQP's; timing_margin).
+// qp_s: before the solver choice, those runs are SLSQP's; timing_margin; status ... restoration_used: read as
+// an empty status, NaN residuals and bound, no restoration).
 const std::vector<std::string>& runs_columns() {
   static const std::vector<std::string> c = {"method",        "task",
                                              "run",           "seed",
@@ -24,7 +25,10 @@ const std::vector<std::string>& runs_columns() {
                                              "n_eval",        "duration_s",
                                              "max_violation", "min_clearance_m",
                                              "solver",        "qp_s",
-                                             "timing_margin"};
+                                             "timing_margin", "status",
+                                             "kkt_stationarity", "kkt_complementarity",
+                                             "kkt_primal",    "duration_lb_s",
+                                             "duration_ratio", "restoration_used"};
   return c;
 }
 constexpr std::size_t kRequiredRunsColumns = 14;  // method ... min_clearance_m
@@ -67,7 +71,9 @@ std::string runs_csv_text(const std::vector<BenchRow>& rows) {
     os << r.method << "," << r.task << "," << r.run << "," << r.seed << "," << r.success << ","
        << r.success_loose << "," << r.compute_s << "," << r.gradient_s << "," << r.constraint_s << ","
        << r.solver_s << "," << r.n_eval << "," << r.duration_s << "," << r.max_violation << ","
-       << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "," << r.timing_margin << "\n";
+       << r.min_clearance_m << "," << r.solver << "," << r.qp_s << "," << r.timing_margin << "," << r.status
+       << "," << r.kkt_stationarity << "," << r.kkt_complementarity << "," << r.kkt_primal << ","
+       << r.duration_lb_s << "," << r.duration_ratio << "," << r.restoration_used << "\n";
   return os.str();
 }
 
@@ -109,6 +115,17 @@ std::vector<BenchRow> read_runs_csv(const std::string& path) {
       if (column("qp_s") >= 0) r.qp_s = std::stod(cell("qp_s"));
       r.timing_margin = column("timing_margin") >= 0 ? std::stod(cell("timing_margin"))
                                                      : std::numeric_limits<double>::quiet_NaN();
+      // Absent columns (older files) read as not known: NaN, never as a measured 0.
+      auto real = [&](const char* name) {
+        return column(name) >= 0 ? std::stod(cell(name)) : std::numeric_limits<double>::quiet_NaN();
+      };
+      if (column("status") >= 0) r.status = cell("status");
+      r.kkt_stationarity = real("kkt_stationarity");
+      r.kkt_complementarity = real("kkt_complementarity");
+      r.kkt_primal = real("kkt_primal");
+      r.duration_lb_s = real("duration_lb_s");
+      r.duration_ratio = real("duration_ratio");
+      r.restoration_used = column("restoration_used") >= 0 && cell("restoration_used") == "1";
       rows.push_back(r);
     } catch (const std::exception&) {
       throw_input_error(path, "line " + std::to_string(n), "malformed number");

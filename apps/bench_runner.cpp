@@ -86,6 +86,13 @@ std::vector<BenchRow> run_benchmark(const LoadedWorld& world, const TaskSet& tas
              j.solver,
              p.stats.qp_s};
       row.timing_margin = p.timing.value;
+      row.status = to_string(p.status);
+      row.kkt_stationarity = p.kkt.stationarity;
+      row.kkt_complementarity = p.kkt.complementarity;
+      row.kkt_primal = p.kkt.primal;
+      row.duration_lb_s = p.duration_bound.lower_s;
+      row.duration_ratio = p.duration_ratio;
+      row.restoration_used = p.restoration_used;
       if (sim && p.success) {
         VerifyOptions vo;
         vo.keep_series = false;  // no verify.csv here

@@ -29,7 +29,8 @@ namespace {
 constexpr double kSlackShare = 0.01;
 
 struct MethodStats {
-  std::vector<double> compute, duration_ok;
+  std::vector<double> compute, duration_ok, ratio_ok;  // ratio_ok: T / T_lb of the successes
+  int optimal = 0, feasible = 0;  // successes by status (files without a status column: neither)
   double gradient = 0, constraint = 0, solver = 0, qp = 0, n_eval = 0;
   int n = 0, ok = 0, ok_loose = 0, rows = 0, executed = 0, passed = 0, slack = 0, timed = 0;
 };
@@ -51,6 +52,9 @@ std::map<std::string, MethodStats> collect(const std::vector<BenchRow>& rows, co
     m.rows = r.rows;
     m.executed += r.verified >= 0;
     m.passed += r.verified == 1;
+    m.optimal += r.success && r.status == "OPTIMAL";
+    m.feasible += r.success && r.status == "FEASIBLE";
+    if (r.success && std::isfinite(r.duration_ratio)) m.ratio_ok.push_back(r.duration_ratio);
     if (r.success && std::isfinite(r.timing_margin)) {
       ++m.timed;
       m.slack += r.timing_margin < -kSlackShare;
@@ -206,6 +210,17 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
         [&](const MethodStats& s) { return std::to_string(s.passed) + "/" + std::to_string(s.executed); });
   row("successful plans with every duration-dependent row > 1% slack",
       [&](const MethodStats& s) { return std::to_string(s.slack) + "/" + std::to_string(s.timed); });
+  row("successes OPTIMAL / FEASIBLE (KKT certificate, docs/status.md)", [&](const MethodStats& s) {
+    return std::to_string(s.optimal) + " / " + std::to_string(s.feasible);
+  });
+  row("T / T_lb of successes: median [p10, p90], max", [](const MethodStats& s) {
+    if (s.ratio_ok.empty()) return std::string("-");
+    std::ostringstream o;
+    o.precision(3);
+    o << quantile(s.ratio_ok, 0.5) << " [" << quantile(s.ratio_ok, 0.1) << ", " << quantile(s.ratio_ok, 0.9)
+      << "], " << *std::max_element(s.ratio_ok.begin(), s.ratio_ok.end());
+    return o.str();
+  });
   row("compute time median [q1, q3] (s)", [](const MethodStats& s) {
     std::ostringstream o;
     o.precision(3);

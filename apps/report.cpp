@@ -2,13 +2,16 @@
 
 #include <cstdio>
 #include <sstream>
+#include <string>
+
+#include "planner/io/plan_status_json.hpp"
 
 namespace knotspan::cli {
 
 nlohmann::json plan_json(const Plan& p) {
   nlohmann::json margins = nlohmann::json::object();
   for (const auto& [k, v] : p.check.family_worst) margins[k] = v;
-  return {{"success", p.success},
+  nlohmann::json j = {{"success", p.success},
           {"success_loose", p.success_loose},
           {"duration_s", p.trajectory.duration},
           {"compute_s", p.stats.compute_s},
@@ -30,7 +33,40 @@ nlohmann::json plan_json(const Plan& p) {
           {"timing_margin", {{"row", p.timing.row}, {"value", p.timing.value}, {"time_s", p.timing.time_s}}},
           {"failure_reason", p.failure_reason},
           {"notes", p.notes}};
+  write_standing(standing_of(p), j);
+  return j;
 }
+
+namespace {
+
+std::string residual_text(const char* name, double value, double tol) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%s %.3g (<= %.3g%s)", name, value, tol, value <= tol ? "" : " FAILS");
+  return b;
+}
+
+// The status line and what backs it: the KKT residuals beside their tolerances, and T against T_lb.
+void print_standing(const Plan& p) {
+  std::printf("  status           %s\n", to_string(p.status));
+  if (p.kkt.evaluated) {
+    const KktCertificate& k = p.kkt;
+    std::printf("  KKT certificate  %s; %s; %s; %d active rows", k.holds ? "holds" : "does not hold",
+                residual_text("stationarity", k.stationarity, k.stationarity_tol).c_str(),
+                residual_text("complementarity", k.complementarity, k.complementarity_tol).c_str(),
+                k.active_rows);
+    std::printf(", %s\n", residual_text("primal", k.primal, k.primal_tol).c_str());
+    if (!k.bound_active.empty()) {
+      std::string b;
+      for (const std::string& n : k.bound_active) b += (b.empty() ? "" : ", ") + n;
+      std::printf("  on its bounds    %s\n", b.c_str());
+    }
+  }
+  std::printf("  duration bound   T_lb %.4f s (%s), T / T_lb %.3f\n", p.duration_bound.lower_s,
+              p.duration_bound.binding.c_str(), p.duration_ratio);
+  if (p.restoration_used) std::printf("  restoration      used (IPOPT)\n");
+}
+
+}  // namespace
 
 void print_human(const RunReport& r) {
   const Plan& p = *r.plan;
@@ -56,6 +92,7 @@ void print_human(const RunReport& r) {
   }
   std::printf("  worst margins   %s (normalised rows <= 0 are within limits; clearances in mm)\n",
               m.str().c_str());
+  print_standing(p);
   for (const std::string& n : p.notes) std::printf("  note             %s\n", n.c_str());
   if (p.success)
     std::printf("  plan             feasible against the true limits at the samples and 10x between them\n");

@@ -168,6 +168,12 @@ const NodePtr& trajectory() {
   static const NodePtr file =
       map({required("path", text()), required("hash", text(), "FNV-1a 64 of the file")});
   static const NodePtr file_or_none = one_of({file, null_value()});
+  static const NodePtr number_or_null = one_of({number(), null_value()});
+  static const NodePtr kkt = map({required("holds", boolean()), required("stationarity", number_or_null),
+                                  required("stationarity_tol", number()), required("complementarity", number_or_null),
+                                  required("complementarity_tol", number()), required("primal", number_or_null),
+                                  required("primal_tol", number()), required("active_rows", number()),
+                                  required("bound_active", list(text()))});
   static const NodePtr root = map({
       optional("format", text(), kTrajectoryFormat),
       optional("knotspan_version", text(), "x.y.z of the knotspan that wrote the file; older files lack it"),
@@ -203,6 +209,13 @@ const NodePtr& trajectory() {
       optional("success_loose", boolean()),
       optional("success_paper", boolean(), "success_loose's name in older files; not read"),
       optional("notes", list(text())),
+      optional("status", text(), "OPTIMAL, FEASIBLE, LIMIT_VIOLATED, TIME_LIMIT, CANCELLED or NON_FINITE (docs/status.md)"),
+      optional("kkt", one_of({kkt, null_value()}), "the KKT certificate of a successful plan; null: not checked"),
+      optional("duration_lower_bound",
+               map({required("lower_s", number(), "T_lb"), required("binding", text()),
+                    required("joint_s", list(number())), required("tcp_s", number())})),
+      optional("duration_ratio", number_or_null, "T / T_lb; null without a bound"),
+      optional("restoration_used", boolean(), "the IPOPT restoration ran"),
   });
   return root;
 }

@@ -91,6 +91,7 @@ std::string trajectory_json_text(const TrajectoryRecord& r, const Plan* plan) {
     j["success"] = plan->success;
     j["success_loose"] = plan->success_loose;
     j["notes"] = plan->notes;
+    write_standing(standing_of(*plan), j);
   }
   return j.dump(2) + "\n";
 }
@@ -335,6 +336,7 @@ TrajectoryRecord read_trajectory_json(const std::string& path) {
     if (solver.contains("compute_s") && solver["compute_s"].is_number())
       r.compute_s = solver["compute_s"].get<double>();
   }
+  r.standing = read_standing(path, j);
   return r;
 }
 

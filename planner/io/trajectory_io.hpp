@@ -7,6 +7,7 @@
 
 #include "planner/io/atomic_file.hpp"
 #include "planner/io/model_provenance.hpp"
+#include "planner/io/plan_status_json.hpp"
 #include "planner/robot/robust_set.hpp"
 #include "planner/solve/plan.hpp"
 
@@ -30,6 +31,8 @@ struct TrajectoryRecord {
   /// NaN when the file has none.
   std::string solver, solver_status;
   double compute_s = std::numeric_limits<double>::quiet_NaN();
+  /// Status, KKT certificate, duration bound and restoration use of a planned file (present false: none).
+  PlanStanding standing;
 };
 
 /// The sampling rates trajectory.csv accepts, in Hz: a controller replays it at up to a few kHz; far above,

@@ -1,7 +1,10 @@
 #include "planner/solve/call_end.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <string>
+
+#include "planner/solve/solver_bounds.hpp"
 
 namespace knotspan {
 
@@ -22,6 +25,33 @@ void say_how_the_call_ended(Plan& p, const PlanOptions& o) {
                  : ""));
   if (!p.success && p.failure_reason.rfind("time limit", 0) != 0)
     p.failure_reason = std::string("time limit (") + limit + ") reached; " + p.failure_reason;
+}
+
+PlanStatus failure_status(const Plan& p, const PlanOptions& o) {
+  if (o.solver.cancel && o.solver.cancel->load()) return PlanStatus::kCancelled;
+  if (p.check.timed_out || o.solver.deadline.time_up()) return PlanStatus::kTimeLimit;
+  if (!p.check.finite || p.stats.solver_status == "NON_FINITE" || p.failure_reason.rfind("non-finite", 0) == 0)
+    return PlanStatus::kNonFinite;
+  return PlanStatus::kLimitViolated;
+}
+
+void state_the_plan(Plan& p, const TrajectoryProblem& problem, const PlanOptions& o) {
+  p.duration_bound = duration_lower_bound(problem);
+  p.duration_ratio = p.duration_bound.lower_s > 0.0 ? p.trajectory.duration / p.duration_bound.lower_s
+                                                    : std::numeric_limits<double>::quiet_NaN();
+  p.kkt = KktCertificate{};
+  p.kkt_check_s = 0.0;
+  if (!p.success || static_cast<int>(p.z.size()) != problem.num_z()) {
+    p.status = p.success ? PlanStatus::kFeasible : failure_status(p, o);
+    return;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  // The box the solver had: SLSQP drops the control-point bounds in the plain protocol, the sqp keeps them.
+  const bool bounded = o.solver.bound_control_points && !(o.solver.plain && p.stats.solver == "slsqp");
+  const SolverBounds b = solver_bounds(problem, o.solver, bounded);
+  p.kkt = kkt_certificate(problem, p.z, b.lower, b.upper);
+  p.kkt_check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  p.status = p.kkt.holds ? PlanStatus::kOptimal : PlanStatus::kFeasible;
 }
 
 }  // namespace knotspan

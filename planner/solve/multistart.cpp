@@ -176,6 +176,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   if (p.success || given.solver.solver != Solver::kAuto || options.solver.solver != Solver::kSqp ||
       must_stop(options.solver)) {
     say_how_the_call_ended(p, options);
+    state_the_plan(p, problem, options);
     return p;
   }
   PlanOptions slsqp = options;
@@ -183,6 +184,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   const std::string too_big = dense_work_excess(problem, slsqp.solver);
   if (!too_big.empty()) {
     p.notes.push_back("solver auto: sqp found no plan; slsqp not tried: " + too_big);
+    state_the_plan(p, problem, options);
     return p;
   }
   Plan q = plan_with(problem, slsqp);
@@ -193,6 +195,7 @@ Plan plan(const TrajectoryProblem& problem, const PlanOptions& given) {
   set_wall_time(q.stats, seconds_since(t0));
   q.notes.push_back("solver auto: sqp found no plan (" + p.failure_reason + "); planned with slsqp");
   say_how_the_call_ended(q, options);
+  state_the_plan(q, problem, options);
   return q;
 }
 

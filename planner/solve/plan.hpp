@@ -2,13 +2,17 @@
 // What a planning request asks for and what it returns (the types the CLI, the benchmark and tests share).
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "planner/gradients/constraint_function.hpp"
 #include "planner/request/plan_options.hpp"
+#include "planner/problem/duration_lower_bound.hpp"
 #include "planner/solve/feasibility.hpp"
+#include "planner/solve/kkt_certificate.hpp"
+#include "planner/solve/plan_status.hpp"
 #include "planner/solve/time_optimality.hpp"
 
 namespace knotspan {
@@ -46,6 +50,18 @@ struct Plan {
   TimingMargin timing;
   /// sqp only: its quasi-Newton model and last active set, for replan() to warm-start from.
   std::shared_ptr<const sqp::SqpWarmStart> sqp_warm;
+  /// What the plan is (plan_status.hpp), set once at the end of plan() and replan(): OPTIMAL and FEASIBLE
+  /// exactly when `success`; OPTIMAL only where `kkt` holds.
+  PlanStatus status = PlanStatus::kLimitViolated;
+  /// The KKT certificate of a successful plan (evaluated false for the others); its wall time is not in
+  /// stats.compute_s but in kkt_check_s.
+  KktCertificate kkt;
+  double kkt_check_s = 0.0;
+  /// T_lb of the problem (any motion within the true limits takes at least that long) and T / T_lb.
+  DurationBound duration_bound;
+  double duration_ratio = std::numeric_limits<double>::quiet_NaN();
+  /// The IPOPT restoration (--restoration ipopt) ran in this call, whether or not its point was used.
+  bool restoration_used = false;
 };
 
 /// failure_reason of a plan that missed the verdict: the worst constraint, where, and how the solver ended.

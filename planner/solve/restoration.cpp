@@ -32,6 +32,7 @@ Plan restored_plan(const TrajectoryProblem& problem, const SolverOptions& given,
                            "); IPOPT from that guess ";
   const std::string work = std::to_string(f.iterations) + " iterations, " + seconds_text(f.seconds);
   failed.stats.n_eval += f.evaluations;
+  failed.restoration_used = true;
   if (!f.found || must_stop(options)) {
     failed.notes.push_back(head + (f.found ? "met every row, but no time was left to solve from there ("
                                            : "reached no point that meets every row (" + f.status + ", ") +
@@ -48,6 +49,7 @@ Plan restored_plan(const TrajectoryProblem& problem, const SolverOptions& given,
     return failed;
   }
   p.notes.push_back(reached);
+  p.restoration_used = true;
   return p;
 }
 

@@ -58,9 +58,13 @@ Plan replan(const TrajectoryProblem& problem, const PlanOptions& given, const Sp
   check_dense_work(problem, solver);  // before any work
   Plan p = solver.solver == Solver::kSqp ? solve_with_sqp(problem, solver, z, compatible ? warm : nullptr)
                                          : solve_refined(problem, solver, z);
-  if (p.success) return p;
+  if (p.success) {
+    state_the_plan(p, problem, options);
+    return p;
+  }
   if (must_stop(options.solver)) {  // no time for the fallback: the warm start's plan, and why
     say_how_the_call_ended(p, options);
+    state_the_plan(p, problem, options);
     return p;
   }
   Plan fallback = plan(problem, options);

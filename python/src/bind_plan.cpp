@@ -167,6 +167,21 @@ py::dict stats_dict(const PlanStats& s) {
   return d;
 }
 
+py::object kkt_object(const KktCertificate& k) {
+  if (!k.evaluated) return py::none();
+  py::dict d;
+  d["holds"] = k.holds;
+  d["stationarity"] = k.stationarity;
+  d["stationarity_tol"] = k.stationarity_tol;
+  d["complementarity"] = k.complementarity;
+  d["complementarity_tol"] = k.complementarity_tol;
+  d["primal"] = k.primal;
+  d["primal_tol"] = k.primal_tol;
+  d["active_rows"] = k.active_rows;
+  d["bound_active"] = k.bound_active;
+  return std::move(d);
+}
+
 }  // namespace
 
 void bind_plan(py::module_& m) {
@@ -182,6 +197,25 @@ void bind_plan(py::module_& m) {
       .def_property_readonly("min_clearance",
                              [](const PlanResult& r) { return r.plan.check.min_clearance_m; })
       .def_property_readonly("timing_margin", [](const PlanResult& r) { return r.plan.timing.value; })
+      .def_property_readonly("status", [](const PlanResult& r) { return std::string(to_string(r.plan.status)); },
+                             "OPTIMAL, FEASIBLE, LIMIT_VIOLATED, TIME_LIMIT, CANCELLED or NON_FINITE (docs/status.md)")
+      .def_property_readonly("kkt", [](const PlanResult& r) { return kkt_object(r.plan.kkt); },
+                             "the KKT certificate's residuals beside their tolerances; None: not checked")
+      .def_property_readonly("duration_lower_bound",
+                             [](const PlanResult& r) { return r.plan.duration_bound.lower_s; },
+                             "T_lb (s): no motion within the true limits between the boundary states is shorter")
+      .def_property_readonly("duration_ratio", [](const PlanResult& r) { return r.plan.duration_ratio; },
+                             "duration / duration_lower_bound")
+      .def_property_readonly("duration_bound",
+                             [](const PlanResult& r) {
+                               py::dict d;
+                               d["lower_s"] = r.plan.duration_bound.lower_s;
+                               d["binding"] = r.plan.duration_bound.binding;
+                               d["joint_s"] = r.plan.duration_bound.joint_s;
+                               d["tcp_s"] = r.plan.duration_bound.tcp_s;
+                               return d;
+                             })
+      .def_property_readonly("restoration_used", [](const PlanResult& r) { return r.plan.restoration_used; })
       .def_property_readonly("worst_margins", [](const PlanResult& r) { return r.plan.check.family_worst; })
       .def_property_readonly("worst_constraint",
                              [](const PlanResult& r) {

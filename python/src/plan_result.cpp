@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planner/io/plan_status_json.hpp"
 #include "planner/util/errors.hpp"
 
 namespace knotspan::python {
@@ -60,6 +61,14 @@ void read_verdict(const nlohmann::json& j, PlanResult& r) {
     st.constraint_s = s.value("constraint_s", 0.0);
     st.gradient_s = s.value("gradient_s", 0.0);
     st.solver_s = s.value("solver_s", 0.0);
+  }
+  const PlanStanding standing = read_standing("", j);
+  if (standing.present) {
+    r.plan.status = standing.status;
+    r.plan.kkt = standing.kkt;
+    r.plan.duration_bound = standing.duration_bound;
+    r.plan.duration_ratio = standing.duration_ratio;
+    r.plan.restoration_used = standing.restoration_used;
   }
 }
 
