@@ -24,7 +24,7 @@ struct BenchRow {
   double timing_margin = 0;
   // The plan's status (planner/solve/plan_status.hpp; empty in files without the column), its KKT
   // residuals (NaN: not checked), T_lb and T / T_lb, and whether the IPOPT restoration ran.
-  std::string status;
+  std::string status{};
   double kkt_stationarity = 0, kkt_complementarity = 0, kkt_primal = 0;
   double duration_lb_s = 0, duration_ratio = 0;
   bool restoration_used = false;

@@ -1,5 +1,6 @@
 #include "planner/solve/call_end.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -27,6 +28,11 @@ void say_how_the_call_ended(Plan& p, const PlanOptions& o) {
     p.failure_reason = std::string("time limit (") + limit + ") reached; " + p.failure_reason;
 }
 
+namespace {
+// Below this the certificate of a fast plan would be cut by timer noise rather than by its cost.
+constexpr double kMinCertificateTime_s = 0.5;
+}  // namespace
+
 PlanStatus failure_status(const Plan& p, const PlanOptions& o) {
   if (o.solver.cancel && o.solver.cancel->load()) return PlanStatus::kCancelled;
   if (p.check.timed_out || o.solver.deadline.time_up()) return PlanStatus::kTimeLimit;
@@ -49,9 +55,14 @@ void state_the_plan(Plan& p, const TrajectoryProblem& problem, const PlanOptions
   // The box the solver had: SLSQP drops the control-point bounds in the plain protocol, the sqp keeps them.
   const bool bounded = o.solver.bound_control_points && !(o.solver.plain && p.stats.solver == "slsqp");
   const SolverBounds b = solver_bounds(problem, o.solver, bounded);
-  p.kkt = kkt_certificate(problem, p.z, b.lower, b.upper);
+  // The check may take as long as the plan took (at least kMinCertificateTime_s), never past the call's
+  // deadline: a caller's time limit bounds the whole call, and a plan is not held back for its certificate.
+  const Deadline deadline =
+      o.solver.deadline.earlier(Deadline::after(std::max(kMinCertificateTime_s, p.stats.compute_s)));
+  p.kkt = kkt_certificate(problem, p.z, b.lower, b.upper, kCertificateTolerances, deadline);
   p.kkt_check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   p.status = p.kkt.holds ? PlanStatus::kOptimal : PlanStatus::kFeasible;
+  if (!p.kkt.evaluated) p.notes.push_back("KKT certificate not checked: " + p.kkt.not_checked + "; the plan is FEASIBLE");
 }
 
 }  // namespace knotspan

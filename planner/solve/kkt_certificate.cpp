@@ -15,7 +15,8 @@ static_assert(kCertificateTolerances.normalised_row == kAcceptNormalised);
 static_assert(kCertificateTolerances.clearance_m == kAcceptClearance_m);
 
 KktCertificate kkt_residuals(const Eigen::VectorXd& grad_f, const Eigen::MatrixXd& G, const Eigen::VectorXd& slack,
-                             double objective, double primal, const CertificateTolerances& tol) {
+                             double objective, double primal, const CertificateTolerances& tol,
+                             const Deadline& deadline) {
   KktCertificate c;
   c.evaluated = true;
   c.stationarity_tol = tol.stationarity;
@@ -37,7 +38,8 @@ KktCertificate kkt_residuals(const Eigen::VectorXd& grad_f, const Eigen::MatrixX
     A.bottomRows(m).diagonal() = slack.cwiseAbs() / f;
     Eigen::VectorXd b = Eigen::VectorXd::Zero(n + m);
     b.head(n) = -grad_f;
-    const NnlsResult fit = nnls(A, b);
+    const NnlsResult fit = nnls(A, b, 1e-12, deadline);
+    if (fit.stopped) return KktCertificate{};
     c.stationarity = (G * fit.x + grad_f).norm() / gnorm;
     c.complementarity = fit.x.dot(slack.cwiseAbs()) / f;
   }
@@ -48,7 +50,7 @@ KktCertificate kkt_residuals(const Eigen::VectorXd& grad_f, const Eigen::MatrixX
 
 KktCertificate kkt_certificate(const TrajectoryProblem& problem, const std::vector<double>& z,
                                const std::vector<double>& lower, const std::vector<double>& upper,
-                               const CertificateTolerances& tol) {
+                               const CertificateTolerances& tol, const Deadline& deadline) {
   const int nz = problem.num_z(), R = problem.rows_per_sample();
   const RowLayout& L = problem.layout();
   SampleRows rows(Method::kAnalytic, problem, problem.solver_limits());
@@ -91,6 +93,19 @@ KktCertificate kkt_certificate(const TrajectoryProblem& problem, const std::vect
   }
   const int m = static_cast<int>(active.size()), nb = static_cast<int>(bound_col.size());
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(nz, m + nb);
+  const double k = std::min(m + nb, nz), work = (nz + m + nb) * k * k;
+  if (work > kMaxCertificateWork) {
+    KktCertificate none;
+    none.not_checked = "too large to certify (" + std::to_string(m + nb) + " active rows and bounds of " +
+                       std::to_string(nz) + " variables)";
+    return none;
+  }
+  auto out_of_time = [] {
+    KktCertificate none;
+    none.not_checked = "out of time (the call's limit, or as long as the plan took)";
+    return none;
+  };
+  if (deadline.passed()) return out_of_time();
   if (m > 0) {
     sqp::SparseRows J;
     rows.jacobian(active, J);
@@ -100,7 +115,8 @@ KktCertificate kkt_certificate(const TrajectoryProblem& problem, const std::vect
   for (int k = 0; k < m; ++k) s[k] = slack[k];
   for (int b = 0; b < nb; ++b) G(bound_col[b], m + b) = bound_sign[b];
   const Eigen::VectorXd grad_f = Eigen::VectorXd::Unit(nz, problem.t_index());
-  KktCertificate c = kkt_residuals(grad_f, G, s, z[problem.t_index()], primal, tol);
+  KktCertificate c = kkt_residuals(grad_f, G, s, z[problem.t_index()], primal, tol, deadline);
+  if (!c.evaluated) return out_of_time();
   c.active_rows = m;
   c.bound_active = std::move(bound_names);
   if (!G.allFinite()) c.holds = false;

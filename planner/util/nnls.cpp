@@ -26,7 +26,7 @@ Eigen::VectorXd passive_solution(const Eigen::MatrixXd& A, const Eigen::VectorXd
 
 }  // namespace
 
-NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_tol) {
+NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_tol, const Deadline& deadline) {
   const int n = static_cast<int>(A.cols());
   NnlsResult r;
   r.x = Eigen::VectorXd::Zero(n);
@@ -35,6 +35,10 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
   const int max_outer = 3 * std::max(1, n);
   Eigen::VectorXd w = A.transpose() * (b - A * r.x);
   while (r.iterations < max_outer) {
+    if (deadline.passed()) {
+      r.stopped = true;
+      break;
+    }
     // The zero variable whose increase lowers the residual fastest.
     int t = -1;
     double best = dual_tol * scale;
@@ -48,6 +52,10 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
     passive[t] = true;
     // Inner loop: step towards the passive least-squares point, dropping variables that would turn negative.
     for (int inner = 0; inner <= n; ++inner) {
+      if (deadline.passed()) {
+        r.stopped = true;
+        break;
+      }
       Eigen::VectorXd z = passive_solution(A, b, passive);
       bool feasible = true;
       for (int j = 0; j < n; ++j)
@@ -66,6 +74,7 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
           r.x[j] = 0.0;
         }
     }
+    if (r.stopped) break;
     w = A.transpose() * (b - A * r.x);
     // A column entered whose own solution had no positive part (dependent on the others): it stays out.
     if (!passive[t]) w[t] = 0.0;

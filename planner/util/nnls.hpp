@@ -4,6 +4,8 @@
 // (at most a few hundred columns of ~160 rows) with it.
 #include <Eigen/Core>
 
+#include "planner/util/deadline.hpp"
+
 namespace knotspan {
 
 struct NnlsResult {
@@ -11,11 +13,13 @@ struct NnlsResult {
   double residual = 0;  // ||A x - b||_2
   int iterations = 0;   // outer iterations (columns added)
   bool converged = false;  // the dual test held before the iteration limit
+  bool stopped = false;    // the deadline passed first (x is the last feasible iterate, not the optimum)
 };
 
 // The passive set's least-squares problems are solved by column-pivoted QR, so dependent columns are
 // allowed. Stops when no zero variable has a positive dual component above `dual_tol` (relative to
 // ||A|| ||b||), or after 3 x columns outer iterations.
-NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_tol = 1e-12);
+NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_tol = 1e-12,
+                const Deadline& deadline = {});
 
 }  // namespace knotspan

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import math
 import os
 import sys
 import threading
@@ -22,7 +23,8 @@ from . import robot_in_scene
 # apps/bench_csv.cpp writes runs.csv with these columns in this order.
 BENCH_COLUMNS = ("method", "task", "run", "seed", "success", "success_loose", "compute_s", "gradient_s",
                  "constraint_s", "solver_s", "n_eval", "duration_s", "max_violation", "min_clearance_m", "solver",
-                 "qp_s", "timing_margin")
+                 "qp_s", "timing_margin", "status", "kkt_stationarity", "kkt_complementarity", "kkt_primal",
+                 "duration_lb_s", "duration_ratio", "restoration_used")
 COLUMNS = BENCH_COLUMNS + ("index", "error")
 
 _MASK = (1 << 64) - 1
@@ -153,6 +155,11 @@ def plan_one(index: int, p: Problem) -> dict:
                gradient_s=st["gradient_s"], constraint_s=st["constraint_s"], solver_s=st["solver_s"],
                n_eval=st["n_eval"], duration_s=plan.duration, max_violation=plan.max_violation,
                min_clearance_m=plan.min_clearance, qp_s=st["qp_s"], timing_margin=plan.timing_margin)
+    kkt = plan.kkt or {}  # None: not checked, NaN as the C++ writer prints it
+    row.update(status=plan.status, kkt_stationarity=kkt.get("stationarity", math.nan),
+               kkt_complementarity=kkt.get("complementarity", math.nan), kkt_primal=kkt.get("primal", math.nan),
+               duration_lb_s=plan.duration_lower_bound, duration_ratio=plan.duration_ratio,
+               restoration_used=plan.restoration_used)
     return row
 
 

@@ -99,7 +99,7 @@ def test_csv_has_the_bench_columns_and_every_row(batch_rows):
     rows, path = batch_rows
     with open(path, newline="") as f:
         header = next(csv.reader(f))
-    assert tuple(header) == batch.COLUMNS and tuple(header[:17]) == batch.BENCH_COLUMNS
+    assert tuple(header) == batch.COLUMNS and tuple(header[:len(batch.BENCH_COLUMNS)]) == batch.BENCH_COLUMNS
     assert sorted(int(r["index"]) for r in batch.read_rows(path)) == list(range(len(rows)))
 
 

@@ -47,7 +47,9 @@ TEST(Nnls, ReachesTheBruteForceOptimumOnRandomProblems) {
     const Eigen::VectorXd w = A.transpose() * (b - A * r.x);
     for (int j = 0; j < cols; ++j) {
       EXPECT_LE(w[j], 1e-9) << "trial " << trial << ", column " << j;
-      if (r.x[j] > 1e-12) EXPECT_NEAR(w[j], 0.0, 1e-9) << "trial " << trial << ", column " << j;
+      if (r.x[j] > 1e-12) {
+        EXPECT_NEAR(w[j], 0.0, 1e-9) << "trial " << trial << ", column " << j;
+      }
     }
     with_zeros += (r.x.array() == 0.0).any();
   }
