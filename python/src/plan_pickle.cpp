@@ -123,6 +123,31 @@ const std::vector<PlanField>& plan_fields() {
     f.push_back(member("check.worst.time_s", [](PlanResult& r) -> auto& { return r.plan.check.worst.time_s; }));
     f.push_back(member("check.worst.value", [](PlanResult& r) -> auto& { return r.plan.check.worst.value; }));
     f.push_back(member("check.worst.is_clearance", [](PlanResult& r) -> auto& { return r.plan.check.worst.is_clearance; }));
+    // Standing (plan_status.hpp, kkt_certificate.hpp, duration_lower_bound.hpp)
+    f.push_back({"status", [](const PlanResult& r) { return py::object(py::str(to_string(r.plan.status))); },
+                 [](PlanResult& r, py::handle v) {
+                   const std::optional<PlanStatus> s = parse_plan_status(py::cast<std::string>(v));
+                   if (!s) throw_input_error("", "pickle: status", "unknown status '" + py::cast<std::string>(v) + "'");
+                   r.plan.status = *s;
+                 }});
+    f.push_back(member("kkt.evaluated", [](PlanResult& r) -> auto& { return r.plan.kkt.evaluated; }));
+    f.push_back(member("kkt.holds", [](PlanResult& r) -> auto& { return r.plan.kkt.holds; }));
+    f.push_back(member("kkt.stationarity", [](PlanResult& r) -> auto& { return r.plan.kkt.stationarity; }));
+    f.push_back(member("kkt.stationarity_tol", [](PlanResult& r) -> auto& { return r.plan.kkt.stationarity_tol; }));
+    f.push_back(member("kkt.complementarity", [](PlanResult& r) -> auto& { return r.plan.kkt.complementarity; }));
+    f.push_back(member("kkt.complementarity_tol", [](PlanResult& r) -> auto& { return r.plan.kkt.complementarity_tol; }));
+    f.push_back(member("kkt.primal", [](PlanResult& r) -> auto& { return r.plan.kkt.primal; }));
+    f.push_back(member("kkt.primal_tol", [](PlanResult& r) -> auto& { return r.plan.kkt.primal_tol; }));
+    f.push_back(member("kkt.active_rows", [](PlanResult& r) -> auto& { return r.plan.kkt.active_rows; }));
+    f.push_back(member("kkt.bound_active", [](PlanResult& r) -> auto& { return r.plan.kkt.bound_active; }));
+    f.push_back(member("kkt.not_checked", [](PlanResult& r) -> auto& { return r.plan.kkt.not_checked; }));
+    f.push_back(member("kkt_check_s", [](PlanResult& r) -> auto& { return r.plan.kkt_check_s; }));
+    f.push_back(member("duration_bound.lower_s", [](PlanResult& r) -> auto& { return r.plan.duration_bound.lower_s; }));
+    f.push_back(member("duration_bound.binding", [](PlanResult& r) -> auto& { return r.plan.duration_bound.binding; }));
+    f.push_back(member("duration_bound.joint_s", [](PlanResult& r) -> auto& { return r.plan.duration_bound.joint_s; }));
+    f.push_back(member("duration_bound.tcp_s", [](PlanResult& r) -> auto& { return r.plan.duration_bound.tcp_s; }));
+    f.push_back(member("duration_ratio", [](PlanResult& r) -> auto& { return r.plan.duration_ratio; }));
+    f.push_back(member("restoration_used", [](PlanResult& r) -> auto& { return r.plan.restoration_used; }));
     // TimingMargin
     f.push_back(member("timing.value", [](PlanResult& r) -> auto& { return r.plan.timing.value; }));
     f.push_back(member("timing.row", [](PlanResult& r) -> auto& { return r.plan.timing.row; }));
