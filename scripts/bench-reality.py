@@ -138,7 +138,7 @@ def main():
     # What robustness costs, per task planned both ways: T and planning time, robust over nominal.
     pairs = {}
     for r in rows:
-        if r.get("planned") and r.get("controller") in (controllers[0], "-"):
+        if r.get("planned") and r.get("controller") in (controllers[:1] + ["-"]):
             pairs.setdefault(r["task"], {})[r["variant"]] = r
     both = [p for p in pairs.values() if "nominal" in p and "robust" in p]
     if both:
