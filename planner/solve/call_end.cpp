@@ -61,6 +61,9 @@ void state_the_plan(Plan& p, const TrajectoryProblem& problem, const PlanOptions
       o.solver.deadline.earlier(Deadline::after(std::max(kMinCertificateTime_s, p.stats.compute_s)));
   p.kkt = kkt_certificate(problem, p.z, b.lower, b.upper, kCertificateTolerances, deadline);
   p.kkt_check_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The call's wall time holds the certificate too: the caller waited for it.
+  p.stats.compute_s += p.kkt_check_s;
+  p.stats.solver_s += p.kkt_check_s;
   p.status = p.kkt.holds ? PlanStatus::kOptimal : PlanStatus::kFeasible;
   if (!p.kkt.evaluated) p.notes.push_back("KKT certificate not checked: " + p.kkt.not_checked + "; the plan is FEASIBLE");
 }

@@ -53,8 +53,8 @@ struct Plan {
   /// What the plan is (plan_status.hpp), set once at the end of plan() and replan(): OPTIMAL and FEASIBLE
   /// exactly when `success`; OPTIMAL only where `kkt` holds.
   PlanStatus status = PlanStatus::kLimitViolated;
-  /// The KKT certificate of a successful plan (evaluated false for the others); its wall time is not in
-  /// stats.compute_s but in kkt_check_s.
+  /// The KKT certificate of a successful plan (evaluated false for the others); its wall time, kkt_check_s,
+  /// is part of stats.compute_s and stats.solver_s.
   KktCertificate kkt;
   double kkt_check_s = 0.0;
   /// T_lb of the problem (any motion within the true limits takes at least that long) and T / T_lb.

@@ -1,5 +1,6 @@
 #include "planner/util/nnls.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -9,18 +10,35 @@ namespace knotspan {
 
 namespace {
 
-// Least squares on the passive columns, the others zero.
-Eigen::VectorXd passive_solution(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
-                                 const std::vector<bool>& passive) {
+// Least squares on the passive columns, the others zero: by the normal equations on the precomputed Gram
+// matrix (k^3 / 3 a solve instead of a QR of the rows x k columns, which made the certificate ~30 % of a
+// default plan's time), by column-pivoted QR where the passive columns are (nearly) dependent.
+Eigen::VectorXd passive_solution(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::MatrixXd& gram,
+                                 const Eigen::VectorXd& Atb, const std::vector<bool>& passive) {
   std::vector<int> cols;
   for (int j = 0; j < static_cast<int>(passive.size()); ++j)
     if (passive[j]) cols.push_back(j);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(A.cols());
   if (cols.empty()) return z;
-  Eigen::MatrixXd Ap(A.rows(), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k) Ap.col(static_cast<Eigen::Index>(k)) = A.col(cols[k]);
-  const Eigen::VectorXd zp = Ap.colPivHouseholderQr().solve(b);
-  for (std::size_t k = 0; k < cols.size(); ++k) z[cols[k]] = zp[static_cast<Eigen::Index>(k)];
+  const auto k = static_cast<Eigen::Index>(cols.size());
+  Eigen::MatrixXd Gp(k, k);
+  Eigen::VectorXd cp(k);
+  for (Eigen::Index r = 0; r < k; ++r) {
+    cp[r] = Atb[cols[r]];
+    for (Eigen::Index c = 0; c < k; ++c) Gp(r, c) = gram(cols[r], cols[c]);
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(Gp);
+  Eigen::VectorXd zp;
+  // rcond of the Gram matrix is the square of the columns': 1e-12 keeps the normal equations to well-
+  // conditioned sets, where they lose nothing the certificate's 1e-4 tolerances could see.
+  if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12) {
+    zp = ldlt.solve(cp);
+  } else {
+    Eigen::MatrixXd Ap(A.rows(), k);
+    for (Eigen::Index c = 0; c < k; ++c) Ap.col(c) = A.col(cols[c]);
+    zp = Ap.colPivHouseholderQr().solve(b);
+  }
+  for (Eigen::Index c = 0; c < k; ++c) z[cols[c]] = zp[c];
   return z;
 }
 
@@ -33,7 +51,9 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
   std::vector<bool> passive(n, false);
   const double scale = std::max(1e-300, A.cwiseAbs().maxCoeff() * std::max(1.0, b.norm()));
   const int max_outer = 3 * std::max(1, n);
-  Eigen::VectorXd w = A.transpose() * (b - A * r.x);
+  const Eigen::MatrixXd gram = A.transpose() * A;
+  const Eigen::VectorXd Atb = A.transpose() * b;
+  Eigen::VectorXd w = Atb;  // A^T (b - A x) at x = 0
   while (r.iterations < max_outer) {
     if (deadline.passed()) {
       r.stopped = true;
@@ -56,7 +76,7 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
         r.stopped = true;
         break;
       }
-      Eigen::VectorXd z = passive_solution(A, b, passive);
+      Eigen::VectorXd z = passive_solution(A, b, gram, Atb, passive);
       bool feasible = true;
       for (int j = 0; j < n; ++j)
         if (passive[j] && z[j] <= 0.0) feasible = false;
@@ -75,7 +95,7 @@ NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_
         }
     }
     if (r.stopped) break;
-    w = A.transpose() * (b - A * r.x);
+    w = Atb - gram * r.x;
     // A column entered whose own solution had no positive part (dependent on the others): it stays out.
     if (!passive[t]) w[t] = 0.0;
   }

@@ -16,8 +16,8 @@ struct NnlsResult {
   bool stopped = false;    // the deadline passed first (x is the last feasible iterate, not the optimum)
 };
 
-// The passive set's least-squares problems are solved by column-pivoted QR, so dependent columns are
-// allowed. Stops when no zero variable has a positive dual component above `dual_tol` (relative to
+// The passive set's least-squares problems are solved by the normal equations where the passive columns are
+// well conditioned and by column-pivoted QR where they are not, so dependent columns are allowed. Stops when no zero variable has a positive dual component above `dual_tol` (relative to
 // ||A|| ||b||), or after 3 x columns outer iterations.
 NnlsResult nnls(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double dual_tol = 1e-12,
                 const Deadline& deadline = {});
