@@ -56,7 +56,10 @@ void consider(TubeWorst& w, double deviation, double clearance, const std::strin
 
 RobotShape moved_with_body(const RobotShape& shape, int body, const FrameState& from, const FrameState& to) {
   const Eigen::Matrix3d R = to.rotation(body) * from.rotation(body).transpose();
-  const Eigen::Vector3d p = to.origin(body) - R * from.origin(body);
+  return rigidly_moved(shape, R, to.origin(body) - R * from.origin(body));
+}
+
+RobotShape rigidly_moved(const RobotShape& shape, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
   RobotShape out = shape;
   if (shape.kind == RobotShapeKind::kCapsule) {
     out.capsule.a = R * shape.capsule.a + p;

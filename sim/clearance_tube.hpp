@@ -46,6 +46,8 @@ struct TubeWorst {
 /// state is compared with).
 TubeWorst tube_worst(const RobotModel& robot, const ClearanceTube& tube, int k, const FrameState& actual);
 
+/// `shape` after the rigid motion x -> R x + p.
+RobotShape rigidly_moved(const RobotShape& shape, const Eigen::Matrix3d& R, const Eigen::Vector3d& p);
 /// `shape` moved by the rigid motion that takes body `body`'s frame from `from` to `to`.
 RobotShape moved_with_body(const RobotShape& shape, int body, const FrameState& from, const FrameState& to);
 

@@ -48,19 +48,6 @@ RobotShape random_shape(std::mt19937& rng, bool box) {
   return RobotShape(c);
 }
 
-// The same shape after the rigid motion x -> R x + p.
-RobotShape moved(const RobotShape& s, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
-  RobotShape out = s;
-  if (s.kind == RobotShapeKind::kCapsule) {
-    out.capsule.a = R * s.capsule.a + p;
-    out.capsule.b = R * s.capsule.b + p;
-  } else {
-    const Box b = s.box();
-    out.set_box(R * b.center + p, R * b.rotation, b.half_extents);
-  }
-  return out;
-}
-
 double fcl_value(const RobotShape& s, const Box& obstacle) {
   return s.kind == RobotShapeKind::kCapsule ? fcl_distance(s.capsule, obstacle).distance
                                             : fcl_distance(s.box(), obstacle).distance;
@@ -75,7 +62,7 @@ TEST(ClearanceTube, AShapeMovedByItsDeviationComesNoNearerToAnythingThanThat) {
     const bool box = trial % 2 == 1;
     const RobotShape planned = random_shape(rng, box);
     const double size = trial % 3 == 0 ? 1e-3 : trial % 3 == 1 ? 1e-2 : 0.1;
-    const RobotShape actual = moved(planned, random_rotation(rng, 10.0 * size), random_vector(rng, size));
+    const RobotShape actual = rigidly_moved(planned, random_rotation(rng, 10.0 * size), random_vector(rng, size));
     const double deviation = shape_deviation(planned, actual);
     const Box obstacle{random_vector(rng, 0.5), random_rotation(rng, M_PI), 0.05 * Eigen::Vector3d::Ones() + random_vector(rng, 0.04).cwiseAbs()};
     const double before = fcl_value(planned, obstacle), after = fcl_value(actual, obstacle);
@@ -96,7 +83,7 @@ TEST(ClearanceTube, AShapesDeviationIsItsLargestPointDisplacement) {
     const RobotShape planned = random_shape(rng, box);
     const Eigen::Matrix3d R = random_rotation(rng, 0.3);
     const Eigen::Vector3d p = random_vector(rng, 0.02);
-    const RobotShape actual = moved(planned, R, p);
+    const RobotShape actual = rigidly_moved(planned, R, p);
     double brute = 0.0;
     for (int k = 0; k < 4000; ++k) {
       Eigen::Vector3d x;
