@@ -222,12 +222,14 @@ int run_plant_study_command(const Args& a, const PlantArgs& pa) {
               o.execution.integral_hz > 0.0 ? (", integral action at " + number_text(o.execution.integral_hz) + " Hz").c_str() : "");
   std::printf("  tracking         %s\n",
               o.tracking == TrackingRule::kClearance
-                  ? "every shape's deviation below the clearance the plan keeps there (tracking_clearance)"
+                  ? "every shape's deviation below the clearance the plan keeps there (tracking_clearance; it "
+                    "decides collisions: MuJoCo's contacts are off)"
                   : ("the TCP's deviation below " + number_text(1e3 * o.verify.max_tcp_tracking_error, 4) +
                      " mm (tcp_tracking)").c_str());
   std::printf("  bandwidth        %s Hz\n", number_text(o.execution.bandwidth / (2.0 * M_PI), 4).c_str());
-  std::printf("  runs             %d passed of %d (nominal, %zu corners, %zu samples, seed %llu) in %.2f s\n", s.passed,
-              s.runs, s.corners.size(), s.samples.size(), static_cast<unsigned long long>(o.seed), s.wall_s);
+  std::printf("  runs             %d passed of %d (nominal, %zu corners, %zu samples, seed %llu) in %.2f s (%.2f s CPU)\n",
+              s.passed, s.runs, s.corners.size(), s.samples.size(), static_cast<unsigned long long>(o.seed), s.wall_s,
+              s.cpu_s);
   std::printf("  nominal          %s\n", run_text(s.nominal, o.tracking).c_str());
   if (s.worst >= 0) std::printf("  worst            %s\n", run_text(s.worst_run(), o.tracking).c_str());
   if (s.margins)

@@ -4,6 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -22,6 +24,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int thread_count(int requested) {
   if (requested > 0) return requested;
   return std::max(1u, std::thread::hardware_concurrency());
+}
+
+// A run is one thread's from start to end, so its CPU time is its own, whatever else the machine runs.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // Runs every plant, `threads` at a time; with `stop_at_failure` the remaining runs are skipped once one
@@ -83,8 +92,11 @@ nlohmann::json run_json(const PlantRun& r) {
                       {"max_tracking_clearance_ratio", r.max_tracking_clearance_ratio},
                       {"tracking_clearance_subject", r.tracking_clearance_subject},
                       {"max_torque_ratio", r.max_torque_ratio},
-                      {"min_contact_distance_m", r.min_contact_distance_m},
-                      {"wall_s", r.wall_s}};
+                      {"min_contact_distance_m", std::isfinite(r.min_contact_distance_m)
+                                                     ? nlohmann::json(r.min_contact_distance_m)
+                                                     : nlohmann::json(nullptr)},
+                      {"wall_s", r.wall_s},
+                      {"cpu_s", r.cpu_s}};
   if (!r.first.check.empty())
     j["first_violation"] = {{"check", r.first.check},
                             {"subject", r.first.subject},
@@ -107,6 +119,12 @@ PlantStudyOptions with_tube(const SimModel& model, const JointTrajectory& traj, 
 }  // namespace
 
 const char* tracking_rule_name(TrackingRule r) { return r == TrackingRule::kClearance ? "clearance" : "tcp"; }
+
+// Under the clearance rule a run stops at the tube's first breach, and while the tube holds every shape is
+// farther from what it cleared than it moved: no two shapes touch, so a contact MuJoCo would compute could
+// only be one of its early ones (capsule-cylinder pairs up to 1.94 mm before touch) pushing where nothing
+// touches. Collision detection was also 62 % of a kitchen run's time.
+bool contacts_simulated(TrackingRule r) { return r != TrackingRule::kClearance; }
 
 TrackingRule parse_tracking_rule(const std::string& name, const std::string& field) {
   if (name == "clearance") return TrackingRule::kClearance;
@@ -145,8 +163,10 @@ const PlantRun& PlantStudy::worst_run() const {
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
                       const PlantStudyOptions& given) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0_s = thread_cpu_s();
   const PlantStudyOptions o = with_tube(model, trajectory, given);
   const PlantModel pm = make_plant_model(model, plant);
+  if (!contacts_simulated(o.tracking)) pm->opt.disableflags |= mjDSBL_CONTACT;
   ExecutionOptions e = o.execution;
   e.plant = pm.get();
   e.delay_steps = static_cast<int>(std::lround(plant.delay_ms * 1e-3 / model.timestep()));
@@ -172,8 +192,10 @@ PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, 
   r.tracking_clearance_subject = report.max_tracking_clearance_subject;
   for (const JointSummary& j : report.joints)
     r.max_torque_ratio = std::max(r.max_torque_ratio, j.max_torque_cmd / j.effort_limit);
-  r.min_contact_distance_m = report.min_contact_distance;
+  r.min_contact_distance_m =
+      contacts_simulated(o.tracking) ? report.min_contact_distance : std::numeric_limits<double>::quiet_NaN();
   r.wall_s = seconds_since(t0);
+  r.cpu_s = thread_cpu_s() - cpu0_s;
   return r;
 }
 
@@ -256,6 +278,7 @@ PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& traject
     }
   }
   s.wall_s = seconds_since(t0);
+  for (const PlantRun& r : runs) s.cpu_s += r.cpu_s;
   return s;
 }
 
@@ -271,6 +294,7 @@ std::string plant_study_json_text(const PlantStudy& s, const PlantStudyOptions& 
       {"seed", o.seed},
       {"samples", o.samples},
       {"tracking", tracking_rule_name(o.tracking)},
+      {"contacts_simulated", contacts_simulated(o.tracking)},
       {"max_tcp_tracking_error_m", o.tracking == TrackingRule::kTcpBound ? nlohmann::json(o.verify.max_tcp_tracking_error)
                                                                          : nlohmann::json(nullptr)},
       {"runs", s.runs},
@@ -281,7 +305,8 @@ std::string plant_study_json_text(const PlantStudy& s, const PlantStudyOptions& 
       {"worst", s.worst < 0 ? nlohmann::json(nullptr) : run_json(s.worst_run())},
       {"corners", corners},
       {"sample_runs", samples},
-      {"wall_s", s.wall_s}};
+      {"wall_s", s.wall_s},
+      {"cpu_s", s.cpu_s}};
   if (s.margins)
     j["margins"] = {{"scale", s.margin_scale},
                     {"scale_at_least", s.margin_scale_capped},
@@ -311,7 +336,7 @@ std::string plant_study_csv_text(const PlantStudy& s) {
        << exact_number_text(r.plant.delay_ms) << ',' << exact_number_text(r.plant.noise_rad) << ','
        << exact_number_text(r.max_tcp_tracking_error_m) << ',' << exact_number_text(r.max_tracking_clearance_ratio)
        << ',' << r.tracking_clearance_subject << ',' << exact_number_text(r.max_torque_ratio) << ','
-       << exact_number_text(r.min_contact_distance_m) << '\n';
+       << (std::isfinite(r.min_contact_distance_m) ? exact_number_text(r.min_contact_distance_m) : "") << '\n';
   };
   row(s.nominal);
   for (const PlantRun& r : s.corners) row(r);

@@ -9,7 +9,8 @@
 // speed, collisions, tracking (below, also while holding the goal), a Franka-style reflex, MuJoCo's health.
 // Tracking is judged by one of two rules (TrackingRule): by default every shape's deviation from the plan
 // against the clearance the plan keeps there (clearance_tube.hpp: what makes a deviation matter is how close
-// the plan passes, not its size), else the TCP's against VerifyOptions::max_tcp_tracking_error. Measured, not judged (unjudged_checks): what compares the plant with
+// the plan passes, not its size; it also decides collisions, MuJoCo's contacts are off), else the TCP's
+// against VerifyOptions::max_tcp_tracking_error (MuJoCo's contacts on). Measured, not judged (unjudged_checks): what compares the plant with
 // the model, torque_model, joint_tracking, the simulated joint_acceleration and joint_jerk, the planned
 // torque_rate and the goal tolerance, and the command stream (the same on every plant; `verify` judges it).
 //
@@ -34,6 +35,9 @@ enum class TrackingRule {
   kTcpBound,   ///< tcp_tracking: the TCP's deviation below VerifyOptions::max_tcp_tracking_error
 };
 const char* tracking_rule_name(TrackingRule r);  ///< "clearance", "tcp"
+/// Whether a run under this rule simulates MuJoCo's contacts: not under the clearance rule, which proves a
+/// run contact-free up to its first violation (plant_study.cpp says why), so collisions are its to decide.
+bool contacts_simulated(TrackingRule r);
 /// InputError naming `field` for another name.
 TrackingRule parse_tracking_rule(const std::string& name, const std::string& field);
 
@@ -73,8 +77,9 @@ struct PlantRun {
   double max_tracking_clearance_ratio = 0.0;
   std::string tracking_clearance_subject;
   double max_torque_ratio = 0.0;  ///< max |commanded torque| / limit over the joints
-  double min_contact_distance_m = 0.0;
+  double min_contact_distance_m = 0.0;  ///< NaN where contacts are not simulated (contacts_simulated)
   double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< the run's thread CPU time: its cost on a machine that also runs other work
 };
 
 struct PlantStudy {
@@ -92,6 +97,7 @@ struct PlantStudy {
   bool margin_payload_capped = false;
   int margin_runs = 0;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  ///< the nominal, corner and sample runs' CPU time (not the margins')
   const PlantRun& worst_run() const;
 };
 

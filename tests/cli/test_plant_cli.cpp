@@ -27,6 +27,11 @@ TEST(PlantCli, PlantJsonNamesWhatItJudgedAndTheExitCodeSaysWhetherEveryRunPassed
   EXPECT_EQ(j["controller"], "torque");
   EXPECT_EQ(j["tracking"], "clearance");
   EXPECT_TRUE(j["max_tcp_tracking_error_m"].is_null());
+  // The clearance rule decides collisions itself: no contacts simulated, so no contact distance to report.
+  EXPECT_FALSE(j["contacts_simulated"].get<bool>());
+  EXPECT_TRUE(j["nominal"]["min_contact_distance_m"].is_null());
+  EXPECT_GT(j["nominal"]["cpu_s"].get<double>(), 0.0);
+  EXPECT_GE(j["cpu_s"].get<double>(), j["nominal"]["cpu_s"].get<double>());
   EXPECT_NE(quiet.out.find("tracking         every shape's deviation below the clearance"), std::string::npos) << quiet.out;
   // An undeclared 5 kg breaks the 1 mm TCP bound of --tracking tcp: exit 4, the study kept as evidence.
   const CliResult heavy =
@@ -35,6 +40,8 @@ TEST(PlantCli, PlantJsonNamesWhatItJudgedAndTheExitCodeSaysWhetherEveryRunPassed
   j = read_json(dir + "/plant.json");
   EXPECT_EQ(j["tracking"], "tcp");
   EXPECT_EQ(j["max_tcp_tracking_error_m"], 1e-3);
+  EXPECT_TRUE(j["contacts_simulated"].get<bool>());
+  EXPECT_TRUE(j["corners"][0]["min_contact_distance_m"].is_number());
   EXPECT_FALSE(j["all_passed"].get<bool>());
   EXPECT_EQ(j["corners"][0]["first_violation"]["check"], "tcp_tracking") << j["corners"][0];
   // A new plan makes the study stale.

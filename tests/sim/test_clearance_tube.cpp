@@ -193,6 +193,32 @@ TEST(ClearanceTube, ThePlantStudysRulesJudgeWhatTheyName) {
   EXPECT_EQ(b.passed || b.first.check != check::kTrackingClearance, b.max_tracking_clearance_ratio < 1.0);
 }
 
+TEST(ClearanceTube, ARunThatWouldTouchBreaksItsTubeFirst) {
+  // The clearance rule runs without MuJoCo's contacts (plant_study.cpp says why), which is sound only if no
+  // run reaches a contact before it breaks the tube. A 1 Hz loop under an unmodelled 4 kg lets the arm sag
+  // into the kitchen: with contacts simulated (the tcp rule, its bound too wide to stop the run) it touches
+  // something; under the clearance rule the run fails on tracking_clearance no later than that.
+  const SimModel& sim = kitchen_sim();
+  SplineTrajectory traj = kitchen_plan();
+  traj.duration = 4.0;  // the same path, slow enough that no speed limit stops the run first
+  const PlantSample plant = payload_plant(sim.dof(), 4.0);
+  PlantStudyOptions touching, tube;
+  touching.tracking = TrackingRule::kTcpBound;
+  touching.verify.max_tcp_tracking_error = 10.0;
+  for (PlantStudyOptions* o : {&touching, &tube}) o->execution.bandwidth = 2.0 * M_PI * 1.0;
+  ASSERT_TRUE(contacts_simulated(touching.tracking));
+  ASSERT_FALSE(contacts_simulated(tube.tracking));
+  const PlantRun a = run_on_plant(sim, traj, plant, touching);
+  const PlantRun b = run_on_plant(sim, traj, plant, tube);
+  ASSERT_FALSE(a.passed);
+  ASSERT_TRUE(a.first.check == check::kCollision || a.first.check == check::kSelfCollision)
+      << a.first.check << " " << a.first.subject << " at " << a.first.first_time << " s";
+  ASSERT_FALSE(b.passed);
+  EXPECT_EQ(b.first.check, check::kTrackingClearance);
+  EXPECT_LE(b.first.first_time, a.first.first_time) << a.first.subject;
+  EXPECT_TRUE(std::isnan(b.min_contact_distance_m));
+}
+
 TEST(ClearanceTube, ThePositionServosDelayIsItsCommandsLateness) {
   // The drive reads its own encoder at once; the targets arrive late. So with a delay the reference the loop
   // follows is the undelayed one shifted by the delay, and plan_time_s says so.
