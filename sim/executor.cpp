@@ -184,9 +184,9 @@ ExecutionResult execute(const SimModel& sim, const JointTrajectory& traj, const 
   const bool model_inertia =
       options.plant || options.delay_steps > 0 || options.noise_rad > 0.0 ||
       options.controller == ControllerKind::kPosition;
-  mjData* d = mj_makeData(m);
+  std::unique_ptr<mjData, void (*)(mjData*)> data_owner(options.data ? nullptr : mj_makeData(m), mj_deleteData);
+  mjData* d = options.data ? options.data : data_owner.get();
   if (!d) throw SimError("MuJoCo could not allocate data for the run");
-  std::unique_ptr<mjData, void (*)(mjData*)> data_owner(d, mj_deleteData);
   mj_resetData(m, d);
   const auto wall_start = std::chrono::steady_clock::now();
   take_mujoco_warnings();

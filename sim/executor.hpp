@@ -48,6 +48,9 @@ struct ExecutionOptions {
   /// plant, or delay or noise, the feedback's inertia is the planner's M(q) at the measured state (what a
   /// controller knows), not MuJoCo's.
   const mjModel* plant = nullptr;
+  /// Data to run in instead of a fresh mj_makeData (reset first, so the run is the same): made for the
+  /// simulated model or one of the same structure. Saves the allocation a run would otherwise begin with.
+  mjData* data = nullptr;
   /// Torque and franka: the controller acts on the state measured this many physics steps ago. Position: the
   /// targets arrive this late (the drive's own loop measures its encoder at once).
   int delay_steps = 0;

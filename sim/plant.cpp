@@ -155,7 +155,7 @@ std::string plant_sample_text(const PlantSample& p) {
   return t;
 }
 
-PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant) {
+PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, mjData* scratch) {
   PlantModel m(mj_copyModel(nullptr, nominal.model()));
   if (!m) throw SimError("MuJoCo could not copy the model for a plant");
   const RobotModel& robot = nominal.robot();
@@ -184,8 +184,12 @@ PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant) {
     payload.inertia = robot.payload.inertia_kgm2;
     set_body_mass_properties(m.get(), tcp_body, lumped(body_mass_properties(m.get(), tcp_body), payload));
   }
-  SimData data_for_constants(nominal);
-  mj_setConst(m.get(), data_for_constants.get());
+  if (scratch) {
+    mj_setConst(m.get(), scratch);
+  } else {
+    SimData data_for_constants(nominal);
+    mj_setConst(m.get(), data_for_constants.get());
+  }
   return m;
 }
 

@@ -53,7 +53,8 @@ using PlantModel = std::unique_ptr<mjModel, MjModelDeleter>;
 /// scale, the payload carried instead of the declared one (lumped into the body of the TCP link, at the TCP
 /// point plus the declared centre of mass plus the offset, with the declared inertia), and per joint
 /// dof_damping = viscous, dof_frictionloss = coulomb, dof_armature += armature; then mj_setConst. Throws
-/// SimError if MuJoCo cannot copy the model.
-PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant);
+/// SimError if MuJoCo cannot copy the model. `scratch` (data of the nominal model's structure, if given) is
+/// mj_setConst's workspace instead of a fresh mjData.
+PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, mjData* scratch = nullptr);
 
 }  // namespace knotspan

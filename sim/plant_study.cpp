@@ -46,9 +46,10 @@ std::vector<PlantRun> run_all(const SimModel& model, const JointTrajectory& traj
   std::exception_ptr error;
   auto work = [&] {
     try {
+      const SimData scratch(model);  // one allocation per thread, not per run
       for (std::size_t i; (i = next++) < plants.size();) {
         if (stop_at_failure && failed) break;
-        runs[i] = run_on_plant(model, traj, plants[i], o);
+        runs[i] = run_on_plant(model, traj, plants[i], o, scratch.get());
         if (!runs[i].passed) failed = true;
         if (one_done) {
           std::lock_guard<std::mutex> lock(progress);
@@ -161,14 +162,15 @@ const PlantRun& PlantStudy::worst_run() const {
 }
 
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
-                      const PlantStudyOptions& given) {
+                      const PlantStudyOptions& given, mjData* scratch) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0_s = thread_cpu_s();
   const PlantStudyOptions o = with_tube(model, trajectory, given);
-  const PlantModel pm = make_plant_model(model, plant);
+  const PlantModel pm = make_plant_model(model, plant, scratch);
   if (!contacts_simulated(o.tracking)) pm->opt.disableflags |= mjDSBL_CONTACT;
   ExecutionOptions e = o.execution;
   e.plant = pm.get();
+  e.data = scratch;
   e.delay_steps = static_cast<int>(std::lround(plant.delay_ms * 1e-3 / model.timestep()));
   e.noise_rad = plant.noise_rad;
   e.noise_seed = plant.noise_seed;

@@ -108,9 +108,10 @@ PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& traject
                            const PlantStudyOptions& options, const PlantProgress& progress = {});
 
 /// One run on one plant, judged as above (with the clearance rule and no options.verify.clearance_tube, the
-/// tube is computed for this call).
+/// tube is computed for this call). `scratch`: data of the model's structure to run in (SimData), reused by a
+/// study's threads run after run; the run is the same with or without it.
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
-                      const PlantStudyOptions& options);
+                      const PlantStudyOptions& options, mjData* scratch = nullptr);
 
 /// plant.json: the options, the set, every run, the margins.
 std::string plant_study_json_text(const PlantStudy& study, const PlantStudyOptions& options);

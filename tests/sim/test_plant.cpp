@@ -173,6 +173,27 @@ TEST(Plant, FrankaControllerAbortsAtTheFirstCommandOverItsLimits) {
   EXPECT_NEAR(r.first.first_time, std::max(0.0, first_t), 1e-3 + 1e-9);
 }
 
+TEST(PlantStudy, ARunInReusedDataIsTheRunInFreshData) {
+  // A study's threads run plant after plant in one mjData each: a run must not inherit anything from the
+  // one before it (warm starts, integral state, warnings), so its verdict and maxima are exactly a fresh one's.
+  const SimModel& sim = kitchen_sim();
+  const SplineTrajectory traj = kitchen_motion(2.0);
+  PlantStudyOptions o;
+  o.execution.integral_hz = 1.0;
+  const PlantSample heavy = payload_plant(sim.dof(), 5.0), other = perturbed(sim.dof());
+  const PlantRun fresh = run_on_plant(sim, traj, other, o);
+  const SimData scratch(sim);
+  run_on_plant(sim, traj, heavy, o, scratch.get());
+  const PlantRun reused = run_on_plant(sim, traj, other, o, scratch.get());
+  EXPECT_EQ(reused.passed, fresh.passed);
+  EXPECT_EQ(reused.first.check, fresh.first.check);
+  EXPECT_EQ(reused.first.first_time, fresh.first.first_time);
+  EXPECT_EQ(reused.max_tcp_tracking_error_m, fresh.max_tcp_tracking_error_m);
+  EXPECT_EQ(reused.max_tracking_clearance_ratio, fresh.max_tracking_clearance_ratio);
+  EXPECT_EQ(reused.max_torque_ratio, fresh.max_torque_ratio);
+  EXPECT_GT(fresh.max_tcp_tracking_error_m, 0.0);
+}
+
 TEST(PlantStudy, IsTheSameForASeedWhateverTheThreadCount) {
   const SimModel& sim = kitchen_sim();
   const SplineTrajectory traj = kitchen_motion(3.0);
