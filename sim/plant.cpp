@@ -155,9 +155,10 @@ std::string plant_sample_text(const PlantSample& p) {
   return t;
 }
 
-PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, mjData* scratch) {
-  PlantModel m(mj_copyModel(nullptr, nominal.model()));
-  if (!m) throw SimError("MuJoCo could not copy the model for a plant");
+namespace {
+
+// The plant's changes to a copy of the nominal model, then its derived constants.
+void perturb(mjModel* m, const SimModel& nominal, const PlantSample& plant, mjData* scratch) {
   const RobotModel& robot = nominal.robot();
   for (int j = 0; j < robot.dof(); ++j) {
     const int b = body_of_joint(nominal, j);
@@ -170,10 +171,10 @@ PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, m
     m->dof_armature[dof] += plant.armature_kgm2;
   }
   if (plant.payload_given) {
-    const int tcp_body = mj_name2id(m.get(), mjOBJ_BODY, robot.links[robot.tcp_link].name.c_str());
+    const int tcp_body = mj_name2id(m, mjOBJ_BODY, robot.links[robot.tcp_link].name.c_str());
     if (tcp_body < 0) throw SimError("plant: the TCP link '" + robot.links[robot.tcp_link].name + "' has no body");
     // The declared payload's body (if any) is emptied: the plant carries this payload instead.
-    const int declared = mj_name2id(m.get(), mjOBJ_BODY, kPayloadBody);
+    const int declared = mj_name2id(m, mjOBJ_BODY, kPayloadBody);
     if (declared >= 0) {
       m->body_mass[declared] = 0.0;
       for (int k = 0; k < 3; ++k) m->body_inertia[3 * declared + k] = 0.0;
@@ -182,15 +183,28 @@ PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, m
     payload.mass = plant.payload_kg;
     payload.com = robot.tcp_point + robot.payload.com_m + plant.com_offset_m;
     payload.inertia = robot.payload.inertia_kgm2;
-    set_body_mass_properties(m.get(), tcp_body, lumped(body_mass_properties(m.get(), tcp_body), payload));
+    set_body_mass_properties(m, tcp_body, lumped(body_mass_properties(m, tcp_body), payload));
   }
   if (scratch) {
-    mj_setConst(m.get(), scratch);
+    mj_setConst(m, scratch);
   } else {
     SimData data_for_constants(nominal);
-    mj_setConst(m.get(), data_for_constants.get());
+    mj_setConst(m, data_for_constants.get());
   }
+}
+
+}  // namespace
+
+PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, mjData* scratch) {
+  PlantModel m(mj_copyModel(nullptr, nominal.model()));
+  if (!m) throw SimError("MuJoCo could not copy the model for a plant");
+  perturb(m.get(), nominal, plant, scratch);
   return m;
+}
+
+void set_plant_model(mjModel* into, const SimModel& nominal, const PlantSample& plant, mjData* scratch) {
+  mj_copyModel(into, nominal.model());  // same structure: into's buffers are reused, nothing is allocated
+  perturb(into, nominal, plant, scratch);
 }
 
 }  // namespace knotspan

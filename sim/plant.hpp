@@ -56,5 +56,7 @@ using PlantModel = std::unique_ptr<mjModel, MjModelDeleter>;
 /// SimError if MuJoCo cannot copy the model. `scratch` (data of the nominal model's structure, if given) is
 /// mj_setConst's workspace instead of a fresh mjData.
 PlantModel make_plant_model(const SimModel& nominal, const PlantSample& plant, mjData* scratch = nullptr);
+/// The same into `into`, a model of the nominal's structure (e.g. an earlier plant of it), without allocating.
+void set_plant_model(mjModel* into, const SimModel& nominal, const PlantSample& plant, mjData* scratch = nullptr);
 
 }  // namespace knotspan

@@ -46,10 +46,10 @@ std::vector<PlantRun> run_all(const SimModel& model, const JointTrajectory& traj
   std::exception_ptr error;
   auto work = [&] {
     try {
-      const SimData scratch(model);  // one allocation per thread, not per run
+      PlantScratch scratch(model);  // one allocation per thread, not per run
       for (std::size_t i; (i = next++) < plants.size();) {
         if (stop_at_failure && failed) break;
-        runs[i] = run_on_plant(model, traj, plants[i], o, scratch.get());
+        runs[i] = run_on_plant(model, traj, plants[i], o, &scratch);
         if (!runs[i].passed) failed = true;
         if (one_done) {
           std::lock_guard<std::mutex> lock(progress);
@@ -162,15 +162,23 @@ const PlantRun& PlantStudy::worst_run() const {
 }
 
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
-                      const PlantStudyOptions& given, mjData* scratch) {
+                      const PlantStudyOptions& given, PlantScratch* scratch) {
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0_s = thread_cpu_s();
   const PlantStudyOptions o = with_tube(model, trajectory, given);
-  const PlantModel pm = make_plant_model(model, plant, scratch);
+  PlantModel owned;
+  mjModel* pm = nullptr;
+  if (scratch) {
+    set_plant_model(scratch->plant.get(), model, plant, scratch->data.get());
+    pm = scratch->plant.get();
+  } else {
+    owned = make_plant_model(model, plant);
+    pm = owned.get();
+  }
   if (!contacts_simulated(o.tracking)) pm->opt.disableflags |= mjDSBL_CONTACT;
   ExecutionOptions e = o.execution;
-  e.plant = pm.get();
-  e.data = scratch;
+  e.plant = pm;
+  e.data = scratch ? scratch->data.get() : nullptr;
   e.delay_steps = static_cast<int>(std::lround(plant.delay_ms * 1e-3 / model.timestep()));
   e.noise_rad = plant.noise_rad;
   e.noise_seed = plant.noise_seed;

@@ -107,11 +107,17 @@ using PlantProgress = std::function<void(int, int)>;
 PlantStudy run_plant_study(const SimModel& model, const JointTrajectory& trajectory,
                            const PlantStudyOptions& options, const PlantProgress& progress = {});
 
+/// A plant model and data of one sim model's structure, for run after run on one thread without allocating.
+struct PlantScratch {
+  explicit PlantScratch(const SimModel& model) : plant(make_plant_model(model, nominal_plant(model.dof()))), data(model) {}
+  PlantModel plant;
+  SimData data;
+};
+
 /// One run on one plant, judged as above (with the clearance rule and no options.verify.clearance_tube, the
-/// tube is computed for this call). `scratch`: data of the model's structure to run in (SimData), reused by a
-/// study's threads run after run; the run is the same with or without it.
+/// tube is computed for this call). With `scratch` (of this model) the run is the same, in its buffers.
 PlantRun run_on_plant(const SimModel& model, const JointTrajectory& trajectory, const PlantSample& plant,
-                      const PlantStudyOptions& options, mjData* scratch = nullptr);
+                      const PlantStudyOptions& options, PlantScratch* scratch = nullptr);
 
 /// plant.json: the options, the set, every run, the margins.
 std::string plant_study_json_text(const PlantStudy& study, const PlantStudyOptions& options);

@@ -174,7 +174,7 @@ TEST(Plant, FrankaControllerAbortsAtTheFirstCommandOverItsLimits) {
 }
 
 TEST(PlantStudy, ARunInReusedDataIsTheRunInFreshData) {
-  // A study's threads run plant after plant in one mjData each: a run must not inherit anything from the
+  // A study's threads run plant after plant in one plant model and mjData each: a run must not inherit anything from the
   // one before it (warm starts, integral state, warnings), so its verdict and maxima are exactly a fresh one's.
   const SimModel& sim = kitchen_sim();
   const SplineTrajectory traj = kitchen_motion(2.0);
@@ -182,9 +182,9 @@ TEST(PlantStudy, ARunInReusedDataIsTheRunInFreshData) {
   o.execution.integral_hz = 1.0;
   const PlantSample heavy = payload_plant(sim.dof(), 5.0), other = perturbed(sim.dof());
   const PlantRun fresh = run_on_plant(sim, traj, other, o);
-  const SimData scratch(sim);
-  run_on_plant(sim, traj, heavy, o, scratch.get());
-  const PlantRun reused = run_on_plant(sim, traj, other, o, scratch.get());
+  PlantScratch scratch(sim);
+  run_on_plant(sim, traj, heavy, o, &scratch);
+  const PlantRun reused = run_on_plant(sim, traj, other, o, &scratch);
   EXPECT_EQ(reused.passed, fresh.passed);
   EXPECT_EQ(reused.first.check, fresh.first.check);
   EXPECT_EQ(reused.first.first_time, fresh.first.first_time);
