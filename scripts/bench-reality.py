@@ -69,8 +69,9 @@ def main():
             for k in ("task", "planned", "runs", "passed", "nominal_passed"):
                 r[k] = int(r[k]) if r[k] != "" else ""
             for k in ("duration_s", "compute_s", "margin_scale", "margin_payload_kg", "median_run_s",
-                      "nominal_run_s", "study_s"):
-                r[k] = float(r[k]) if r[k] != "" else ""
+                      "nominal_run_s", "study_s", "median_run_cpu_s", "max_run_cpu_s", "nominal_run_cpu_s",
+                      "study_cpu_s"):
+                r[k] = float(r[k]) if r.get(k, "") != "" else ""
             rows.append(r)
     for task, (variant, plan_flags) in [(t, v) for t in range(count) for v in variants if not a.from_csv]:
         folder = os.path.join(work, f"task{task}_{variant}")
@@ -101,6 +102,7 @@ def main():
             run([a.knotspan, "verify", traj, "--plant", plant, "--out", out] + flags)
             s = json.load(open(os.path.join(out, "plant.json")))
             walls = [r["wall_s"] for r in s["sample_runs"]]
+            cpus = [r["cpu_s"] for r in [s["nominal"]] + s["corners"] + s["sample_runs"]]
             m = s["margins"] or {}
             row = {"task": task, "variant": variant, "controller": c, "planned": 1, "duration_s": rec["duration_s"],
                    "compute_s": rec["solver"]["compute_s"], "runs": s["runs"], "passed": s["passed"],
@@ -109,20 +111,24 @@ def main():
                    "worst_first": ((s["worst"] or {}).get("first_violation") or {}).get("check", ""),
                    "margin_scale": m.get("scale", ""), "margin_payload_kg": m.get("payload_kg", ""),
                    "median_run_s": statistics.median(walls) if walls else "", "study_s": s["wall_s"],
-                   "nominal_run_s": s["nominal"]["wall_s"]}
+                   "nominal_run_s": s["nominal"]["wall_s"],
+                   "median_run_cpu_s": statistics.median(cpus), "max_run_cpu_s": max(cpus),
+                   "nominal_run_cpu_s": s["nominal"]["cpu_s"], "study_cpu_s": s["cpu_s"]}
             rows.append(row)
             print(f"task {task} {variant} {c}: {row['passed']}/{row['runs']} pass, margin scale {row['margin_scale']}, "
                   f"payload {row['margin_payload_kg']} kg", file=sys.stderr)
     keys = ["task", "variant", "controller", "planned", "duration_s", "compute_s", "runs", "passed", "nominal_passed",
-            "nominal_first", "worst_first", "margin_scale", "margin_payload_kg", "median_run_s", "nominal_run_s", "study_s"]
+            "nominal_first", "worst_first", "margin_scale", "margin_payload_kg", "median_run_s", "nominal_run_s", "study_s", "median_run_cpu_s", "max_run_cpu_s",
+            "nominal_run_cpu_s", "study_cpu_s"]
     with open(os.path.join(a.out, "plans.csv") if not a.from_csv else os.devnull, "w", newline="") as f:
         w = csv.DictWriter(f, keys)
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k, "") for k in keys})
     lines = ["| plans | controller | plans | plans passing every run | runs passed | nominal passes | median margin scale "
-             "| median payload margin (kg) | median run (s) | median nominal run (s) | median study (s) | median T (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| median payload margin (kg) | median run CPU (s) | median nominal run CPU (s) | max run CPU (s) "
+             "| median study CPU (s) | median study wall (s) | median T (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for (variant, _), c in [(v, c) for v in variants for c in controllers + (["franka-nominal"] if a.franka else [])]:
         rs = [r for r in rows if r.get("controller") == c and r.get("variant") == variant]
         if not rs:
@@ -130,11 +136,14 @@ def main():
         runs = sum(r["runs"] for r in rs)
         passed = sum(r["passed"] for r in rs)
         every = sum(1 for r in rs if r["passed"] == r["runs"])
-        med = lambda k: (f"{statistics.median([r[k] for r in rs if r[k] != '']):.4g}"
-                         if any(r[k] != "" for r in rs) else "-")
+        med = lambda k: (f"{statistics.median([float(r[k]) for r in rs if r.get(k, '') != '']):.4g}"
+                         if any(r.get(k, "") != "" for r in rs) else "-")
+        top = lambda k: (f"{max(float(r[k]) for r in rs if r.get(k, '') != ''):.4g}"
+                         if any(r.get(k, "") != "" for r in rs) else "-")
         lines.append(f"| {variant} | {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
                      f"{sum(r['nominal_passed'] for r in rs)}/{len(rs)} | {med('margin_scale')} | "
-                     f"{med('margin_payload_kg')} | {med('median_run_s')} | {med('nominal_run_s')} | {med('study_s')} | {med('duration_s')} |")
+                     f"{med('margin_payload_kg')} | {med('median_run_cpu_s')} | {med('nominal_run_cpu_s')} | "
+                     f"{top('max_run_cpu_s')} | {med('study_cpu_s')} | {med('study_s')} | {med('duration_s')} |")
     # What robustness costs, per task planned both ways: T and planning time, robust over nominal.
     pairs = {}
     for r in rows:
@@ -154,7 +163,8 @@ def main():
             f"nominal per plan, seed {a.seed} (franka-nominal: the nominal plant alone); tasks: {rel(a.tasks)} ({count}); scene {rel(a.scene)}; robot "
             f"{rel(a.robot) or 'the scene default'}, side {rel(a.side) or 'default'}; robust plans: "
             f"{a.robust or 'none'}{' ' + a.robust_flags if a.robust_flags else ''}; controller bandwidth "
-            f"{a.bandwidth_hz or 10:g} Hz, integral action {a.integral_hz or 0:g} Hz; tracking: every shape's deviation below the plan's clearance there")
+            f"{a.bandwidth_hz or 10:g} Hz, integral action {a.integral_hz or 0:g} Hz; tracking: every shape's deviation below the plan's clearance there "
+            f"(it decides collisions: MuJoCo's contacts off); CPU times are each run's own thread time")
     open(os.path.join(a.out, "summary.md"), "w").write(head + "\n\n" + table + "\n")
     print(head)
     print(table)
