@@ -127,8 +127,8 @@ def main():
             w.writerow({k: r.get(k, "") for k in keys})
     lines = ["| plans | controller | plans | plans passing every run | runs passed | nominal passes | median margin scale "
              "| median payload margin (kg) | median run CPU (s) | median nominal run CPU (s) | max run CPU (s) "
-             "| median study CPU (s) | median study wall (s) | median T (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| median study CPU (s) | max study CPU (s) | median study wall (s) | median T (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for (variant, _), c in [(v, c) for v in variants for c in controllers + (["franka-nominal"] if a.franka else [])]:
         rs = [r for r in rows if r.get("controller") == c and r.get("variant") == variant]
         if not rs:
@@ -143,7 +143,8 @@ def main():
         lines.append(f"| {variant} | {c} | {len(rs)} | {every} | {passed}/{runs} ({100.0 * passed / runs:.1f} %) | "
                      f"{sum(r['nominal_passed'] for r in rs)}/{len(rs)} | {med('margin_scale')} | "
                      f"{med('margin_payload_kg')} | {med('median_run_cpu_s')} | {med('nominal_run_cpu_s')} | "
-                     f"{top('max_run_cpu_s')} | {med('study_cpu_s')} | {med('study_s')} | {med('duration_s')} |")
+                     f"{top('max_run_cpu_s')} | {med('study_cpu_s')} | {top('study_cpu_s')} | {med('study_s')} | "
+                     f"{med('duration_s')} |")
     # What robustness costs, per task planned both ways: T and planning time, robust over nominal.
     pairs = {}
     for r in rows:

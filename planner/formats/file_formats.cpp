@@ -239,6 +239,111 @@ const NodePtr& ros_joint_trajectory() {
   return root;
 }
 
+namespace {
+// geometry_msgs as ros2 topic echo prints them.
+NodePtr xyz() {
+  static const NodePtr n = map({required("x", number()), required("y", number()), required("z", number())});
+  return n;
+}
+NodePtr quaternion() {
+  static const NodePtr n = map({required("x", number()), required("y", number()), required("z", number()),
+                                required("w", number(), "MoveIt's order: x, y, z, w; normalised on reading")});
+  return n;
+}
+NodePtr pose() {
+  static const NodePtr n = map({required("position", xyz(), "m"), required("orientation", quaternion())});
+  return n;
+}
+NodePtr header() {
+  static const NodePtr n =
+      map({optional("stamp", map({required("sec", number()), required("nanosec", number())}), "not read"),
+           optional("seq", number(), "ROS 1; not read"), optional("frame_id", text(), "the frame of the poses")});
+  return n;
+}
+NodePtr collision_object() {
+  static const NodePtr primitive =
+      map({required("type", number(), "1 box, 2 sphere, 3 cylinder (4 cone and 5 prism are refused)"),
+           required("dimensions", list(number()), "box [x, y, z] full sizes; sphere [radius]; cylinder [height, radius] (m)"),
+           optional("polygon", map({optional("points", list(xyz()))}), "prisms only; not read")});
+  static const NodePtr mesh =
+      map({required("triangles", list(map({required("vertex_indices", list(number()), "3 indices")}))),
+           required("vertices", list(xyz()), "m, in the mesh pose's frame")});
+  static const NodePtr plane = map({required("coef", list(number()), "[a, b, c, d]")});
+  static const NodePtr n = map({
+      optional("header", header(), "frame_id: the planning frame, or a child of it in fixed_frame_transforms"),
+      optional("pose", pose(), "the object's pose in its frame (absent in ROS 1: identity)"),
+      required("id", text(), "unique in the scene; names the obstacles (id, or id/k for its k-th shape)"),
+      optional("type", map({optional("key", text()), optional("db", text())}), "not read"),
+      optional("primitives", list(primitive)),
+      optional("primitive_poses", list(pose()), "one per primitive, relative to the object's pose"),
+      optional("meshes", list(mesh), "closed, consistently wound"),
+      optional("mesh_poses", list(pose()), "one per mesh"),
+      optional("planes", list(plane), "refused: an infinite plane is not an obstacle knotspan checks"),
+      optional("plane_poses", list(pose())),
+      optional("subframe_names", list(text()), "not read"),
+      optional("subframe_poses", list(pose()), "not read"),
+      optional("operation", scalar("0 (or b'\\x00') ADD"), "only ADD: a scene, not a diff"),
+  });
+  return n;
+}
+}  // namespace
+
+const NodePtr& moveit_planning_scene() {
+  static const NodePtr transform = map({required("translation", xyz(), "m"), required("rotation", quaternion())});
+  static const NodePtr joint_state =
+      map({optional("header", header()), required("name", list(text())), optional("position", list(number())),
+           optional("velocity", list(number())), optional("effort", list(number()))});
+  static const NodePtr multi_dof =
+      map({optional("header", header(), "frame_id: the planning frame"),
+           required("joint_names", list(text()), "at most one: the virtual joint placing the robot's root"),
+           required("transforms", list(transform), "the root link's pose in the planning frame"),
+           optional("twist", list(map({required("linear", xyz()), required("angular", xyz())})), "not read"),
+           optional("wrench", list(map({required("force", xyz()), required("torque", xyz())})), "not read")});
+  static const NodePtr attached = map({required("link_name", text()), required("object", collision_object()),
+                                       optional("touch_links", list(text())),
+                                       optional("detach_posture", ros_joint_trajectory()),
+                                       optional("weight", number())});
+  static const NodePtr robot_state =
+      map({optional("joint_state", joint_state, "not read (a task's start comes from the task)"),
+           optional("multi_dof_joint_state", multi_dof, "where the robot's root stands"),
+           optional("attached_collision_objects", list(attached),
+                    "refused unless empty: a tool file carries what the robot holds"),
+           optional("is_diff", boolean(), "must be false")});
+  static const NodePtr fixed_transform =
+      map({optional("header", header(), "frame_id: the planning frame"), required("child_frame_id", text()),
+           required("transform", transform, "the child frame in the planning frame")});
+  static const NodePtr acm = map({optional("entry_names", list(text())),
+                                  optional("entry_values", list(map({required("enabled", list(boolean()))}))),
+                                  optional("default_entry_names", list(text())),
+                                  optional("default_entry_values", list(boolean()))});
+  static const NodePtr octomap =
+      map({optional("header", header()), optional("origin", pose()),
+           optional("octomap", map({optional("header", header()), optional("binary", boolean()),
+                                    optional("id", text()), optional("resolution", number()),
+                                    optional("data", list(number()))}))});
+  static const NodePtr root = map({
+      optional("name", text(), "default: the file's stem"),
+      optional("robot_state", robot_state),
+      optional("robot_model_name", text(), "not read (the robot comes from --robot or the default)"),
+      optional("fixed_frame_transforms", list(fixed_transform), "frames objects may be given in"),
+      optional("allowed_collision_matrix", acm, "not read: the robot's SRDF says which pairs to skip"),
+      optional("link_padding", list(map({required("link_name", text()), required("padding", number())})),
+               "not read: --safety-margin pads every shape"),
+      optional("link_scale", list(map({required("link_name", text()), required("scale", number())})), "not read"),
+      optional("object_colors",
+               list(map({required("id", text()),
+                         required("color", map({required("r", number()), required("g", number()),
+                                                required("b", number()), required("a", number())}))})),
+               "not read"),
+      required("world",
+               map({optional("collision_objects", list(collision_object()), "the obstacles"),
+                    optional("octomap", octomap, "refused unless its data is empty: give the map as an occupancy "
+                                                 "obstacle of a knotspan scene (.bt)")})),
+      optional("is_diff", boolean(), "must be false: a whole scene"),
+  });
+  return root;
+}
+
 const NodePtr& plant_set() {
   static const NodePtr value = one_of({number(), list(number(), "[lo, hi]")}, "a number or [lo, hi]");
   static const NodePtr root = map({
@@ -321,6 +426,9 @@ const std::vector<FileFormat>& all() {
        ros_joint_trajectory(), ""},
       {"plant set", "how the simulated robot differs from the model (verify --plant)", plant_set(),
        "models/plants/ur5e_kitchen.yaml"},
+      {"MoveIt planning scene",
+       "moveit_msgs/PlanningScene as ros2 topic echo prints it, read as a scene (--scene; told apart by `world`)",
+       moveit_planning_scene(), "scenes/moveit/kitchen_planning_scene.yaml"},
   };
   return f;
 }

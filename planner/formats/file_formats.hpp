@@ -20,6 +20,8 @@ const schema::NodePtr& bench_configuration();  // a bench folder's configuration
 const schema::NodePtr& ros_joint_trajectory();
 // a plant set for verify --plant (sim/plant_set.cpp)
 const schema::NodePtr& plant_set();
+// moveit_msgs/PlanningScene as YAML, read as a scene (planner/scene/moveit_scene.cpp)
+const schema::NodePtr& moveit_planning_scene();
 
 // The one value trajectory.json's `format` may have (older files without it are read as this).
 inline constexpr const char* kTrajectoryFormat = "knotspan-trajectory-1";

@@ -7,6 +7,7 @@
 
 #include "planner/formats/file_formats.hpp"
 #include "planner/scene/mesh_loader.hpp"
+#include "planner/scene/moveit_scene.hpp"
 #include "planner/scene/occupancy_loader.hpp"
 #include "planner/scene/scene_bounds.hpp"
 #include "planner/util/errors.hpp"
@@ -84,6 +85,7 @@ std::string resolve_path(const YamlField& f, const std::string& scene_file) {
 }  // namespace
 
 Scene Scene::load(const std::string& file) {
+  if (is_moveit_planning_scene(file)) return load_moveit_planning_scene(file);
   YamlField root = YamlField::load_file(file, formats::scene());
   Scene scene;
   scene.file = file;

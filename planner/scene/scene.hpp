@@ -47,7 +47,8 @@ struct Scene {
   Eigen::Isometry3d base_pose = Eigen::Isometry3d::Identity();
   std::vector<Obstacle> obstacles;
 
-  /// Throws InputError naming the file and field.
+  /// A knotspan scene YAML, or a MoveIt planning scene (moveit_scene.hpp). Throws InputError naming the file
+  /// and field.
   static Scene load(const std::string& file);
   int obstacle_index(const std::string& name) const;
 };
