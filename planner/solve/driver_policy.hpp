@@ -59,15 +59,15 @@ struct DriverPolicy {
   // rounds (sparse samples: at 5 per span a clearance missed by millimetres moves with every re-solve).
   int tunnel_sample_factor = 2;
 
-  // --- Between-sample clearance of sqp plans (sqp_driver.cpp) ---
+  // --- Between-sample clearance guard of both solvers (clearance_guard.hpp) ---
 
-  // The sqp converges with many sample rows at the solver margin at once, and a link sweeping past an edge
-  // between two of them can then dip to within a tracking error of it (bookshelf, ur10e: 0.04 mm between
-  // samples kept 1.5 mm, and MuJoCo reported the touch). An sqp plan whose clearance anywhere (10x
-  // re-sampled) is below this share of the solver clearance margin is re-solved once from where it ended,
-  // the margin raised by refine_miss_factor x the shortfall + refine_clearance_extra_m; the re-solve
-  // replaces it only if it passes and keeps more clearance. SLSQP plans are left as they are.
-  double sqp_min_clearance_share = 1.0 / 3.0;
+  // Either solver converges with many sample rows at the solver margin at once, and a link sweeping past an
+  // edge between two of them can then dip to within a tracking error of it (bookshelf, ur10e, sqp: 0.04 mm
+  // between samples kept 1.5 mm; kitchen task 2, SLSQP, a paper guess: 0.065 mm; MuJoCo reported both
+  // touches). A plan whose clearance anywhere (10x re-sampled) is below this share of the solver clearance
+  // margin is re-solved once from where it ended, the margin raised by refine_miss_factor x the shortfall +
+  // refine_clearance_extra_m; the re-solve replaces it only if it passes and keeps more clearance.
+  double guard_min_clearance_share = 1.0 / 3.0;
 
   // --- Binding re-timing (refinement.cpp) ---
 

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <nlopt.hpp>
 
+#include "planner/solve/clearance_guard.hpp"
 #include "planner/solve/dense_work.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/initial_guess.hpp"
@@ -217,17 +218,13 @@ Plan stopped_before_solving(const TrajectoryProblem& problem, const SolverOption
   return p;
 }
 
-SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& given,
-                           std::vector<double> z) {
+namespace {
+
+// One SLSQP solve in rounds and its candidate choice, without the clearance guard.
+SolveOutcome slsqp_outcome(const TrajectoryProblem& problem, const SolverOptions& o, std::vector<double> z) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SolverOptions o = stage_options(given);
   const DriverPolicy& policy = kDriverPolicy;
   SolveOutcome out;
-  // kAuto here (solve() called directly, no guess mode): the default mode's solver.
-  if (resolved_solver(o.solver, GuessMode::kDefault) == Solver::kSqp) {  // its own loop; none of the SLSQP rounds
-    out.end = solve_with_sqp(problem, o, std::move(z));
-    return out;
-  }
   check_dense_work(problem, o);
   if (must_stop(o)) {
     out.end = stopped_before_solving(problem, o, std::move(z), Solver::kSlsqp);
@@ -269,6 +266,48 @@ SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions
   if (out.has_fallback) {
     out.fallback.stats = plan.stats;
     out.fallback.notes = plan.notes;
+  }
+  return out;
+}
+
+// The clearance guard's re-solve of an SLSQP plan: SLSQP from `from` on `tighter`, its plan judged against
+// `problem` (the true limits), with `problem`'s notes and timing, as the sqp's re-solve is.
+Plan slsqp_guard_resolve(const TrajectoryProblem& problem, const SolverOptions& o, const TrajectoryProblem& tighter,
+                         const Plan& from) {
+  Plan q = chosen_plan(slsqp_outcome(tighter, o, from.z));
+  q.check = check_feasibility(problem, q.trajectory, o.deadline);
+  q.success = q.check.success;
+  q.success_loose = q.check.success_loose;
+  q.failure_reason.clear();
+  if (!q.success) describe_failure(q);
+  if (!q.z.empty() && !q.check.timed_out) q.timing = timing_margin(problem, q.z.data());
+  q.notes = problem.notes();
+  return q;
+}
+
+}  // namespace
+
+SolveOutcome solve_outcome(const TrajectoryProblem& problem, const SolverOptions& given,
+                           std::vector<double> z) {
+  const SolverOptions o = stage_options(given);
+  SolveOutcome out;
+  // kAuto here (solve() called directly, no guess mode): the default mode's solver.
+  if (resolved_solver(o.solver, GuessMode::kDefault) == Solver::kSqp) {  // its own loop; none of the SLSQP rounds
+    out.end = solve_with_sqp(problem, o, std::move(z));
+    return out;
+  }
+  out = slsqp_outcome(problem, o, std::move(z));
+  if (o.plain) return out;  // NLopt's answer as it stands: no re-solve
+  // The clearance guard of both solvers, on the plan this solve stands for: its end point when that passed,
+  // else the passing fallback (which then carries all the work done).
+  const auto re_solve = [&](const TrajectoryProblem& tighter, const Plan& from) {
+    return slsqp_guard_resolve(problem, o, tighter, from);
+  };
+  if (out.has_fallback) {
+    out.fallback = guard_clearance(problem, o, std::move(out.fallback), re_solve);
+    out.end.stats = out.fallback.stats;
+  } else {
+    out.end = guard_clearance(problem, o, std::move(out.end), re_solve);
   }
   return out;
 }

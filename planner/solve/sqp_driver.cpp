@@ -2,13 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <optional>
 
+#include "planner/solve/clearance_guard.hpp"
 #include "planner/solve/dense_work.hpp"
-#include "planner/solve/driver_policy.hpp"
 #include "planner/solve/elapsed.hpp"
 #include "planner/solve/plan_stats.hpp"
-#include "planner/solve/refinement.hpp"
 #include "planner/solve/slsqp_rounds.hpp"
 #include "planner/solve/sqp_nlp.hpp"
 #include "planner/solve/time_optimality.hpp"
@@ -58,11 +56,6 @@ Plan solve_once(const TrajectoryProblem& problem, const TrajectoryProblem& judge
   return plan;
 }
 
-// Clearance beyond the required one, anywhere on the plan (planning samples and the 10x re-sampling).
-double clearance_excess(const TrajectoryProblem& problem, const Plan& p) {
-  return p.check.min_clearance_m - problem.options().safety_margin_m;
-}
-
 }  // namespace
 
 Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& given, std::vector<double> z0,
@@ -70,31 +63,10 @@ Plan solve_with_sqp(const TrajectoryProblem& problem, const SolverOptions& given
   const SolverOptions o = stage_options(given);
   check_dense_work(problem, o);
   if (must_stop(o)) return stopped_before_solving(problem, o, std::move(z0), Solver::kSqp);
-  const DriverPolicy& policy = kDriverPolicy;
   Plan p = solve_once(problem, problem, o, std::move(z0), warm);
-  const double floor = policy.sqp_min_clearance_share * problem.options().solver_clearance_margin_m;
-  const double excess = clearance_excess(problem, p);
-  if (!p.success || !(excess < floor)) return p;
-  ProblemOptions tight = problem.options();
-  tight.solver_clearance_margin_m +=
-      policy.refine_miss_factor * (floor - excess) + policy.refine_clearance_extra_m;
-  // The re-solve may in turn miss a limit slightly between samples (the path moved): repaired as
-  // refinement.cpp repairs any solve, on top of the raised margin.
-  Plan last = p;
-  for (int round = 0; round <= policy.refinement_rounds; ++round) {
-    if (must_stop(o)) break;
-    const TrajectoryProblem tighter(problem.robot(), problem.scene(), problem.start(), problem.goal(), tight);
-    Plan q = solve_once(tighter, problem, o, last.z, last.sqp_warm.get());
-    add_earlier_work(q.stats, last.stats);
-    last = std::move(q);
-    if (last.success) break;
-    const std::optional<ProblemOptions> next = tightened_options(tight, last.check.worst, policy);
-    if (!next) break;
-    tight = *next;
-  }
-  if (last.success && clearance_excess(problem, last) > excess) return last;
-  p.stats = last.stats;  // all the work done
-  return p;
+  return guard_clearance(problem, o, std::move(p), [&](const TrajectoryProblem& tighter, const Plan& from) {
+    return solve_once(tighter, problem, o, from.z, from.sqp_warm.get());
+  });
 }
 
 }  // namespace knotspan

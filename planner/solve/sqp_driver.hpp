@@ -1,8 +1,7 @@
 #pragma once
 // One solve of a knotspan problem by the structured SQP (planner/sqp): the same rows, bounds and verdict as
-// the SLSQP path (slsqp_rounds.cpp), none of its restart rounds, re-timing or candidate choice; a plan that
-// keeps under a third of the solver clearance margin anywhere is re-solved with the margin raised
-// (driver_policy.hpp, sqp_min_clearance_share).
+// the SLSQP path (slsqp_rounds.cpp), none of its restart rounds, re-timing or candidate choice; the clearance
+// guard of both solvers (clearance_guard.hpp) on its plan.
 #include <vector>
 
 #include "planner/solve/plan.hpp"
