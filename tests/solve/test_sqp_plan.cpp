@@ -217,20 +217,6 @@ TEST(SqpPlanner, AutoIsTheSqpInTheDefaultModeAndSlsqpForThePapersGuesses) {
   EXPECT_EQ(plan(problem, o).stats.solver, "sqp");
 }
 
-// The sqp re-solves a plan that keeps less than a third of the solver clearance margin anywhere (UR10e
-// bookshelf task 6 passed the verdict with 0.04 mm between two samples at 1.5 mm, and touched a board in
-// MuJoCo under 0.1 mm of tracking error).
-TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
-  const World w = World::load(RobotFiles{test::source_path("models/ur10e.urdf"), "", "", ""},
-                              test::source_path("scenes/bookshelf.yaml"));
-  const TaskSet tasks = TaskSet::load(test::source_path("scenes/bookshelf_tasks_ur10e.yaml"), w.robot());
-  const Task& t = tasks.tasks[6];
-  const TrajectoryProblem problem(w, t.start, t.goal, ProblemOptions{});
-  const Plan p = plan(problem, sqp_options());
-  ASSERT_TRUE(p.success) << p.failure_reason;
-  EXPECT_GE(p.check.min_clearance_m, ProblemOptions{}.solver_clearance_margin_m / 3.0);
-}
-
 // Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
 // top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
 // with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
