@@ -3,6 +3,7 @@
 // identical results for any attempt-thread count, the warm start, and named failures.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -34,12 +35,12 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
   const TrajectoryProblem problem = test::kitchen_problem(GetParam());
   const Plan p = plan(problem, sqp_options());
   ASSERT_TRUE(p.success) << p.failure_reason;
-  EXPECT_TRUE(p.stats.solver_status == "CONVERGED" || p.stats.solver_status == "STALLED_FEASIBLE")
-      << p.stats.solver_status;
+  EXPECT_EQ(p.stats.solver_status, "CONVERGED");  // its KKT test passed, not a stall that happens to be feasible
   ASSERT_TRUE(p.sqp_warm);
-  // KKT at the returned z, recomputed independently of the solver's own report: the rows, and the QP at z
-  // with the final model, whose multipliers are the NLP's estimate and whose first-order decrease −cᵀd bounds
-  // what the linearisation can still gain.
+  // KKT at the returned z, recomputed here from the rows, the Jacobian and the QP at z with the final model
+  // (whose multipliers are the NLP's estimate and whose first-order decrease −cᵀd bounds what the
+  // linearisation can still gain), and held to the solver's own tolerance ε (convergence.hpp), not a looser
+  // one.
   SolverOptions so;
   KnotspanNlp nlp(problem, so);
   const Eigen::VectorXd z =
@@ -52,15 +53,23 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
   ASSERT_EQ(r.status, sqp::QpStatus::kOptimal) << sqp::qp_status_name(r.status);
   const sqp::KktResiduals qp_kkt = sqp::kkt_residuals(qp, r);
   EXPECT_LE(qp_kkt.stationarity, 1e-8 * (1.0 + r.lambda.sum()));
-  const sqp::KktReport k = sqp::kkt_report({}, nlp.cost(), z, g, nlp.tolerances(), J.transpose() * r.lambda,
-                                           r.lambda.dot(g.cwiseAbs()), r.mu_lower, r.mu_upper,
-                                           -nlp.cost().dot(r.d));
-  EXPECT_TRUE(k.primal_ok) << "worst row / tolerance " << k.primal;
-  EXPECT_LE(k.complementarity, 1e-3);
-  EXPECT_LE(k.decrease, 1e-2);  // the model cannot promise more than 1% shorter from here
-  // and the multipliers explain the objective's gradient (a tiny step from an over-curved model would not)
-  EXPECT_LE(k.stationarity, sqp::KktTolerances{}.loose_stationarity);
+  const double eps = sqp::KktTolerances{}.optimality;
+  const Eigen::VectorXd c = nlp.cost();
+  const double objective = std::abs(c.dot(z));
+  EXPECT_LE((g.array() / nlp.tolerances().array()).maxCoeff(), 1.0) << "a row past its acceptance tolerance";
   EXPECT_GE(r.lambda.minCoeff(), 0.0);
+  EXPECT_GE(r.mu_lower.minCoeff(), 0.0);
+  EXPECT_GE(r.mu_upper.minCoeff(), 0.0);
+  const Eigen::VectorXd jl = J.transpose() * r.lambda;
+  const double stationarity = (c + jl - r.mu_lower + r.mu_upper).cwiseAbs().maxCoeff() /
+                              (c.cwiseAbs().maxCoeff() + jl.cwiseAbs().maxCoeff());
+  const double complementarity = r.lambda.dot(g.cwiseAbs()) / objective;
+  const double decrease = -c.dot(r.d) / objective;
+  EXPECT_LE(complementarity, eps);
+  // Stationary, or the linearised problem cannot shorten T by more than ε while the multipliers still
+  // explain most of the objective's gradient (the solver's alternative test, convergence.hpp).
+  EXPECT_TRUE(stationarity <= eps || (decrease <= eps && stationarity <= sqp::KktTolerances{}.loose_stationarity))
+      << "stationarity " << stationarity << ", decrease " << decrease;
 
   PlanOptions slsqp;
   slsqp.solver.solver = Solver::kSlsqp;
