@@ -55,11 +55,11 @@ StrategyResult run(Method m, const TrajectoryProblem& p, const std::vector<doubl
 
 // Whether row r of sample i is a capsule-box distance with the capsule's segment touching or inside the box:
 // there the value is minus the least separating translation (distance.hpp), see AnalyticPenetrationRows.
-bool box_penetration(const TrajectoryProblem& p, const ReferenceJacobian& ref, int i, int r) {
+bool box_penetration(const TrajectoryProblem& p, const Evaluation& at, int i, int r) {
   const RowLayout& L = p.layout();
   if (row_family(L, r) != RowFamily::kCollision) return false;
   const int e = r - L.external(0);
-  const NearestObstacle& n = ref.at.values[i].external[e];
+  const NearestObstacle& n = at.values[i].external[e];
   if (n.obstacle < 0 || p.scene().obstacles[n.obstacle].kind != ObstacleKind::kBox) return false;
   return n.distance <= -p.robot().shapes[p.robot().external_shapes[e]].radius;
 }
@@ -189,7 +189,7 @@ TEST_P(CentralReferenceTest, AnalyticPenetrationRows) {
   for (int row = 0; row < s.fn->num_rows(); ++row) {
     int sample = 0, r = 0;
     s.fn->locate(row, sample, r);
-    if (!box_penetration(p, ref_, sample, r)) continue;
+    if (!box_penetration(p, ref_.at, sample, r)) continue;
     ++rows;
     for (int c = 0; c < nz; ++c)
       if (ref_.kink[ref_.index(sample * R + r, c)] == test::kSmooth)
@@ -202,6 +202,35 @@ TEST_P(CentralReferenceTest, AnalyticPenetrationRows) {
   // Penetrating rows are a minority of the per-span obstacle rows (measured at most 15 of 11 x 7), so the
   // exclusion above leaves the collision rows tested.
   EXPECT_LE(rows, p.num_spans() * p.layout().n_external / 3);
+}
+
+// AnalyticPenetrationRows compares only the rows that penetrate at its point, and some points have none (paper
+// tasks 27 and 60, near-line fast task 27), where it passes without comparing anything. Over all the points
+// there must be enough of them, at enough points, for that test to certify the penetration rows (measured: 161
+// rows at 18 of the 21 points); no reference Jacobian is needed to count them.
+TEST(CentralReferencePoints, HoldEnoughPenetratingRowsForThePenetrationTest) {
+  int rows = 0, points = 0;
+  for (const test::GradientPoint& point : test::gradient_points()) {
+    const TrajectoryProblem p =
+        test::gradient_problem(point.task, point.moving_boundary, point.tool, point.box_tool, point.jerk);
+    const std::vector<double> z = point.z(p);
+    Evaluation at;
+    evaluate(p, p.solver_limits(), z.data(), at);
+    // The rows AnalyticPenetrationRows walks: the analytic function's, each standing for one sample's row.
+    const StrategyResult s = run(Method::kAnalytic, p, z);
+    int here = 0;
+    for (int row = 0; row < s.fn->num_rows(); ++row) {
+      int sample = 0, r = 0;
+      s.fn->locate(row, sample, r);
+      here += box_penetration(p, at, sample, r);
+    }
+    rows += here;
+    points += here > 0;
+  }
+  RecordProperty("penetrating_rows", rows);
+  RecordProperty("points_with_penetrating_rows", points);
+  EXPECT_GE(rows, 100);
+  EXPECT_GE(points, 15);
 }
 
 INSTANTIATE_TEST_SUITE_P(KitchenPoints, CentralReferenceTest, ::testing::ValuesIn(test::gradient_points()),
