@@ -1,15 +1,16 @@
 #pragma once
 // Time-optimal planning by SQP: min T s.t. g(z) <= 0, by knotspan's structured SQP (sqp_driver) or NLopt's
 // SLSQP (slsqp_rounds), chosen by options.solver (kAuto: resolved_solver()). The public entry of
-// planner/solve; the pieces behind it: slsqp_rounds / sqp_driver (one solve), refinement (re-solves after a
+// planner/solve; the pieces behind it: slsqp_rounds / sqp_driver (one solve), clearance_guard (both solvers'
+// re-solve of a plan that keeps too little clearance), refinement (re-solves after a
 // miss, binding re-timing), multistart + attempt_choice (plan(), and auto's SLSQP after a failed sqp),
 // warm_start (replan()); their fixed choices are in driver_policy.hpp.
 #include "planner/solve/plan.hpp"
 
 namespace knotspan {
 
-/// One solve from z0 with knotspan's driver around it (restart rounds for SLSQP, the clearance guard for the
-/// sqp); kAuto stands for the default mode's solver, the sqp.
+/// One solve from z0 with knotspan's driver around it (restart rounds for SLSQP, the between-sample clearance
+/// guard for both solvers); kAuto stands for the default mode's solver, the sqp.
 Plan solve(const TrajectoryProblem& problem, const SolverOptions& options, std::vector<double> z0);
 
 /// The user-facing entry: the initial guess of `options.guess`, and for the default mode restarts from
