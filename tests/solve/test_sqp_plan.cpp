@@ -226,9 +226,6 @@ TEST(SqpPlanner, AutoIsTheSqpInTheDefaultModeAndSlsqpForThePapersGuesses) {
   EXPECT_EQ(plan(problem, o).stats.solver, "sqp");
 }
 
-// Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
-// top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
-// with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
 // The sqp's plan of kitchen task `task` from the paper protocol's random guess `seed`.
 Plan paper_sqp_plan(int task, std::uint64_t seed) {
   PlanOptions o;
@@ -336,26 +333,31 @@ TEST(SqpPlanner, APlanThatStillMissesBetweenSparseSamplesAfterTheRoundsIsSolvedA
   EXPECT_EQ(problem.num_samples(), 55);
 }
 
+// auto in the default mode plans with SLSQP where the sqp's attempts all fail, and says so; an explicit sqp is
+// obeyed and fails. Made to happen with real options: one attempt (--restarts 0) and 25 evaluations a solve
+// (--max-evaluations 25), where the sqp on kitchen task 46 ends at its iteration limit 36 % over the TCP
+// speed limit, and SLSQP's rounds and re-solves, each within 25 evaluations, reach a plan.
 TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
-  const World w = World::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
-                                         test::source_path("models/tools/gripper_2f85.yaml")},
-                              test::source_path("scenes/kitchen.yaml"));
-  const TaskSet tasks = TaskSet::load(test::source_path("scenes/kitchen_tasks.yaml"), w.robot());
-  const TrajectoryProblem problem(w, tasks.tasks[11].start, tasks.tasks[11].goal, ProblemOptions{});
-  const Plan sqp = plan(problem, sqp_options());
-  const Plan automatic = plan(problem, PlanOptions{});
+  const TrajectoryProblem problem = test::kitchen_problem(46);
+  PlanOptions o;
+  o.restarts = 0;
+  o.solver.max_evaluations = 25;
+  PlanOptions sqp_only = o;
+  sqp_only.solver.solver = Solver::kSqp;
+  const Plan sqp = plan(problem, sqp_only);
+  ASSERT_FALSE(sqp.success) << "the sqp now plans this one: the fallback needs another case";
+  EXPECT_EQ(sqp.stats.solver, "sqp");
+  const Plan automatic = plan(problem, o);
   ASSERT_TRUE(automatic.success) << automatic.failure_reason;
-  if (sqp.success) {
-    EXPECT_EQ(automatic.stats.solver, "sqp");  // the sqp has learnt this one: nothing to fall back from
-    EXPECT_EQ(automatic.z, sqp.z);
-  } else {
-    EXPECT_NE(sqp.failure_reason.find("collision["), std::string::npos) << sqp.failure_reason;
-    EXPECT_EQ(automatic.stats.solver, "slsqp");
-    EXPECT_GT(automatic.stats.attempts, sqp.stats.attempts);
-    EXPECT_GT(automatic.stats.n_eval, sqp.stats.n_eval);
-    ASSERT_FALSE(automatic.notes.empty());
-    EXPECT_EQ(automatic.notes.back(), "solver auto: sqp found no plan (" + sqp.failure_reason + "); planned with slsqp");
-  }
+  EXPECT_EQ(automatic.stats.solver, "slsqp");
+  EXPECT_GT(automatic.stats.attempts, sqp.stats.attempts);
+  EXPECT_GT(automatic.stats.n_eval, sqp.stats.n_eval);  // the sqp's work is counted too
+  ASSERT_FALSE(automatic.notes.empty());
+  EXPECT_EQ(automatic.notes.back(), "solver auto: sqp found no plan (" + sqp.failure_reason + "); planned with slsqp");
+  // The plan is SLSQP's own: the same as an explicit slsqp's.
+  PlanOptions slsqp_only = o;
+  slsqp_only.solver.solver = Solver::kSlsqp;
+  EXPECT_EQ(plan(problem, slsqp_only).z, automatic.z);
 }
 
 }  // namespace
