@@ -1,8 +1,8 @@
 // The constraint families' one home (constraint_families.hpp): every family's row is eq. (6) of its physical
 // quantity, its derivative dg/dy matches a central difference of the row away from the kink of |.| (and is 0
 // at the kink, the paper's sign(0) = 0), constraint_rows() builds a sample's rows from exactly these rules,
-// and a kitchen sample's rows are those the per-family code scattered over limits, rows and sensitivities
-// produced before the families had one home.
+// and a kitchen sample's rows match references computed by other routes (finite differences in time, RNEA,
+// FCL distances).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,8 @@
 
 #include "planner/problem/constraint_families.hpp"
 #include "planner/problem/evaluation.hpp"
+#include "planner/robot/dynamics.hpp"
+#include "planner/robot/kinematics.hpp"
 #include "support/kitchen.hpp"
 
 namespace knotspan {
@@ -18,9 +20,9 @@ namespace {
 
 using RowFn = std::function<double(double)>;
 
-// Half of task 0's duration_estimate() (planner/solve/initial_guess; printed with %.17g): fast enough that
-// torque and TCP-speed rows matter.
-constexpr double kDuration = 0.5 * 0.73242319768600717;
+// About half of task 0's duration_estimate() (planner/solve/initial_guess, 0.732 s): a point, not an expected
+// value, fast enough that torque and TCP-speed rows matter.
+constexpr double kDuration = 0.366;
 
 // Central difference of a row in its quantity, with a step far from the kink and from rounding.
 double central_difference(const RowFn& row, double y) {
@@ -135,24 +137,80 @@ TEST(ConstraintFamilies, ConstraintRowsAreTheFamilyRules) {
   }
 }
 
-TEST(ConstraintFamilies, KitchenSampleRowsAreThoseBeforeTheFamiliesHadOneHome) {
-  // Sample 37's rows as constraint_rows() computed them before the refactor (printed with %.17g); the two
-  // wrist clearance rows are penetrating and were re-recorded when capsule-box penetration became the least
-  // separating translation.
-  const double before[] = {
-      -0.65551679405212337,   -0.94652721264892992,  -0.95241110723306011, -0.97030720378469359,
-      -0.90728926511094576,   -0.4996194994442732,   -0.44311713529697616, -0.6456882378993053,
-      -0.68070167294297201,   -0.32573608182458125,  -0.45359666148902877, -0.9609739494607259,
-      -0.99999999999999611,   -0.99999999999999734,  -0.99999999999999756, -0.99999999999999978,
-      -0.99999999999999278,   -0.99999999999998845,  -0.96615121429153106, -0.68571117763719414,
-      -0.91128330410796687,   -0.97998405863872784,  -0.99784052898754316, -0.99999998276814173,
-      0.87011940255723963,    -0.048198671078129161, -0.25722900055884973, -0.045949716316117412,
-      -0.0030551579592234825, 0.044921974685114233,  0.092307862142537667, 0.12230786199224128,
-      -0.011887660579186924};
+// Sample 37's rows against references computed here by other routes than the evaluation's: the joint states
+// as central differences in time of the spline's positions (not its derivative tables), the torques by RNEA
+// at those states (RNEA itself is held to MuJoCo's inverse dynamics in tests/robot), the TCP speed as the
+// central difference of the TCP's position, and the clearances by FCL (the reference distance backend) where
+// no shape penetrates; a penetrating row must penetrate by FCL too. The families' rules turn each quantity
+// into its row (eq. (6), tested above).
+TEST(ConstraintFamilies, KitchenSampleRowsMatchIndependentReferences) {
   KitchenEvaluation k;
-  ASSERT_EQ(k.problem.rows_per_sample(), static_cast<int>(std::size(before)));
-  for (int r = 0; r < k.problem.rows_per_sample(); ++r)
-    EXPECT_NEAR(k.e.g(r, 37), before[r], 1e-12 * std::max(1.0, std::abs(before[r]))) << k.problem.row_name(r);
+  const TrajectoryProblem& p = k.problem;
+  const LimitSet& l = p.solver_limits();
+  const RowLayout& L = p.layout();
+  const RobotModel& robot = p.robot();
+  const int i = 37, n = p.dof();
+  std::vector<double> z(p.num_z());
+  // The same point KitchenEvaluation evaluated (straight line at kDuration).
+  for (int kk : p.mutable_controls())
+    for (int j = 0; j < n; ++j)
+      z[p.z_index(j, kk)] = p.start().q[j] + p.basis().greville(kk) * (p.goal().q[j] - p.start().q[j]);
+  z[p.t_index()] = kDuration;
+  const SplineTrajectory traj = p.trajectory(z.data());
+  const double t = p.samples()[i].u * kDuration, h = 1e-4;
+  auto q_at = [&](double at) {
+    std::vector<double> q(n);
+    traj.evaluate(at, q.data(), nullptr, nullptr);
+    return q;
+  };
+  const std::vector<double> q = q_at(t), qp = q_at(t + h), qm = q_at(t - h), qpp = q_at(t + 2 * h),
+                            qmm = q_at(t - 2 * h);
+  std::vector<double> qd(n), qdd(n);
+  for (int j = 0; j < n; ++j) {
+    // Fourth-order central differences: truncation ~h^4, rounding ~1e-16 / h^2 of the positions.
+    qd[j] = (8.0 * (qp[j] - qm[j]) - (qpp[j] - qmm[j])) / (12.0 * h);
+    qdd[j] = (16.0 * (qp[j] + qm[j]) - (qpp[j] + qmm[j]) - 30.0 * q[j]) / (12.0 * h * h);
+  }
+  std::vector<double> tau(n);
+  rnea(robot, q.data(), qd.data(), qdd.data(), tau.data());
+  auto tcp_at = [&](const std::vector<double>& at) {
+    FrameState fs;
+    forward_kinematics(robot, at.data(), fs);
+    return tcp_position(robot, fs);
+  };
+  const double tcp_speed = ((8.0 * (tcp_at(qp) - tcp_at(qm)) - (tcp_at(qpp) - tcp_at(qmm))) / (12.0 * h)).norm();
+  for (int j = 0; j < n; ++j) {
+    EXPECT_NEAR(k.e.g(L.q(j), i), family::position_row(l, j, q[j]), 1e-12) << j;
+    EXPECT_NEAR(k.e.g(L.qd(j), i), family::velocity_row(l, j, qd[j]), 1e-7) << j;
+    EXPECT_NEAR(k.e.g(L.qdd(j), i), family::acceleration_row(l, j, qdd[j]), 1e-5) << j;
+    EXPECT_NEAR(k.e.g(L.tau(j), i), family::torque_row(l, j, tau[j]), 1e-5) << j;
+  }
+  EXPECT_NEAR(k.e.g(L.tcp(), i), family::tcp_speed_row(l, tcp_speed), 1e-7);
+  // The kitchen point is fast and through obstacles: rows over their limits are part of what is compared.
+  EXPECT_GT(k.e.g(L.tcp(), i), 0.0);
+
+  ProblemOptions by_fcl;
+  by_fcl.backend = DistanceBackend::kFcl;
+  const TrajectoryProblem fcl_problem = test::kitchen_problem(0, by_fcl);
+  Evaluation fcl;
+  evaluate(fcl_problem, fcl_problem.solver_limits(), z.data(), fcl);
+  int compared = 0, penetrating = 0;
+  std::vector<int> clearance_rows{L.self()};
+  for (int e = 0; e < L.n_external; ++e) clearance_rows.push_back(L.external(e));
+  for (int r : clearance_rows) {
+    const double required = r == L.self() ? l.self_min_m : l.external_min_m[r - L.external(0)];
+    const double fast_row = k.e.g(r, i), fcl_row = fcl.g(r, i);
+    if (fast_row > required || fcl_row > required) {  // a penetration (distance < 0): the same verdict by both
+      ++penetrating;
+      EXPECT_GT(fast_row, required) << p.row_name(r);
+      EXPECT_GT(fcl_row, required) << p.row_name(r);
+      continue;
+    }
+    ++compared;
+    EXPECT_NEAR(fast_row, fcl_row, 1e-6) << p.row_name(r);
+  }
+  EXPECT_GE(compared, 4);
+  EXPECT_GE(penetrating, 1);
 }
 
 TEST(ConstraintFamilies, RowNamesNameTheFamilyMember) {
