@@ -156,7 +156,9 @@ std::string summary_markdown(const std::vector<BenchRow>& rows, const BenchConfi
   else if (runs("slsqp"))
     os << "- solver slsqp: SLSQP (NLopt) with knotspan's convergence test (best acceptable T steady for 3 "
           "iterations; acceptable = every row within 0.5% of the solver limits or 0.5 mm of the solver "
-          "clearance); N_con is what SLSQP sees (position rows are left to the control-point bounds)\n";
+          "clearance; a plan whose clearance anywhere is under a third of the solver clearance margin is "
+          "re-solved once with the margin raised, as the sqp's); N_con is what SLSQP sees (position rows are "
+          "left to the control-point bounds)\n";
   if (runs("sqp"))
     os << "- solver sqp: knotspan's structured SQP (Goldfarb–Idnani QP warm-started from the last active set, "
           "partitioned damped BFGS, l1 merit, KKT stopping test on the same acceptance tolerances; a plan whose "
