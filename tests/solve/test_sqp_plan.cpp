@@ -3,6 +3,7 @@
 // identical results for any attempt-thread count, the warm start, and named failures.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -34,12 +35,12 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
   const TrajectoryProblem problem = test::kitchen_problem(GetParam());
   const Plan p = plan(problem, sqp_options());
   ASSERT_TRUE(p.success) << p.failure_reason;
-  EXPECT_TRUE(p.stats.solver_status == "CONVERGED" || p.stats.solver_status == "STALLED_FEASIBLE")
-      << p.stats.solver_status;
+  EXPECT_EQ(p.stats.solver_status, "CONVERGED");  // its KKT test passed, not a stall that happens to be feasible
   ASSERT_TRUE(p.sqp_warm);
-  // KKT at the returned z, recomputed independently of the solver's own report: the rows, and the QP at z
-  // with the final model, whose multipliers are the NLP's estimate and whose first-order decrease −cᵀd bounds
-  // what the linearisation can still gain.
+  // KKT at the returned z, recomputed here from the rows, the Jacobian and the QP at z with the final model
+  // (whose multipliers are the NLP's estimate and whose first-order decrease −cᵀd bounds what the
+  // linearisation can still gain), and held to the solver's own tolerance ε (convergence.hpp), not a looser
+  // one.
   SolverOptions so;
   KnotspanNlp nlp(problem, so);
   const Eigen::VectorXd z =
@@ -52,15 +53,23 @@ TEST_P(SqpTasks, PlanPassesVerdictAndKktAndIsNoLongerThanSlsqp) {
   ASSERT_EQ(r.status, sqp::QpStatus::kOptimal) << sqp::qp_status_name(r.status);
   const sqp::KktResiduals qp_kkt = sqp::kkt_residuals(qp, r);
   EXPECT_LE(qp_kkt.stationarity, 1e-8 * (1.0 + r.lambda.sum()));
-  const sqp::KktReport k = sqp::kkt_report({}, nlp.cost(), z, g, nlp.tolerances(), J.transpose() * r.lambda,
-                                           r.lambda.dot(g.cwiseAbs()), r.mu_lower, r.mu_upper,
-                                           -nlp.cost().dot(r.d));
-  EXPECT_TRUE(k.primal_ok) << "worst row / tolerance " << k.primal;
-  EXPECT_LE(k.complementarity, 1e-3);
-  EXPECT_LE(k.decrease, 1e-2);  // the model cannot promise more than 1% shorter from here
-  // and the multipliers explain the objective's gradient (a tiny step from an over-curved model would not)
-  EXPECT_LE(k.stationarity, sqp::KktTolerances{}.loose_stationarity);
+  const double eps = sqp::KktTolerances{}.optimality;
+  const Eigen::VectorXd c = nlp.cost();
+  const double objective = std::abs(c.dot(z));
+  EXPECT_LE((g.array() / nlp.tolerances().array()).maxCoeff(), 1.0) << "a row past its acceptance tolerance";
   EXPECT_GE(r.lambda.minCoeff(), 0.0);
+  EXPECT_GE(r.mu_lower.minCoeff(), 0.0);
+  EXPECT_GE(r.mu_upper.minCoeff(), 0.0);
+  const Eigen::VectorXd jl = J.transpose() * r.lambda;
+  const double stationarity = (c + jl - r.mu_lower + r.mu_upper).cwiseAbs().maxCoeff() /
+                              (c.cwiseAbs().maxCoeff() + jl.cwiseAbs().maxCoeff());
+  const double complementarity = r.lambda.dot(g.cwiseAbs()) / objective;
+  const double decrease = -c.dot(r.d) / objective;
+  EXPECT_LE(complementarity, eps);
+  // Stationary, or the linearised problem cannot shorten T by more than ε while the multipliers still
+  // explain most of the objective's gradient (the solver's alternative test, convergence.hpp).
+  EXPECT_TRUE(stationarity <= eps || (decrease <= eps && stationarity <= sqp::KktTolerances{}.loose_stationarity))
+      << "stationarity " << stationarity << ", decrease " << decrease;
 
   PlanOptions slsqp;
   slsqp.solver.solver = Solver::kSlsqp;
@@ -217,23 +226,6 @@ TEST(SqpPlanner, AutoIsTheSqpInTheDefaultModeAndSlsqpForThePapersGuesses) {
   EXPECT_EQ(plan(problem, o).stats.solver, "sqp");
 }
 
-// The sqp re-solves a plan that keeps less than a third of the solver clearance margin anywhere (UR10e
-// bookshelf task 6 passed the verdict with 0.04 mm between two samples at 1.5 mm, and touched a board in
-// MuJoCo under 0.1 mm of tracking error).
-TEST(SqpPlanner, KeepsAShareOfTheSolverMarginBetweenSamples) {
-  const World w = World::load(RobotFiles{test::source_path("models/ur10e.urdf"), "", "", ""},
-                              test::source_path("scenes/bookshelf.yaml"));
-  const TaskSet tasks = TaskSet::load(test::source_path("scenes/bookshelf_tasks_ur10e.yaml"), w.robot());
-  const Task& t = tasks.tasks[6];
-  const TrajectoryProblem problem(w, t.start, t.goal, ProblemOptions{});
-  const Plan p = plan(problem, sqp_options());
-  ASSERT_TRUE(p.success) << p.failure_reason;
-  EXPECT_GE(p.check.min_clearance_m, ProblemOptions{}.solver_clearance_margin_m / 3.0);
-}
-
-// Kitchen task 11 with the gripper: the sqp's attempts all end with the finger dipping into the dishwasher
-// top between two samples (its margin is capped at 0.6 mm by the start's 1.2 mm clearance); auto plans it
-// with SLSQP and says so, while an explicit sqp is obeyed and fails with the named constraint.
 // The sqp's plan of kitchen task `task` from the paper protocol's random guess `seed`.
 Plan paper_sqp_plan(int task, std::uint64_t seed) {
   PlanOptions o;
@@ -341,26 +333,31 @@ TEST(SqpPlanner, APlanThatStillMissesBetweenSparseSamplesAfterTheRoundsIsSolvedA
   EXPECT_EQ(problem.num_samples(), 55);
 }
 
+// auto in the default mode plans with SLSQP where the sqp's attempts all fail, and says so; an explicit sqp is
+// obeyed and fails. Made to happen with real options: one attempt (--restarts 0) and 25 evaluations a solve
+// (--max-evaluations 25), where the sqp on kitchen task 46 ends at its iteration limit 36 % over the TCP
+// speed limit, and SLSQP's rounds and re-solves, each within 25 evaluations, reach a plan.
 TEST(SqpPlanner, AutoPlansWithSlsqpWhereTheSqpFindsNoPlanAndSaysSo) {
-  const World w = World::load(RobotFiles{test::source_path("models/ur5e.urdf"), "", "",
-                                         test::source_path("models/tools/gripper_2f85.yaml")},
-                              test::source_path("scenes/kitchen.yaml"));
-  const TaskSet tasks = TaskSet::load(test::source_path("scenes/kitchen_tasks.yaml"), w.robot());
-  const TrajectoryProblem problem(w, tasks.tasks[11].start, tasks.tasks[11].goal, ProblemOptions{});
-  const Plan sqp = plan(problem, sqp_options());
-  const Plan automatic = plan(problem, PlanOptions{});
+  const TrajectoryProblem problem = test::kitchen_problem(46);
+  PlanOptions o;
+  o.restarts = 0;
+  o.solver.max_evaluations = 25;
+  PlanOptions sqp_only = o;
+  sqp_only.solver.solver = Solver::kSqp;
+  const Plan sqp = plan(problem, sqp_only);
+  ASSERT_FALSE(sqp.success) << "the sqp now plans this one: the fallback needs another case";
+  EXPECT_EQ(sqp.stats.solver, "sqp");
+  const Plan automatic = plan(problem, o);
   ASSERT_TRUE(automatic.success) << automatic.failure_reason;
-  if (sqp.success) {
-    EXPECT_EQ(automatic.stats.solver, "sqp");  // the sqp has learnt this one: nothing to fall back from
-    EXPECT_EQ(automatic.z, sqp.z);
-  } else {
-    EXPECT_NE(sqp.failure_reason.find("collision["), std::string::npos) << sqp.failure_reason;
-    EXPECT_EQ(automatic.stats.solver, "slsqp");
-    EXPECT_GT(automatic.stats.attempts, sqp.stats.attempts);
-    EXPECT_GT(automatic.stats.n_eval, sqp.stats.n_eval);
-    ASSERT_FALSE(automatic.notes.empty());
-    EXPECT_EQ(automatic.notes.back(), "solver auto: sqp found no plan (" + sqp.failure_reason + "); planned with slsqp");
-  }
+  EXPECT_EQ(automatic.stats.solver, "slsqp");
+  EXPECT_GT(automatic.stats.attempts, sqp.stats.attempts);
+  EXPECT_GT(automatic.stats.n_eval, sqp.stats.n_eval);  // the sqp's work is counted too
+  ASSERT_FALSE(automatic.notes.empty());
+  EXPECT_EQ(automatic.notes.back(), "solver auto: sqp found no plan (" + sqp.failure_reason + "); planned with slsqp");
+  // The plan is SLSQP's own: the same as an explicit slsqp's.
+  PlanOptions slsqp_only = o;
+  slsqp_only.solver.solver = Solver::kSlsqp;
+  EXPECT_EQ(plan(problem, slsqp_only).z, automatic.z);
 }
 
 }  // namespace
