@@ -22,46 +22,62 @@ using Rows = std::array<Row, kMaxJoints>;
 // The six second-moment components' (row, column), InertialParameters' order.
 constexpr int kRow[6] = {0, 1, 2, 0, 0, 1}, kCol[6] = {0, 1, 2, 1, 2, 2};
 
-// Calls visit(i, b, k, Y_i,(10 b + k)) for every entry of the regressor that can be nonzero (b >= i). The
-// forward pass is RNEA's (dynamics.cpp); body b's wrench about its origin is linear in its parameters,
-// f = m a + dw x mc + w x (w x mc), n = I dw + w x (I w) + mc x a, and joint i feels it through its unit twist
-// (omega, v) expressed in body b's frame: tau_i += omega . n + v . f.
-template <class S, class Visit>
-void visit_regressor(const RobotModel& model, const M3<S>* R, const S* qd, const S* qdd, Visit&& visit) {
-  const int n = model.dof();
-  std::array<std::array<V3<S>, kP>, kMaxJoints> F, N;
+// Body b's motion in its own frame (RNEA's forward pass, dynamics.cpp): angular velocity w, angular
+// acceleration dw and origin acceleration a (gravity as a base acceleration).
+template <class S>
+struct BodyMotion {
+  V3<S> w, dw, a;
+};
+
+template <class S>
+void body_motions(const RobotModel& model, const M3<S>* R, const S* qd, const S* qdd, BodyMotion<S>* out) {
   V3<S> w_prev = V3<S>::Zero(), dw_prev = V3<S>::Zero();
   V3<S> a_prev = (-(model.base_pose.linear().transpose() * model.gravity)).cast<S>();
-  for (int b = 0; b < n; ++b) {
+  for (int b = 0; b < model.dof(); ++b) {
     const Body& body = model.bodies[b];
     const M3<S> Rt = R[b].transpose();
     const V3<S> r = body.origin_translation.cast<S>(), axis = body.axis.cast<S>();
     const V3<S> w_in = Rt * w_prev;
-    const V3<S> w = w_in + axis * qd[b];
-    const V3<S> dw = Rt * dw_prev + axis * qdd[b] + w_in.cross(axis * qd[b]);
-    const V3<S> a = Rt * (a_prev + dw_prev.cross(r) + w_prev.cross(w_prev.cross(r)));
-    F[b][0] = a;
-    N[b][0].setZero();
-    for (int k = 0; k < 3; ++k) {
-      const V3<S> e = V3<S>::Unit(k);
-      F[b][1 + k] = dw.cross(e) + w.cross(w.cross(e));
-      N[b][1 + k] = e.cross(a);
-    }
-    for (int k = 0; k < 6; ++k) {
-      // E v for the symmetric basis matrix E of component k.
-      const auto apply = [&](const V3<S>& v) {
-        V3<S> out = V3<S>::Zero();
-        out[kRow[k]] = v[kCol[k]];
-        if (kRow[k] != kCol[k]) out[kCol[k]] = v[kRow[k]];
-        return out;
-      };
-      F[b][4 + k].setZero();
-      N[b][4 + k] = apply(dw) + w.cross(apply(w));
-    }
-    w_prev = w;
-    dw_prev = dw;
-    a_prev = a;
+    BodyMotion<S>& m = out[b];
+    m.w = w_in + axis * qd[b];
+    m.dw = Rt * dw_prev + axis * qdd[b] + w_in.cross(axis * qd[b]);
+    m.a = Rt * (a_prev + dw_prev.cross(r) + w_prev.cross(w_prev.cross(r)));
+    w_prev = m.w;
+    dw_prev = m.dw;
+    a_prev = m.a;
   }
+}
+
+// The ten regressor entries Y_i,(10 b + k) of one (joint i, body b) pair from joint i's unit twist (omega, v)
+// expressed at body b's origin in its axes. Body b's wrench about its origin is linear in its parameters,
+// f = m a + dw x mc + w x (w x mc), n = I dw + w x (I w) + mc x a, and joint i feels omega . n + v . f; the
+// triple products are regrouped so that each parameter's coefficient is one closed form:
+//   m:   v . a
+//   mc:  v x dw + (v x w) x w + a x omega
+//   I:   omega^T E dw + u^T E w with u = omega x w, E the symmetric basis matrix of the component.
+template <class S>
+void pair_regressor(const V3<S>& omega, const V3<S>& v, const BodyMotion<S>& m, S* y) {
+  y[0] = v.dot(m.a);
+  const V3<S> first = v.cross(m.dw) + v.cross(m.w).cross(m.w) + m.a.cross(omega);
+  y[1] = first[0];
+  y[2] = first[1];
+  y[3] = first[2];
+  const V3<S> u = omega.cross(m.w);
+  for (int k = 0; k < 3; ++k) y[4 + k] = omega[k] * m.dw[k] + u[k] * m.w[k];
+  for (int k = 3; k < 6; ++k) {
+    const int r = kRow[k], c = kCol[k];
+    y[4 + k] = omega[r] * m.dw[c] + omega[c] * m.dw[r] + u[r] * m.w[c] + u[c] * m.w[r];
+  }
+}
+
+// Calls visit(i, b, y) with y the ten entries Y_i,(10 b + k) for every pair that can be nonzero (b >= i): joint
+// i's unit twist is carried out along the chain, one motion per body shared by every joint.
+template <class S, class Visit>
+void visit_regressor(const RobotModel& model, const M3<S>* R, const S* qd, const S* qdd, Visit&& visit) {
+  const int n = model.dof();
+  std::array<BodyMotion<S>, kMaxJoints> motion;
+  body_motions(model, R, qd, qdd, motion.data());
+  std::array<S, kP> y;
   for (int i = 0; i < n; ++i) {
     V3<S> omega = model.bodies[i].axis.cast<S>(), v = V3<S>::Zero();  // the axis passes the joint origin
     for (int b = i; b < n; ++b) {
@@ -70,10 +86,8 @@ void visit_regressor(const RobotModel& model, const M3<S>* R, const S* qd, const
         v = Rt * (v + omega.cross(model.bodies[b].origin_translation.cast<S>()));
         omega = Rt * omega;
       }
-      // The mass moves f only, the second moments n only (F[b][4..9] and N[b][0] are zero).
-      visit(i, b, 0, S(v.dot(F[b][0])));
-      for (int k = 1; k < 4; ++k) visit(i, b, k, S(omega.dot(N[b][k]) + v.dot(F[b][k])));
-      for (int k = 4; k < kP; ++k) visit(i, b, k, S(omega.dot(N[b][k])));
+      pair_regressor(omega, v, motion[b], y.data());
+      visit(i, b, y.data());
     }
   }
 }
@@ -86,7 +100,19 @@ void rotations(const RobotModel& model, const double* q, Eigen::Matrix3d* R) {
 void regressor_rows(const RobotModel& model, const Eigen::Matrix3d* R, const double* qd, const double* qdd,
                     Rows& Y) {
   for (int i = 0; i < model.dof(); ++i) Y[i].fill(0.0);
-  visit_regressor<double>(model, R, qd, qdd, [&](int i, int b, int k, double y) { Y[i][kP * b + k] = y; });
+  visit_regressor<double>(model, R, qd, qdd, [&](int i, int b, const double* y) {
+    for (int k = 0; k < kP; ++k) Y[i][kP * b + k] = y[k];
+  });
+}
+
+// The entries past the robot's joints are never read; set so that the compiler can see every array is.
+template <class S>
+void fill_unused_joints(int n, std::array<M3<S>, kMaxJoints>& R, std::array<S, kMaxJoints>& qd,
+                        std::array<S, kMaxJoints>& qdd) {
+  for (int i = n; i < kMaxJoints; ++i) {
+    R[i].setZero();
+    qd[i] = qdd[i] = S(0.0);
+  }
 }
 
 double sign_or_plus(double x) { return x < 0.0 ? -1.0 : 1.0; }
@@ -121,14 +147,25 @@ void torque_regressor(const RobotModel& model, const double* q, const double* qd
   std::array<Eigen::Matrix3d, kMaxJoints> R;
   rotations(model, q, R.data());
   Y.setZero(n, kP * n);
-  visit_regressor<double>(model, R.data(), qd, qdd, [&](int i, int b, int k, double y) { Y(i, kP * b + k) = y; });
+  visit_regressor<double>(model, R.data(), qd, qdd, [&](int i, int b, const double* y) {
+    for (int k = 0; k < kP; ++k) Y(i, kP * b + k) = y[k];
+  });
 }
 
 void robust_torques(const RobotModel& model, const RobustSet& set, const Eigen::Matrix3d* R, const double* qd,
                     const double* qdd, double* tau) {
-  Rows Y;
-  regressor_rows(model, R, qd, qdd, Y);
-  worst_vertices(model, set, Y, nullptr, tau);
+  // Centre and radius summed as the regressor's entries come, nothing stored (the value rows and every
+  // finite difference of them take this path).
+  std::array<double, kMaxJoints> centre{}, radius{};
+  visit_regressor<double>(model, R, qd, qdd, [&](int i, int b, const double* y) {
+    const InertialParameters& c = set.centre[b];
+    const InertialParameters& w = set.half_width[b];
+    for (int k = 0; k < kP; ++k) {
+      centre[i] += y[k] * c[k];
+      radius[i] += std::abs(y[k]) * w[k];
+    }
+  });
+  for (int i = 0; i < model.dof(); ++i) tau[i] = centre[i] + sign_or_plus(centre[i]) * radius[i];
 }
 
 void robust_torques(const RobotModel& model, const RobustSet& set, const double* q, const double* qd,
@@ -142,12 +179,10 @@ void robust_torque_derivatives(const RobotModel& model, const RobustSet& set, co
                                const double* qdd, double* tau, JointMatrix& dq, JointMatrix& dqd,
                                JointMatrix& dqdd) {
   const int n = model.dof();
-  Rows Y, vertex;
-  std::array<Eigen::Matrix3d, kMaxJoints> R;
-  rotations(model, q, R.data());
-  regressor_rows(model, R.data(), qd, qdd, Y);
-  worst_vertices(model, set, Y, &vertex, tau);
-  // RNEA at each joint's vertex, differentiated forward in (q, qd, qdd) as dynamics_derivatives.cpp does.
+  // One pass differentiated forward in (q, qd, qdd), as dynamics_derivatives.cpp does. The value part of each
+  // entry is the double regressor's (the same operations), so its sign picks the vertex as the values do:
+  // with C_i = Y_i. pi_c and R_i = sum sign(Y_ik) Y_ik delta_k, the worst value is C_i + sign(C_i) R_i and
+  // its derivative, the vertex's RNEA derivative, is dC_i + sign(C_i) dR_i.
   constexpr int kDirections = 3 * kMaxJoints;
   using Scalar = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDirections, 1>>;
   const auto variable = [](double value, int direction) {
@@ -156,25 +191,36 @@ void robust_torque_derivatives(const RobotModel& model, const RobustSet& set, co
     return Scalar(value, d);
   };
   std::array<M3<Scalar>, kMaxJoints> Rs;
-  std::array<Scalar, kMaxJoints> qds, qdds, out;
+  std::array<Scalar, kMaxJoints> qds, qdds, centre, radius;
+  fill_unused_joints(n, Rs, qds, qdds);
   for (int i = 0; i < n; ++i) {
     const Body& b = model.bodies[i];
     Rs[i] = b.origin_rotation.cast<Scalar>() * axis_rotation(b.axis, variable(q[i], i));
     qds[i] = variable(qd[i], kMaxJoints + i);
     qdds[i] = variable(qdd[i], 2 * kMaxJoints + i);
-    out[i] = Scalar(0.0, Eigen::Matrix<double, kDirections, 1>::Zero());
+    centre[i] = radius[i] = Scalar(0.0, Eigen::Matrix<double, kDirections, 1>::Zero());
   }
-  visit_regressor<Scalar>(model, Rs.data(), qds.data(), qdds.data(),
-                          [&](int i, int b, int k, const Scalar& y) { out[i] += y * vertex[i][kP * b + k]; });
+  visit_regressor<Scalar>(model, Rs.data(), qds.data(), qdds.data(), [&](int i, int b, const Scalar* y) {
+    const InertialParameters& c = set.centre[b];
+    const InertialParameters& w = set.half_width[b];
+    for (int k = 0; k < kP; ++k) {
+      centre[i] += y[k] * c[k];
+      if (w[k] != 0.0) radius[i] += y[k] * (sign_or_plus(y[k].value()) * w[k]);
+    }
+  });
   dq.resize(n, n);
   dqd.resize(n, n);
   dqdd.resize(n, n);
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
+    const double s = sign_or_plus(centre[i].value());
+    tau[i] = centre[i].value() + s * radius[i].value();
+    const Eigen::Matrix<double, kDirections, 1> d = centre[i].derivatives() + s * radius[i].derivatives();
     for (int j = 0; j < n; ++j) {
-      dq(i, j) = out[i].derivatives()[j];
-      dqd(i, j) = out[i].derivatives()[kMaxJoints + j];
-      dqdd(i, j) = out[i].derivatives()[2 * kMaxJoints + j];
+      dq(i, j) = d[j];
+      dqd(i, j) = d[kMaxJoints + j];
+      dqdd(i, j) = d[2 * kMaxJoints + j];
     }
+  }
 }
 
 void robust_torque_rates(const RobotModel& model, const RobustSet& set, const double* q, const double* qd,
@@ -187,6 +233,7 @@ void robust_torque_rates(const RobotModel& model, const RobustSet& set, const do
   };
   std::array<M3<Scalar>, kMaxJoints> Rs;
   std::array<Scalar, kMaxJoints> qds, qdds;
+  fill_unused_joints(n, Rs, qds, qdds);
   for (int i = 0; i < n; ++i) {
     const Body& b = model.bodies[i];
     Rs[i] = b.origin_rotation.cast<Scalar>() * axis_rotation(b.axis, along(q[i], qd[i]));
@@ -196,7 +243,9 @@ void robust_torque_rates(const RobotModel& model, const RobustSet& set, const do
   Rows dY, vertex;
   for (int i = 0; i < n; ++i) dY[i].fill(0.0);
   visit_regressor<Scalar>(model, Rs.data(), qds.data(), qdds.data(),
-                          [&](int i, int b, int k, const Scalar& y) { dY[i][kP * b + k] = y.derivatives()[0]; });
+                          [&](int i, int b, const Scalar* y) {
+                            for (int k = 0; k < kP; ++k) dY[i][kP * b + k] = y[k].derivatives()[0];
+                          });
   worst_vertices(model, set, dY, mass ? &vertex : nullptr, rate);
   if (!mass) return;
   // d(rate)/d(qddd) = d tau/d qdd at the vertex: Y is affine in qdd, so a unit qdd_j less none gives column j.

@@ -86,6 +86,58 @@ TEST(RobustTorque, TheRegressorTimesTheParametersIsRnea) {
   }
 }
 
+// Each column of the regressor on its own, against RNEA: tau is affine in the parameters, so a step h along
+// parameter k of body b changes tau by exactly h Y_.,(10 b + k), whatever the others are.
+TEST(RobustTorque, EveryRegressorColumnIsRneasResponseToItsParameter) {
+  const RobotModel& r = ur5e();
+  const RobustSet nominal = robust_set(r, RobustSpec{}, "test");
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = random_state(r, rng);
+    Eigen::MatrixXd Y;
+    torque_regressor(r, s.q.data(), s.qd.data(), s.qdd.data(), Y);
+    const JointVector base = torques(with_parameters(r, nominal.centre), s);
+    const double scale = std::max(1.0, base.cwiseAbs().maxCoeff());
+    for (int b = 0; b < r.dof(); ++b)
+      for (int k = 0; k < kInertialParameters; ++k) {
+        // Steps of the parameters' own sizes (kg, kg m, kg m^2), small enough to keep every mass positive.
+        const double h = k == 0 ? 0.5 * nominal.centre[b][0] : k < 4 ? 0.05 : 0.01;
+        std::vector<InertialParameters> p = nominal.centre;
+        p[b][k] += h;
+        const JointVector column = (torques(with_parameters(r, p), s) - base) / h;
+        for (int i = 0; i < r.dof(); ++i)
+          EXPECT_NEAR(Y(i, 10 * b + k), column[i], 1e-9 * scale / h) << "joint " << i << " body " << b << " k " << k;
+      }
+  }
+}
+
+// The values the torque rows take (summed as the entries come, nothing stored) against the same rule applied
+// to the whole regressor matrix, on the reality bench's box (payload, CoM, every link's inertia).
+TEST(RobustTorque, TheBoundIsTheCentreTorquePlusTheAbsoluteRegressorTimesTheHalfWidths) {
+  const RobotModel& r = ur5e();
+  RobustSpec recipe = spec(5.0, 0.1);
+  recipe.com_radius_m = 0.1;
+  const RobustSet set = robust_set(r, recipe, "test");
+  const int n = r.dof();
+  Eigen::VectorXd centre(10 * n), half_width(10 * n);
+  for (int b = 0; b < n; ++b) {
+    centre.segment<10>(10 * b) = set.centre[b];
+    half_width.segment<10>(10 * b) = set.half_width[b];
+  }
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 50; ++trial) {
+    const State s = random_state(r, rng);
+    Eigen::MatrixXd Y;
+    torque_regressor(r, s.q.data(), s.qd.data(), s.qdd.data(), Y);
+    const Eigen::VectorXd c = Y * centre, radius = Y.cwiseAbs() * half_width;
+    const JointVector b = bound(r, set, s);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_GT(radius[i], 0.0) << i;  // every joint feels the box
+      EXPECT_NEAR(b[i], c[i] + (c[i] < 0 ? -1.0 : 1.0) * radius[i], 1e-10 * std::max(1.0, std::abs(b[i]))) << i;
+    }
+  }
+}
+
 // A box over 12 parameters (the masses and first moments of the last three bodies), so that all 4096
 // vertices can be enumerated: the largest |tau_i| over them is the bound, and interior points stay below it.
 TEST(RobustTorque, TheBoundIsTheMaximumOverEveryVertexOfTheBox) {
