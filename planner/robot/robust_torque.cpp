@@ -117,12 +117,20 @@ void fill_unused_joints(int n, std::array<M3<S>, kMaxJoints>& R, std::array<S, k
 
 double sign_or_plus(double x) { return x < 0.0 ? -1.0 : 1.0; }
 
+// The joint's drive (armature qdd + viscous qd, as rnea adds it): no inertial parameter of the box scales it,
+// so it shifts the centre of every plant's torque alike and the worst case is |centre + drive| + radius.
+template <class S>
+S drive_torque(const Body& b, const S& qd, const S& qdd) {
+  return S(b.drive.armature_kgm2 * qdd + b.drive.viscous_nms * qd);
+}
+
 // Per joint i the signed worst value and, when asked for, the vertex pi_c + sign(tau_c,i) sign(Y_i.) delta that
 // attains it (rows of `vertex`).
-void worst_vertices(const RobotModel& model, const RobustSet& set, const Rows& Y, Rows* vertex, double* value) {
+void worst_vertices(const RobotModel& model, const RobustSet& set, const Rows& Y, const double* offset, Rows* vertex,
+                    double* value) {
   const int n = model.dof();
   for (int i = 0; i < n; ++i) {
-    double centre = 0.0, radius = 0.0;
+    double centre = offset[i], radius = 0.0;
     for (int b = i; b < n; ++b)
       for (int k = 0; k < kP; ++k) {
         centre += Y[i][kP * b + k] * set.centre[b][k];
@@ -165,7 +173,10 @@ void robust_torques(const RobotModel& model, const RobustSet& set, const Eigen::
       radius[i] += std::abs(y[k]) * w[k];
     }
   });
-  for (int i = 0; i < model.dof(); ++i) tau[i] = centre[i] + sign_or_plus(centre[i]) * radius[i];
+  for (int i = 0; i < model.dof(); ++i) {
+    centre[i] += drive_torque(model.bodies[i], qd[i], qdd[i]);
+    tau[i] = centre[i] + sign_or_plus(centre[i]) * radius[i];
+  }
 }
 
 void robust_torques(const RobotModel& model, const RobustSet& set, const double* q, const double* qd,
@@ -212,6 +223,7 @@ void robust_torque_derivatives(const RobotModel& model, const RobustSet& set, co
   dqd.resize(n, n);
   dqdd.resize(n, n);
   for (int i = 0; i < n; ++i) {
+    centre[i] += drive_torque(model.bodies[i], qds[i], qdds[i]);
     const double s = sign_or_plus(centre[i].value());
     tau[i] = centre[i].value() + s * radius[i].value();
     const Eigen::Matrix<double, kDirections, 1> d = centre[i].derivatives() + s * radius[i].derivatives();
@@ -246,7 +258,9 @@ void robust_torque_rates(const RobotModel& model, const RobustSet& set, const do
                           [&](int i, int b, const Scalar* y) {
                             for (int k = 0; k < kP; ++k) dY[i][kP * b + k] = y[k].derivatives()[0];
                           });
-  worst_vertices(model, set, dY, mass ? &vertex : nullptr, rate);
+  std::array<double, kMaxJoints> drive_rate{};
+  for (int i = 0; i < n; ++i) drive_rate[i] = drive_torque(model.bodies[i], qdd[i], qddd[i]);
+  worst_vertices(model, set, dY, drive_rate.data(), mass ? &vertex : nullptr, rate);
   if (!mass) return;
   // d(rate)/d(qddd) = d tau/d qdd at the vertex: Y is affine in qdd, so a unit qdd_j less none gives column j.
   std::array<Eigen::Matrix3d, kMaxJoints> R;
@@ -262,7 +276,7 @@ void robust_torque_rates(const RobotModel& model, const RobustSet& set, const do
     for (int i = 0; i < n; ++i) {
       double m = 0.0;
       for (int c = kP * i; c < kP * n; ++c) m += (Yj[i][c] - Y0[i][c]) * vertex[i][c];
-      (*mass)(i, j) = m;
+      (*mass)(i, j) = m + (i == j ? model.bodies[i].drive.armature_kgm2 : 0.0);
     }
   }
 }

@@ -5,7 +5,8 @@
 // vertex pi_c + sign(tau_i(pi_c)) sign(Y_i.) delta. The signed value tau_i(pi_c) + sign(tau_i(pi_c)) r_i is
 // what the torque rows take for tau_i (|.| of it is the bound), and since it is RNEA at a vertex that does not
 // change while no sign does, its derivatives are that vertex's RNEA derivatives (the same piecewise
-// smoothness as |tau| in the nominal rows).
+// smoothness as |tau| in the nominal rows). A joint's drive (armature qdd + viscous qd, robot_model.hpp) is
+// the same on every plant of the box: it moves the centre, tau_i(pi_c) + drive_i, and the rule holds around it.
 #include <Eigen/Core>
 
 #include "planner/robot/dynamics_derivatives.hpp"
@@ -14,7 +15,7 @@
 namespace knotspan {
 
 /// Y (dof x 10 dof): column 10 b + k is the torque of a chain whose only nonzero parameter is body b's k-th
-/// (InertialParameters' order), so that tau = Y [pi_0; ...; pi_{n-1}].
+/// (InertialParameters' order), so that tau = Y [pi_0; ...; pi_{n-1}] plus the drives' torque.
 void torque_regressor(const RobotModel& model, const double* q, const double* qd, const double* qdd,
                       Eigen::MatrixXd& Y);
 

@@ -20,6 +20,20 @@ const RobotModel& ur5e() {
   return r;
 }
 
+// The UR5e with drives on every joint (rotor inertia and viscous friction, as a side file's joint_dynamics
+// gives them): the same torque on every plant of a box, which the bound must still carry.
+const RobotModel& ur5e_with_drives() {
+  static const RobotModel r = [] {
+    RobotModel m = ur5e();
+    for (int j = 0; j < m.dof(); ++j) {
+      m.bodies[j].drive.armature_kgm2 = 0.1 + 0.05 * j;
+      m.bodies[j].drive.viscous_nms = 2.0 + j;
+    }
+    return m;
+  }();
+  return r;
+}
+
 struct State {
   JointVector q, qd, qdd;
 };
@@ -140,8 +154,7 @@ TEST(RobustTorque, TheBoundIsTheCentreTorquePlusTheAbsoluteRegressorTimesTheHalf
 
 // A box over 12 parameters (the masses and first moments of the last three bodies), so that all 4096
 // vertices can be enumerated: the largest |tau_i| over them is the bound, and interior points stay below it.
-TEST(RobustTorque, TheBoundIsTheMaximumOverEveryVertexOfTheBox) {
-  const RobotModel& r = ur5e();
+void expect_the_maximum_over_every_vertex(const RobotModel& r) {
   RobustSet set = robust_set(r, RobustSpec{}, "test");
   std::vector<std::pair<int, int>> free;  // (body, parameter)
   for (int b = r.dof() - 3; b < r.dof(); ++b)
@@ -173,6 +186,12 @@ TEST(RobustTorque, TheBoundIsTheMaximumOverEveryVertexOfTheBox) {
       for (int i = 0; i < r.dof(); ++i) EXPECT_LE(std::abs(tau[i]), std::abs(b[i]) * (1 + 1e-12) + 1e-12);
     }
   }
+}
+
+TEST(RobustTorque, TheBoundIsTheMaximumOverEveryVertexOfTheBox) { expect_the_maximum_over_every_vertex(ur5e()); }
+
+TEST(RobustTorque, WithJointDrivesTheBoundIsStillTheMaximumOverEveryVertex) {
+  expect_the_maximum_over_every_vertex(ur5e_with_drives());
 }
 
 // The box encloses the spec's plants as the planner builds them: a payload of any mass in [0, 5] kg with its
@@ -209,8 +228,7 @@ TEST(RobustTorque, NoPlantOfTheSpecExceedsTheBound) {
   EXPECT_GT(closest, 0.9);  // the bound is not loose by an order of magnitude
 }
 
-TEST(RobustTorque, DerivativesMatchCentralDifferences) {
-  const RobotModel& r = ur5e();
+void expect_derivatives_match_central_differences(const RobotModel& r) {
   const RobustSet set = robust_set(r, spec(5.0, 0.1), "test");
   std::mt19937 rng(4);
   const int n = r.dof();
@@ -244,8 +262,13 @@ TEST(RobustTorque, DerivativesMatchCentralDifferences) {
   EXPECT_GT(compared, 2000);
 }
 
-TEST(RobustTorque, TorqueRatesAreTheDerivativeOfTheCentreTorqueAlongTheMotionWithoutUncertainty) {
-  const RobotModel& r = ur5e();
+TEST(RobustTorque, DerivativesMatchCentralDifferences) { expect_derivatives_match_central_differences(ur5e()); }
+
+TEST(RobustTorque, WithJointDrivesDerivativesMatchCentralDifferences) {
+  expect_derivatives_match_central_differences(ur5e_with_drives());
+}
+
+void expect_rates_are_the_derivative_of_the_centre_torque(const RobotModel& r) {
   const RobustSet nominal = robust_set(r, RobustSpec{}, "test");
   const RobustSet set = robust_set(r, spec(5.0, 0.1), "test");
   std::mt19937 rng(5);
@@ -280,6 +303,14 @@ TEST(RobustTorque, TorqueRatesAreTheDerivativeOfTheCentreTorqueAlongTheMotionWit
       for (int i = 0; i < n; ++i) EXPECT_NEAR(mass(i, j), col[i], 1e-9 * std::max(1.0, std::abs(col[i])));
     }
   }
+}
+
+TEST(RobustTorque, TorqueRatesAreTheDerivativeOfTheCentreTorqueAlongTheMotionWithoutUncertainty) {
+  expect_rates_are_the_derivative_of_the_centre_torque(ur5e());
+}
+
+TEST(RobustTorque, WithJointDrivesTorqueRatesAreStillTheDerivativeOfTheCentreTorque) {
+  expect_rates_are_the_derivative_of_the_centre_torque(ur5e_with_drives());
 }
 
 TEST(RobustTorque, ADeclaredPayloadIsTheCentreOfNoOtherBox) {
