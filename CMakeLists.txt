@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(knotspan VERSION 0.12.0 LANGUAGES C CXX)
+project(knotspan VERSION 0.13.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

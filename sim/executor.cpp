@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "planner/robot/dynamics.hpp"
+#include "planner/robot/kinematics.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/number_text.hpp"
 #include "sim/command_stream.hpp"
@@ -132,8 +133,10 @@ Reflex first_command_reflex(const RobotModel& robot, const JointTrajectory& traj
 void model_inertia_times(const RobotModel& robot, const JointVector& q, const JointVector& a, JointVector& out,
                          JointVector& scratch) {
   const JointVector zero = JointVector::Zero(q.size());
-  rnea(robot, q.data(), zero.data(), a.data(), out.data());
-  gravity_torques(robot, q.data(), scratch.data());
+  FrameState fk;
+  forward_kinematics(robot, q.data(), fk);  // once for both passes: RNEA from it needs no trigonometry
+  rnea(robot, fk, zero.data(), a.data(), out.data());
+  rnea(robot, fk, zero.data(), zero.data(), scratch.data());
   out -= scratch;
 }
 
@@ -141,11 +144,13 @@ void model_inertia_times(const RobotModel& robot, const JointVector& q, const Jo
 void model_inertia_diagonal(const RobotModel& robot, const JointVector& q, JointVector& diag) {
   const int n = static_cast<int>(q.size());
   JointVector unit = JointVector::Zero(n), column(n), gravity(n);
-  gravity_torques(robot, q.data(), gravity.data());
+  FrameState fk;
+  forward_kinematics(robot, q.data(), fk);
   const JointVector zero = JointVector::Zero(n);
+  rnea(robot, fk, zero.data(), zero.data(), gravity.data());
   for (int i = 0; i < n; ++i) {
     unit[i] = 1.0;
-    rnea(robot, q.data(), zero.data(), unit.data(), column.data());
+    rnea(robot, fk, zero.data(), unit.data(), column.data());
     diag[i] = column[i] - gravity[i];
     unit[i] = 0.0;
   }

@@ -3,7 +3,7 @@
 cmake_minimum_required(VERSION 3.18)
 project(knotspan_example LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(knotspan 0.12 REQUIRED)
+find_package(knotspan 0.13 REQUIRED)
 add_executable(plan_kitchen plan_kitchen.cpp)
 target_link_libraries(plan_kitchen PRIVATE knotspan::planner knotspan::sim)
 # The installed robots and scenes (models/, scenes/) the example loads.
