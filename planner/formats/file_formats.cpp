@@ -344,6 +344,82 @@ const NodePtr& moveit_planning_scene() {
   return root;
 }
 
+const NodePtr& moveit_motion_plan_request() {
+  static const NodePtr pose_stamped = map({optional("header", header()), required("pose", pose())});
+  static const NodePtr joint_constraint =
+      map({required("joint_name", text(), "a joint of the robot"), required("position", number(), "rad"),
+           optional("tolerance_above", number(), "rad, >= 0; the plan reaches the position exactly"),
+           optional("tolerance_below", number(), "rad, >= 0"), optional("weight", number(), "not read")});
+  static const NodePtr bounding_volume =
+      map({optional("primitives", list(map({required("type", number()), required("dimensions", list(number())),
+                                            optional("polygon", map({optional("points", list(xyz()))}))}))),
+           optional("primitive_poses", list(pose())),
+           optional("meshes", list(map({required("triangles", list(map({required("vertex_indices", list(number()))}))),
+                                        required("vertices", list(xyz()))}))),
+           optional("mesh_poses", list(pose()))});
+  static const NodePtr position_constraint =
+      map({optional("header", header()), required("link_name", text()), optional("target_point_offset", xyz()),
+           optional("constraint_region", bounding_volume), optional("weight", number())});
+  static const NodePtr orientation_constraint =
+      map({optional("header", header()), required("orientation", quaternion()), required("link_name", text()),
+           optional("absolute_x_axis_tolerance", number()), optional("absolute_y_axis_tolerance", number()),
+           optional("absolute_z_axis_tolerance", number()), optional("parameterization", number()),
+           optional("weight", number())});
+  static const NodePtr visibility_constraint =
+      map({optional("target_radius", number()), optional("target_pose", pose_stamped),
+           optional("cone_sides", number()), optional("sensor_pose", pose_stamped),
+           optional("max_view_angle", number()), optional("max_range_angle", number()),
+           optional("sensor_view_direction", number()), optional("weight", number())});
+  static const NodePtr constraints =
+      map({optional("name", text(), "not read"),
+           optional("joint_constraints", list(joint_constraint), "one per joint of the robot: the goal"),
+           optional("position_constraints", list(position_constraint), "refused: give the goal as joints"),
+           optional("orientation_constraints", list(orientation_constraint), "refused: give the goal as joints"),
+           optional("visibility_constraints", list(visibility_constraint), "refused")});
+  static const NodePtr joint_state =
+      map({optional("header", header()), required("name", list(text()), "every joint of the robot once"),
+           required("position", list(number()), "rad, in name's order"),
+           optional("velocity", list(number()), "rad/s: [] (at rest) or one per name"),
+           optional("effort", list(number()), "not read")});
+  static const NodePtr start_state =
+      map({optional("joint_state", joint_state, "the start; the task starts at rest unless velocities are given"),
+           optional("multi_dof_joint_state",
+                    map({optional("header", header()), optional("joint_names", list(text())),
+                         optional("transforms", list(map({required("translation", xyz()), required("rotation", quaternion())}))),
+                         optional("twist", list(map({required("linear", xyz()), required("angular", xyz())}))),
+                         optional("wrench", list(map({required("force", xyz()), required("torque", xyz())})))}),
+                    "refused unless empty: the scene places the robot"),
+           optional("attached_collision_objects", list(map({required("link_name", text()),
+                                                            required("object", collision_object()),
+                                                            optional("touch_links", list(text())),
+                                                            optional("detach_posture", ros_joint_trajectory()),
+                                                            optional("weight", number())})),
+                    "refused unless empty: give a tool file"),
+           optional("is_diff", boolean(), "must be false: the start is this state, not the robot's current one")});
+  static const NodePtr root = map({
+      optional("workspace_parameters",
+               map({optional("header", header()), optional("min_corner", xyz()), optional("max_corner", xyz())}),
+               "not read: the scene bounds the motion"),
+      required("start_state", start_state),
+      required("goal_constraints", list(constraints), "exactly one (MoveIt's list is alternatives)"),
+      optional("path_constraints", constraints, "refused unless empty"),
+      optional("trajectory_constraints", map({optional("constraints", list(constraints))}), "refused unless empty"),
+      optional("reference_trajectories", list(map({optional("joint_trajectory", list(ros_joint_trajectory())),
+                                                   optional("cartesian_trajectory", list(map({})))})),
+               "refused unless empty"),
+      optional("pipeline_id", text(), "not read"),
+      optional("planner_id", text(), "not read"),
+      optional("group_name", text(), "not read: the robot's chain is planned"),
+      optional("num_planning_attempts", number(), "not read"),
+      optional("allowed_planning_time", number(), "not read: --time-limit"),
+      optional("max_velocity_scaling_factor", number(), "0 or 1 (0: MoveIt's default); other values refused"),
+      optional("max_acceleration_scaling_factor", number(), "0 or 1; other values refused"),
+      optional("cartesian_speed_end_effector_link", text(), "not read"),
+      optional("max_cartesian_speed", number(), "0 (none) only: the side file's TCP speed limit applies"),
+  });
+  return root;
+}
+
 const NodePtr& plant_set() {
   static const NodePtr value = one_of({number(), list(number(), "[lo, hi]")}, "a number or [lo, hi]");
   static const NodePtr root = map({
@@ -429,6 +505,9 @@ const std::vector<FileFormat>& all() {
       {"MoveIt planning scene",
        "moveit_msgs/PlanningScene as ros2 topic echo prints it, read as a scene (--scene; told apart by `world`)",
        moveit_planning_scene(), "scenes/moveit/kitchen_planning_scene.yaml"},
+      {"MoveIt motion plan request",
+       "moveit_msgs/MotionPlanRequest YAML, read as one task (--tasks; told apart by `goal_constraints`)",
+       moveit_motion_plan_request(), "scenes/moveit/kitchen_task0_request.yaml"},
   };
   return f;
 }

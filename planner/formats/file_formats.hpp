@@ -22,6 +22,8 @@ const schema::NodePtr& ros_joint_trajectory();
 const schema::NodePtr& plant_set();
 // moveit_msgs/PlanningScene as YAML, read as a scene (planner/scene/moveit_scene.cpp)
 const schema::NodePtr& moveit_planning_scene();
+// moveit_msgs/MotionPlanRequest as YAML, read as a task set of one (planner/request/moveit_request.cpp)
+const schema::NodePtr& moveit_motion_plan_request();
 
 // The one value trajectory.json's `format` may have (older files without it are read as this).
 inline constexpr const char* kTrajectoryFormat = "knotspan-trajectory-1";

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "planner/formats/file_formats.hpp"
+#include "planner/request/moveit_request.hpp"
 #include "planner/util/errors.hpp"
 #include "planner/util/yaml_reader.hpp"
 
@@ -33,6 +34,7 @@ BoundaryState read_state(const YamlField& f, const std::vector<int>& order, int 
 }  // namespace
 
 TaskSet TaskSet::load(const std::string& file, const RobotModel& robot) {
+  if (is_moveit_motion_plan_request(file)) return load_moveit_motion_plan_request(file, robot);
   YamlField root = YamlField::load_file(file, formats::task_file());
   TaskSet set;
   set.file = file;

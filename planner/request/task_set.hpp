@@ -18,7 +18,8 @@ struct TaskSet {
   std::vector<std::string> joints;
   std::vector<Task> tasks;
 
-  /// `joints` must name each of the robot's joints exactly once (in any order; values are reordered).
+  /// `joints` must name each of the robot's joints exactly once (in any order; values are reordered). A MoveIt
+  /// motion plan request is read as one task (moveit_request.hpp).
   static TaskSet load(const std::string& file, const RobotModel& robot);
 };
 

@@ -165,7 +165,7 @@ bool is_yaml(const formats::FileFormat& f) {
 }
 
 TEST(BadInputUnknownKeys, EveryMappingOfEveryFormatRefusesAnUnknownKeyAndNamesTheNearestValidOne) {
-  ASSERT_EQ(formats::all().size(), 9u);
+  ASSERT_EQ(formats::all().size(), 10u);
   for (const formats::FileFormat& f : formats::all()) check_format(f, is_yaml(f));
 }
 
