@@ -1,7 +1,5 @@
 #include "planner/request/moveit_request.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 
 #include "planner/formats/file_formats.hpp"
@@ -51,14 +49,7 @@ void require_unit_scaling(const YamlField& root, const char* key) {
 
 }  // namespace
 
-bool is_moveit_motion_plan_request(const std::string& file) {
-  try {
-    const YAML::Node root = YAML::LoadFile(file);
-    return root.IsMap() && root["goal_constraints"] && !root["tasks"];
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool is_moveit_motion_plan_request(const std::string& file) { return yaml_mapping_has(file, "goal_constraints", "tasks"); }
 
 TaskSet load_moveit_motion_plan_request(const std::string& file, const RobotModel& robot) {
   const YamlField root = YamlField::load_file(file, formats::moveit_motion_plan_request());

@@ -1,7 +1,5 @@
 #include "planner/scene/moveit_scene.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 #include <map>
 #include <set>
@@ -136,14 +134,7 @@ Obstacle mesh_obstacle(const YamlField& m, const Eigen::Isometry3d& pose, std::s
 
 }  // namespace
 
-bool is_moveit_planning_scene(const std::string& file) {
-  try {
-    const YAML::Node root = YAML::LoadFile(file);
-    return root.IsMap() && root["world"] && !root["obstacles"];
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+bool is_moveit_planning_scene(const std::string& file) { return yaml_mapping_has(file, "world", "obstacles"); }
 
 Scene load_moveit_planning_scene(const std::string& file) {
   const YamlField root = YamlField::load_file(file, formats::moveit_planning_scene());

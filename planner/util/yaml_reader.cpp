@@ -218,4 +218,13 @@ Eigen::Matrix3d YamlField::as_rotation() const {
   return *rot;
 }
 
+bool yaml_mapping_has(const std::string& file, const std::string& key, const std::string& unless) {
+  try {
+    const YAML::Node root = YAML::LoadFile(file);
+    return root.IsMap() && root[key] && !root[unless];
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace knotspan

@@ -61,6 +61,10 @@ class YamlField {
 // Holds a parsed document against a schema; throws InputError naming `file` and the path.
 void check_yaml_schema(const YAML::Node& root, const schema::Node& schema, const std::string& file);
 
+// Whether `file` is a YAML mapping holding `key` and not `unless` (false for anything unreadable): how a
+// reader tells another program's format from its own before either schema applies.
+bool yaml_mapping_has(const std::string& file, const std::string& key, const std::string& unless);
+
 // Rotation matrix from a nearly orthonormal 3x3 (rows given to ~5 digits): the nearest rotation, or an error
 // if it is a reflection or further than `tolerance` (Frobenius) from any rotation.
 std::optional<Eigen::Matrix3d> nearest_rotation(const Eigen::Matrix3d& m, double tolerance);

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "cli/cli_support.hpp"
 #include "planner/scene/scene.hpp"
@@ -16,20 +15,13 @@ namespace {
 
 using test::message_of;
 
-std::string good_scene() {
-  std::ifstream in(test::source_path("tests/data/moveit/shapes_scene.yaml"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string good_scene() { return test::read_text(test::source_path("tests/data/moveit/shapes_scene.yaml")); }
 
 // The shapes scene with one edit; the error of reading it.
 std::string refusal_of(const std::string& tag, const std::string& from, const std::string& to) {
-  const std::string text = good_scene();
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
   const std::string path = test::temp_dir("moveit_" + tag) + "/scene.yaml";
-  std::ofstream(path) << text.substr(0, at) + to + text.substr(at + from.size());
+  std::ofstream(path) << good_scene();
+  test::edit_file(path, from, to);
   return message_of([&] { Scene::load(path); });
 }
 

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "cli/cli_support.hpp"
 #include "planner/request/task_set.hpp"
@@ -16,19 +15,13 @@ namespace {
 
 using test::message_of;
 
-std::string request_text() {
-  std::ifstream in(test::source_path("scenes/moveit/kitchen_task0_request.yaml"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string request_text() { return test::read_text(test::source_path("scenes/moveit/kitchen_task0_request.yaml")); }
 
+// Kitchen task 0's request with one edit; the error of reading it.
 std::string refusal_of(const std::string& tag, const std::string& from, const std::string& to) {
-  const std::string text = request_text();
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
   const std::string path = test::temp_dir("moveit_request_" + tag) + "/request.yaml";
-  std::ofstream(path) << text.substr(0, at) + to + text.substr(at + from.size());
+  std::ofstream(path) << request_text();
+  test::edit_file(path, from, to);
   return message_of([&] { TaskSet::load(path, test::kitchen().robot); });
 }
 
